@@ -1,0 +1,35 @@
+project('adapt', ['c', 'cpp'],
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 0.63',
+  default_options : ['c_std=c11', 'cpp_std=c++17', 'warning_level=2', 'buildtype=debugoptimized', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+cxx = meson.get_compiler('cpp')
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE', language : 'c')
+
+m_dep = cc.find_library('m')
+dl_dep = cc.find_library('dl', required : false)
+lua_dep = dependency('lua5.4')
+cjson_dep = dependency('libcjson')
+stb_dep = dependency('stb')
+tinygltf_dep = dependency('tinygltf')
+glfw_dep = dependency('glfw3')
+osmesa_dep = dependency('osmesa')
+# librecast-dev ships no pkg-config file
+recast_dep = declare_dependency(dependencies : [
+  cxx.find_library('Recast'), cxx.find_library('Detour'), cxx.find_library('DetourCrowd'),
+  cxx.find_library('DetourTileCache')],
+  include_directories : include_directories('/usr/include/recastnavigation'))
+cmocka_dep = dependency('cmocka', required : get_option('tests'))
+
+src_root = meson.current_source_dir()
+build_root = meson.current_build_dir()
+
+subdir('runtime')
+subdir('assets')
+subdir('bindings')
+subdir('tools')
+if get_option('tests')
+  subdir('tests')
+endif

@@ -1,0 +1,83 @@
+/*
+** adapt_math.h -- vectors, quaternions, rigid transforms and 4x4 matrices.
+**
+** Conventions (fixed for the whole runtime):
+**   - right-handed, Y up, a character faces +Z at heading 0, its left is +X;
+**   - units are metres and radians;
+**   - quaternions are (x, y, z, w), Hamilton product, unit length unless said;
+**   - matrices are column-major float[16] (OpenGL / glTF layout): m[12..14] is
+**     the translation.
+** All functions are pure; none allocates.
+*/
+#ifndef ADAPT_MATH_H
+#define ADAPT_MATH_H
+
+#include <stdbool.h>
+
+typedef struct adapt_vec3 { float x, y, z; } adapt_vec3;
+typedef struct adapt_quat { float x, y, z, w; } adapt_quat;
+
+/* A rigid transform: rotate by r, then translate by t. 7 floats, the pose
+** layout of DESIGN section 3. */
+typedef struct adapt_xform { adapt_vec3 t; adapt_quat r; } adapt_xform;
+
+#define ADAPT_PI 3.14159265358979323846f
+
+static inline adapt_vec3 adapt_v3(float x, float y, float z) { adapt_vec3 v = {x, y, z}; return v; }
+static inline adapt_vec3 adapt_v3_add(adapt_vec3 a, adapt_vec3 b) { return adapt_v3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static inline adapt_vec3 adapt_v3_sub(adapt_vec3 a, adapt_vec3 b) { return adapt_v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline adapt_vec3 adapt_v3_scale(adapt_vec3 a, float s) { return adapt_v3(a.x * s, a.y * s, a.z * s); }
+static inline float adapt_v3_dot(adapt_vec3 a, adapt_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline adapt_vec3 adapt_v3_cross(adapt_vec3 a, adapt_vec3 b) {
+  return adapt_v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+static inline adapt_vec3 adapt_v3_lerp(adapt_vec3 a, adapt_vec3 b, float t) {
+  return adapt_v3(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t);
+}
+float adapt_v3_length(adapt_vec3 a);
+adapt_vec3 adapt_v3_normalize(adapt_vec3 a);   /* zero vector stays zero */
+
+static inline adapt_quat adapt_q(float x, float y, float z, float w) { adapt_quat q = {x, y, z, w}; return q; }
+static inline adapt_quat adapt_q_identity(void) { return adapt_q(0, 0, 0, 1); }
+static inline float adapt_q_dot(adapt_quat a, adapt_quat b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+static inline adapt_quat adapt_q_conj(adapt_quat q) { return adapt_q(-q.x, -q.y, -q.z, q.w); }
+adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b);          /* a then... : rotates by b first, then a */
+adapt_quat adapt_q_normalize(adapt_quat q);                  /* zero quaternion becomes identity */
+adapt_quat adapt_q_axis_angle(adapt_vec3 axis, float angle); /* axis need not be unit */
+adapt_quat adapt_q_euler_xyz(float x, float y, float z);     /* R = Rz * Ry * Rx (x applied first) */
+adapt_quat adapt_q_from_to(adapt_vec3 from, adapt_vec3 to);  /* shortest arc; inputs need not be unit */
+adapt_vec3 adapt_q_rotate(adapt_quat q, adapt_vec3 v);
+adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t); /* shortest path, normalized */
+adapt_quat adapt_q_slerp(adapt_quat a, adapt_quat b, float t); /* shortest path */
+float adapt_q_angle(adapt_quat a, adapt_quat b);             /* angle between rotations, [0, pi] */
+float adapt_q_yaw(adapt_quat q);                             /* heading about +Y of q's +Z axis */
+
+/*
+** Weighted blend of n unit quaternions (DESIGN section 3): every q[i] whose dot
+** with q[0] is negative is flipped, the weighted sum is taken and normalized.
+** Weights need not sum to one (normalization makes the scale irrelevant).
+** With n == 0 or all weights zero the result is the identity.
+*/
+adapt_quat adapt_q_blend(const adapt_quat *q, const float *w, int n);
+
+static inline adapt_xform adapt_xform_identity(void) {
+  adapt_xform x = {{0, 0, 0}, {0, 0, 0, 1}};
+  return x;
+}
+adapt_xform adapt_xform_mul(adapt_xform parent, adapt_xform child); /* child expressed in parent */
+adapt_xform adapt_xform_inverse(adapt_xform x);
+adapt_vec3 adapt_xform_point(adapt_xform x, adapt_vec3 p);
+
+/* 4x4 column-major matrices. */
+void adapt_m4_identity(float m[16]);
+void adapt_m4_mul(float out[16], const float a[16], const float b[16]); /* out = a*b; out may alias */
+void adapt_m4_from_trs(float m[16], adapt_vec3 t, adapt_quat r, adapt_vec3 s);
+bool adapt_m4_invert(float out[16], const float m[16]);              /* false when singular */
+adapt_vec3 adapt_m4_point(const float m[16], adapt_vec3 p);
+adapt_quat adapt_m4_rotation(const float m[16]);   /* rotation of m with scale removed */
+/* Splits an affine TRS matrix (no shear) into its parts. */
+void adapt_m4_decompose(const float m[16], adapt_vec3 *t, adapt_quat *r, adapt_vec3 *s);
+void adapt_m4_perspective(float m[16], float fovy, float aspect, float znear, float zfar);
+void adapt_m4_look_at(float m[16], adapt_vec3 eye, adapt_vec3 target, adapt_vec3 up);
+
+#endif
