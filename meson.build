@@ -29,7 +29,15 @@ build_root = meson.current_build_dir()
 subdir('runtime')
 subdir('assets')
 subdir('bindings')
-subdir('tools')
+# the `adapt` command, at build/adapt
+adapt_exe = executable('adapt',
+  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c'),
+  c_args : ['-DADAPT_VERSION="' + meson.project_version() + '"',
+            '-DADAPT_LUA_DIR="' + src_root / 'lua' + '"',
+            '-DADAPT_SOURCE_DIR="' + src_root + '"',
+            '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"'],
+  dependencies : [adapt_lua_dep, lua_dep],
+  install : true)
 if get_option('tests')
   subdir('tests')
 endif

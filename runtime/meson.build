@@ -9,19 +9,28 @@ runtime_sources = files(
   'adapt_clip.c',
   'adapt_model.c',
   'adapt_gltf.cpp',
+  'adapt_world.c',
+  'adapt_trace.c',
+  'adapt_gl.c',
+  'adapt_render.c',
+  'adapt_image.c',
+  'adapt_offscreen.c',
+  'adapt_window.c',
 )
 
 runtime_headers = files(
   'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_model.h',
+  'adapt_world.h', 'adapt_trace.h', 'adapt_gl.h', 'adapt_render.h', 'adapt_image.h', 'adapt_offscreen.h',
+  'adapt_window.h',
 )
 
 libadapt = library('adapt', runtime_sources,
   include_directories : runtime_inc,
-  dependencies : [m_dep, tinygltf_dep, cjson_dep, stb_dep],
+  dependencies : [m_dep, tinygltf_dep, cjson_dep, stb_dep, osmesa_dep, glfw_dep],
   install : true)
 
 adapt_dep = declare_dependency(link_with : libadapt, include_directories : runtime_inc,
-  dependencies : [m_dep])
+  dependencies : [m_dep, cjson_dep])
 
 install_headers(runtime_headers, subdir : 'adapt')
 pkg = import('pkgconfig')

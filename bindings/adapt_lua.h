@@ -1,0 +1,62 @@
+/*
+** adapt_lua.h -- the Lua side of the runtime: the C module `adapt.core` and
+** the hooks a host program (the `adapt` CLI) uses to drive it.
+**
+** Lua sees worlds and characters as userdata: a World owns its adapt_world; a
+** Character is a handle (adapt_character_id with a generation counter) plus a
+** reference to its World, so no raw pointer crosses the boundary and a handle
+** to a removed character is rejected with a clear error.
+*/
+#ifndef ADAPT_LUA_H
+#define ADAPT_LUA_H
+
+#include <lua.h>
+#include <stdbool.h>
+
+#include "adapt_render.h"
+#include "adapt_world.h"
+
+int luaopen_adapt_core(lua_State *L);
+
+/* Registry field set to true when a Lua error was raised for a missing or
+** malformed asset (so the CLI can exit with status 2 rather than 1). */
+#define ADAPT_LUA_ASSET_ERROR_KEY "adapt.asset_error"
+
+/* State the binding keeps per World that a host may read. */
+typedef struct adapt_lua_world {
+  adapt_world *world;        /* NULL once closed */
+  bool has_camera;           /* set by world:camera{} */
+  adapt_camera camera;
+  bool skeletons;            /* world:show{skeletons=true} */
+} adapt_lua_world;
+
+/*
+** The host. after_step runs after every step that world:run takes (and after
+** world:step); returning false stops the current run (window closed, frame
+** budget reached). seed_override >= 0 replaces the seed of new worlds.
+*/
+typedef struct adapt_lua_host {
+  bool (*after_step)(void *ud, lua_State *L, adapt_lua_world *world);
+  void *ud;
+  long long seed_override;
+  bool stopped;              /* set by the host: later runs return at once */
+} adapt_lua_host;
+
+/* Installs host (not owned; must outlive L's use of it). */
+void adapt_lua_set_host(lua_State *L, adapt_lua_host *host);
+/* Pushes the most recently created World that is still open and returns it;
+** pushes nothing and returns NULL when there is none. */
+adapt_lua_world *adapt_lua_push_current_world(lua_State *L);
+/* Steps the World at world_index once, running its on_step callbacks and the
+** host hook. Returns false when the host asked to stop. Raises on a callback
+** error. */
+bool adapt_lua_world_step(lua_State *L, int world_index);
+
+/*
+** Protected call with a traceback message handler (lua.c's docall): calls
+** the function below nargs arguments; on error leaves the message with
+** traceback on the stack and returns the status.
+*/
+int adapt_lua_pcall(lua_State *L, int nargs, int nresults);
+
+#endif

@@ -1,0 +1,350 @@
+/*
+** adapt_world.c -- world state and the fixed step.
+*/
+#include "adapt_world.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define MAX_MODELS 64
+#define SLOT_BITS 16
+#define SLOT_MASK ((1u << SLOT_BITS) - 1)
+
+typedef struct model_entry {
+  char path[512];
+  adapt_model *model;
+} model_entry;
+
+typedef struct slot {
+  uint16_t generation;
+  bool alive;
+  uint32_t order;               /* spawn counter, for stable iteration */
+  adapt_character c;
+} slot;
+
+struct adapt_world {
+  float dt;
+  double time;
+  int64_t frame;
+  uint64_t rng[4];
+  char asset_paths[ADAPT_MAX_ASSET_PATHS][512];
+  int asset_path_count;
+  model_entry models[MAX_MODELS];
+  int model_count;
+  adapt_environment_item environment[ADAPT_MAX_ENVIRONMENT];
+  int environment_count;
+  slot *slots;
+  int slot_count, slot_cap;
+  uint32_t spawn_counter;
+};
+
+static uint64_t splitmix64(uint64_t *x) {
+  uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
+  adapt_world *w = calloc(1, sizeof *w);
+  if (!w) { adapt_error_set(err, ADAPT_ERR_NOMEM, "world: out of memory"); return NULL; }
+  adapt_world_desc d = desc ? *desc : (adapt_world_desc){0};
+  if (d.dt < 0 || !isfinite(d.dt) || d.dt > 1.0f) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: dt %g is outside (0, 1] seconds", (double)d.dt);
+    free(w);
+    return NULL;
+  }
+  w->dt = d.dt > 0 ? d.dt : 1.0f / 60.0f;
+  uint64_t s = d.seed;
+  for (int i = 0; i < 4; i++) w->rng[i] = splitmix64(&s);
+  for (int i = 0; i < ADAPT_MAX_ASSET_PATHS; i++)
+    if (d.asset_paths[i] && d.asset_paths[i][0])
+      snprintf(w->asset_paths[w->asset_path_count++], sizeof w->asset_paths[0], "%s", d.asset_paths[i]);
+  return w;
+}
+
+void adapt_world_destroy(adapt_world *w) {
+  if (!w) return;
+  for (int i = 0; i < w->slot_count; i++)
+    if (w->slots[i].alive) { free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
+  free(w->slots);
+  for (int i = 0; i < w->model_count; i++) adapt_model_destroy(w->models[i].model);
+  free(w);
+}
+
+static bool readable(const char *path) { return access(path, R_OK) == 0; }
+
+static bool has_model_ext(const char *name) {
+  size_t n = strlen(name);
+  return (n > 4 && strcmp(name + n - 4, ".glb") == 0) || (n > 5 && strcmp(name + n - 5, ".gltf") == 0);
+}
+
+/*
+** Search order: a name with a '/' or a .glb/.gltf ending is first tried as a
+** path (relative to the working directory); then, in each asset folder in
+** order, NAME, NAME.glb and NAME.gltf.
+*/
+bool adapt_world_resolve_asset(const adapt_world *w, const char *name, char *out, size_t cap, adapt_error *err) {
+  if (!name || !*name) { adapt_error_set(err, ADAPT_ERR_INVALID, "asset: empty name"); return false; }
+  if ((strchr(name, '/') || has_model_ext(name)) && readable(name)) {
+    snprintf(out, cap, "%s", name);
+    return true;
+  }
+  if (name[0] != '/') {
+    static const char *const ext[] = {"", ".glb", ".gltf"};
+    for (int i = 0; i < w->asset_path_count; i++)
+      for (int e = 0; e < 3; e++) {
+        if (e > 0 && has_model_ext(name)) break;
+        snprintf(out, cap, "%s/%s%s", w->asset_paths[i], name, ext[e]);
+        if (readable(out)) return true;
+      }
+  }
+  char tried[ADAPT_ERROR_MAX - 96] = "";
+  size_t len = 0;
+  for (int i = 0; i < w->asset_path_count && len < sizeof tried - 2; i++)
+    len += (size_t)snprintf(tried + len, sizeof tried - len, "%s%s", i ? ", " : "", w->asset_paths[i]);
+  adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "asset '%s' not found (looked in: %s)", name,
+                  w->asset_path_count ? tried : "the working directory only");
+  return false;
+}
+
+const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adapt_error *err) {
+  char path[512];
+  if (!adapt_world_resolve_asset(w, name, path, sizeof path, err)) return NULL;
+  for (int i = 0; i < w->model_count; i++)
+    if (strcmp(w->models[i].path, path) == 0) return w->models[i].model;
+  if (w->model_count == MAX_MODELS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", MAX_MODELS);
+    return NULL;
+  }
+  adapt_model *m = adapt_model_load(path, err);
+  if (!m) return NULL;
+  snprintf(w->models[w->model_count].path, sizeof w->models[0].path, "%s", path);
+  w->models[w->model_count++].model = m;
+  return m;
+}
+
+bool adapt_world_add_environment(adapt_world *w, const char *name, adapt_xform at, adapt_error *err) {
+  if (w->environment_count == ADAPT_MAX_ENVIRONMENT) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d environment pieces", ADAPT_MAX_ENVIRONMENT);
+    return false;
+  }
+  const adapt_model *m = adapt_world_load_model(w, name, err);
+  if (!m) return false;
+  w->environment[w->environment_count].model = m;
+  w->environment[w->environment_count++].transform = at;
+  return true;
+}
+
+int adapt_world_environment_count(const adapt_world *w) { return w->environment_count; }
+const adapt_environment_item *adapt_world_environment(const adapt_world *w, int i) {
+  return i >= 0 && i < w->environment_count ? &w->environment[i] : NULL;
+}
+
+static slot *slot_of(const adapt_world *w, adapt_character_id id) {
+  uint32_t index = (id & SLOT_MASK);
+  if (index == 0 || (int)index > w->slot_count) return NULL;
+  slot *s = &w->slots[index - 1];
+  if (!s->alive || s->generation != (uint16_t)(id >> SLOT_BITS)) return NULL;
+  return s;
+}
+
+adapt_character *adapt_world_character(adapt_world *w, adapt_character_id id) {
+  slot *s = slot_of(w, id);
+  return s ? &s->c : NULL;
+}
+
+const adapt_character *adapt_world_character_const(const adapt_world *w, adapt_character_id id) {
+  slot *s = slot_of(w, id);
+  return s ? &s->c : NULL;
+}
+
+static adapt_character_id id_of(const adapt_world *w, const slot *s) {
+  return ((uint32_t)s->generation << SLOT_BITS) | (uint32_t)(s - w->slots + 1);
+}
+
+adapt_character_id adapt_world_find(const adapt_world *w, const char *name) {
+  for (int i = 0; name && i < w->slot_count; i++)
+    if (w->slots[i].alive && strcmp(w->slots[i].c.name, name) == 0) return id_of(w, &w->slots[i]);
+  return 0;
+}
+
+static void update_pose(adapt_character *c, float dt_for_root);
+
+adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc *d, adapt_error *err) {
+  if (!d || !d->name || !d->name[0]) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: a character needs a name"); return 0; }
+  if (strlen(d->name) >= ADAPT_NAME_MAX) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: name '%s' is longer than %d bytes", d->name, ADAPT_NAME_MAX - 1);
+    return 0;
+  }
+  if (adapt_world_find(w, d->name)) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: a character named '%s' already exists", d->name); return 0; }
+  if (!isfinite(d->position.x) || !isfinite(d->position.y) || !isfinite(d->position.z) || !isfinite(d->heading)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "spawn '%s': position and heading must be finite numbers", d->name);
+    return 0;
+  }
+  const adapt_model *m = adapt_world_load_model(w, d->model ? d->model : "humanoid", err);
+  if (!m) return 0;
+  if (!m->skeleton) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn '%s': model %s has no skeleton", d->name, m->path); return 0; }
+  slot *s = NULL;
+  for (int i = 0; i < w->slot_count && !s; i++)
+    if (!w->slots[i].alive) s = &w->slots[i];
+  if (!s) {
+    if (w->slot_count == (int)SLOT_MASK) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: too many characters"); return 0; }
+    if (w->slot_count == w->slot_cap) {
+      int cap = w->slot_cap ? w->slot_cap * 2 : 16;
+      slot *ns = realloc(w->slots, sizeof(slot) * (size_t)cap);
+      if (!ns) { adapt_error_set(err, ADAPT_ERR_NOMEM, "spawn: out of memory"); return 0; }
+      w->slots = ns;
+      w->slot_cap = cap;
+    }
+    s = &w->slots[w->slot_count++];
+    memset(s, 0, sizeof *s);
+  }
+  int n = m->skeleton->joint_count;
+  adapt_character *c = &s->c;
+  uint16_t gen = s->generation;
+  memset(c, 0, sizeof *c);
+  c->local = calloc((size_t)n, sizeof(adapt_xform));
+  c->model_pose = calloc((size_t)n, sizeof(adapt_xform));
+  if (!c->local || !c->model_pose) {
+    free(c->local); free(c->model_pose);
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "spawn: out of memory");
+    return 0;
+  }
+  snprintf(c->name, sizeof c->name, "%s", d->name);
+  c->model = m;
+  c->position = d->position;
+  c->heading = d->heading;
+  c->clip = -1;
+  c->clip_speed = 1.0f;
+  c->root_motion = true;
+  s->generation = (uint16_t)(gen + 1 == 0 ? 1 : gen + 1);
+  s->alive = true;
+  s->order = w->spawn_counter++;
+  update_pose(c, 0.0f);
+  return id_of(w, s);
+}
+
+bool adapt_world_despawn(adapt_world *w, adapt_character_id id) {
+  slot *s = slot_of(w, id);
+  if (!s) return false;
+  free(s->c.local); free(s->c.model_pose);
+  s->c.local = s->c.model_pose = NULL;
+  s->alive = false;
+  return true;
+}
+
+int adapt_world_characters(const adapt_world *w, adapt_character_id *ids, int cap) {
+  /* slots are reused, so order by spawn counter (insertion sort: small n) */
+  int n = 0;
+  for (int i = 0; i < w->slot_count; i++) {
+    if (!w->slots[i].alive) continue;
+    if (n < cap) {
+      int k = n;
+      while (k > 0 && slot_of(w, ids[k - 1])->order > w->slots[i].order) { ids[k] = ids[k - 1]; k--; }
+      ids[k] = id_of(w, &w->slots[i]);
+    }
+    n++;
+  }
+  return n;
+}
+
+bool adapt_character_play(adapt_world *w, adapt_character_id id, const char *name, bool loop, float speed, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "play: the character no longer exists"); return false; }
+  if (!isfinite(speed)) { adapt_error_set(err, ADAPT_ERR_INVALID, "play: speed must be a finite number"); return false; }
+  if (!name) { c->clip = -1; update_pose(c, 0.0f); return true; }
+  int k = adapt_model_find_clip_index(c->model, name);
+  if (k < 0) {
+    char list[256] = "";
+    size_t len = 0;
+    for (int i = 0; i < c->model->clip_count && len < sizeof list - 1; i++)
+      len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", c->model->clips[i]->name);
+    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "play: '%s' has no clip named '%s' (clips: %s)", c->name, name,
+                    c->model->clip_count ? list : "none");
+    return false;
+  }
+  c->clip = k;
+  c->clip_time = speed < 0 ? c->model->clips[k]->duration : 0.0f;
+  c->clip_speed = speed;
+  c->clip_loop = loop;
+  update_pose(c, 0.0f);
+  return true;
+}
+
+adapt_xform adapt_character_root(const adapt_character *c) {
+  adapt_xform x;
+  x.t = c->position;
+  x.r = adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading);
+  return x;
+}
+
+bool adapt_character_joint_world(const adapt_world *w, adapt_character_id id, int joint, adapt_vec3 *out) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c || joint < 0 || joint >= c->model->skeleton->joint_count) return false;
+  *out = adapt_xform_point(adapt_character_root(c), c->model_pose[joint].t);
+  return true;
+}
+
+/* Samples the current clip into local, then model space. */
+static void update_pose(adapt_character *c, float dt_for_root) {
+  (void)dt_for_root;
+  const adapt_skeleton *s = c->model->skeleton;
+  if (c->clip < 0) {
+    adapt_pose_rest(s, c->local);
+  } else {
+    adapt_sample_job job = {c->model->clips[c->clip], s, c->clip_time, c->clip_loop, c->root_motion, c->local};
+    adapt_sample_run(&job);
+  }
+  adapt_l2m_job l2m = {s, c->local, c->model_pose, NULL};
+  adapt_l2m_run(&l2m);
+}
+
+static void step_character(adapt_character *c, float dt) {
+  adapt_vec3 before = c->position;
+  if (c->clip >= 0) {
+    const adapt_clip *clip = c->model->clips[c->clip];
+    float t0 = c->clip_time, t1 = t0 + dt * c->clip_speed;
+    if (!c->clip_loop) t1 = t1 < 0 ? 0 : (t1 > clip->duration ? clip->duration : t1);
+    if (c->root_motion && clip->root_joint >= 0) {
+      adapt_vec3 d = t1 >= t0 ? adapt_clip_root_delta(clip, t0, t1, c->clip_loop)
+                              : adapt_v3_scale(adapt_clip_root_delta(clip, t1, t0, c->clip_loop), -1.0f);
+      /* the delta is in the skeleton's root space: apply the root matrix's
+         rotation, then the character's heading */
+      adapt_quat rm = adapt_m4_rotation(c->model->skeleton->root_matrix);
+      d = adapt_q_rotate(rm, d);
+      d.y = 0.0f;
+      d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
+      c->position = adapt_v3_add(c->position, d);
+    }
+    c->clip_time = t1;
+  }
+  update_pose(c, dt);
+  c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, before), 1.0f / dt);
+}
+
+void adapt_world_step(adapt_world *w) {
+  for (int i = 0; i < w->slot_count; i++)
+    if (w->slots[i].alive) step_character(&w->slots[i].c, w->dt);
+  w->frame++;
+  w->time = (double)w->frame * (double)w->dt;
+}
+
+double adapt_world_time(const adapt_world *w) { return w->time; }
+int64_t adapt_world_frame(const adapt_world *w) { return w->frame; }
+float adapt_world_dt(const adapt_world *w) { return w->dt; }
+
+static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+uint64_t adapt_world_random_u64(adapt_world *w) {
+  uint64_t *s = w->rng;
+  uint64_t result = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+  s[2] ^= s[0]; s[3] ^= s[1]; s[1] ^= s[2]; s[0] ^= s[3];
+  s[2] ^= t; s[3] = rotl(s[3], 45);
+  return result;
+}
+
+double adapt_world_random(adapt_world *w) { return (double)(adapt_world_random_u64(w) >> 11) * 0x1.0p-53; }

@@ -1,0 +1,104 @@
+/*
+** adapt_world.h -- a simulated scene: models, environment, characters, time.
+**
+** The world advances in fixed steps of simulation time (default 1/60 s);
+** nothing in it reads the wall clock, so the same script and seed give the
+** same frames. Characters are addressed by adapt_character_id handles: a slot
+** index plus a generation counter, so a handle to a removed character is
+** detected rather than reused by accident. Models are loaded once per world
+** and shared by every character made from them.
+**
+** In this version a character plays one clip at a time directly; the
+** coordinator (pose dataflow graph) takes that over in a later module.
+*/
+#ifndef ADAPT_WORLD_H
+#define ADAPT_WORLD_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "adapt_model.h"
+#include "adapt_pose.h"
+
+#define ADAPT_MAX_ASSET_PATHS 8
+#define ADAPT_MAX_ENVIRONMENT 64
+
+typedef uint32_t adapt_character_id; /* 0 is never a valid id */
+
+typedef struct adapt_world_desc {
+  float dt;                 /* seconds per step; 0: 1/60 */
+  uint64_t seed;            /* RNG seed; 0 is a valid seed */
+  const char *asset_paths[ADAPT_MAX_ASSET_PATHS]; /* folders searched for named assets, in order */
+} adapt_world_desc;
+
+typedef struct adapt_character_desc {
+  const char *name;         /* unique in the world, required */
+  const char *model;        /* asset name ("humanoid") or path; required */
+  adapt_vec3 position;      /* root on the ground, metres */
+  float heading;            /* radians about +Y; 0 faces +Z */
+} adapt_character_desc;
+
+typedef struct adapt_character {
+  char name[ADAPT_NAME_MAX];
+  const adapt_model *model;
+  adapt_vec3 position;      /* root position, world */
+  float heading;            /* radians */
+  adapt_vec3 velocity;      /* root velocity over the last step, world, m/s */
+  /* direct clip playback (until the coordinator) */
+  int clip;                 /* model clip index, -1 none (rest pose) */
+  float clip_time, clip_speed;
+  bool clip_loop, root_motion;
+  /* poses of the current frame */
+  adapt_xform *local;       /* joint_count */
+  adapt_xform *model_pose;  /* joint_count, model space */
+} adapt_character;
+
+typedef struct adapt_environment_item {
+  const adapt_model *model;
+  adapt_xform transform;
+} adapt_environment_item;
+
+typedef struct adapt_world adapt_world;
+
+adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err);
+void adapt_world_destroy(adapt_world *world);
+
+/* Resolves an asset name or path to a readable file (see adapt_world.c for
+** the search order). Returns false with err listing where it looked. */
+bool adapt_world_resolve_asset(const adapt_world *world, const char *name, char *out, size_t cap, adapt_error *err);
+/* Loads (once) and returns a model; NULL with err on failure. */
+const adapt_model *adapt_world_load_model(adapt_world *world, const char *name, adapt_error *err);
+
+bool adapt_world_add_environment(adapt_world *world, const char *name, adapt_xform at, adapt_error *err);
+int adapt_world_environment_count(const adapt_world *world);
+const adapt_environment_item *adapt_world_environment(const adapt_world *world, int index);
+
+adapt_character_id adapt_world_spawn(adapt_world *world, const adapt_character_desc *desc, adapt_error *err);
+bool adapt_world_despawn(adapt_world *world, adapt_character_id id);
+/* NULL for a stale or invalid id. */
+adapt_character *adapt_world_character(adapt_world *world, adapt_character_id id);
+const adapt_character *adapt_world_character_const(const adapt_world *world, adapt_character_id id);
+adapt_character_id adapt_world_find(const adapt_world *world, const char *name);
+/* Live characters in spawn order: ids[0..n). Returns n (all of them even when
+** more than cap; only cap are written). */
+int adapt_world_characters(const adapt_world *world, adapt_character_id *ids, int cap);
+
+/* Starts clip `name` on the character from time 0. speed scales playback
+** (negative plays backwards). NULL name stops playback (rest pose). */
+bool adapt_character_play(adapt_world *world, adapt_character_id id, const char *name, bool loop, float speed,
+                          adapt_error *err);
+/* World position of a joint in the current frame. */
+bool adapt_character_joint_world(const adapt_world *world, adapt_character_id id, int joint, adapt_vec3 *out);
+adapt_xform adapt_character_root(const adapt_character *c);
+
+/* Advances one fixed step. */
+void adapt_world_step(adapt_world *world);
+double adapt_world_time(const adapt_world *world);   /* seconds of simulation */
+int64_t adapt_world_frame(const adapt_world *world); /* steps taken */
+float adapt_world_dt(const adapt_world *world);
+
+/* Deterministic RNG (xoshiro256**), seeded from desc.seed. */
+uint64_t adapt_world_random_u64(adapt_world *world);
+double adapt_world_random(adapt_world *world);       /* [0, 1) */
+
+#endif

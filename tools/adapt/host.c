@@ -1,0 +1,357 @@
+/*
+** host.c -- see host.h.
+**
+** The host installs itself as the Lua binding's after-step hook, so every
+** step a script takes (world:run, world:step) is traced and, in a window,
+** drawn; headless, every K-th and the last frame are written as PNG. When the
+** script returns, the host keeps the most recent world running: headless for
+** the frame budget (when the script took no steps itself), in a window until
+** it is closed.
+*/
+#include "host.h"
+
+#include <errno.h>
+#include <lauxlib.h>
+#include <lualib.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "adapt_image.h"
+#include "adapt_lua.h"
+#include "adapt_offscreen.h"
+#include "adapt_render.h"
+#include "adapt_trace.h"
+#include "adapt_window.h"
+
+#ifndef ADAPT_LUA_DIR
+#define ADAPT_LUA_DIR "lua"
+#endif
+#ifndef ADAPT_SOURCE_DIR
+#define ADAPT_SOURCE_DIR "."
+#endif
+
+#define DEFAULT_HEADLESS_FRAMES 300
+
+typedef struct orbit {
+  adapt_vec3 target;
+  float yaw, pitch, distance;
+} orbit;
+
+typedef struct host {
+  const run_options *opt;
+  adapt_lua_host lua;
+  adapt_window *window;
+  adapt_offscreen *offscreen;
+  adapt_renderer *renderer;
+  adapt_trace *trace;
+  int width, height;
+  long long budget;         /* frames, -1 unlimited */
+  long long frames;         /* steps seen */
+  long long last_written;   /* frame of the last PNG, -1 none */
+  char stem[128];           /* script name without folder and .lua */
+  bool paused, single_step, manual_camera, skeletons_key, failed;
+  orbit cam;
+  double wall_start, sim_start;
+  uint8_t *pixels;
+  bool progress;
+} host;
+
+static double now_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static adapt_camera orbit_camera(const orbit *o) {
+  adapt_camera c;
+  c.target = o->target;
+  float cp = cosf(o->pitch);
+  c.eye = adapt_v3_add(o->target, adapt_v3(o->distance * cp * sinf(o->yaw), o->distance * sinf(o->pitch), o->distance * cp * cosf(o->yaw)));
+  c.fovy = 50.0f * ADAPT_PI / 180.0f;
+  return c;
+}
+
+static orbit orbit_from(const adapt_camera *c) {
+  orbit o;
+  adapt_vec3 d = adapt_v3_sub(c->eye, c->target);
+  o.target = c->target;
+  o.distance = adapt_v3_length(d);
+  if (o.distance < 0.1f) o.distance = 0.1f;
+  o.pitch = asinf(d.y / o.distance);
+  o.yaw = atan2f(d.x, d.z);
+  return o;
+}
+
+static adapt_camera current_camera(host *h, adapt_lua_world *w) {
+  if (h->manual_camera) return orbit_camera(&h->cam);
+  if (w->has_camera) return w->camera;
+  return adapt_camera_frame_world(w->world);
+}
+
+static void draw(host *h, adapt_lua_world *w) {
+  adapt_camera cam = current_camera(h, w);
+  adapt_render_options o = {0};
+  o.skeletons = w->skeletons != h->skeletons_key;
+  adapt_renderer_draw(h->renderer, w->world, &cam, h->width, h->height, &o);
+}
+
+static bool ensure_dir(const char *dir) {
+  char tmp[1024];
+  snprintf(tmp, sizeof tmp, "%s", dir);
+  for (char *p = tmp + 1; *p; p++)
+    if (*p == '/') { *p = '\0'; mkdir(tmp, 0777); *p = '/'; }
+  return mkdir(tmp, 0777) == 0 || errno == EEXIST;
+}
+
+static bool write_frame(host *h, adapt_lua_world *w) {
+  const char *dir = h->opt->out_dir ? h->opt->out_dir : "out";
+  if (!ensure_dir(dir)) { fprintf(stderr, "adapt: cannot create %s: %s\n", dir, strerror(errno)); h->failed = true; return false; }
+  if (h->offscreen) { adapt_offscreen_make_current(h->offscreen); draw(h, w); }
+  /* in a window the frame just drawn is still in the back buffer */
+  adapt_renderer_read_pixels(h->renderer, h->width, h->height, h->pixels);
+  char path[1200];
+  snprintf(path, sizeof path, "%s/%s_%06lld.png", dir, h->stem, (long long)adapt_world_frame(w->world));
+  adapt_error err;
+  if (!adapt_image_write_png(path, h->pixels, h->width, h->height, &err)) {
+    fprintf(stderr, "adapt: %s\n", err.message);
+    h->failed = true;
+    return false;
+  }
+  if (h->progress) fprintf(stderr, "\r\033[K");
+  printf("adapt: wrote %s\n", path);
+  fflush(stdout);
+  h->last_written = adapt_world_frame(w->world);
+  return true;
+}
+
+static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
+  adapt_window_input in;
+  adapt_window_poll(h->window, &in);
+  for (int i = 0; i < in.key_count; i++) {
+    switch (in.keys[i]) {
+      case ADAPT_KEY_ESCAPE: *quit = true; break;
+      case ADAPT_KEY_SPACE: h->paused = !h->paused; h->wall_start = now_seconds(); h->sim_start = adapt_world_time(w->world); break;
+      case ADAPT_KEY_PERIOD: if (h->paused) h->single_step = true; break;
+      case ADAPT_KEY_S: h->skeletons_key = !h->skeletons_key; break;
+      case ADAPT_KEY_F: h->manual_camera = false; break;
+      default: break;
+    }
+  }
+  if (in.orbit_dx || in.orbit_dy || in.pan_dx || in.pan_dy || in.zoom) {
+    if (!h->manual_camera) { adapt_camera c = current_camera(h, w); h->cam = orbit_from(&c); h->manual_camera = true; }
+    h->cam.yaw -= in.orbit_dx * 0.008f;
+    h->cam.pitch += in.orbit_dy * 0.008f;
+    if (h->cam.pitch > 1.5f) h->cam.pitch = 1.5f;
+    if (h->cam.pitch < -0.2f) h->cam.pitch = -0.2f;
+    h->cam.distance *= powf(0.9f, in.zoom);
+    if (h->cam.distance < 0.5f) h->cam.distance = 0.5f;
+    adapt_camera c = orbit_camera(&h->cam);
+    adapt_vec3 fwd = adapt_v3_normalize(adapt_v3_sub(c.target, c.eye));
+    adapt_vec3 right = adapt_v3_normalize(adapt_v3_cross(fwd, adapt_v3(0, 1, 0)));
+    adapt_vec3 up = adapt_v3_cross(right, fwd);
+    float k = h->cam.distance * 0.0015f;
+    h->cam.target = adapt_v3_add(h->cam.target, adapt_v3_add(adapt_v3_scale(right, -in.pan_dx * k), adapt_v3_scale(up, in.pan_dy * k)));
+  }
+  if (adapt_window_should_close(h->window)) *quit = true;
+}
+
+/* The after-step hook. */
+static bool after_step(void *ud, lua_State *L, adapt_lua_world *w) {
+  (void)L;
+  host *h = ud;
+  h->frames++;
+  if (h->trace) {
+    adapt_error err;
+    if (!adapt_trace_frame(h->trace, w->world, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h->failed = true; return false; }
+  }
+  if (h->window) {
+    bool quit = false;
+    handle_input(h, w, &quit);
+    int fw, fh;
+    adapt_window_framebuffer_size(h->window, &fw, &fh);
+    if (fw > 0 && fh > 0 && (fw != h->width || fh != h->height)) {
+      uint8_t *np = realloc(h->pixels, (size_t)fw * fh * 4);
+      if (np) { h->pixels = np; h->width = fw; h->height = fh; }
+    }
+    draw(h, w);
+    if (h->opt->every > 0 && h->frames % h->opt->every == 0) write_frame(h, w);
+    adapt_window_swap(h->window);
+    /* paused: keep drawing and listening until resumed, stepped or closed */
+    while (h->paused && !h->single_step && !quit) {
+      handle_input(h, w, &quit);
+      draw(h, w);
+      adapt_window_swap(h->window);
+      usleep(16000);
+    }
+    h->single_step = false;
+    if (quit) return false;
+    /* real-time pacing: simulation time never runs ahead of the wall clock */
+    double ahead = (adapt_world_time(w->world) - h->sim_start) - (now_seconds() - h->wall_start);
+    if (ahead > 0 && ahead < 1.0) usleep((useconds_t)(ahead * 1e6));
+  } else {
+    if (h->opt->every > 0 && h->frames % h->opt->every == 0 && !write_frame(h, w)) return false;
+    if (h->progress && (h->frames % 10 == 0)) {
+      if (h->budget > 0) fprintf(stderr, "\r\033[Kframe %lld/%lld (%d%%)", h->frames, h->budget, (int)(100 * h->frames / h->budget));
+      else fprintf(stderr, "\r\033[Kframe %lld  t=%.2fs", h->frames, adapt_world_time(w->world));
+    }
+  }
+  if (h->budget >= 0 && h->frames >= h->budget) return false;
+  return true;
+}
+
+/* Steps the current world until the host stops it (protected: on_step
+** callbacks may raise). Upvalue-free C function run under adapt_lua_pcall. */
+static int keep_running(lua_State *L) {
+  host *h = lua_touserdata(L, 1);
+  adapt_lua_world *w = adapt_lua_push_current_world(L);
+  if (!w) return 0;
+  while (!h->lua.stopped && adapt_lua_world_step(L, -1)) {}
+  return 0;
+}
+
+static void set_paths(lua_State *L, const char *script) {
+  /* package.path: the script's folder, the source tree's lua/, events/ and
+     scripts/ (by module name: require "events.conversation"), then defaults */
+  char dir[1024];
+  snprintf(dir, sizeof dir, "%s", script);
+  char *slash = strrchr(dir, '/');
+  if (slash) *slash = '\0'; else snprintf(dir, sizeof dir, ".");
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "path");
+  lua_pushfstring(L, "%s/?.lua;%s/?.lua;%s/?/init.lua;%s/?.lua;./?.lua;%s", dir, ADAPT_LUA_DIR, ADAPT_LUA_DIR,
+                  ADAPT_SOURCE_DIR, lua_tostring(L, -1));
+  lua_setfield(L, -3, "path");
+  lua_pop(L, 2);
+  /* adapt.core is built in */
+  luaL_getsubtable(L, LUA_REGISTRYINDEX, LUA_PRELOAD_TABLE);
+  lua_pushcfunction(L, luaopen_adapt_core);
+  lua_setfield(L, -2, "adapt.core");
+  lua_pop(L, 1);
+}
+
+static int report_lua_error(lua_State *L) {
+  const char *msg = lua_tostring(L, -1);
+  fprintf(stderr, "adapt: %s\n", msg ? msg : "(error without a message)");
+  lua_getfield(L, LUA_REGISTRYINDEX, ADAPT_LUA_ASSET_ERROR_KEY);
+  int asset = lua_toboolean(L, -1);
+  lua_pop(L, 2);
+  return asset ? 2 : 1;
+}
+
+int host_run(const run_options *opt) {
+  const char *script = opt->script ? opt->script : ADAPT_SOURCE_DIR "/scripts/demo.lua";
+  if (access(script, R_OK) != 0) {
+    fprintf(stderr, "adapt: cannot read script %s: %s\n", script, strerror(errno));
+    return 2;
+  }
+  host h;
+  memset(&h, 0, sizeof h);
+  h.opt = opt;
+  h.last_written = -1;
+  h.width = opt->width > 0 ? opt->width : 1280;
+  h.height = opt->height > 0 ? opt->height : 720;
+  const char *base = strrchr(script, '/');
+  snprintf(h.stem, sizeof h.stem, "%s", base ? base + 1 : script);
+  char *dot = strrchr(h.stem, '.');
+  if (dot && strcmp(dot, ".lua") == 0) *dot = '\0';
+  h.budget = -1;
+  if (opt->frames >= 0) h.budget = opt->frames;
+  else if (opt->seconds >= 0) h.budget = (long long)llround(opt->seconds * 60.0); /* refined below from the world's dt */
+
+  adapt_error err;
+  bool headless = opt->headless;
+  if (!headless) {
+    h.window = adapt_window_make(h.width, h.height, "ADAPT", true, &err);
+    if (!h.window) {
+      fprintf(stderr, "adapt: %s; running headless\n", err.message);
+      headless = true;
+    }
+  }
+  if (headless) {
+    h.offscreen = adapt_offscreen_make(h.width, h.height, &err);
+    if (!h.offscreen) { fprintf(stderr, "adapt: %s\n", err.message); return 3; }
+  } else {
+    adapt_window_framebuffer_size(h.window, &h.width, &h.height);
+  }
+  h.renderer = adapt_renderer_make(h.window ? adapt_window_getproc() : adapt_offscreen_getproc(), &err);
+  if (!h.renderer) {
+    fprintf(stderr, "adapt: %s\n", err.message);
+    adapt_window_destroy(h.window);
+    adapt_offscreen_destroy(h.offscreen);
+    return 3;
+  }
+  h.pixels = malloc((size_t)h.width * h.height * 4);
+  if (opt->trace_path && !(h.trace = adapt_trace_open(opt->trace_path, opt->trace_pose, &err))) {
+    fprintf(stderr, "adapt: %s\n", err.message);
+    adapt_renderer_destroy(h.renderer);
+    adapt_window_destroy(h.window);
+    adapt_offscreen_destroy(h.offscreen);
+    free(h.pixels);
+    return 2;
+  }
+  h.progress = headless && !opt->quiet && isatty(2);
+  h.wall_start = now_seconds();
+  if (!opt->quiet)
+    fprintf(stderr, "adapt: %s %s (%s, %dx%d)\n", headless ? "headless" : "window", script, adapt_renderer_name(h.renderer), h.width,
+            h.height);
+
+  lua_State *L = luaL_newstate();
+  luaL_openlibs(L);
+  set_paths(L, script);
+  h.lua.after_step = after_step;
+  h.lua.ud = &h;
+  h.lua.seed_override = opt->seed;
+  adapt_lua_set_host(L, &h.lua);
+  /* arg table, as lua.c makes it */
+  lua_createtable(L, 0, 1);
+  lua_pushstring(L, script);
+  lua_rawseti(L, -2, 0);
+  lua_setglobal(L, "arg");
+
+  int status = 0;
+  if (luaL_loadfile(L, script) != LUA_OK) {
+    status = report_lua_error(L);
+  } else if (adapt_lua_pcall(L, 0, 0) != LUA_OK) {
+    status = report_lua_error(L);
+  } else if (!h.lua.stopped && !h.failed) {
+    adapt_lua_world *w = adapt_lua_push_current_world(L);
+    if (w) {
+      lua_pop(L, 1);
+      if (opt->seconds >= 0 && opt->frames < 0) h.budget = (long long)llround(opt->seconds / adapt_world_dt(w->world));
+      bool more = h.window || h.frames == 0;
+      if (more && !h.window && h.budget < 0) h.budget = DEFAULT_HEADLESS_FRAMES;
+      if (more) {
+        lua_pushcfunction(L, keep_running);
+        lua_pushlightuserdata(L, &h);
+        if (adapt_lua_pcall(L, 1, 0) != LUA_OK) status = report_lua_error(L);
+      }
+    }
+  }
+  if (h.progress) fprintf(stderr, "\r\033[K");
+  /* the last frame, headless (or in a window when --out was given) */
+  if (status == 0 && !h.failed) {
+    adapt_lua_world *w = adapt_lua_push_current_world(L);
+    if (w) {
+      if ((headless || opt->out_given) && h.last_written != adapt_world_frame(w->world)) {
+        if (h.window) draw(&h, w);
+        write_frame(&h, w);
+      }
+      lua_pop(L, 1);
+    } else if (!opt->quiet) {
+      fprintf(stderr, "adapt: the script created no world; nothing to show\n");
+    }
+  }
+  lua_close(L);
+  if (h.trace && !adapt_trace_close(h.trace, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h.failed = true; }
+  adapt_renderer_destroy(h.renderer); /* while its context is still current */
+  adapt_window_destroy(h.window);
+  adapt_offscreen_destroy(h.offscreen);
+  free(h.pixels);
+  if (status == 0 && h.failed) status = 1;
+  return status;
+}

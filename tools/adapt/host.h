@@ -1,0 +1,29 @@
+/*
+** host.h -- the `adapt` program's scene host: runs a scene script in a
+** window or headless, writes frames and traces. Private to tools/adapt.
+*/
+#ifndef ADAPT_HOST_H
+#define ADAPT_HOST_H
+
+#include <stdbool.h>
+
+typedef struct run_options {
+  const char *script;       /* scripts/demo.lua when NULL */
+  bool headless;
+  long long frames;         /* -1: not given */
+  double seconds;           /* < 0: not given */
+  const char *out_dir;      /* NULL: "out" */
+  bool out_given;
+  int every;                /* 0: only the last frame */
+  int width, height;
+  long long seed;           /* -1: the script's own */
+  const char *trace_path;
+  bool trace_pose;
+  bool quiet;
+} run_options;
+
+/* Runs a scene; returns the process exit status (0 ok, 1 script error,
+** 2 missing file or asset, 3 rendering unavailable). */
+int host_run(const run_options *opt);
+
+#endif

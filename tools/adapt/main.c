@@ -1,0 +1,108 @@
+/*
+** main.c -- the `adapt` command.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bench.h"
+#include "host.h"
+
+#ifndef ADAPT_VERSION
+#define ADAPT_VERSION "0"
+#endif
+
+static const char usage[] =
+  "usage:\n"
+  "  adapt run [FILE.lua] [options]   run a scene (default: scripts/demo.lua)\n"
+  "  adapt bench NAME | --list        run a benchmark\n"
+  "  adapt --help | --version\n"
+  "\n"
+  "run options:\n"
+  "  --headless           render offscreen (OSMesa) even when a display exists\n"
+  "  --frames N           stop after N steps\n"
+  "  --seconds S          stop after S seconds of simulation time\n"
+  "  --out DIR            folder for PNG frames (default: out)\n"
+  "  --every K            also write every K-th frame (default: only the last, headless)\n"
+  "  --size WxH           image or window size (default 1280x720)\n"
+  "  --seed N             seed for every world the script creates\n"
+  "  --trace FILE.jsonl   write one JSON line per step ('-' for stdout)\n"
+  "  --trace-pose         include every joint's 7 floats in the trace\n"
+  "  --quiet              no progress or informational lines\n"
+  "\n"
+  "Window keys: Space pause, . single step (paused), S skeletons, F re-frame, Esc quit.\n"
+  "Mouse: left-drag orbit, right-drag pan, wheel zoom.\n";
+
+static int bad(const char *msg, const char *arg) {
+  fprintf(stderr, "adapt: %s%s%s\n%s", msg, arg ? " " : "", arg ? arg : "", usage);
+  return 2;
+}
+
+static int parse_long(const char *s, long long *out) {
+  char *end;
+  long long v = strtoll(s, &end, 10);
+  if (!*s || *end) return 0;
+  *out = v;
+  return 1;
+}
+
+static int cmd_run(int argc, char **argv) {
+  run_options o;
+  memset(&o, 0, sizeof o);
+  o.frames = -1;
+  o.seconds = -1;
+  o.seed = -1;
+  for (int i = 0; i < argc; i++) {
+    const char *a = argv[i];
+    const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (strcmp(a, "--headless") == 0) o.headless = 1;
+    else if (strcmp(a, "--trace-pose") == 0) o.trace_pose = 1;
+    else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
+    else if (strcmp(a, "--frames") == 0) {
+      if (!v || !parse_long(v, &o.frames) || o.frames < 0) return bad("--frames needs a count >= 0, got", v ? v : "nothing");
+      i++;
+    } else if (strcmp(a, "--seconds") == 0) {
+      char *end;
+      if (!v || (o.seconds = strtod(v, &end), *end) || o.seconds < 0) return bad("--seconds needs a number >= 0, got", v ? v : "nothing");
+      i++;
+    } else if (strcmp(a, "--every") == 0) {
+      long long k;
+      if (!v || !parse_long(v, &k) || k < 1 || k > 1000000000) return bad("--every needs a count >= 1, got", v ? v : "nothing");
+      o.every = (int)k;
+      i++;
+    } else if (strcmp(a, "--seed") == 0) {
+      if (!v || !parse_long(v, &o.seed) || o.seed < 0) return bad("--seed needs an integer >= 0, got", v ? v : "nothing");
+      i++;
+    } else if (strcmp(a, "--size") == 0) {
+      if (!v || sscanf(v, "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+        return bad("--size needs WxH between 16 and 8192, got", v ? v : "nothing");
+      i++;
+    } else if (strcmp(a, "--out") == 0) {
+      if (!v) return bad("--out needs a folder", NULL);
+      o.out_dir = v;
+      o.out_given = 1;
+      i++;
+    } else if (strcmp(a, "--trace") == 0) {
+      if (!v) return bad("--trace needs a file", NULL);
+      o.trace_path = v;
+      i++;
+    } else if (a[0] == '-' && a[1]) {
+      return bad("unknown option", a);
+    } else if (!o.script) {
+      o.script = a;
+    } else {
+      return bad("one script at a time; extra argument", a);
+    }
+  }
+  return host_run(&o);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) { fputs(usage, stderr); return 2; }
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) { fputs(usage, stdout); return 0; }
+  if (strcmp(argv[1], "--version") == 0) { printf("adapt %s\n", ADAPT_VERSION); return 0; }
+  if (strcmp(argv[1], "run") == 0) return cmd_run(argc - 2, argv + 2);
+  if (strcmp(argv[1], "bench") == 0) return bench_main(argc - 2, argv + 2);
+  if (strstr(argv[1], ".lua")) return cmd_run(argc - 1, argv + 1); /* adapt FILE.lua */
+  return bad("unknown command", argv[1]);
+}
