@@ -146,7 +146,7 @@ static int l_world_new(lua_State *L) {
   char dirs[ADAPT_MAX_ASSET_PATHS][512];
   int ndirs = 0;
   lua_getfield(L, 1, "dt");
-  if (!lua_isnil(L, -1)) d.dt = (float)luaL_checknumber(L, -1);
+  if (!lua_isnil(L, -1)) d.dt = luaL_checknumber(L, -1);
   lua_getfield(L, 1, "seed");
   if (!lua_isnil(L, -1)) d.seed = (uint64_t)luaL_checkinteger(L, -1);
   lua_pop(L, 2);

@@ -467,7 +467,9 @@ extern "C" adapt_model *adapt_model_load(const char *path, adapt_error *err) {
     if (out->bounds_min.x > out->bounds_max.x) { out->bounds_min = adapt_v3(0, 0, 0); out->bounds_max = adapt_v3(0, 0, 0); }
     return out;
   } catch (const load_error &le) {
-    adapt_error_set(err, ADAPT_ERR_FORMAT, "%s", le.msg.c_str());
+    /* messages from the accessor readers do not know the file yet */
+    if (le.msg.compare(0, std::strlen(path), path) == 0) adapt_error_set(err, ADAPT_ERR_FORMAT, "%s", le.msg.c_str());
+    else adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: %s", path, le.msg.c_str());
   } catch (const std::bad_alloc &) {
     adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path);
   } catch (const std::exception &ex) {

@@ -26,7 +26,7 @@ typedef struct slot {
 } slot;
 
 struct adapt_world {
-  float dt;
+  double dt;
   double time;
   int64_t frame;
   uint64_t rng[4];
@@ -52,12 +52,12 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
   adapt_world *w = calloc(1, sizeof *w);
   if (!w) { adapt_error_set(err, ADAPT_ERR_NOMEM, "world: out of memory"); return NULL; }
   adapt_world_desc d = desc ? *desc : (adapt_world_desc){0};
-  if (d.dt < 0 || !isfinite(d.dt) || d.dt > 1.0f) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "world: dt %g is outside (0, 1] seconds", (double)d.dt);
+  if (d.dt < 0 || !isfinite(d.dt) || d.dt > 1.0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: dt %g is outside (0, 1] seconds", d.dt);
     free(w);
     return NULL;
   }
-  w->dt = d.dt > 0 ? d.dt : 1.0f / 60.0f;
+  w->dt = d.dt > 0 ? d.dt : 1.0 / 60.0;
   uint64_t s = d.seed;
   for (int i = 0; i < 4; i++) w->rng[i] = splitmix64(&s);
   for (int i = 0; i < ADAPT_MAX_ASSET_PATHS; i++)
@@ -328,14 +328,14 @@ static void step_character(adapt_character *c, float dt) {
 
 void adapt_world_step(adapt_world *w) {
   for (int i = 0; i < w->slot_count; i++)
-    if (w->slots[i].alive) step_character(&w->slots[i].c, w->dt);
+    if (w->slots[i].alive) step_character(&w->slots[i].c, (float)w->dt);
   w->frame++;
-  w->time = (double)w->frame * (double)w->dt;
+  w->time = (double)w->frame * w->dt;
 }
 
 double adapt_world_time(const adapt_world *w) { return w->time; }
 int64_t adapt_world_frame(const adapt_world *w) { return w->frame; }
-float adapt_world_dt(const adapt_world *w) { return w->dt; }
+double adapt_world_dt(const adapt_world *w) { return w->dt; }
 
 static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 

@@ -26,7 +26,7 @@
 typedef uint32_t adapt_character_id; /* 0 is never a valid id */
 
 typedef struct adapt_world_desc {
-  float dt;                 /* seconds per step; 0: 1/60 */
+  double dt;                /* seconds per step; 0: 1/60 */
   uint64_t seed;            /* RNG seed; 0 is a valid seed */
   const char *asset_paths[ADAPT_MAX_ASSET_PATHS]; /* folders searched for named assets, in order */
 } adapt_world_desc;
@@ -95,7 +95,7 @@ adapt_xform adapt_character_root(const adapt_character *c);
 void adapt_world_step(adapt_world *world);
 double adapt_world_time(const adapt_world *world);   /* seconds of simulation */
 int64_t adapt_world_frame(const adapt_world *world); /* steps taken */
-float adapt_world_dt(const adapt_world *world);
+double adapt_world_dt(const adapt_world *world);
 
 /* Deterministic RNG (xoshiro256**), seeded from desc.seed. */
 uint64_t adapt_world_random_u64(adapt_world *world);

@@ -1,0 +1,195 @@
+/*
+** test_clip.c -- clip building, validation and sampling (LINEAR, STEP,
+** CUBICSPLINE), looping, clamping and root motion.
+*/
+#include <string.h>
+
+#include "adapt_clip.h"
+#include "test_util.h"
+
+static adapt_skeleton *two_joints(void) {
+  static const char *names[] = {"root", "child"};
+  static const int parents[] = {-1, 0};
+  adapt_xform rest[2] = {adapt_xform_identity(), adapt_xform_identity()};
+  rest[1].t = adapt_v3(0, 1, 0);
+  adapt_skeleton_desc d = {0};
+  d.joint_count = 2; d.parents = parents; d.names = names; d.rest = rest;
+  return adapt_skeleton_make(&d, NULL);
+}
+
+static const float times3[] = {0.0f, 1.0f, 3.0f};
+static const float trans3[] = {0, 0, 0, 2, 0, 1, 2, 4, 5};
+
+static adapt_clip *make_clip(adapt_skeleton *s, adapt_interp interp) {
+  static float rot[8];
+  adapt_quat a = adapt_q_identity(), b = adapt_q_axis_angle(adapt_v3(0, 1, 0), ADAPT_PI / 2);
+  memcpy(rot, &a, 16);
+  memcpy(rot + 4, &b, 16);
+  static const float rtimes[] = {0.0f, 2.0f};
+  adapt_track_desc tracks[2] = {
+    {0, ADAPT_CHANNEL_TRANSLATION, interp, 3, times3, trans3},
+    {1, ADAPT_CHANNEL_ROTATION, interp, 2, rtimes, rot},
+  };
+  adapt_clip_desc d = {"test", s, 2, tracks, 0};
+  adapt_error err;
+  adapt_clip *c = adapt_clip_make(&d, &err);
+  if (!c) fail_msg("%s", err.message);
+  return c;
+}
+
+static adapt_xform sample(const adapt_clip *c, adapt_skeleton *s, float t, bool loop, int joint) {
+  adapt_xform out[2];
+  adapt_sample_job job = {c, s, t, loop, false, out};
+  assert_true(adapt_sample_run(&job));
+  return out[joint];
+}
+
+static void linear_at_and_between_keys(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  adapt_clip *c = make_clip(s, ADAPT_INTERP_LINEAR);
+  assert_near(c->duration, 3.0, 0);
+  assert_vec3_near(sample(c, s, 0, false, 0).t, 0, 0, 0, 1e-6);
+  assert_vec3_near(sample(c, s, 1, false, 0).t, 2, 0, 1, 1e-6);
+  assert_vec3_near(sample(c, s, 0.5f, false, 0).t, 1, 0, 0.5, 1e-6);
+  assert_vec3_near(sample(c, s, 2, false, 0).t, 2, 2, 3, 1e-6);
+  assert_vec3_near(sample(c, s, 3, false, 0).t, 2, 4, 5, 1e-6);
+  /* rotation halfway between identity and 90 degrees: 45 degrees (nlerp of two) */
+  assert_quat_near(sample(c, s, 1, false, 1).r, adapt_q_axis_angle(adapt_v3(0, 1, 0), ADAPT_PI / 4), 1e-6);
+  /* past the rotation track's last key: holds its last value */
+  assert_quat_near(sample(c, s, 2.5f, false, 1).r, adapt_q_axis_angle(adapt_v3(0, 1, 0), ADAPT_PI / 2), 1e-6);
+  /* untracked channel keeps the rest value */
+  assert_vec3_near(sample(c, s, 1, false, 1).t, 0, 1, 0, 0);
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
+static void step_holds_previous_key(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  adapt_clip *c = make_clip(s, ADAPT_INTERP_STEP);
+  assert_vec3_near(sample(c, s, 0.99f, false, 0).t, 0, 0, 0, 0);
+  assert_vec3_near(sample(c, s, 1.0f, false, 0).t, 2, 0, 1, 0);
+  assert_vec3_near(sample(c, s, 2.9f, false, 0).t, 2, 0, 1, 0);
+  assert_vec3_near(sample(c, s, 3.0f, false, 0).t, 2, 4, 5, 0);
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
+static void looping_and_clamping(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  adapt_clip *c = make_clip(s, ADAPT_INTERP_LINEAR);
+  assert_near(adapt_clip_local_time(c, 3.5f, true), 0.5, 1e-6);
+  assert_near(adapt_clip_local_time(c, -0.5f, true), 2.5, 1e-6);
+  assert_near(adapt_clip_local_time(c, 7, false), 3, 0);
+  assert_near(adapt_clip_local_time(c, -1, false), 0, 0);
+  assert_vec3_near(sample(c, s, 3.5f, true, 0).t, 1, 0, 0.5, 1e-5);
+  assert_vec3_near(sample(c, s, 9.0f, false, 0).t, 2, 4, 5, 0);
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
+static void root_motion(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  adapt_clip *c = make_clip(s, ADAPT_INTERP_LINEAR);
+  assert_int_equal(c->root_joint, 0);
+  assert_vec3_near(c->root_end, 2, 4, 5, 0);
+  /* horizontal travel only */
+  assert_vec3_near(adapt_clip_root_delta(c, 0, 1, false), 2, 0, 1, 1e-6);
+  /* across one wrap: (end - at 2.0) + (at 0.5 - start) */
+  adapt_vec3 d = adapt_clip_root_delta(c, 2.0f, 3.5f, true);
+  assert_vec3_near(d, (2 - 2) + 1, 0, (5 - 3) + 0.5, 1e-5);
+  /* two whole cycles */
+  assert_vec3_near(adapt_clip_root_delta(c, 0, 6, true), 4, 0, 10, 1e-5);
+  /* extraction pins the root's x, z to their value at time 0 */
+  adapt_xform out[2];
+  adapt_sample_job job = {c, s, 2.0f, false, true, out};
+  assert_true(adapt_sample_run(&job));
+  assert_vec3_near(out[0].t, 0, 2, 0, 1e-6);
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
+/* CUBICSPLINE: value at u with Hermite basis, in-tangent/value/out-tangent per key. */
+static void cubic_spline(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  static const float t[] = {0.0f, 2.0f};
+  /* key0: in (0,0,0) value (0,0,0) out (1,0,0); key1: in (0,0,0) value (4,0,0) out (0,0,0) */
+  static const float v[] = {0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0};
+  adapt_track_desc tr = {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_CUBIC, 2, t, v};
+  adapt_clip_desc d = {"cubic", s, 1, &tr, 0};
+  adapt_clip *c = adapt_clip_make(&d, NULL);
+  assert_non_null(c);
+  /* u = 0.5, dt = 2: h00=.5 h10=.125 h01=.5 h11=-.125 -> 0 + .125*2*1 + .5*4 + 0 = 2.25 */
+  assert_near(sample(c, s, 1.0f, false, 0).t.x, 2.25, 1e-6);
+  assert_near(sample(c, s, 2.0f, false, 0).t.x, 4.0, 1e-6);
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
+static void uniform_keys_fast_path_agrees(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  float t[31], v[31 * 3];
+  for (int i = 0; i <= 30; i++) { t[i] = (float)i / 30.0f; v[i * 3] = sinf(t[i] * 3); v[i * 3 + 1] = 0; v[i * 3 + 2] = (float)i; }
+  adapt_track_desc tr = {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_LINEAR, 31, t, v};
+  adapt_clip_desc d = {"uniform", s, 1, &tr, 0};
+  adapt_clip *c = adapt_clip_make(&d, NULL);
+  assert_true(c->tracks[0].uniform_dt > 0);
+  for (int k = 0; k < 300; k++) {
+    float time = (float)k / 300.0f;
+    int i = (int)(time * 30);
+    if (i >= 30) i = 29;
+    while (t[i + 1] <= time && i < 29) i++;
+    while (t[i] > time && i > 0) i--;
+    float u = (time - t[i]) / (t[i + 1] - t[i]);
+    assert_near(sample(c, s, time, false, 0).t.z, v[i * 3 + 2] + (v[(i + 1) * 3 + 2] - v[i * 3 + 2]) * u, 1e-4);
+  }
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
+static void rejects_bad_clips(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  adapt_error err;
+  static const float bad_times[] = {0.0f, 1.0f, 1.0f};
+  adapt_track_desc tr = {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_LINEAR, 3, bad_times, trans3};
+  adapt_clip_desc d = {"bad", s, 1, &tr, 0};
+  assert_null(adapt_clip_make(&d, &err));
+  assert_non_null(strstr(err.message, "strictly increasing"));
+  tr.times = times3;
+  tr.joint = 7;
+  assert_null(adapt_clip_make(&d, &err));
+  assert_non_null(strstr(err.message, "outside the skeleton"));
+  tr.joint = 0;
+  float nan_values[9] = {0, 0, 0, NAN, 0, 0, 0, 0, 0};
+  tr.values = nan_values;
+  assert_null(adapt_clip_make(&d, &err));
+  assert_non_null(strstr(err.message, "non-finite"));
+  tr.values = trans3;
+  tr.key_count = 0;
+  assert_null(adapt_clip_make(&d, &err));
+  assert_non_null(strstr(err.message, "no keys"));
+  tr.key_count = 3;
+  d.name = "";
+  assert_null(adapt_clip_make(&d, &err));
+  assert_non_null(strstr(err.message, "needs a name"));
+  adapt_skeleton_destroy(s);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(linear_at_and_between_keys),
+    cmocka_unit_test(step_holds_previous_key),
+    cmocka_unit_test(looping_and_clamping),
+    cmocka_unit_test(root_motion),
+    cmocka_unit_test(cubic_spline),
+    cmocka_unit_test(uniform_keys_fast_path_agrees),
+    cmocka_unit_test(rejects_bad_clips),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,139 @@
+/*
+** test_world.c -- handles, spawning, clip playback with root motion, the RNG
+** and asset resolution.
+*/
+#include <stdlib.h>
+#include <string.h>
+
+#include "adapt_trace.h"
+#include "adapt_world.h"
+#include "test_util.h"
+
+static adapt_world *make(uint64_t seed) {
+  adapt_world_desc d = {0};
+  d.seed = seed;
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  adapt_error err;
+  adapt_world *w = adapt_world_make(&d, &err);
+  if (!w) fail_msg("%s", err.message);
+  return w;
+}
+
+static adapt_character_id spawn(adapt_world *w, const char *name, float x, float z, float heading) {
+  adapt_character_desc d = {name, "humanoid", {x, 0, z}, heading};
+  adapt_error err;
+  adapt_character_id id = adapt_world_spawn(w, &d, &err);
+  if (!id) fail_msg("%s", err.message);
+  return id;
+}
+
+static void handles_detect_stale_ids(void **state) {
+  (void)state;
+  adapt_world *w = make(1);
+  adapt_character_id a = spawn(w, "a", 0, 0, 0), b = spawn(w, "b", 1, 0, 0);
+  assert_int_not_equal(a, b);
+  assert_int_equal(adapt_world_find(w, "b"), b);
+  assert_true(adapt_world_despawn(w, a));
+  assert_null(adapt_world_character(w, a));
+  assert_false(adapt_world_despawn(w, a));
+  adapt_character_id c = spawn(w, "c", 2, 0, 0); /* reuses a's slot with a new generation */
+  assert_int_not_equal(c, a);
+  assert_null(adapt_world_character(w, a));
+  assert_non_null(adapt_world_character(w, c));
+  adapt_character_id ids[4];
+  assert_int_equal(adapt_world_characters(w, ids, 4), 2);
+  assert_int_equal(ids[0], b); /* spawn order, not slot order */
+  assert_int_equal(ids[1], c);
+  assert_null(adapt_world_character(w, 0));
+  assert_null(adapt_world_character(w, 0xffffffffu));
+  adapt_world_destroy(w);
+}
+
+static void spawn_errors(void **state) {
+  (void)state;
+  adapt_world *w = make(1);
+  adapt_error err;
+  spawn(w, "dup", 0, 0, 0);
+  adapt_character_desc d = {"dup", "humanoid", {0, 0, 0}, 0};
+  assert_int_equal(adapt_world_spawn(w, &d, &err), 0);
+  assert_non_null(strstr(err.message, "already exists"));
+  adapt_character_desc missing = {"m", "no_such_model", {0, 0, 0}, 0};
+  assert_int_equal(adapt_world_spawn(w, &missing, &err), 0);
+  assert_int_equal(err.status, ADAPT_ERR_NOT_FOUND);
+  assert_non_null(strstr(err.message, "no_such_model"));
+  adapt_character_desc nan_pos = {"n", "humanoid", {NAN, 0, 0}, 0};
+  assert_int_equal(adapt_world_spawn(w, &nan_pos, &err), 0);
+  adapt_character_desc stat = {"s", "plaza", {0, 0, 0}, 0};
+  assert_int_equal(adapt_world_spawn(w, &stat, &err), 0);
+  assert_non_null(strstr(err.message, "no skeleton"));
+  adapt_world_desc bad = {0};
+  bad.dt = -1;
+  assert_null(adapt_world_make(&bad, &err));
+  adapt_world_destroy(w);
+}
+
+static void walk_root_motion_follows_heading(void **state) {
+  (void)state;
+  adapt_world *w = make(1);
+  /* heading +90 degrees: forward is +X */
+  adapt_character_id id = spawn(w, "walker", 1, 2, ADAPT_PI / 2);
+  adapt_error err;
+  assert_true(adapt_character_play(w, id, "walk", true, 1.0f, &err));
+  for (int i = 0; i < 120; i++) adapt_world_step(w); /* 2 s */
+  const adapt_character *c = adapt_world_character(w, id);
+  assert_near(adapt_world_time(w), 2.0, 1e-9);
+  assert_vec3_near(c->position, 1 + 2.8, 0, 2, 0.01);
+  assert_near(c->velocity.x, 1.4, 0.15);
+  /* the hips stay over the root (root motion extracted) */
+  adapt_vec3 hips;
+  assert_true(adapt_character_joint_world(w, id, 0, &hips));
+  assert_near(hips.x, c->position.x, 0.05);
+  assert_near(hips.y, 0.93, 0.05);
+  assert_false(adapt_character_play(w, id, "moonwalk", true, 1.0f, &err));
+  assert_non_null(strstr(err.message, "moonwalk"));
+  assert_non_null(strstr(err.message, "walk")); /* lists the clips that exist */
+  adapt_world_destroy(w);
+}
+
+static void rng_is_seeded(void **state) {
+  (void)state;
+  adapt_world *a = make(42), *b = make(42), *c = make(43);
+  int same_c = 0;
+  for (int i = 0; i < 100; i++) {
+    double x = adapt_world_random(a), y = adapt_world_random(b), z = adapt_world_random(c);
+    assert_true(x == y);
+    assert_true(x >= 0 && x < 1);
+    same_c += x == z;
+  }
+  assert_true(same_c < 3);
+  adapt_world_destroy(a); adapt_world_destroy(b); adapt_world_destroy(c);
+}
+
+static void trace_lines_are_deterministic(void **state) {
+  (void)state;
+  char *lines[2];
+  for (int run = 0; run < 2; run++) {
+    adapt_world *w = make(7);
+    adapt_character_id id = spawn(w, "t", 0, 0, 0.3f);
+    adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+    for (int i = 0; i < 30; i++) adapt_world_step(w);
+    lines[run] = adapt_trace_format(w, true);
+    adapt_world_destroy(w);
+  }
+  assert_string_equal(lines[0], lines[1]);
+  assert_non_null(strstr(lines[0], "\"frame\":30"));
+  assert_non_null(strstr(lines[0], "\"name\":\"t\""));
+  assert_non_null(strstr(lines[0], "\"pose\":[["));
+  free(lines[0]); free(lines[1]);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(handles_detect_stale_ids),
+    cmocka_unit_test(spawn_errors),
+    cmocka_unit_test(walk_root_motion_follows_heading),
+    cmocka_unit_test(rng_is_seeded),
+    cmocka_unit_test(trace_lines_are_deterministic),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

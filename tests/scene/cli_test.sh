@@ -1,0 +1,84 @@
+#!/bin/sh
+# cli_test.sh ADAPT CHECK -- one end-to-end check of the adapt command.
+# Each check exits 0 on success, 1 with a message on failure, 77 to skip.
+set -u
+adapt=$1
+check=$2
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+case "$check" in
+demo_headless)
+  out=$("$adapt" run "$root/scripts/demo.lua" --headless --frames 60 --out "$tmp/png" --quiet) || fail "exit status $?"
+  echo "$out" | grep -q "adapt: wrote $tmp/png/demo_000060.png" || fail "no 'wrote' line in: $out"
+  [ "$(head -c 4 "$tmp/png/demo_000060.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "not a PNG"
+  [ "$(wc -c < "$tmp/png/demo_000060.png")" -gt 20000 ] || fail "PNG suspiciously small"
+  ;;
+default_script)
+  cd "$tmp" && "$adapt" run --headless --frames 5 --quiet > out.txt || fail "exit status $?"
+  grep -q "adapt: wrote out/demo_000005.png" out.txt || fail "default run did not write out/demo_000005.png: $(cat out.txt)"
+  ;;
+every)
+  "$adapt" run "$root/scripts/demo.lua" --headless --frames 60 --every 20 --out "$tmp" --size 160x120 --quiet > "$tmp/out.txt" || fail "exit $?"
+  n=$(ls "$tmp"/*.png | wc -l)
+  [ "$n" -eq 3 ] || fail "expected 3 frames (20, 40, 60), got $n: $(cat "$tmp/out.txt")"
+  ;;
+determinism)
+  for run in a b; do
+    "$adapt" run "$here/random_walkers.lua" --headless --trace "$tmp/$run.jsonl" --trace-pose --seed 3 --quiet --out "$tmp" > /dev/null || fail "run $run failed"
+  done
+  "$adapt" run "$here/random_walkers.lua" --headless --trace "$tmp/c.jsonl" --trace-pose --seed 4 --quiet --out "$tmp" > /dev/null || fail "seed 4 run failed"
+  [ "$(wc -l < "$tmp/a.jsonl")" -eq 60 ] || fail "expected 60 trace lines (the script runs 1 s), got $(wc -l < "$tmp/a.jsonl")"
+  cmp -s "$tmp/a.jsonl" "$tmp/b.jsonl" || fail "same seed, different traces"
+  cmp -s "$tmp/a.jsonl" "$tmp/c.jsonl" && fail "different seeds, identical traces"
+  head -n 1 "$tmp/a.jsonl" | grep -q '^{"frame":1,"t":0.016667,"characters":\[{"name":"walker1","pos":\[' || fail "unexpected trace line: $(head -c 200 "$tmp/a.jsonl")"
+  grep -q '"pose":\[\[' "$tmp/a.jsonl" || fail "no poses in the trace"
+  ;;
+missing_script)
+  "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
+  [ $status -eq 2 ] || fail "exit status $status, expected 2"
+  grep -q "nope.lua" "$tmp/err" || fail "message does not name the file: $(cat "$tmp/err")"
+  ;;
+missing_asset)
+  "$adapt" run "$here/missing_asset.lua" --headless --quiet 2> "$tmp/err"; status=$?
+  [ $status -eq 2 ] || fail "exit status $status, expected 2"
+  grep -q "no_such_model" "$tmp/err" || fail "message does not name the asset: $(cat "$tmp/err")"
+  ;;
+lua_error)
+  "$adapt" run "$here/error_scene.lua" --headless --quiet 2> "$tmp/err"; status=$?
+  [ $status -eq 1 ] || fail "exit status $status, expected 1"
+  grep -q "error_scene.lua:4:" "$tmp/err" || fail "no file:line: $(cat "$tmp/err")"
+  grep -q "traceback" "$tmp/err" || fail "no traceback: $(cat "$tmp/err")"
+  ;;
+usage)
+  "$adapt" --help | grep -q "adapt run" || fail "--help"
+  "$adapt" --version | grep -q "^adapt [0-9]" || fail "--version"
+  "$adapt" run --frobnicate 2> /dev/null; [ $? -eq 2 ] || fail "unknown option should exit 2"
+  "$adapt" run --frames -3 2> /dev/null; [ $? -eq 2 ] || fail "negative frames should exit 2"
+  "$adapt" run --size 10 2> /dev/null; [ $? -eq 2 ] || fail "bad size should exit 2"
+  "$adapt" 2> /dev/null; [ $? -eq 2 ] || fail "no command should exit 2"
+  ;;
+bench)
+  "$adapt" bench --list | grep -q "^sample" || fail "bench --list"
+  "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
+  "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"
+  ;;
+no_display)
+  env -u DISPLAY -u WAYLAND_DISPLAY "$adapt" run "$root/scripts/demo.lua" --frames 5 --out "$tmp" > "$tmp/out" 2> "$tmp/err" || fail "exit $?"
+  grep -q "running headless" "$tmp/err" || fail "no headless notice: $(cat "$tmp/err")"
+  grep -q "adapt: wrote" "$tmp/out" || fail "no image written"
+  ;;
+window)
+  command -v xvfb-run > /dev/null || { echo "xvfb-run not installed" >&2; exit 77; }
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$adapt" run "$root/scripts/demo.lua" --frames 30 --out "$tmp" --size 320x240 > "$tmp/out" 2> "$tmp/err" || fail "exit $?: $(cat "$tmp/err")"
+  grep -q "adapt: window" "$tmp/err" || fail "did not open a window: $(cat "$tmp/err")"
+  grep -q "adapt: wrote $tmp/demo_000030.png" "$tmp/out" || fail "window run wrote no frame: $(cat "$tmp/out")"
+  ;;
+*)
+  fail "unknown check $check"
+  ;;
+esac
+exit 0
