@@ -56,6 +56,7 @@ bool adapt_offscreen_make_current(adapt_offscreen *o) {
 
 void adapt_offscreen_destroy(adapt_offscreen *o) {
   if (!o) return;
+  if (OSMesaGetCurrentContext() == o->ctx) OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
   OSMesaDestroyContext(o->ctx);
   free(o->buffer);
   free(o);

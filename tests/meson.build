@@ -5,12 +5,36 @@ test_args = ['-DADAPT_THIRDPARTY_DIR="' + thirdparty_dir + '"',
              '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"']
 test_inc = include_directories('c')
 
+# Sanitizer settings for every test: UBSan findings fail the test; LSan
+# ignores leaks inside Mesa/X11 (see sanitizer/lsan.supp). Tests that open a
+# GLX window turn leak detection off: Mesa's DRI driver leaks and is unloaded
+# before LSan can name it, so it cannot be suppressed by library name.
+lsan = 'suppressions=' + src_root / 'tests' / 'sanitizer' / 'lsan.supp' + ':print_suppressions=0'
+test_env = environment()
+test_env.set('UBSAN_OPTIONS', 'halt_on_error=1:print_stacktrace=1')
+test_env.set('LSAN_OPTIONS', lsan)
+window_env = environment()
+window_env.set('UBSAN_OPTIONS', 'halt_on_error=1:print_stacktrace=1')
+window_env.set('ASAN_OPTIONS', 'detect_leaks=0')
+sanitize = get_option('b_sanitize')
+lua_env = environment()
+lua_env.set('UBSAN_OPTIONS', 'halt_on_error=1:print_stacktrace=1')
+lua_env.set('LSAN_OPTIONS', lsan)
+if sanitize.contains('address')
+  # stock lua5.4 is not instrumented: the ASan runtime must be loaded first
+  preload = run_command(cc.cmd_array() + ['-print-file-name=libasan.so'], check : true).stdout().strip()
+  if sanitize.contains('undefined')
+    preload += ':' + run_command(cc.cmd_array() + ['-print-file-name=libubsan.so'], check : true).stdout().strip()
+  endif
+  lua_env.set('LD_PRELOAD', preload)
+endif
+
 c_tests = ['math', 'skeleton', 'pose', 'clip', 'gltf', 'world', 'render']
 foreach name : c_tests
   exe = executable('test_' + name, 'c/test_' + name + '.c',
     c_args : test_args, include_directories : test_inc,
     dependencies : [adapt_dep, cmocka_dep])
-  test(name, exe, suite : 'c', depends : builtin_assets, timeout : 120)
+  test(name, exe, suite : 'c', depends : builtin_assets, timeout : 120, env : test_env)
 endforeach
 
 xvfb_run = find_program('xvfb-run', required : false)
@@ -19,9 +43,9 @@ window_exe = executable('test_window', 'c/test_window.c',
   dependencies : [adapt_dep, cmocka_dep])
 if xvfb_run.found()
   test('window', xvfb_run, args : ['-a', '-s', '-screen 0 1280x1024x24', window_exe],
-    suite : 'c', depends : builtin_assets, timeout : 120)
+    suite : 'c', depends : builtin_assets, timeout : 120, env : window_env)
 else
-  test('window', window_exe, suite : 'c', depends : builtin_assets, timeout : 120)
+  test('window', window_exe, suite : 'c', depends : builtin_assets, timeout : 120, env : window_env)
 endif
 
 lua54 = find_program('lua5.4')
@@ -29,11 +53,12 @@ busted = find_program('busted')
 test('lua-specs', lua54,
   args : [busted.full_path(), '--lpath=' + src_root / 'lua' / '?.lua;' + src_root / 'lua' / '?/init.lua',
           '--cpath=' + build_root / 'bindings' / '?.so', '--output=utfTerminal', src_root / 'tests' / 'lua'],
-  workdir : src_root, suite : 'lua', depends : [adapt_core_module, builtin_assets], timeout : 300)
+  workdir : src_root, suite : 'lua', depends : [adapt_core_module, builtin_assets], timeout : 300, env : lua_env)
 
 cli_checks = ['demo_headless', 'default_script', 'every', 'determinism', 'missing_script', 'missing_asset',
               'lua_error', 'usage', 'bench', 'no_display', 'window']
 foreach check : cli_checks
   test('cli-' + check, find_program('scene/cli_test.sh'), args : [adapt_exe.full_path(), check],
-    suite : 'scene', depends : builtin_assets, timeout : 300)
+    suite : 'scene', depends : builtin_assets, timeout : 300,
+    env : check == 'window' ? window_env : test_env)
 endforeach
