@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #define MAX_MODELS 64
+#define MAX_GRAPHS 64
 #define SLOT_BITS 16
 #define SLOT_MASK ((1u << SLOT_BITS) - 1)
 
@@ -25,8 +26,20 @@ typedef struct slot {
   adapt_character c;
 } slot;
 
+typedef struct graph_entry {
+  char key[600];
+  const adapt_model *model;
+  adapt_graph *graph;
+} graph_entry;
+
 struct adapt_world {
   double dt;
+  adapt_registry registry;
+  adapt_coord_scratch *scratch;
+  graph_entry graphs[MAX_GRAPHS];
+  int graph_count;
+  bool track_contributions;
+  adapt_coord_stats stats;
   double time;
   int64_t frame;
   uint64_t rng[4];
@@ -58,6 +71,9 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
     return NULL;
   }
   w->dt = d.dt > 0 ? d.dt : 1.0 / 60.0;
+  adapt_registry_init(&w->registry);
+  w->scratch = adapt_coord_scratch_make();
+  if (!w->scratch) { free(w); adapt_error_set(err, ADAPT_ERR_NOMEM, "world: out of memory"); return NULL; }
   uint64_t s = d.seed;
   for (int i = 0; i < 4; i++) w->rng[i] = splitmix64(&s);
   for (int i = 0; i < ADAPT_MAX_ASSET_PATHS; i++)
@@ -69,8 +85,10 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
 void adapt_world_destroy(adapt_world *w) {
   if (!w) return;
   for (int i = 0; i < w->slot_count; i++)
-    if (w->slots[i].alive) { free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
+    if (w->slots[i].alive) { adapt_coord_destroy(w->slots[i].c.coord); free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
   free(w->slots);
+  for (int i = 0; i < w->graph_count; i++) adapt_graph_destroy(w->graphs[i].graph);
+  adapt_coord_scratch_destroy(w->scratch);
   for (int i = 0; i < w->model_count; i++) adapt_model_destroy(w->models[i].model);
   free(w);
 }
@@ -172,7 +190,43 @@ adapt_character_id adapt_world_find(const adapt_world *w, const char *name) {
   return 0;
 }
 
-static void update_pose(adapt_character *c, float dt_for_root);
+static void update_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta);
+
+adapt_registry *adapt_world_registry(adapt_world *w) { return &w->registry; }
+
+adapt_graph *adapt_world_load_graph(adapt_world *w, const adapt_model *m, const char *graph, const cJSON *doc,
+                                    const char *source, adapt_error *err) {
+  char key[600], path[512];
+  if (doc) snprintf(key, sizeof key, "doc:%s", source ? source : "?");
+  else if (graph) {
+    if (!adapt_world_resolve_asset(w, graph, path, sizeof path, err)) return NULL;
+    snprintf(key, sizeof key, "file:%s", path);
+  } else snprintf(key, sizeof key, "default");
+  for (int i = 0; i < w->graph_count; i++)
+    if (w->graphs[i].model == m && strcmp(w->graphs[i].key, key) == 0) return w->graphs[i].graph;
+  if (w->graph_count == MAX_GRAPHS) { adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d graphs", MAX_GRAPHS); return NULL; }
+  adapt_graph *g = doc ? adapt_graph_build(doc, source, m, &w->registry, err)
+                 : graph ? adapt_graph_load(path, m, &w->registry, err)
+                 : adapt_graph_default(m, &w->registry, err);
+  if (!g) return NULL;
+  snprintf(w->graphs[w->graph_count].key, sizeof w->graphs[0].key, "%s", key);
+  w->graphs[w->graph_count].model = m;
+  w->graphs[w->graph_count++].graph = g;
+  return g;
+}
+
+/* The model's own graph file: "<name>.graph.json" among the assets for a
+** named model, "<path without .glb/.gltf>.graph.json" for a path. */
+static bool model_graph_file(const adapt_world *w, const char *model_name, char *out, size_t cap) {
+  char base[512];
+  snprintf(base, sizeof base, "%s", model_name);
+  size_t n = strlen(base);
+  if (n > 4 && strcmp(base + n - 4, ".glb") == 0) base[n - 4] = '\0';
+  else if (n > 5 && strcmp(base + n - 5, ".gltf") == 0) base[n - 5] = '\0';
+  char name[560];
+  snprintf(name, sizeof name, "%s.graph.json", base);
+  return adapt_world_resolve_asset(w, name, out, cap, NULL);
+}
 
 adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc *d, adapt_error *err) {
   if (!d || !d->name || !d->name[0]) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: a character needs a name"); return 0; }
@@ -203,6 +257,17 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
     s = &w->slots[w->slot_count++];
     memset(s, 0, sizeof *s);
   }
+  adapt_graph *graph;
+  if (d->graph_doc || d->graph) graph = adapt_world_load_graph(w, m, d->graph, d->graph_doc, d->graph_source, err);
+  else {
+    char gpath[512];
+    bool own = model_graph_file(w, d->model ? d->model : "humanoid", gpath, sizeof gpath);
+    graph = adapt_world_load_graph(w, m, own ? gpath : NULL, NULL, NULL, err);
+  }
+  if (!graph) return 0;
+  adapt_coord *coord = adapt_coord_make(graph, err);
+  if (!coord) return 0;
+  if (w->track_contributions) adapt_coord_track_contributions(coord, true);
   int n = m->skeleton->joint_count;
   adapt_character *c = &s->c;
   uint16_t gen = s->generation;
@@ -211,6 +276,7 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
   c->model_pose = calloc((size_t)n, sizeof(adapt_xform));
   if (!c->local || !c->model_pose) {
     free(c->local); free(c->model_pose);
+    adapt_coord_destroy(coord);
     adapt_error_set(err, ADAPT_ERR_NOMEM, "spawn: out of memory");
     return 0;
   }
@@ -218,21 +284,22 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
   c->model = m;
   c->position = d->position;
   c->heading = d->heading;
-  c->clip = -1;
-  c->clip_speed = 1.0f;
+  c->coord = coord;
   c->root_motion = true;
   s->generation = (uint16_t)(gen + 1 == 0 ? 1 : gen + 1);
   s->alive = true;
   s->order = w->spawn_counter++;
-  update_pose(c, 0.0f);
+  update_pose(w, c, 0.0f, NULL);
   return id_of(w, s);
 }
 
 bool adapt_world_despawn(adapt_world *w, adapt_character_id id) {
   slot *s = slot_of(w, id);
   if (!s) return false;
+  adapt_coord_destroy(s->c.coord);
   free(s->c.local); free(s->c.model_pose);
   s->c.local = s->c.model_pose = NULL;
+  s->c.coord = NULL;
   s->alive = false;
   return true;
 }
@@ -255,25 +322,34 @@ int adapt_world_characters(const adapt_world *w, adapt_character_id *ids, int ca
 bool adapt_character_play(adapt_world *w, adapt_character_id id, const char *name, bool loop, float speed, adapt_error *err) {
   adapt_character *c = adapt_world_character(w, id);
   if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "play: the character no longer exists"); return false; }
-  if (!isfinite(speed)) { adapt_error_set(err, ADAPT_ERR_INVALID, "play: speed must be a finite number"); return false; }
-  if (!name) { c->clip = -1; update_pose(c, 0.0f); return true; }
-  int k = adapt_model_find_clip_index(c->model, name);
-  if (k < 0) {
-    char list[256] = "";
-    size_t len = 0;
-    for (int i = 0; i < c->model->clip_count && len < sizeof list - 1; i++)
-      len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", c->model->clips[i]->name);
-    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "play: '%s' has no clip named '%s' (clips: %s)", c->name, name,
-                    c->model->clip_count ? list : "none");
+  adapt_value args[3] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = loop}},
+                         {ADAPT_VALUE_NUMBER, {.number = speed}}};
+  adapt_message msg = {name ? "play" : "stop", name ? 3 : 0, args};
+  adapt_error e2;
+  if (adapt_coord_send(c->coord, "locomotion", &msg, &e2) < 0) {
+    adapt_error_set(err, e2.status, "%s: '%s': %s", name ? "play" : "stop", c->name, e2.message);
     return false;
   }
-  c->clip = k;
-  c->clip_time = speed < 0 ? c->model->clips[k]->duration : 0.0f;
-  c->clip_speed = speed;
-  c->clip_loop = loop;
-  update_pose(c, 0.0f);
   return true;
 }
+
+adapt_graph *adapt_world_graph_of(adapt_world *w, adapt_character_id id) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return NULL;
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  for (int i = 0; i < w->graph_count; i++)
+    if (w->graphs[i].graph == g) return w->graphs[i].graph;
+  return NULL;
+}
+
+void adapt_world_track_contributions(adapt_world *w, bool on) {
+  w->track_contributions = on;
+  for (int i = 0; i < w->slot_count; i++)
+    if (w->slots[i].alive) adapt_coord_track_contributions(w->slots[i].c.coord, on);
+}
+
+bool adapt_world_tracking_contributions(const adapt_world *w) { return w->track_contributions; }
+adapt_coord_stats adapt_world_last_stats(const adapt_world *w) { return w->stats; }
 
 adapt_xform adapt_character_root(const adapt_character *c) {
   adapt_xform x;
@@ -289,46 +365,35 @@ bool adapt_character_joint_world(const adapt_world *w, adapt_character_id id, in
   return true;
 }
 
-/* Samples the current clip into local, then model space. */
-static void update_pose(adapt_character *c, float dt_for_root) {
-  (void)dt_for_root;
-  const adapt_skeleton *s = c->model->skeleton;
-  if (c->clip < 0) {
-    adapt_pose_rest(s, c->local);
-  } else {
-    adapt_sample_job job = {c->model->clips[c->clip], s, c->clip_time, c->clip_loop, c->root_motion, c->local};
-    adapt_sample_run(&job);
-  }
-  adapt_l2m_job l2m = {s, c->local, c->model_pose, NULL};
+/* Evaluates the character's graph into local, then model space. */
+static void update_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta) {
+  adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt};
+  adapt_coord_update(c->coord, &frame, w->scratch, c->local, root_delta);
+  adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
   adapt_l2m_run(&l2m);
 }
 
-static void step_character(adapt_character *c, float dt) {
-  adapt_vec3 before = c->position;
-  if (c->clip >= 0) {
-    const adapt_clip *clip = c->model->clips[c->clip];
-    float t0 = c->clip_time, t1 = t0 + dt * c->clip_speed;
-    if (!c->clip_loop) t1 = t1 < 0 ? 0 : (t1 > clip->duration ? clip->duration : t1);
-    if (c->root_motion && clip->root_joint >= 0) {
-      adapt_vec3 d = t1 >= t0 ? adapt_clip_root_delta(clip, t0, t1, c->clip_loop)
-                              : adapt_v3_scale(adapt_clip_root_delta(clip, t1, t0, c->clip_loop), -1.0f);
-      /* the delta is in the skeleton's root space: apply the root matrix's
-         rotation, then the character's heading */
-      adapt_quat rm = adapt_m4_rotation(c->model->skeleton->root_matrix);
-      d = adapt_q_rotate(rm, d);
-      d.y = 0.0f;
-      d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
-      c->position = adapt_v3_add(c->position, d);
-    }
-    c->clip_time = t1;
+static void step_character(adapt_world *w, adapt_character *c, float dt) {
+  adapt_vec3 before = c->position, d;
+  update_pose(w, c, dt, &d);
+  if (c->root_motion && (d.x != 0 || d.z != 0)) {
+    /* the travel is in the skeleton's root space: apply the root matrix's
+       rotation, then the character's heading */
+    d = adapt_q_rotate(adapt_m4_rotation(c->model->skeleton->root_matrix), d);
+    d.y = 0.0f;
+    d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
+    c->position = adapt_v3_add(c->position, d);
   }
-  update_pose(c, dt);
+  adapt_coord_stats st = adapt_coord_last_stats(c->coord);
+  w->stats.updated += st.updated;
+  w->stats.skipped += st.skipped;
   c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, before), 1.0f / dt);
 }
 
 void adapt_world_step(adapt_world *w) {
+  w->stats.updated = w->stats.skipped = 0;
   for (int i = 0; i < w->slot_count; i++)
-    if (w->slots[i].alive) step_character(&w->slots[i].c, (float)w->dt);
+    if (w->slots[i].alive) step_character(w, &w->slots[i].c, (float)w->dt);
   w->frame++;
   w->time = (double)w->frame * w->dt;
 }

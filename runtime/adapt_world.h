@@ -8,8 +8,10 @@
 ** detected rather than reused by accident. Models are loaded once per world
 ** and shared by every character made from them.
 **
-** In this version a character plays one clip at a time directly; the
-** coordinator (pose dataflow graph) takes that over in a later module.
+** Each character's pose comes from its coordinator, an instance of the pose
+** graph of its character type. Graphs are built once per (graph source,
+** model) and shared; the world also owns the registry of node types and the
+** evaluation scratch every coordinator uses.
 */
 #ifndef ADAPT_WORLD_H
 #define ADAPT_WORLD_H
@@ -17,6 +19,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "adapt_coord.h"
 #include "adapt_model.h"
 #include "adapt_pose.h"
 
@@ -33,9 +36,16 @@ typedef struct adapt_world_desc {
 
 typedef struct adapt_character_desc {
   const char *name;         /* unique in the world, required */
-  const char *model;        /* asset name ("humanoid") or path; required */
+  const char *model;        /* asset name ("humanoid") or path; NULL: "humanoid" */
   adapt_vec3 position;      /* root on the ground, metres */
   float heading;            /* radians about +Y; 0 faces +Z */
+  /* The pose graph. graph_doc (a parsed document, with graph_source naming
+  ** where it came from) wins over graph (an asset name or path of a JSON
+  ** file). With neither: the model's own "<model>.graph.json" when it
+  ** exists, else one clip_player "locomotion" over the whole body. */
+  const char *graph;
+  const cJSON *graph_doc;
+  const char *graph_source;
 } adapt_character_desc;
 
 typedef struct adapt_character {
@@ -44,10 +54,8 @@ typedef struct adapt_character {
   adapt_vec3 position;      /* root position, world */
   float heading;            /* radians */
   adapt_vec3 velocity;      /* root velocity over the last step, world, m/s */
-  /* direct clip playback (until the coordinator) */
-  int clip;                 /* model clip index, -1 none (rest pose) */
-  float clip_time, clip_speed;
-  bool clip_loop, root_motion;
+  adapt_coord *coord;       /* its graph instance */
+  bool root_motion;         /* apply the graph's root travel (default true) */
   /* poses of the current frame */
   adapt_xform *local;       /* joint_count */
   adapt_xform *model_pose;  /* joint_count, model space */
@@ -83,10 +91,25 @@ adapt_character_id adapt_world_find(const adapt_world *world, const char *name);
 ** more than cap; only cap are written). */
 int adapt_world_characters(const adapt_world *world, adapt_character_id *ids, int cap);
 
-/* Starts clip `name` on the character from time 0. speed scales playback
-** (negative plays backwards). NULL name stops playback (rest pose). */
+/* Shorthand for sending "play" (or "stop" when name is NULL) to the graph's
+** node named "locomotion": starts clip `name` from time 0; speed scales
+** playback (negative plays backwards). */
 bool adapt_character_play(adapt_world *world, adapt_character_id id, const char *name, bool loop, float speed,
                           adapt_error *err);
+
+/* The node types graphs may use; add your own before spawning. */
+adapt_registry *adapt_world_registry(adapt_world *world);
+/* The (shared, world-owned) graph of a character; rearranging it affects
+** every character of the type. */
+adapt_graph *adapt_world_graph_of(adapt_world *world, adapt_character_id id);
+/* Loads (once per source and model) a graph. */
+adapt_graph *adapt_world_load_graph(adapt_world *world, const adapt_model *model, const char *graph,
+                                    const cJSON *doc, const char *source, adapt_error *err);
+/* Turns the contribution debug view on or off for every character. */
+void adapt_world_track_contributions(adapt_world *world, bool on);
+bool adapt_world_tracking_contributions(const adapt_world *world);
+/* Totals of the last step over all characters. */
+adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 /* World position of a joint in the current frame. */
 bool adapt_character_joint_world(const adapt_world *world, adapt_character_id id, int joint, adapt_vec3 *out);
 adapt_xform adapt_character_root(const adapt_character *c);

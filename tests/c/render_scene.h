@@ -17,7 +17,7 @@ static adapt_world *scene_make(bool with_character) {
   adapt_world *w = adapt_world_make(&d, NULL);
   adapt_world_add_environment(w, "plaza", adapt_xform_identity(), NULL);
   if (with_character) {
-    adapt_character_desc c = {"subject", "humanoid", {0, 0, 0}, 0.4f};
+    adapt_character_desc c = {.name = "subject", .model = "humanoid", .position = {0, 0, 0}, .heading = 0.4f};
     adapt_character_id id = adapt_world_spawn(w, &c, NULL);
     adapt_character_play(w, id, "walk", true, 1.0f, NULL);
     for (int i = 0; i < 20; i++) adapt_world_step(w);

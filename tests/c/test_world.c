@@ -20,7 +20,7 @@ static adapt_world *make(uint64_t seed) {
 }
 
 static adapt_character_id spawn(adapt_world *w, const char *name, float x, float z, float heading) {
-  adapt_character_desc d = {name, "humanoid", {x, 0, z}, heading};
+  adapt_character_desc d = {.name = name, .model = "humanoid", .position = {x, 0, z}, .heading = heading};
   adapt_error err;
   adapt_character_id id = adapt_world_spawn(w, &d, &err);
   if (!id) fail_msg("%s", err.message);
@@ -54,16 +54,16 @@ static void spawn_errors(void **state) {
   adapt_world *w = make(1);
   adapt_error err;
   spawn(w, "dup", 0, 0, 0);
-  adapt_character_desc d = {"dup", "humanoid", {0, 0, 0}, 0};
+  adapt_character_desc d = {.name = "dup", .model = "humanoid", .position = {0, 0, 0}, .heading = 0};
   assert_int_equal(adapt_world_spawn(w, &d, &err), 0);
   assert_non_null(strstr(err.message, "already exists"));
-  adapt_character_desc missing = {"m", "no_such_model", {0, 0, 0}, 0};
+  adapt_character_desc missing = {.name = "m", .model = "no_such_model", .position = {0, 0, 0}, .heading = 0};
   assert_int_equal(adapt_world_spawn(w, &missing, &err), 0);
   assert_int_equal(err.status, ADAPT_ERR_NOT_FOUND);
   assert_non_null(strstr(err.message, "no_such_model"));
-  adapt_character_desc nan_pos = {"n", "humanoid", {NAN, 0, 0}, 0};
+  adapt_character_desc nan_pos = {.name = "n", .model = "humanoid", .position = {NAN, 0, 0}, .heading = 0};
   assert_int_equal(adapt_world_spawn(w, &nan_pos, &err), 0);
-  adapt_character_desc stat = {"s", "plaza", {0, 0, 0}, 0};
+  adapt_character_desc stat = {.name = "s", .model = "plaza", .position = {0, 0, 0}, .heading = 0};
   assert_int_equal(adapt_world_spawn(w, &stat, &err), 0);
   assert_non_null(strstr(err.message, "no skeleton"));
   adapt_world_desc bad = {0};
