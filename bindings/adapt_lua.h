@@ -28,6 +28,8 @@ typedef struct adapt_lua_world {
   bool has_camera;           /* set by world:camera{} */
   adapt_camera camera;
   bool skeletons;            /* world:show{skeletons=true} */
+  bool contributions;        /* world:show{contributions=true}: joint colours by choreographer */
+  lua_State *running;        /* the thread stepping the world (for Lua filters) */
 } adapt_lua_world;
 
 /*

@@ -10,6 +10,20 @@
 **   c:joints() -> {names}          c:clips() -> {names}
 **   c:clip_duration(name) -> seconds
 **   c:exists() -> boolean          (false once despawned)
+**
+** The coordinator (the character's graph instance):
+**   c:send([node,] command, args...)   relay a command; without a node (nil
+**                                      or "*"), to every node accepting it
+**   c:set_weight(name, target [, rate])   fade toward target (per second)
+**   c:set_weight_now(name, value)
+**   c:weight(name) -> current, target
+**   c:flag(name) -> number         broadcast flags (is_running, ...)
+**   c:events() -> {{name=, node=}, ...}   events raised since the last call
+**   c:on(event, fn)                fn(c, event, node) after the step raising it
+**   c:stats() -> updated, skipped  choreographers in the last step
+**   c:graph() -> {name=, order={...}, weights={...}, nodes={...}}
+**   c:swap_nodes(a, b)             rearrange (every character of the type)
+**   c:contributions() -> {joint = {node = weight}}   with world:show{contributions=true}
 */
 #include <math.h>
 #include <string.h>
@@ -31,7 +45,7 @@ adapt_character *adapt_lua_checkcharacter(lua_State *L, int idx, adapt_lua_world
 
 void adapt_lua_pushcharacter(lua_State *L, int world_idx, adapt_character_id id) {
   world_idx = lua_absindex(L, world_idx);
-  lua_getiuservalue(L, world_idx, 1);
+  lua_getiuservalue(L, world_idx, ADAPT_WORLD_UV_CHARACTERS);
   if (lua_rawgeti(L, -1, (lua_Integer)id) != LUA_TNIL) { lua_remove(L, -2); return; }
   lua_pop(L, 1);
   lua_character *h = lua_newuserdatauv(L, sizeof *h, 1);
@@ -147,7 +161,190 @@ static int l_exists(lua_State *L) {
   return 1;
 }
 
+/* Reads Lua values at [from, to] into message arguments. */
+static int read_args(lua_State *L, int from, int to, adapt_value *argv) {
+  int n = 0;
+  for (int i = from; i <= to; i++, n++) {
+    if (n == ADAPT_MAX_MESSAGE_ARGS) luaL_error(L, "send: at most %d arguments", ADAPT_MAX_MESSAGE_ARGS);
+    adapt_value *v = &argv[n];
+    switch (lua_type(L, i)) {
+      case LUA_TNIL: v->type = ADAPT_VALUE_NIL; break;
+      case LUA_TBOOLEAN: v->type = ADAPT_VALUE_BOOL; v->as.boolean = lua_toboolean(L, i); break;
+      case LUA_TNUMBER: v->type = ADAPT_VALUE_NUMBER; v->as.number = lua_tonumber(L, i); break;
+      case LUA_TSTRING: v->type = ADAPT_VALUE_STRING; v->as.string = lua_tostring(L, i); break;
+      case LUA_TTABLE: v->type = ADAPT_VALUE_VEC3; v->as.vec3 = adapt_lua_checkvec3(L, i, "send: a vector argument"); break;
+      case LUA_TUSERDATA: {
+        adapt_character_id id;
+        adapt_lua_checkcharacter(L, i, NULL, &id);
+        v->type = ADAPT_VALUE_CHARACTER;
+        v->as.character = id;
+        break;
+      }
+      default: luaL_argerror(L, i, "numbers, booleans, strings, {x,y,z} vectors and characters only");
+    }
+  }
+  return n;
+}
+
+static int l_send(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  int top = lua_gettop(L);
+  const char *node = NULL, *command;
+  int first;
+  if (top >= 3 || (top == 2 && lua_isnil(L, 2))) {
+    node = lua_isnil(L, 2) ? NULL : luaL_checkstring(L, 2);
+    if (node && strcmp(node, "*") == 0) node = NULL;
+    command = luaL_checkstring(L, 3);
+    first = 4;
+  } else {
+    command = luaL_checkstring(L, 2);
+    first = 3;
+  }
+  adapt_value argv[ADAPT_MAX_MESSAGE_ARGS];
+  int argc = read_args(L, first, top, argv);
+  adapt_message msg = {command, argc, argv};
+  adapt_error err;
+  int n = adapt_coord_send(c->coord, node, &msg, &err);
+  if (n < 0) return luaL_error(L, "'%s': %s", c->name, err.message);
+  lua_pushinteger(L, n);
+  return 1;
+}
+
+static int l_set_weight(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  adapt_error err;
+  if (!adapt_coord_set_weight(c->coord, luaL_checkstring(L, 2), (float)luaL_checknumber(L, 3), (float)luaL_optnumber(L, 4, 0), &err))
+    return luaL_error(L, "set_weight: %s", err.message);
+  return 0;
+}
+
+static int l_set_weight_now(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  adapt_error err;
+  if (!adapt_coord_set_weight_now(c->coord, luaL_checkstring(L, 2), (float)luaL_checknumber(L, 3), &err))
+    return luaL_error(L, "set_weight_now: %s", err.message);
+  return 0;
+}
+
+static int l_weight(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  const char *name = luaL_checkstring(L, 2);
+  float cur, target;
+  if (!adapt_coord_weight(c->coord, name, &cur, &target)) return luaL_error(L, "weight: '%s' has no weight named '%s'", c->name, name);
+  lua_pushnumber(L, cur);
+  lua_pushnumber(L, target);
+  return 2;
+}
+
+static int l_flag(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  lua_pushnumber(L, adapt_coord_flag(c->coord, luaL_checkstring(L, 2)));
+  return 1;
+}
+
+static int l_events(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  lua_newtable(L);
+  adapt_coord_event e;
+  int i = 1;
+  while (adapt_coord_pop_event(c->coord, &e)) {
+    lua_createtable(L, 0, 2);
+    lua_pushstring(L, e.name); lua_setfield(L, -2, "name");
+    lua_pushstring(L, e.node); lua_setfield(L, -2, "node");
+    lua_rawseti(L, -2, i++);
+  }
+  return 1;
+}
+
+static int l_on(lua_State *L) {
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, NULL, &id);
+  const char *event = luaL_checkstring(L, 2);
+  luaL_checktype(L, 3, LUA_TFUNCTION);
+  lua_getiuservalue(L, 1, 1); /* the world */
+  lua_getiuservalue(L, -1, ADAPT_WORLD_UV_HANDLERS);
+  if (lua_rawgeti(L, -1, (lua_Integer)id) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, -3, (lua_Integer)id);
+  }
+  if (lua_getfield(L, -1, event) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, -3, event);
+  }
+  lua_pushvalue(L, 3);
+  lua_rawseti(L, -2, (lua_Integer)luaL_len(L, -2) + 1);
+  return 0;
+}
+
+static int l_stats(lua_State *L) {
+  adapt_coord_stats st = adapt_coord_last_stats(adapt_lua_checkcharacter(L, 1, NULL, NULL)->coord);
+  lua_pushinteger(L, st.updated);
+  lua_pushinteger(L, st.skipped);
+  return 2;
+}
+
+static int l_graph(lua_State *L) {
+  const adapt_graph *g = adapt_coord_graph(adapt_lua_checkcharacter(L, 1, NULL, NULL)->coord);
+  lua_createtable(L, 0, 5);
+  lua_pushstring(L, g->name); lua_setfield(L, -2, "name");
+  lua_pushstring(L, g->source); lua_setfield(L, -2, "source");
+  lua_pushstring(L, g->nodes[g->output].name); lua_setfield(L, -2, "output");
+  lua_createtable(L, g->node_count, 0);
+  for (int k = 0; k < g->node_count; k++) { lua_pushstring(L, g->nodes[g->order[k]].name); lua_rawseti(L, -2, k + 1); }
+  lua_setfield(L, -2, "order");
+  lua_createtable(L, g->weight_count, 0);
+  for (int k = 0; k < g->weight_count; k++) { lua_pushstring(L, g->weight_names[k]); lua_rawseti(L, -2, k + 1); }
+  lua_setfield(L, -2, "weights");
+  lua_createtable(L, 0, g->node_count);
+  for (int i = 0; i < g->node_count; i++) {
+    const adapt_graph_node *n = &g->nodes[i];
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, n->kind == ADAPT_NODE_BLEND ? "blend" : n->type->kind == ADAPT_GENERATOR ? "generator"
+                      : n->type->kind == ADAPT_TRANSFORMER ? "transformer" : "filter");
+    lua_setfield(L, -2, "kind");
+    if (n->type) { lua_pushstring(L, n->type->name); lua_setfield(L, -2, "type"); }
+    if (n->input >= 0) { lua_pushstring(L, g->nodes[n->input].name); lua_setfield(L, -2, "input"); }
+    lua_pushinteger(L, n->mask.covered_count); lua_setfield(L, -2, "joints");
+    lua_setfield(L, -2, n->name);
+  }
+  lua_setfield(L, -2, "nodes");
+  return 1;
+}
+
+static int l_swap_nodes(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_graph *g = adapt_world_graph_of(w->world, id);
+  adapt_error err;
+  if (!g || !adapt_graph_swap(g, luaL_checkstring(L, 2), luaL_checkstring(L, 3), &err)) return luaL_error(L, "swap_nodes: %s", g ? err.message : "no graph");
+  return 0;
+}
+
+static int l_contributions(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  int J = g->skeleton->joint_count, S = g->slot_count;
+  float *buf = lua_newuserdatauv(L, sizeof(float) * (size_t)(J * S + 1), 0);
+  if (!adapt_coord_contributions(c->coord, buf, J * S)) return luaL_error(L, "contributions: turn them on with world:show{contributions = true}");
+  lua_createtable(L, 0, J);
+  for (int j = 0; j < J; j++) {
+    lua_newtable(L);
+    for (int s = 0; s < S; s++)
+      if (buf[j * S + s] > 0) { lua_pushnumber(L, buf[j * S + s]); lua_setfield(L, -2, g->nodes[g->slot_node[s]].name); }
+    lua_setfield(L, -2, g->skeleton->names[j]);
+  }
+  return 1;
+}
+
 static const luaL_Reg methods[] = {
+  {"send", l_send}, {"set_weight", l_set_weight}, {"set_weight_now", l_set_weight_now}, {"weight", l_weight},
+  {"flag", l_flag}, {"events", l_events}, {"on", l_on}, {"stats", l_stats}, {"graph", l_graph},
+  {"swap_nodes", l_swap_nodes}, {"contributions", l_contributions},
   {"play", l_play}, {"stop", l_stop}, {"position", l_position}, {"set_position", l_set_position},
   {"heading", l_heading}, {"set_heading", l_set_heading}, {"velocity", l_velocity},
   {"joint_position", l_joint_position}, {"joints", l_joints}, {"clips", l_clips},

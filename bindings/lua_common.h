@@ -29,4 +29,17 @@ void adapt_lua_pushcharacter(lua_State *L, int world_idx, adapt_character_id id)
 
 void adapt_lua_open_character(lua_State *L);
 
+/* World uservalues: 1 id -> Character, 2 on_step callbacks, 3 event
+** handlers (id -> {event -> {fn...}}), 4 Lua filter types (kept alive). */
+#define ADAPT_WORLD_UV_CHARACTERS 1
+#define ADAPT_WORLD_UV_ON_STEP 2
+#define ADAPT_WORLD_UV_HANDLERS 3
+#define ADAPT_WORLD_UV_FILTERS 4
+#define ADAPT_WORLD_UV_COUNT 4
+
+/* Delivers queued choreographer events to handlers registered with c:on. */
+void adapt_lua_dispatch_events(lua_State *L, int world_idx);
+/* world:register_filter(name, fn) */
+int adapt_lua_register_filter(lua_State *L);
+
 #endif

@@ -7,7 +7,11 @@
 **   World:step([n]), World:run{ seconds= | frames= }, World:on_step(fn)
 **   World:time(), World:frame(), World:dt(), World:random([m [, n]])
 **   World:load_environment(name [, {at=, heading=}]) -> true | nil, message
-**   World:camera{ eye=, target=, fov= }, World:show{ skeletons= }
+**   World:camera{ eye=, target=, fov= }, World:show{ skeletons=, contributions= }
+**   World:derive_graph(nodes [, {model=, name=}]) -> graph table
+**   World:check_graph(graph table or file [, model]) -> true | nil, message
+**   World:register_filter(name, fn) -- a filter node type written in Lua
+**   World:stats() -> choreographers updated, skipped (last step)
 **   World:close()  (also __close and __gc)
 **
 ** Misuse (wrong types, a stale handle, an unknown clip) raises. A model or
@@ -20,6 +24,7 @@
 #include <string.h>
 
 #include "lua_common.h"
+#include "lua_json.h"
 
 #ifndef ADAPT_ASSET_DIRS
 #define ADAPT_ASSET_DIRS ""
@@ -163,11 +168,10 @@ static int l_world_new(lua_State *L) {
   add_dir_list(&d, &ndirs, getenv("ADAPT_ASSET_PATH"), dirs);
   add_dir_list(&d, &ndirs, ADAPT_ASSET_DIRS, dirs);
 
-  adapt_lua_world *w = lua_newuserdatauv(L, sizeof *w, 2);
+  adapt_lua_world *w = lua_newuserdatauv(L, sizeof *w, ADAPT_WORLD_UV_COUNT);
   memset(w, 0, sizeof *w);
   luaL_setmetatable(L, ADAPT_WORLD_MT);
-  lua_newtable(L); lua_setiuservalue(L, -2, 1); /* id -> Character */
-  lua_newtable(L); lua_setiuservalue(L, -2, 2); /* on_step callbacks */
+  for (int uv = 1; uv <= ADAPT_WORLD_UV_COUNT; uv++) { lua_newtable(L); lua_setiuservalue(L, -2, uv); }
   adapt_error err;
   w->world = adapt_world_make(&d, &err);
   if (!w->world) return luaL_error(L, "adapt.world: %s", err.message);
@@ -206,8 +210,25 @@ static int l_world_spawn(lua_State *L) {
   if (!lua_isnil(L, -1)) d.position = adapt_lua_checkvec3(L, lua_gettop(L), "spawn: 'at'");
   lua_getfield(L, 2, "heading");
   d.heading = (float)luaL_optnumber(L, -1, 0);
+  cJSON *doc = NULL;
+  char source[300];
+  if (lua_getfield(L, 2, "graph") == LUA_TTABLE) {
+    /* a table authored in Lua: the same schema as a JSON file. Its identity
+       names the character type, so spawns sharing the table share the graph. */
+    char msg[256];
+    doc = adapt_lua_to_json(L, -1, msg, sizeof msg);
+    if (!doc) return luaL_error(L, "spawn: graph: %s", msg);
+    luaL_where(L, 1);
+    snprintf(source, sizeof source, "%sgraph table %p", lua_tostring(L, -1), lua_topointer(L, -2));
+    lua_pop(L, 1);
+    d.graph_doc = doc;
+    d.graph_source = source;
+  } else if (!lua_isnil(L, -1)) {
+    d.graph = luaL_checkstring(L, -1);
+  }
   adapt_error err;
   adapt_character_id id = adapt_world_spawn(w->world, &d, &err);
+  cJSON_Delete(doc);
   if (!id) return raise_error(L, &err, "");
   adapt_lua_pushcharacter(L, 1, id);
   return 1;
@@ -239,18 +260,25 @@ static int l_world_despawn(lua_State *L) {
   adapt_character_id id;
   adapt_lua_checkcharacter(L, 2, &w, &id);
   adapt_world_despawn(w->world, id);
-  lua_getiuservalue(L, 1, 1);
-  lua_pushnil(L);
-  lua_rawseti(L, -2, (lua_Integer)id);
+  for (int uv = ADAPT_WORLD_UV_CHARACTERS; uv <= ADAPT_WORLD_UV_HANDLERS; uv += ADAPT_WORLD_UV_HANDLERS - 1) {
+    lua_getiuservalue(L, 1, uv);
+    lua_pushnil(L);
+    lua_rawseti(L, -2, (lua_Integer)id);
+    lua_pop(L, 1);
+  }
   return 0;
 }
 
 bool adapt_lua_world_step(lua_State *L, int world_index) {
   int wi = lua_absindex(L, world_index);
   adapt_lua_world *w = adapt_lua_checkworld(L, wi);
+  lua_State *outer = w->running;
+  w->running = L;
   adapt_world_step(w->world);
+  w->running = outer;
+  adapt_lua_dispatch_events(L, wi);
   /* on_step callbacks: fn(world, time) */
-  lua_getiuservalue(L, wi, 2);
+  lua_getiuservalue(L, wi, ADAPT_WORLD_UV_ON_STEP);
   int n = (int)luaL_len(L, -1);
   for (int i = 1; i <= n; i++) {
     lua_rawgeti(L, -1, i);
@@ -308,7 +336,7 @@ static int l_world_run(lua_State *L) {
 static int l_world_on_step(lua_State *L) {
   adapt_lua_checkworld(L, 1);
   luaL_checktype(L, 2, LUA_TFUNCTION);
-  lua_getiuservalue(L, 1, 2);
+  lua_getiuservalue(L, 1, ADAPT_WORLD_UV_ON_STEP);
   lua_pushvalue(L, 2);
   lua_rawseti(L, -2, (lua_Integer)luaL_len(L, -2) + 1);
   return 0;
@@ -369,7 +397,75 @@ static int l_world_show(lua_State *L) {
   luaL_checktype(L, 2, LUA_TTABLE);
   lua_getfield(L, 2, "skeletons");
   if (!lua_isnil(L, -1)) w->skeletons = lua_toboolean(L, -1);
+  lua_getfield(L, 2, "contributions");
+  if (!lua_isnil(L, -1)) {
+    w->contributions = lua_toboolean(L, -1);
+    adapt_world_track_contributions(w->world, w->contributions);
+  }
   return 0;
+}
+
+/* world:derive_graph(nodes [, {model=, name=}]) -> graph table ordered by
+** specificity, and a list of {name, depth, coverage, specificity} */
+static int l_world_derive_graph(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  const char *model_name = "humanoid", *name = "derived";
+  if (lua_istable(L, 3)) {
+    lua_getfield(L, 3, "model");
+    model_name = luaL_optstring(L, -1, model_name);
+    lua_getfield(L, 3, "name");
+    name = luaL_optstring(L, -1, name);
+    lua_pop(L, 2);
+  }
+  adapt_error err;
+  const adapt_model *m = adapt_world_load_model(w->world, model_name, &err);
+  if (!m) return raise_error(L, &err, "derive_graph: ");
+  char msg[256];
+  cJSON *nodes = adapt_lua_to_json(L, 2, msg, sizeof msg);
+  if (!nodes) return luaL_error(L, "derive_graph: %s", msg);
+  luaL_where(L, 1);
+  cJSON *doc = adapt_graph_derive(nodes, name, lua_tostring(L, -1), m, adapt_world_registry(w->world), &err);
+  lua_pop(L, 1);
+  cJSON_Delete(nodes);
+  if (!doc) return luaL_error(L, "derive_graph: %s", err.message);
+  adapt_lua_push_json(L, doc);
+  cJSON_Delete(doc);
+  return 1;
+}
+
+/* world:check_graph(graph [, model]) -> true | nil, message */
+static int l_world_check_graph(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  const char *model_name = luaL_optstring(L, 3, "humanoid");
+  adapt_error err;
+  const adapt_model *m = adapt_world_load_model(w->world, model_name, &err);
+  if (!m) return raise_error(L, &err, "check_graph: ");
+  adapt_graph *g;
+  if (lua_istable(L, 2)) {
+    char msg[256];
+    cJSON *doc = adapt_lua_to_json(L, 2, msg, sizeof msg);
+    if (!doc) { luaL_pushfail(L); lua_pushstring(L, msg); return 2; }
+    luaL_where(L, 1);
+    g = adapt_graph_build(doc, lua_tostring(L, -1), m, adapt_world_registry(w->world), &err);
+    cJSON_Delete(doc);
+  } else {
+    char path[512];
+    if (!adapt_world_resolve_asset(w->world, luaL_checkstring(L, 2), path, sizeof path, &err)) g = NULL;
+    else g = adapt_graph_load(path, m, adapt_world_registry(w->world), &err);
+  }
+  if (!g) { luaL_pushfail(L); lua_pushstring(L, err.message); return 2; }
+  adapt_graph_destroy(g);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/* world:stats() -> choreographers updated, skipped in the last step */
+static int l_world_stats(lua_State *L) {
+  adapt_coord_stats st = adapt_world_last_stats(adapt_lua_checkworld(L, 1)->world);
+  lua_pushinteger(L, st.updated);
+  lua_pushinteger(L, st.skipped);
+  return 2;
 }
 
 static int l_world_close(lua_State *L) { return l_world_gc(L); }
@@ -386,7 +482,8 @@ static const luaL_Reg world_methods[] = {
   {"despawn", l_world_despawn}, {"step", l_world_step}, {"run", l_world_run}, {"on_step", l_world_on_step},
   {"time", l_world_time}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random},
   {"load_environment", l_world_load_environment}, {"camera", l_world_camera}, {"show", l_world_show},
-  {"close", l_world_close}, {NULL, NULL},
+  {"derive_graph", l_world_derive_graph}, {"check_graph", l_world_check_graph}, {"stats", l_world_stats},
+  {"register_filter", adapt_lua_register_filter}, {"close", l_world_close}, {NULL, NULL},
 };
 
 static const luaL_Reg world_meta[] = {

@@ -8,17 +8,22 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct flag { char name[ADAPT_NAME_MAX]; float value; } flag;
+#define SHORT_NAME 32 /* flag and event names are short: keep characters small */
 
+typedef struct flag { char name[SHORT_NAME]; float value; } flag;
+typedef struct event { char name[SHORT_NAME]; int16_t node; } event;
+
+/* One allocation: the struct, then weights (3 x weight_count), shadow
+** pointers (slot_count), the state block and the shadows. */
 struct adapt_coord {
   const adapt_graph *graph;
   unsigned char *state;          /* graph->state_bytes */
   adapt_xform *shadow_block;     /* all shadows, compact */
-  adapt_xform *shadow[ADAPT_MAX_NODES]; /* per slot; NULL for filters */
-  float w_cur[ADAPT_MAX_WEIGHTS], w_target[ADAPT_MAX_WEIGHTS], w_rate[ADAPT_MAX_WEIGHTS];
+  adapt_xform **shadow;          /* per slot; NULL for filters */
+  float *w_cur, *w_target, *w_rate;
   flag flags[ADAPT_MAX_FLAGS];
   int flag_count;
-  adapt_coord_event events[ADAPT_MAX_EVENTS];
+  event events[ADAPT_MAX_EVENTS];
   int event_head, event_count;
   adapt_coord_stats stats;
   adapt_coord_frame frame;
@@ -65,20 +70,35 @@ static bool scratch_fit(adapt_coord_scratch *s, int nodes, int joints, int slots
   return true;
 }
 
+static size_t align16(size_t n) { return (n + 15) & ~(size_t)15; }
+
+static size_t block_size(const adapt_graph *g) {
+  return align16(sizeof(adapt_coord)) + align16(sizeof(float) * 3 * (size_t)g->weight_count) +
+         align16(sizeof(adapt_xform *) * (size_t)g->slot_count) + align16(g->state_bytes) + sizeof(adapt_xform) * g->shadow_joints;
+}
+
 adapt_coord *adapt_coord_make(const adapt_graph *g, adapt_error *err) {
-  adapt_coord *c = calloc(1, sizeof *c);
-  if (!c) { adapt_error_set(err, ADAPT_ERR_NOMEM, "coordinator: out of memory"); return NULL; }
+  unsigned char *mem = calloc(1, block_size(g));
+  if (!mem) { adapt_error_set(err, ADAPT_ERR_NOMEM, "coordinator: out of memory"); return NULL; }
+  adapt_coord *c = (adapt_coord *)mem;
+  size_t at = align16(sizeof(adapt_coord));
   c->graph = g;
-  c->state = calloc(1, g->state_bytes + 16);
-  c->shadow_block = calloc(g->shadow_joints + 1, sizeof(adapt_xform));
-  if (!c->state || !c->shadow_block) { adapt_coord_destroy(c); adapt_error_set(err, ADAPT_ERR_NOMEM, "coordinator: out of memory"); return NULL; }
-  size_t at = 0;
+  c->w_cur = (float *)(mem + at);
+  c->w_target = c->w_cur + g->weight_count;
+  c->w_rate = c->w_target + g->weight_count;
+  at += align16(sizeof(float) * 3 * (size_t)g->weight_count);
+  c->shadow = (adapt_xform **)(mem + at);
+  at += align16(sizeof(adapt_xform *) * (size_t)g->slot_count);
+  c->state = mem + at;
+  at += align16(g->state_bytes);
+  c->shadow_block = (adapt_xform *)(mem + at);
+  size_t used = 0;
   for (int s = 0; s < g->slot_count; s++) {
     const adapt_graph_node *n = &g->nodes[g->slot_node[s]];
     if (n->type->kind == ADAPT_FILTER) continue;
-    c->shadow[s] = c->shadow_block + at;
+    c->shadow[s] = c->shadow_block + used;
     for (int k = 0; k < n->mask.covered_count; k++) c->shadow[s][k] = g->skeleton->rest[n->mask.joints[k]];
-    at += (size_t)n->mask.covered_count;
+    used += (size_t)n->mask.covered_count;
   }
   for (int w = 0; w < g->weight_count; w++) {
     c->w_cur[w] = c->w_target[w] = g->weight_initial[w];
@@ -95,7 +115,7 @@ adapt_coord *adapt_coord_make(const adapt_graph *g, adapt_error *err) {
         const adapt_graph_node *m = &g->nodes[g->slot_node[k]];
         if (m->type->destroy) m->type->destroy(c->state + m->state_offset);
       }
-      free(c->state); free(c->shadow_block); free(c);
+      free(c);
       adapt_error_set(err, e2.status, "%s: node '%s': %s", g->source, n->name, e2.message);
       return NULL;
     }
@@ -106,12 +126,11 @@ adapt_coord *adapt_coord_make(const adapt_graph *g, adapt_error *err) {
 void adapt_coord_destroy(adapt_coord *c) {
   if (!c) return;
   const adapt_graph *g = c->graph;
-  if (c->state)
-    for (int s = 0; s < g->slot_count; s++) {
-      const adapt_graph_node *n = &g->nodes[g->slot_node[s]];
-      if (n->type->destroy) n->type->destroy(c->state + n->state_offset);
-    }
-  free(c->state); free(c->shadow_block); free(c->contrib);
+  for (int s = 0; s < g->slot_count; s++) {
+    const adapt_graph_node *n = &g->nodes[g->slot_node[s]];
+    if (n->type->destroy) n->type->destroy(c->state + n->state_offset);
+  }
+  free(c->contrib);
   free(c);
 }
 
@@ -128,8 +147,8 @@ float adapt_coord_flag(const adapt_coord *c, const char *name) {
 bool adapt_coord_set_flag(adapt_coord *c, const char *name, float value) {
   for (int i = 0; i < c->flag_count; i++)
     if (strcmp(c->flags[i].name, name) == 0) { c->flags[i].value = value; return true; }
-  if (c->flag_count == ADAPT_MAX_FLAGS || strlen(name) >= ADAPT_NAME_MAX) return false;
-  snprintf(c->flags[c->flag_count].name, ADAPT_NAME_MAX, "%s", name);
+  if (c->flag_count == ADAPT_MAX_FLAGS || strlen(name) >= SHORT_NAME) return false;
+  snprintf(c->flags[c->flag_count].name, SHORT_NAME, "%s", name);
   c->flags[c->flag_count++].value = value;
   return true;
 }
@@ -139,14 +158,16 @@ static void push_event(adapt_coord *c, const char *name, const char *node) {
     c->event_head = (c->event_head + 1) % ADAPT_MAX_EVENTS;
     c->event_count--;
   }
-  adapt_coord_event *e = &c->events[(c->event_head + c->event_count++) % ADAPT_MAX_EVENTS];
+  event *e = &c->events[(c->event_head + c->event_count++) % ADAPT_MAX_EVENTS];
   snprintf(e->name, sizeof e->name, "%s", name);
-  snprintf(e->node, sizeof e->node, "%s", node ? node : "");
+  e->node = (int16_t)adapt_graph_find_node(c->graph, node);
 }
 
 bool adapt_coord_pop_event(adapt_coord *c, adapt_coord_event *out) {
   if (c->event_count == 0) return false;
-  *out = c->events[c->event_head];
+  const event *e = &c->events[c->event_head];
+  snprintf(out->name, sizeof out->name, "%s", e->name);
+  snprintf(out->node, sizeof out->node, "%s", e->node >= 0 ? c->graph->nodes[e->node].name : "");
   c->event_head = (c->event_head + 1) % ADAPT_MAX_EVENTS;
   c->event_count--;
   return true;
@@ -424,7 +445,4 @@ bool adapt_coord_contributions(const adapt_coord *c, float *out, int cap) {
   return true;
 }
 
-size_t adapt_coord_bytes(const adapt_coord *c) {
-  const adapt_graph *g = c->graph;
-  return sizeof(adapt_coord) + g->state_bytes + g->shadow_joints * sizeof(adapt_xform);
-}
+size_t adapt_coord_bytes(const adapt_coord *c) { return block_size(c->graph); }

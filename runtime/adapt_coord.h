@@ -24,8 +24,8 @@
 #include "adapt_graph.h"
 
 #define ADAPT_DEFAULT_WEIGHT_RATE 2.0f
-#define ADAPT_MAX_FLAGS 32
-#define ADAPT_MAX_EVENTS 64
+#define ADAPT_MAX_FLAGS 16   /* per character; names up to 31 bytes */
+#define ADAPT_MAX_EVENTS 16  /* queued per character; when full the oldest is dropped */
 
 typedef struct adapt_coord_scratch adapt_coord_scratch;
 

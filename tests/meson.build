@@ -2,7 +2,8 @@
 # `meson test -C build` runs them all.
 thirdparty_dir = src_root / '..' / 'shared' / 'thirdparty'
 test_args = ['-DADAPT_THIRDPARTY_DIR="' + thirdparty_dir + '"',
-             '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"']
+             '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"',
+             '-DADAPT_SOURCE_ASSETS="' + assets_source_dir + '"']
 test_inc = include_directories('c')
 
 # Sanitizer settings for every test: UBSan findings fail the test; LSan
@@ -29,7 +30,7 @@ if sanitize.contains('address')
   lua_env.set('LD_PRELOAD', preload)
 endif
 
-c_tests = ['math', 'skeleton', 'pose', 'clip', 'gltf', 'world', 'render']
+c_tests = ['math', 'skeleton', 'pose', 'clip', 'gltf', 'world', 'render', 'blend', 'graph', 'coord']
 foreach name : c_tests
   exe = executable('test_' + name, 'c/test_' + name + '.c',
     c_args : test_args, include_directories : test_inc,

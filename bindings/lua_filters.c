@@ -1,0 +1,138 @@
+/*
+** lua_filters.c -- filter node types written in Lua, and event delivery.
+**
+**   world:register_filter("lean", function(pose, joints, node) ... end)
+**
+** registers a filter type usable in graphs ({ filter = "lean", input = ... }).
+** Each step, fn gets the pose as a list of joint_count entries
+** {px, py, pz, qx, qy, qz, qw} (local to the parent, in skeleton order),
+** `joints` mapping names to indices (and indices to names), and the node
+** name; it edits the pose in place. This is the slow path, meant for
+** prototyping. An error in fn is reported once on stderr (with its
+** traceback) and the filter then passes the pose through unchanged.
+*/
+#include <stdio.h>
+#include <string.h>
+
+#include "lua_common.h"
+
+typedef struct lua_filter {
+  adapt_lua_world *world;
+  int fn_ref;
+  char name[ADAPT_NAME_MAX];
+  bool failed;
+} lua_filter;
+
+static void lua_filter_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
+  (void)state; (void)in;
+  lua_filter *f = ctx->type_user;
+  lua_State *L = f->world->running;
+  if (f->failed || !L) return;
+  int top = lua_gettop(L);
+  lua_rawgeti(L, LUA_REGISTRYINDEX, f->fn_ref);
+  int J = ctx->skeleton->joint_count;
+  lua_createtable(L, J, 0);
+  for (int j = 0; j < J; j++) {
+    const float *x = &out[j].t.x;
+    lua_createtable(L, 7, 0);
+    for (int k = 0; k < 7; k++) { lua_pushnumber(L, x[k]); lua_rawseti(L, -2, k + 1); }
+    lua_rawseti(L, -2, j + 1);
+  }
+  lua_createtable(L, J, J);
+  for (int j = 0; j < J; j++) {
+    lua_pushstring(L, ctx->skeleton->names[j]);
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, -3, j + 1);
+    lua_pushinteger(L, j + 1);
+    lua_rawset(L, -3);
+  }
+  lua_pushstring(L, ctx->node);
+  lua_pushvalue(L, -3); /* keep the pose table after the call */
+  lua_insert(L, top + 1);
+  if (adapt_lua_pcall(L, 3, 0) != LUA_OK) {
+    fprintf(stderr, "adapt: filter '%s' (node '%s') failed and now passes the pose through: %s\n", f->name, ctx->node,
+            lua_tostring(L, -1));
+    f->failed = true;
+    lua_settop(L, top);
+    return;
+  }
+  for (int j = 0; j < J; j++) {
+    float v[7];
+    lua_rawgeti(L, top + 1, j + 1);
+    bool ok = lua_istable(L, -1);
+    for (int k = 0; ok && k < 7; k++) {
+      lua_rawgeti(L, -1, k + 1);
+      int isnum;
+      v[k] = (float)lua_tonumberx(L, -1, &isnum);
+      ok = isnum;
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+    if (!ok) {
+      fprintf(stderr, "adapt: filter '%s' (node '%s') left joint %d not a list of 7 numbers; the pose passes through\n", f->name, ctx->node, j + 1);
+      f->failed = true;
+      break;
+    }
+    out[j].t = adapt_v3(v[0], v[1], v[2]);
+    out[j].r = adapt_q_normalize(adapt_q(v[3], v[4], v[5], v[6]));
+  }
+  lua_settop(L, top);
+}
+
+int adapt_lua_register_filter(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  const char *name = luaL_checkstring(L, 2);
+  luaL_checktype(L, 3, LUA_TFUNCTION);
+  luaL_argcheck(L, strlen(name) > 0 && strlen(name) < ADAPT_NAME_MAX, 2, "a name of 1 to 63 bytes");
+  const adapt_choreo_type *existing = adapt_registry_find(adapt_world_registry(w->world), name);
+  if (existing && existing->update != lua_filter_update) return luaL_error(L, "register_filter: '%s' is a built-in type", name);
+  /* the type's user data lives in the world's filter table */
+  lua_getiuservalue(L, 1, ADAPT_WORLD_UV_FILTERS);
+  lua_filter *f = lua_newuserdatauv(L, sizeof *f, 0);
+  memset(f, 0, sizeof *f);
+  f->world = w;
+  snprintf(f->name, sizeof f->name, "%s", name);
+  lua_pushvalue(L, 3);
+  f->fn_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+  lua_setfield(L, -2, name); /* replacing an older one lets it be collected */
+  adapt_choreo_type t;
+  memset(&t, 0, sizeof t);
+  t.name = f->name;
+  t.kind = ADAPT_FILTER;
+  t.update = lua_filter_update;
+  t.user = f;
+  adapt_error err;
+  if (!adapt_registry_add(adapt_world_registry(w->world), &t, &err)) return luaL_error(L, "register_filter: %s", err.message);
+  return 0;
+}
+
+void adapt_lua_dispatch_events(lua_State *L, int wi) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, wi);
+  lua_getiuservalue(L, wi, ADAPT_WORLD_UV_HANDLERS);
+  int handlers = lua_gettop(L);
+  lua_pushnil(L);
+  while (lua_next(L, handlers)) {
+    adapt_character_id id = (adapt_character_id)lua_tointeger(L, -2);
+    adapt_character *c = adapt_world_character(w->world, id);
+    adapt_coord_event e;
+    while (c && adapt_coord_pop_event(c->coord, &e)) {
+      const char *keys[2] = {e.name, "*"};
+      for (int k = 0; k < 2; k++) {
+        if (lua_getfield(L, -1, keys[k]) == LUA_TTABLE) {
+          int n = (int)luaL_len(L, -1);
+          for (int i = 1; i <= n; i++) {
+            lua_rawgeti(L, -1, i);
+            adapt_lua_pushcharacter(L, wi, id);
+            lua_pushstring(L, e.name);
+            lua_pushstring(L, e.node);
+            lua_call(L, 3, 0);
+          }
+        }
+        lua_pop(L, 1);
+      }
+      c = adapt_world_character(w->world, id); /* a handler may despawn it */
+    }
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+}

@@ -1,0 +1,115 @@
+/*
+** test_blend.c -- the blend job against hand-computed values (DESIGN
+** section 3): coverage renormalization, sums above one, hemisphere flip,
+** final normalization, the two-input (1-w, w) case, zero-weight fallback.
+*/
+#include <string.h>
+
+#include "adapt_blend.h"
+#include "test_util.h"
+
+static adapt_quat yaw(float deg) { return adapt_q_axis_angle(adapt_v3(0, 1, 0), deg * ADAPT_PI / 180); }
+static adapt_xform X(float x, adapt_quat r) { adapt_xform t = {{x, 0, 0}, r}; return t; }
+
+static const adapt_xform rest3[3] = {{{0, 0, 0}, {0, 0, 0, 1}}, {{0, 0, 0}, {0, 0, 0, 1}}, {{9, 9, 9}, {0, 0, 0, 1}}};
+
+static void two_input_one_minus_w(void **state) {
+  (void)state;
+  adapt_xform a[3] = {X(0, yaw(0)), X(0, yaw(0)), X(0, yaw(0))}, b[3] = {X(4, yaw(90)), X(4, yaw(90)), X(4, yaw(90))};
+  float w = 0.25f;
+  adapt_blend_input in[2] = {{a, NULL, 1 - w}, {b, NULL, w}};
+  adapt_xform out[3];
+  adapt_blend_job job = {3, 2, in, rest3, out, NULL, NULL};
+  assert_true(adapt_blend_run(&job));
+  assert_vec3_near(out[0].t, 1.0, 0, 0, 1e-6);
+  /* 0.75 * identity + 0.25 * yaw90, normalized */
+  double y = 0.25 * sin(ADAPT_PI / 4), ww = 0.75 + 0.25 * cos(ADAPT_PI / 4), n = sqrt(y * y + ww * ww);
+  assert_quat_near(out[1].r, adapt_q(0, (float)(y / n), 0, (float)(ww / n)), 1e-6);
+}
+
+/* Joint 0 is covered by both, joint 1 only by b, joint 2 by neither. */
+static void coverage_renormalizes(void **state) {
+  (void)state;
+  adapt_xform a[3] = {X(0, yaw(0)), X(100, yaw(0)), X(100, yaw(0))}, b[3] = {X(2, yaw(60)), X(6, yaw(60)), X(100, yaw(0))};
+  uint8_t ca[3] = {1, 0, 0}, cb[3] = {1, 1, 0}, oc[3];
+  adapt_blend_input in[2] = {{a, ca, 0.5f}, {b, cb, 0.5f}};
+  adapt_xform out[3];
+  float weights[6];
+  adapt_blend_job job = {3, 2, in, rest3, out, oc, weights};
+  assert_true(adapt_blend_run(&job));
+  assert_vec3_near(out[0].t, 1, 0, 0, 1e-6);
+  assert_quat_near(out[0].r, yaw(30), 1e-6);
+  /* only b covers joint 1: copied, as if its weight were 1 */
+  assert_vec3_near(out[1].t, 6, 0, 0, 0);
+  assert_quat_near(out[1].r, yaw(60), 0);
+  /* nobody covers joint 2: the fallback, marked uncovered */
+  assert_vec3_near(out[2].t, 9, 9, 9, 0);
+  assert_int_equal(oc[0], 1); assert_int_equal(oc[1], 1); assert_int_equal(oc[2], 0);
+  assert_near(weights[0], 0.5, 1e-6); assert_near(weights[1], 0.5, 1e-6);
+  assert_near(weights[2], 0.0, 0);   assert_near(weights[3], 1.0, 0);
+}
+
+static void sums_above_one_normalize(void **state) {
+  (void)state;
+  adapt_xform a[1] = {X(0, yaw(0))}, b[1] = {X(3, yaw(90))}, c[1] = {X(6, yaw(45))};
+  adapt_blend_input big[3] = {{a, NULL, 2}, {b, NULL, 3}, {c, NULL, 5}}, unit[3] = {{a, NULL, 0.2f}, {b, NULL, 0.3f}, {c, NULL, 0.5f}};
+  adapt_xform o1[1], o2[1];
+  adapt_blend_job j1 = {1, 3, big, rest3, o1, NULL, NULL}, j2 = {1, 3, unit, rest3, o2, NULL, NULL};
+  assert_true(adapt_blend_run(&j1));
+  assert_true(adapt_blend_run(&j2));
+  assert_vec3_near(o1[0].t, 0.9 + 3.0, 0, 0, 1e-5);
+  assert_vec3_near(o1[0].t, o2[0].t.x, o2[0].t.y, o2[0].t.z, 1e-6);
+  assert_quat_near(o1[0].r, o2[0].r, 1e-6);
+  assert_near(adapt_q_dot(o1[0].r, o1[0].r), 1, 1e-6); /* normalized */
+}
+
+static void hemisphere_flip(void **state) {
+  (void)state;
+  adapt_quat q = yaw(80), nq = adapt_q(-q.x, -q.y, -q.z, -q.w);
+  adapt_xform a[1] = {X(0, yaw(0))}, b[1] = {X(0, nq)};
+  adapt_blend_input in[2] = {{a, NULL, 0.5f}, {b, NULL, 0.5f}};
+  adapt_xform out[1];
+  adapt_blend_job job = {1, 2, in, rest3, out, NULL, NULL};
+  assert_true(adapt_blend_run(&job));
+  assert_quat_near(out[0].r, yaw(40), 1e-6);
+}
+
+/* A faded-out input still fills joints no weighted input covers. */
+static void zero_weight_fills_uncovered_joints(void **state) {
+  (void)state;
+  adapt_xform base[2] = {X(1, yaw(0)), X(1, yaw(10))}, top[2] = {X(5, yaw(50)), X(5, yaw(50))};
+  uint8_t cbase[2] = {1, 1}, ctop[2] = {1, 0};
+  adapt_blend_input in[2] = {{base, cbase, 0.0f}, {top, ctop, 1.0f}};
+  adapt_xform out[2];
+  adapt_blend_job job = {2, 2, in, rest3, out, NULL, NULL};
+  assert_true(adapt_blend_run(&job));
+  assert_vec3_near(out[0].t, 5, 0, 0, 0);   /* the upper layer wins where it covers */
+  assert_vec3_near(out[1].t, 1, 0, 0, 0);   /* the base keeps the rest (the legs) */
+  assert_quat_near(out[1].r, yaw(10), 0);
+}
+
+static void validation(void **state) {
+  (void)state;
+  adapt_xform a[1] = {X(0, yaw(0))}, out[1];
+  adapt_blend_input bad[1] = {{a, NULL, -1}};
+  adapt_blend_job job = {1, 1, bad, rest3, out, NULL, NULL};
+  assert_false(adapt_blend_validate(&job));
+  assert_false(adapt_blend_run(&job));
+  adapt_blend_input ok[1] = {{a, NULL, 1}};
+  adapt_blend_job none = {1, 0, ok, rest3, out, NULL, NULL};
+  assert_false(adapt_blend_validate(&none));
+  adapt_blend_job nofallback = {1, 1, ok, NULL, out, NULL, NULL};
+  assert_false(adapt_blend_validate(&nofallback));
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(two_input_one_minus_w),
+    cmocka_unit_test(coverage_renormalizes),
+    cmocka_unit_test(sums_above_one_normalize),
+    cmocka_unit_test(hemisphere_flip),
+    cmocka_unit_test(zero_weight_fills_uncovered_joints),
+    cmocka_unit_test(validation),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
