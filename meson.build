@@ -31,11 +31,13 @@ subdir('assets')
 subdir('bindings')
 # the `adapt` command, at build/adapt
 adapt_exe = executable('adapt',
-  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c'),
+  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c', 'tools/adapt/graph_cmd.c'),
   c_args : ['-DADAPT_VERSION="' + meson.project_version() + '"',
             '-DADAPT_LUA_DIR="' + src_root / 'lua' + '"',
             '-DADAPT_SOURCE_DIR="' + src_root + '"',
-            '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"'],
+            '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"',
+            '-DADAPT_ASSET_DIRS="' + assets_build_dir + ':' + assets_source_dir + '"',
+            '-DADAPT_SOURCE_ASSETS_DIR="' + assets_source_dir + '"'],
   dependencies : [adapt_lua_dep, lua_dep],
   install : true)
 if get_option('tests')

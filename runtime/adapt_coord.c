@@ -400,7 +400,8 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       if (!needed[f]) continue;
       from[m] = f;
       ins[m].pose = s->pose + (size_t)f * J;
-      ins[m].covers = s->covers + (size_t)f * J;
+      /* an input covering every joint needs no per-joint test (the kernel's fast path) */
+      ins[m].covers = g->nodes[f].mask.covered_count == J ? NULL : s->covers + (size_t)f * J;
       ins[m].weight = input_weight(c, &n->inputs[x]);
       m++;
     }

@@ -1,6 +1,8 @@
 /*
-** bench.c -- benchmark registry and the foundation benchmarks:
+** bench.c -- benchmark registry and the benchmarks:
 **   sample   clip sampling and local-to-model, per joint and per character
+**   blend    the blend kernel (2 and 5 inputs, ns per joint) and the default
+**            humanoid graph (us per character at 1, 150, 500, 1000 characters)
 */
 #include "bench.h"
 
@@ -9,7 +11,9 @@
 #include <string.h>
 #include <time.h>
 
+#include "adapt_blend.h"
 #include "adapt_clip.h"
+#include "adapt_world.h"
 #include "adapt_model.h"
 #include "adapt_pose.h"
 
@@ -74,8 +78,93 @@ static int bench_sample(int argc, char **argv) {
   return 0;
 }
 
+/* ns per joint of an n-input blend over many joints, every input covering
+** every joint with a positive weight (the full kernel path). */
+static double blend_ns_per_joint(int inputs) {
+  enum { JOINTS = 256, REPS = 9 }; /* 5 inputs x 256 joints x 28 B = 36 KB: cache-resident, as a character's poses are */
+  static adapt_xform poses[5][JOINTS], out[JOINTS], rest[JOINTS];
+  for (int i = 0; i < inputs; i++)
+    for (int j = 0; j < JOINTS; j++) {
+      poses[i][j].t = adapt_v3((float)i, (float)j * 0.01f, 0.5f);
+      poses[i][j].r = adapt_q_euler_xyz(0.1f * (float)i, 0.003f * (float)j, -0.2f * (float)i);
+      if ((i + j) % 3 == 0) poses[i][j].r = adapt_q(-poses[i][j].r.x, -poses[i][j].r.y, -poses[i][j].r.z, -poses[i][j].r.w);
+      rest[j] = adapt_xform_identity();
+    }
+  adapt_blend_input in[5];
+  for (int i = 0; i < inputs; i++) { in[i].pose = poses[i]; in[i].covers = NULL; in[i].weight = 0.2f + 0.1f * (float)i; }
+  adapt_blend_job job = {JOINTS, inputs, in, rest, out, NULL, NULL};
+  double t[REPS];
+  int iters = 6000;
+  for (int r = 0; r < REPS; r++) {
+    double t0 = bench_now();
+    for (int k = 0; k < iters; k++) { in[0].weight = 0.2f + (float)(k & 7) * 1e-3f; adapt_blend_run(&job); sink += out[k & 255].r.w; }
+    t[r] = (bench_now() - t0) / ((double)iters * JOINTS);
+  }
+  return bench_median(t, REPS) * 1e9;
+}
+
+static int bench_blend(int argc, char **argv) {
+  (void)argc; (void)argv;
+  double b2 = blend_ns_per_joint(2), b5 = blend_ns_per_joint(5);
+  printf("%-34s %10s\n", "blend kernel", "ns/joint");
+  printf("%-34s %10.2f\n", "2 inputs", b2);
+  printf("%-34s %10.2f\n", "5 inputs", b5);
+  printf("bench blend2 ns_per_joint=%.3f\n", b2);
+  printf("bench blend5 ns_per_joint=%.3f\n", b5);
+
+  /* the default humanoid graph (Figure 3), walking with a gesture half faded
+     in and gaze on: 3 of 6 choreographers updated, 3 bypassed */
+  static const int counts[] = {1, 150, 500, 1000};
+  printf("\n%-34s %10s %14s %14s\n", "default graph (walk+gesture+gaze)", "agents", "us/character", "steps/s");
+  for (size_t c = 0; c < sizeof counts / sizeof counts[0]; c++) {
+    adapt_world_desc d;
+    memset(&d, 0, sizeof d);
+    d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+    d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
+    adapt_error err;
+    adapt_world *w = adapt_world_make(&d, &err);
+    if (!w) { fprintf(stderr, "bench blend: %s\n", err.message); return 1; }
+    size_t bytes = 0, shadow_joints = 0;
+    for (int i = 0; i < counts[c]; i++) {
+      char name[32];
+      snprintf(name, sizeof name, "agent%d", i);
+      adapt_character_desc cd = {.name = name, .model = "humanoid", .position = {(float)(i % 40), 0, (float)(i / 40)}};
+      adapt_character_id id = adapt_world_spawn(w, &cd, &err);
+      if (!id) { fprintf(stderr, "bench blend: %s\n", err.message); adapt_world_destroy(w); return 1; }
+      adapt_character *ch = adapt_world_character(w, id);
+      adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+      adapt_value v[2] = {{ADAPT_VALUE_STRING, {.string = "idle_look"}}, {ADAPT_VALUE_BOOL, {.boolean = true}}};
+      adapt_message m = {"play", 2, v};
+      adapt_coord_send(ch->coord, "gesture", &m, NULL);
+      adapt_coord_set_weight_now(ch->coord, "gesture", 0.5f, NULL);
+      adapt_coord_set_weight_now(ch->coord, "gaze", 1.0f, NULL);
+      ch->root_motion = false; /* keep them in place */
+      bytes = adapt_coord_bytes(ch->coord);
+      shadow_joints = adapt_coord_graph(ch->coord)->shadow_joints;
+    }
+    adapt_world_step(w); /* warm up */
+    int steps = counts[c] >= 500 ? 20 : counts[c] >= 150 ? 60 : 2000;
+    double t[7];
+    for (int r = 0; r < 7; r++) {
+      double t0 = bench_now();
+      for (int k = 0; k < steps; k++) adapt_world_step(w);
+      t[r] = (bench_now() - t0) / steps;
+    }
+    double per_step = bench_median(t, 7), us = per_step * 1e6 / counts[c];
+    adapt_coord_stats st = adapt_world_last_stats(w);
+    printf("%-34s %10d %14.3f %14.1f\n", "", counts[c], us, 1.0 / per_step);
+    printf("bench graph agents=%d us_per_character=%.4f updated=%d skipped=%d\n", counts[c], us, st.updated / counts[c], st.skipped / counts[c]);
+    if (c == 0) {
+      printf("bench memory bytes_per_character=%zu shadow_joints=%zu bytes_per_shadow_joint=28 shadow_bytes=%zu\n", bytes, shadow_joints, shadow_joints * 28);
+    }
+    adapt_world_destroy(w);
+  }
+  return 0;
+}
+
 static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
+  {"blend", "blend kernel (2, 5 inputs) and the default graph at 1..1000 characters", bench_blend},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
 

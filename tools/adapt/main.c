@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "bench.h"
+
+int graph_main(int argc, char **argv);
 #include "host.h"
 
 #ifndef ADAPT_VERSION
@@ -15,6 +17,8 @@
 static const char usage[] =
   "usage:\n"
   "  adapt run [FILE.lua] [options]   run a scene (default: scripts/demo.lua)\n"
+  "  adapt graph FILE.json [--model NAME] [--order] [--derive] [--dot]\n"
+  "                                   validate a pose graph, print its order, derivation or DOT\n"
   "  adapt bench NAME | --list        run a benchmark\n"
   "  adapt --help | --version\n"
   "\n"
@@ -103,6 +107,7 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "--version") == 0) { printf("adapt %s\n", ADAPT_VERSION); return 0; }
   if (strcmp(argv[1], "run") == 0) return cmd_run(argc - 2, argv + 2);
   if (strcmp(argv[1], "bench") == 0) return bench_main(argc - 2, argv + 2);
+  if (strcmp(argv[1], "graph") == 0) return graph_main(argc - 2, argv + 2);
   if (strstr(argv[1], ".lua")) return cmd_run(argc - 1, argv + 1); /* adapt FILE.lua */
   return bad("unknown command", argv[1]);
 }
