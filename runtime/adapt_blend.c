@@ -66,6 +66,7 @@ static inline __attribute__((always_inline)) void blend_uniform_body(const adapt
 static void blend_uniform(const adapt_blend_job *job, const float *w) {
   const int n = job->input_count, joints = job->joint_count;
   const adapt_blend_input *in = job->inputs;
+  if (joints <= 0) return;
   v4 wv[ADAPT_MAX_BLEND_INPUTS] = {{0}};
   for (int i = 0; i < n; i++) wv[i] = (v4){w[i], w[i], w[i], w[i]};
   switch (n) { /* every load and store stays inside its joint's 28 bytes */
