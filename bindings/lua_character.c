@@ -12,8 +12,9 @@
 **   c:exists() -> boolean          (false once despawned)
 **
 ** The coordinator (the character's graph instance):
-**   c:send([node,] command, args...)   relay a command; without a node (nil
-**                                      or "*"), to every node accepting it
+**   c:send([node,] command, args...)   relay a command; without a node (nil,
+**                                      "*", or a first string that names no
+**                                      node), to every node accepting it
 **   c:set_weight(name, target [, rate])   fade toward target (per second)
 **   c:set_weight_now(name, value)
 **   c:weight(name) -> current, target
@@ -191,8 +192,13 @@ static int l_send(lua_State *L) {
   int top = lua_gettop(L);
   const char *node = NULL, *command;
   int first;
-  if (top >= 3 || (top == 2 && lua_isnil(L, 2))) {
-    node = lua_isnil(L, 2) ? NULL : luaL_checkstring(L, 2);
+  /* send(node, command, ...) when the first string names a node (or is "*"
+     or nil: every node); otherwise send(command, ...) */
+  bool names_node = lua_isnil(L, 2) ||
+                    (top >= 3 && lua_type(L, 2) == LUA_TSTRING &&
+                     (strcmp(lua_tostring(L, 2), "*") == 0 || adapt_graph_find_node(adapt_coord_graph(c->coord), lua_tostring(L, 2)) >= 0));
+  if (names_node) {
+    node = lua_isnil(L, 2) ? NULL : lua_tostring(L, 2);
     if (node && strcmp(node, "*") == 0) node = NULL;
     command = luaL_checkstring(L, 3);
     first = 4;

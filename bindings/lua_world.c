@@ -211,7 +211,7 @@ static int l_world_spawn(lua_State *L) {
   lua_getfield(L, 2, "heading");
   d.heading = (float)luaL_optnumber(L, -1, 0);
   cJSON *doc = NULL;
-  char source[300];
+  char source[300], key[64];
   if (lua_getfield(L, 2, "graph") == LUA_TTABLE) {
     /* a table authored in Lua: the same schema as a JSON file. Its identity
        names the character type, so spawns sharing the table share the graph. */
@@ -219,10 +219,12 @@ static int l_world_spawn(lua_State *L) {
     doc = adapt_lua_to_json(L, -1, msg, sizeof msg);
     if (!doc) return luaL_error(L, "spawn: graph: %s", msg);
     luaL_where(L, 1);
-    snprintf(source, sizeof source, "%sgraph table %p", lua_tostring(L, -1), lua_topointer(L, -2));
+    snprintf(source, sizeof source, "%sgraph table", lua_tostring(L, -1));
+    snprintf(key, sizeof key, "lua table %p", lua_topointer(L, -2));
     lua_pop(L, 1);
     d.graph_doc = doc;
     d.graph_source = source;
+    d.graph_key = key;
   } else if (!lua_isnil(L, -1)) {
     d.graph = luaL_checkstring(L, -1);
   }

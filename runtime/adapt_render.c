@@ -266,6 +266,15 @@ void adapt_renderer_point(adapt_renderer *r, adapt_vec3 p, float size, adapt_vec
   push_vertex(&r->points, &r->point_count, &r->point_cap, p, rgb);
 }
 
+adapt_vec3 adapt_contribution_colour(int slot) {
+  static const float colours[8][3] = {
+    {0.95f, 0.20f, 0.15f}, {0.15f, 0.40f, 0.95f}, {0.15f, 0.85f, 0.25f}, {1.00f, 0.85f, 0.10f},
+    {0.85f, 0.20f, 0.90f}, {0.10f, 0.90f, 0.90f}, {1.00f, 0.55f, 0.10f}, {1.00f, 1.00f, 1.00f},
+  };
+  const float *c = colours[(slot < 0 ? 0 : slot) % 8];
+  return adapt_v3(c[0], c[1], c[2]);
+}
+
 adapt_vec3 adapt_character_tint(int index) {
   static const float palette[10][3] = {
     {0.85f, 0.30f, 0.25f}, {0.25f, 0.45f, 0.80f}, {0.30f, 0.65f, 0.35f}, {0.90f, 0.65f, 0.20f},
@@ -362,6 +371,7 @@ static void draw_debug(adapt_renderer *r, const float vp[16]) {
 
 void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_camera *cam, int width, int height,
                          const adapt_render_options *opt) {
+  const adapt_world *w_ = w;
   adapt_gl *gl = &r->gl;
   adapt_render_options o = opt ? *opt : (adapt_render_options){0};
   float vp[16];
@@ -456,6 +466,27 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
       adapt_renderer_line(r, adapt_v3((float)i, 0.002f, -15), adapt_v3((float)i, 0.002f, 15), i == 0 ? adapt_v3(0.2f, 0.3f, 0.8f) : c);
       adapt_renderer_line(r, adapt_v3(-15, 0.002f, (float)i), adapt_v3(15, 0.002f, (float)i), i == 0 ? adapt_v3(0.8f, 0.25f, 0.2f) : c);
     }
+  }
+  if (o.contributions) { /* DESIGN's Figure 2: each joint in the mix of its choreographers' colours */
+    float *w = malloc(sizeof(float) * ADAPT_MAX_JOINTS * ADAPT_MAX_NODES);
+    for (int i = 0; i < n && w; i++) {
+      const adapt_character *c = adapt_world_character_const(w_, ids[i]);
+      const adapt_graph *g = adapt_coord_graph(c->coord);
+      const adapt_skeleton *s = c->model->skeleton;
+      int S = g->slot_count;
+      if (!adapt_coord_contributions(c->coord, w, ADAPT_MAX_JOINTS * ADAPT_MAX_NODES)) continue;
+      adapt_xform root = adapt_character_root(c);
+      adapt_vec3 col[ADAPT_MAX_JOINTS];
+      for (int j = 0; j < s->joint_count; j++) {
+        col[j] = adapt_v3(0, 0, 0);
+        for (int k = 0; k < S; k++) col[j] = adapt_v3_add(col[j], adapt_v3_scale(adapt_contribution_colour(k), w[j * S + k]));
+        adapt_renderer_point(r, adapt_xform_point(root, c->model_pose[j].t), 8.0f, col[j]);
+        if (s->parents[j] >= 0)
+          adapt_renderer_line(r, adapt_xform_point(root, c->model_pose[s->parents[j]].t), adapt_xform_point(root, c->model_pose[j].t), col[j]);
+      }
+    }
+    free(w);
+    gl->Disable(GL_DEPTH_TEST);
   }
   if (o.skeletons) {
     for (int i = 0; i < n; i++) {

@@ -30,6 +30,8 @@ typedef struct adapt_camera {
 typedef struct adapt_render_options {
   bool hide_grid;
   bool skeletons;             /* bone lines over the characters */
+  bool contributions;         /* joints coloured by the choreographers that posed them
+                                 (needs adapt_world_track_contributions) */
 } adapt_render_options;
 
 typedef struct adapt_renderer adapt_renderer;
@@ -55,6 +57,10 @@ adapt_camera adapt_camera_frame_world(const adapt_world *world);
 /* Projects a world point to pixel coordinates (origin top-left). False when
 ** it is behind the camera. */
 bool adapt_camera_project(const adapt_camera *camera, int width, int height, adapt_vec3 p, float *px, float *py);
+
+/* The colour of the slot-th choreographer of a graph in the contribution
+** view (slots in declaration order; filters included). */
+adapt_vec3 adapt_contribution_colour(int slot);
 
 /* The tint the renderer gives the index-th character in spawn order. */
 adapt_vec3 adapt_character_tint(int index);

@@ -195,9 +195,9 @@ static void update_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3
 adapt_registry *adapt_world_registry(adapt_world *w) { return &w->registry; }
 
 adapt_graph *adapt_world_load_graph(adapt_world *w, const adapt_model *m, const char *graph, const cJSON *doc,
-                                    const char *source, adapt_error *err) {
+                                    const char *source, const char *doc_key, adapt_error *err) {
   char key[600], path[512];
-  if (doc) snprintf(key, sizeof key, "doc:%s", source ? source : "?");
+  if (doc) snprintf(key, sizeof key, "doc:%s", doc_key ? doc_key : source ? source : "?");
   else if (graph) {
     if (!adapt_world_resolve_asset(w, graph, path, sizeof path, err)) return NULL;
     snprintf(key, sizeof key, "file:%s", path);
@@ -258,11 +258,11 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
     memset(s, 0, sizeof *s);
   }
   adapt_graph *graph;
-  if (d->graph_doc || d->graph) graph = adapt_world_load_graph(w, m, d->graph, d->graph_doc, d->graph_source, err);
+  if (d->graph_doc || d->graph) graph = adapt_world_load_graph(w, m, d->graph, d->graph_doc, d->graph_source, d->graph_key, err);
   else {
     char gpath[512];
     bool own = model_graph_file(w, d->model ? d->model : "humanoid", gpath, sizeof gpath);
-    graph = adapt_world_load_graph(w, m, own ? gpath : NULL, NULL, NULL, err);
+    graph = adapt_world_load_graph(w, m, own ? gpath : NULL, NULL, NULL, NULL, err);
   }
   if (!graph) return 0;
   adapt_coord *coord = adapt_coord_make(graph, err);

@@ -46,6 +46,7 @@ typedef struct adapt_character_desc {
   const char *graph;
   const cJSON *graph_doc;
   const char *graph_source;
+  const char *graph_key;    /* identity of graph_doc for sharing; NULL: graph_source */
 } adapt_character_desc;
 
 typedef struct adapt_character {
@@ -104,7 +105,7 @@ adapt_registry *adapt_world_registry(adapt_world *world);
 adapt_graph *adapt_world_graph_of(adapt_world *world, adapt_character_id id);
 /* Loads (once per source and model) a graph. */
 adapt_graph *adapt_world_load_graph(adapt_world *world, const adapt_model *model, const char *graph,
-                                    const cJSON *doc, const char *source, adapt_error *err);
+                                    const cJSON *doc, const char *source, const char *key, adapt_error *err);
 /* Turns the contribution debug view on or off for every character. */
 void adapt_world_track_contributions(adapt_world *world, bool on);
 bool adapt_world_tracking_contributions(const adapt_world *world);

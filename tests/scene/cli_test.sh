@@ -63,6 +63,7 @@ usage)
   ;;
 bench)
   "$adapt" bench --list | grep -q "^sample" || fail "bench --list"
+  "$adapt" bench --list | grep -q "^blend" || fail "bench --list lacks blend"
   "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
   "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"
   ;;
@@ -76,6 +77,21 @@ window)
   xvfb-run -a -s "-screen 0 1280x1024x24" "$adapt" run "$root/scripts/demo.lua" --frames 30 --out "$tmp" --size 320x240 > "$tmp/out" 2> "$tmp/err" || fail "exit $?: $(cat "$tmp/err")"
   grep -q "adapt: window" "$tmp/err" || fail "did not open a window: $(cat "$tmp/err")"
   grep -q "adapt: wrote $tmp/demo_000030.png" "$tmp/out" || fail "window run wrote no frame: $(cat "$tmp/out")"
+  ;;
+graph)
+  "$adapt" graph "$root/assets/humanoid.graph.json" | grep -q "^ok: graph 'humanoid'" || fail "valid graph not ok"
+  [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | head -n 1)" = "sitting" ] || fail "--order"
+  [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | wc -l)" -eq 11 ] || fail "--order line count"
+  "$adapt" graph "$root/assets/humanoid.graph.json" --derive | grep -q "^reach  *9  *6  *1.500" || fail "--derive: $("$adapt" graph "$root/assets/humanoid.graph.json" --derive)"
+  "$adapt" graph "$root/assets/humanoid.graph.json" --dot | grep -q '"gesture_blend" -> "gaze"' || fail "--dot"
+  printf '{"output":"a","nodes":[{"name":"a","choreographer":"passthrough","input":"b"}]}' > "$tmp/bad.json"
+  "$adapt" graph "$tmp/bad.json" 2> "$tmp/err"; status=$?
+  [ $status -eq 1 ] || fail "invalid graph: exit $status, expected 1"
+  grep -q "bad.json: node 'a': input 'b' is not a node" "$tmp/err" || fail "error text: $(cat "$tmp/err")"
+  printf '{"output": \n "a", oops}' > "$tmp/syntax.json"
+  "$adapt" graph "$tmp/syntax.json" 2> "$tmp/err"; [ $? -eq 1 ] || fail "syntax error exit"
+  grep -q "syntax.json:2: not valid JSON" "$tmp/err" || fail "syntax error text: $(cat "$tmp/err")"
+  "$adapt" graph "$tmp/missing.json" 2> /dev/null; [ $? -eq 2 ] || fail "missing file should exit 2"
   ;;
 *)
   fail "unknown check $check"

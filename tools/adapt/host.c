@@ -97,6 +97,7 @@ static void draw(host *h, adapt_lua_world *w) {
   adapt_camera cam = current_camera(h, w);
   adapt_render_options o = {0};
   o.skeletons = w->skeletons != h->skeletons_key;
+  o.contributions = adapt_world_tracking_contributions(w->world);
   adapt_renderer_draw(h->renderer, w->world, &cam, h->width, h->height, &o);
 }
 
@@ -139,6 +140,7 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
       case ADAPT_KEY_PERIOD: if (h->paused) h->single_step = true; break;
       case ADAPT_KEY_S: h->skeletons_key = !h->skeletons_key; break;
       case ADAPT_KEY_F: h->manual_camera = false; break;
+      case ADAPT_KEY_C: adapt_world_track_contributions(w->world, !adapt_world_tracking_contributions(w->world)); break;
       default: break;
     }
   }

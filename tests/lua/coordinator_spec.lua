@@ -1,0 +1,176 @@
+-- Specs for the coordinator as Lua sees it: the Figure 3 graph of the
+-- humanoid, messages, weights, flags and events, graphs authored as Lua
+-- tables, filters written in Lua, derivation and rearrangement.
+local adapt = require "adapt"
+
+local function near(a, b, tol) return math.abs(a - b) <= (tol or 1e-6) end
+
+describe("the humanoid's default graph", function()
+  local world, ada
+  before_each(function()
+    world = adapt.world{}
+    ada = world:spawn{ name = "ada" }
+  end)
+
+  it("is the paper's Figure 3, evaluated in order", function()
+    local g = ada:graph()
+    assert.are.equal("humanoid", g.name)
+    assert.are.same({ "sitting", "locomotion", "gesture", "body", "gesture_blend", "gaze", "gaze_blend",
+                      "reach", "reach_blend", "reaction", "reaction_blend" }, g.order)
+    assert.are.equal("transformer", g.nodes.gaze.kind)
+    assert.are.equal("generator", g.nodes.gesture.kind)
+    assert.are.equal(16, g.nodes.gesture.joints) -- upper body only
+  end)
+
+  it("bypasses choreographers whose weight is zero", function()
+    world:step()
+    assert.are.same({ 1, 5 }, { ada:stats() })
+    ada:set_weight_now("gaze", 1)
+    world:step()
+    assert.are.same({ 2, 4 }, { ada:stats() })
+    assert.are.same({ 2, 4 }, { world:stats() })
+  end)
+
+  it("fades weights at the default rate of 2 per second", function()
+    ada:set_weight("gesture", 1)
+    world:run{ seconds = 0.25 }
+    local current, target = ada:weight("gesture")
+    assert.is_true(near(current, 0.5, 1e-3))
+    assert.are.equal(1, target)
+    world:run{ seconds = 0.25 }
+    assert.is_true(near((ada:weight("gesture")), 1))
+  end)
+
+  it("relays messages by node, or to every node that accepts them", function()
+    assert.are.equal(1, ada:send("gesture", "play", "idle_look"))
+    assert.are.equal(3, ada:send("play", "idle"))
+    assert.are.equal(3, ada:send("*", "play", "idle"))
+    assert.has_error(function() ada:send("gesture", "play", "tango") end)
+    local ok, err = pcall(ada.send, ada, "gaze", "play", "idle")
+    assert.is_false(ok)
+    assert.matches("does not accept 'play'", err)
+    ok, err = pcall(ada.send, ada, "juggle")
+    assert.matches("accepts 'juggle'", err)
+  end)
+
+  it("delivers events to handlers after the step that raised them", function()
+    local seen = {}
+    ada:on("done_animation", function(c, event, node) seen[#seen + 1] = { c.name, event, node, world:frame() } end)
+    ada:send("gesture", "play", "walk", false)
+    ada:set_weight_now("gesture", 1) -- a bypassed choreographer is not updated, so it would never finish
+    world:run{ seconds = 1.1 }
+    assert.are.equal(1, #seen)
+    assert.are.same({ "ada", "done_animation", "gesture" }, { seen[1][1], seen[1][2], seen[1][3] })
+    assert.is_true(seen[1][4] >= 60 and seen[1][4] <= 62)
+  end)
+
+  it("queues events for characters without handlers", function()
+    ada:send("locomotion", "play", "walk", false)
+    world:run{ seconds = 1.1 }
+    local events = ada:events()
+    assert.are.equal(1, #events)
+    assert.are.same({ name = "done_animation", node = "locomotion" }, events[1])
+    assert.are.same({}, ada:events())
+  end)
+
+  it("reports contributions per joint when asked", function()
+    assert.has_error(function() ada:contributions() end)
+    world:show{ contributions = true }
+    ada:set_weight_now("gesture", 0.25)
+    world:step()
+    local c = ada:contributions()
+    assert.is_true(near(c.head.locomotion, 0.75, 1e-5))
+    assert.is_true(near(c.head.gesture, 0.25, 1e-5))
+    assert.are.same({ locomotion = 1 }, c.shin_l)
+  end)
+
+  it("can be rearranged while characters use it", function()
+    ada:swap_nodes("gaze", "reach")
+    local order = ada:graph().order
+    assert.are.equal("reach", order[6])
+    world:step()
+    assert.has_error(function() ada:swap_nodes("gaze", "body") end)
+    ada:swap_nodes("reach", "gaze")
+    assert.are.equal("gaze", ada:graph().order[6])
+  end)
+end)
+
+describe("graphs authored in Lua", function()
+  local world
+  before_each(function() world = adapt.world{} end)
+
+  local upper_body_graph = {
+    name = "waver", output = "mix", weights = { wave = 1 },
+    nodes = {
+      { name = "locomotion", choreographer = "clip_player", params = { clip = "walk" } },
+      { name = "upper", choreographer = "clip_player", params = { clip = "idle_look" }, shadow = { below = "spine1" } },
+      { name = "mix", blend = { { from = "locomotion" }, { from = "upper", weight = "wave" } } },
+    },
+  }
+
+  it("are shared by every character spawned with the same table", function()
+    local a = world:spawn{ name = "a", graph = upper_body_graph }
+    local b = world:spawn{ name = "b", graph = upper_body_graph, at = { 2, 0, 0 } }
+    assert.are.equal(a:graph().source, b:graph().source)
+    a:swap_nodes("locomotion", "upper")
+    assert.are.same(a:graph().order, b:graph().order)
+  end)
+
+  it("report mistakes with the node and the place", function()
+    local ok, err = pcall(world.spawn, world, { name = "x", graph = {
+      output = "mix", nodes = { { name = "mix", blend = { "a", "ghost" } }, { name = "a", choreographer = "clip_player" } } } })
+    assert.is_false(ok)
+    assert.matches("node 'mix': blend input 2 comes from 'ghost'", err)
+    ok, err = world:check_graph({ output = "a", nodes = { { name = "a", choreographer = "clip_player", params = { fn = print } } } })
+    assert.is_nil(ok)
+    assert.matches("nodes%[1%]%.params%.fn", err)
+    assert.is_true(world:check_graph("humanoid.graph.json"))
+    ok, err = world:check_graph("no_such_graph.json")
+    assert.is_nil(ok)
+    assert.matches("not found", err)
+  end)
+
+  it("take filters written in Lua", function()
+    world:register_filter("raise_head", function(pose, joints)
+      local head = pose[joints.head]
+      head[2] = head[2] + 0.25
+    end)
+    local g = { output = "up", nodes = {
+      { name = "locomotion", choreographer = "clip_player", params = { clip = "idle" } },
+      { name = "up", filter = "raise_head", input = "locomotion" } } }
+    local tall = world:spawn{ name = "tall", graph = g }
+    local plain = world:spawn{ name = "plain", at = { 0, 0, 0 } }
+    plain:play "idle"
+    world:step()
+    local _, ht = tall:joint_position("head")
+    local _, hp = plain:joint_position("head")
+    assert.is_true(near(ht - hp, 0.25, 0.02))
+  end)
+
+  it("keep running when a Lua filter fails, passing the pose through", function()
+    world:register_filter("broken", function() error("boom") end)
+    local c = world:spawn{ name = "c", graph = { output = "f", nodes = {
+      { name = "locomotion", choreographer = "clip_player" },
+      { name = "f", filter = "broken", input = "locomotion" } } } }
+    world:run{ frames = 3 }
+    local _, y = c:joint_position("head")
+    assert.is_true(y > 1.5)
+  end)
+
+  it("derive the chain of blends from specificity (the paper's Figure 5)", function()
+    local g = world:derive_graph({
+      { name = "reach", choreographer = "passthrough", shadow = { below = "clavicle_r" } },
+      { name = "gaze", choreographer = "passthrough", shadow = { below = "spine", exclude_below = { "clavicle_l", "clavicle_r" } } },
+      { name = "locomotion", choreographer = "clip_player" },
+      { name = "gesture", choreographer = "clip_player", shadow = { below = "spine1" } },
+    })
+    local names = {}
+    for _, n in ipairs(g.nodes) do names[#names + 1] = n.name end
+    assert.are.same({ "locomotion", "gesture", "blend_gesture", "gaze", "blend_gaze", "reach", "blend_reach" }, names)
+    assert.are.equal("blend_reach", g.output)
+    local c = world:spawn{ name = "derived", graph = g }
+    c:send("locomotion", "play", "walk")
+    world:run{ seconds = 0.5 }
+    assert.is_true(select(3, c:position()) > 0.5)
+  end)
+end)
