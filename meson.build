@@ -14,6 +14,7 @@ lua_dep = dependency('lua5.4')
 cjson_dep = dependency('libcjson')
 stb_dep = dependency('stb')
 tinygltf_dep = dependency('tinygltf')
+tinyobj_dep = dependency('tinyobjloader')
 glfw_dep = dependency('glfw3')
 osmesa_dep = dependency('osmesa')
 # librecast-dev ships no pkg-config file
