@@ -352,12 +352,13 @@ bool vt_find_path(void *self, adapt_vec3 from, adapt_vec3 to, adapt_vec3 *pts, i
     adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "navigation: no path from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f)", (double)a[0], (double)a[1], (double)a[2], (double)b[0], (double)b[1], (double)b[2]);
     return false;
   }
-  std::vector<float> straight((size_t)cap * 3 + 3);
+  /* one spare slot: Detour reports "too small" when the path exactly fills the buffer */
+  std::vector<float> straight((size_t)cap * 3 + 6);
   int n = 0;
-  dtStatus st = d.query->findStraightPath(an, bn, path.data(), (int)path.size(), straight.data(), nullptr, nullptr, &n, cap);
+  dtStatus st = d.query->findStraightPath(an, bn, path.data(), (int)path.size(), straight.data(), nullptr, nullptr, &n, cap + 1);
   for (int i = 0; i < n && i < cap; i++) pts[i] = get3(&straight[(size_t)i * 3]);
-  *count = n;
-  if (st & DT_BUFFER_TOO_SMALL) {
+  *count = n < cap ? n : cap;
+  if (n > cap || (st & DT_BUFFER_TOO_SMALL)) {
     adapt_error_set(err, ADAPT_ERR_BUFFER, "navigation: the path has more than %d corners", cap);
     return false;
   }
