@@ -29,6 +29,7 @@ typedef struct adapt_lua_world {
   adapt_camera camera;
   bool skeletons;            /* world:show{skeletons=true} */
   bool contributions;        /* world:show{contributions=true}: joint colours by choreographer */
+  bool navigation;           /* world:show{navigation=true}: navmesh, agents, velocities */
   lua_State *running;        /* the thread stepping the world (for Lua filters) */
 } adapt_lua_world;
 

@@ -94,8 +94,10 @@ static int l_position(lua_State *L) {
 }
 
 static int l_set_position(lua_State *L) {
-  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  adapt_lua_world *w;
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, &w, NULL);
   c->position = adapt_lua_checkvec3(L, 2, "set_position: position");
+  if (c->agent >= 0 && adapt_world_nav(w->world)) adapt_nav_teleport(adapt_world_nav(w->world), c->agent, c->position);
   return 0;
 }
 

@@ -399,6 +399,8 @@ static int l_world_show(lua_State *L) {
   luaL_checktype(L, 2, LUA_TTABLE);
   lua_getfield(L, 2, "skeletons");
   if (!lua_isnil(L, -1)) w->skeletons = lua_toboolean(L, -1);
+  lua_getfield(L, 2, "navigation");
+  if (!lua_isnil(L, -1)) w->navigation = lua_toboolean(L, -1);
   lua_getfield(L, 2, "contributions");
   if (!lua_isnil(L, -1)) {
     w->contributions = lua_toboolean(L, -1);
@@ -516,6 +518,7 @@ int luaopen_adapt_core(lua_State *L) {
   }
   lua_pop(L, 1);
   adapt_lua_open_character(L);
+  adapt_lua_open_nav(L);
   if (lua_getfield(L, LUA_REGISTRYINDEX, WORLDS_KEY) != LUA_TTABLE) {
     lua_pop(L, 1);
     lua_newtable(L);

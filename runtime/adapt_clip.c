@@ -103,6 +103,10 @@ adapt_clip *adapt_clip_make(const adapt_clip_desc *d, adapt_error *err) {
         adapt_track_eval(&tracks[i], clip->duration, v); clip->root_end = adapt_v3(v[0], v[1], v[2]);
         break;
       }
+    adapt_vec3 travel = adapt_v3_sub(clip->root_end, clip->root_start);
+    travel.y = 0;
+    clip->has_root_motion = adapt_v3_length(travel) > 0.01f && clip->duration > 0;
+    if (clip->has_root_motion) clip->root_velocity = adapt_v3_scale(travel, 1.0f / clip->duration);
   }
   return clip;
 }
@@ -195,9 +199,15 @@ bool adapt_sample_run(const adapt_sample_job *job) {
     if (tr->channel == ADAPT_CHANNEL_TRANSLATION) adapt_track_eval(tr, t, &x->t.x);
     else adapt_track_eval(tr, t, &x->r.x);
   }
-  if (job->extract_root_motion && clip->root_joint >= 0) {
-    job->out[clip->root_joint].t.x = clip->root_start.x;
-    job->out[clip->root_joint].t.z = clip->root_start.z;
+  if (job->extract_root_motion && clip->has_root_motion) {
+    adapt_xform *r = &job->out[clip->root_joint];
+    if (job->loop) { /* remove the average travel, keep the sway */
+      r->t.x -= clip->root_velocity.x * t;
+      r->t.z -= clip->root_velocity.z * t;
+    } else {
+      r->t.x = clip->root_start.x;
+      r->t.z = clip->root_start.z;
+    }
   }
   return true;
 }
@@ -213,13 +223,10 @@ static adapt_vec3 root_at(const adapt_clip *clip, float t) {
 }
 
 adapt_vec3 adapt_clip_root_delta(const adapt_clip *clip, float t0, float t1, bool loop) {
-  if (clip->root_joint < 0 || !(clip->duration > 0) || t1 <= t0) return adapt_v3(0, 0, 0);
+  if (!clip->has_root_motion || t1 <= t0) return adapt_v3(0, 0, 0);
   adapt_vec3 d;
   if (loop) {
-    float c0 = floorf(t0 / clip->duration), c1 = floorf(t1 / clip->duration);
-    adapt_vec3 a = root_at(clip, t0 - c0 * clip->duration), b = root_at(clip, t1 - c1 * clip->duration);
-    adapt_vec3 cycle = adapt_v3_sub(clip->root_end, clip->root_start);
-    d = adapt_v3_add(adapt_v3_sub(b, a), adapt_v3_scale(cycle, c1 - c0));
+    d = adapt_v3_scale(clip->root_velocity, t1 - t0);
   } else {
     d = adapt_v3_sub(root_at(clip, adapt_clip_local_time(clip, t1, false)), root_at(clip, adapt_clip_local_time(clip, t0, false)));
   }

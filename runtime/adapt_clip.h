@@ -10,10 +10,13 @@
 ** out-tangent; rotations are normalized after interpolation).
 **
 ** Root motion: the clip's root joint (the first root of the skeleton) may carry
-** horizontal travel (x, z in the root's parent space). adapt_clip_root_delta
-** gives the travel between two times; sampling with extract_root_motion keeps
-** the root joint's x, z at their value at time 0 so the travel can be applied
-** to the character instead.
+** horizontal travel (x, z in the root's parent space). A clip has root motion
+** when that travel from start to end exceeds 1 cm; an in-place clip's sway
+** stays in the pose and never moves the character. For a looping clip the
+** travel is its average velocity (so the character moves smoothly and the
+** sway of the hips stays in the pose); for a clip played once it is the
+** sampled track itself. adapt_clip_root_delta gives the travel between two
+** times; sampling with extract_root_motion removes it from the root joint.
 */
 #ifndef ADAPT_CLIP_H
 #define ADAPT_CLIP_H
@@ -59,6 +62,8 @@ typedef struct adapt_clip {
   const adapt_track *tracks;
   int root_joint;          /* joint whose translation is root motion, -1 if none */
   adapt_vec3 root_start, root_end; /* root translation at t = 0 and t = duration */
+  bool has_root_motion;    /* horizontal travel over the clip above 1 cm */
+  adapt_vec3 root_velocity;/* average horizontal travel per second (y = 0) */
 } adapt_clip;
 
 adapt_clip *adapt_clip_make(const adapt_clip_desc *desc, adapt_error *err);

@@ -369,6 +369,8 @@ static void draw_debug(adapt_renderer *r, const float vp[16]) {
   r->line_count = r->point_count = 0;
 }
 
+static void nav_line(void *ud, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb) { adapt_renderer_line(ud, a, b, rgb); }
+
 void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_camera *cam, int width, int height,
                          const adapt_render_options *opt) {
   const adapt_world *w_ = w;
@@ -467,6 +469,7 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
       adapt_renderer_line(r, adapt_v3(-15, 0.002f, (float)i), adapt_v3(15, 0.002f, (float)i), i == 0 ? adapt_v3(0.8f, 0.25f, 0.2f) : c);
     }
   }
+  if (o.navigation && adapt_world_nav_const(w_)) adapt_nav_debug_draw(adapt_world_nav_const(w_), nav_line, r);
   if (o.contributions) { /* DESIGN's Figure 2: each joint in the mix of its choreographers' colours */
     float *w = malloc(sizeof(float) * ADAPT_MAX_JOINTS * ADAPT_MAX_NODES);
     for (int i = 0; i < n && w; i++) {

@@ -30,6 +30,7 @@ typedef struct adapt_camera {
 typedef struct adapt_render_options {
   bool hide_grid;
   bool skeletons;             /* bone lines over the characters */
+  bool navigation;            /* navmesh edges, agent circles, velocities and goals */
   bool contributions;         /* joints coloured by the choreographers that posed them
                                  (needs adapt_world_track_contributions) */
 } adapt_render_options;

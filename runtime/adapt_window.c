@@ -66,6 +66,7 @@ static void on_key(GLFWwindow *h, int key, int scancode, int action, int mods) {
     case GLFW_KEY_S: push_key(w, ADAPT_KEY_S); break;
     case GLFW_KEY_C: push_key(w, ADAPT_KEY_C); break;
     case GLFW_KEY_F: push_key(w, ADAPT_KEY_F); break;
+    case GLFW_KEY_N: push_key(w, ADAPT_KEY_N); break;
     case GLFW_KEY_TAB: push_key(w, ADAPT_KEY_TAB); break;
     default: break;
   }

@@ -3,6 +3,8 @@
 */
 #include "adapt_world.h"
 
+#include "adapt_obj.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,6 +42,7 @@ struct adapt_world {
   int graph_count;
   bool track_contributions;
   adapt_coord_stats stats;
+  adapt_nav *nav;
   double time;
   int64_t frame;
   uint64_t rng[4];
@@ -87,6 +90,7 @@ void adapt_world_destroy(adapt_world *w) {
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) { adapt_coord_destroy(w->slots[i].c.coord); free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
   free(w->slots);
+  adapt_nav_destroy(w->nav);
   for (int i = 0; i < w->graph_count; i++) adapt_graph_destroy(w->graphs[i].graph);
   adapt_coord_scratch_destroy(w->scratch);
   for (int i = 0; i < w->model_count; i++) adapt_model_destroy(w->models[i].model);
@@ -286,6 +290,9 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
   c->heading = d->heading;
   c->coord = coord;
   c->root_motion = true;
+  c->agent = -1;
+  c->facing = ADAPT_FACE_MOVEMENT;
+  c->turn_rate = 120.0f * ADAPT_PI / 180.0f;
   s->generation = (uint16_t)(gen + 1 == 0 ? 1 : gen + 1);
   s->alive = true;
   s->order = w->spawn_counter++;
@@ -297,6 +304,7 @@ bool adapt_world_despawn(adapt_world *w, adapt_character_id id) {
   slot *s = slot_of(w, id);
   if (!s) return false;
   adapt_coord_destroy(s->c.coord);
+  if (s->c.agent >= 0 && w->nav) adapt_nav_remove_agent(w->nav, s->c.agent);
   free(s->c.local); free(s->c.model_pose);
   s->c.local = s->c.model_pose = NULL;
   s->c.coord = NULL;
@@ -373,9 +381,52 @@ static void update_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3
   adapt_l2m_run(&l2m);
 }
 
+static float wrap_angle(float a) {
+  while (a > ADAPT_PI) a -= 2 * ADAPT_PI;
+  while (a < -ADAPT_PI) a += 2 * ADAPT_PI;
+  return a;
+}
+
+/* The orientation rule: turn toward the wanted heading at a bounded rate. */
+static void orient(adapt_world *w, adapt_character *c, float dt) {
+  float want = c->heading;
+  bool has = true;
+  switch (c->facing) {
+    case ADAPT_FACE_MOVEMENT: {
+      float sp = sqrtf(c->velocity.x * c->velocity.x + c->velocity.z * c->velocity.z);
+      if (sp > 0.1f) want = atan2f(c->velocity.x, c->velocity.z);
+      else has = false;
+      break;
+    }
+    case ADAPT_FACE_POINT: want = atan2f(c->face_point.x - c->position.x, c->face_point.z - c->position.z); break;
+    case ADAPT_FACE_CHARACTER: {
+      const adapt_character *t = adapt_world_character_const(w, c->face_character);
+      if (t) want = atan2f(t->position.x - c->position.x, t->position.z - c->position.z);
+      else has = false;
+      break;
+    }
+    case ADAPT_FACE_FIXED: want = c->face_heading; break;
+  }
+  if (!has) return;
+  float d = wrap_angle(want - c->heading), step = c->turn_rate * dt;
+  c->heading = wrap_angle(fabsf(d) <= step ? want : c->heading + (d > 0 ? step : -step));
+}
+
 static void step_character(adapt_world *w, adapt_character *c, float dt) {
   adapt_vec3 before = c->position, d;
+  bool driven = c->agent >= 0 && w->nav;
+  if (driven) { /* the agent moved the root already */
+    c->position = adapt_nav_position(w->nav, c->agent);
+    c->velocity = adapt_nav_velocity(w->nav, c->agent);
+  }
+  orient(w, c, dt);
   update_pose(w, c, dt, &d);
+  if (driven) {
+    adapt_coord_stats st = adapt_coord_last_stats(c->coord);
+    w->stats.updated += st.updated;
+    w->stats.skipped += st.skipped;
+    return;
+  }
   if (c->root_motion && (d.x != 0 || d.z != 0)) {
     /* the travel is in the skeleton's root space: apply the root matrix's
        rotation, then the character's heading */
@@ -392,6 +443,7 @@ static void step_character(adapt_world *w, adapt_character *c, float dt) {
 
 void adapt_world_step(adapt_world *w) {
   w->stats.updated = w->stats.skipped = 0;
+  if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) step_character(w, &w->slots[i].c, (float)w->dt);
   w->frame++;
@@ -413,3 +465,143 @@ uint64_t adapt_world_random_u64(adapt_world *w) {
 }
 
 double adapt_world_random(adapt_world *w) { return (double)(adapt_world_random_u64(w) >> 11) * 0x1.0p-53; }
+
+/* ---- navigation ---------------------------------------------------------- */
+
+adapt_nav *adapt_world_nav(adapt_world *w) { return w->nav; }
+const adapt_nav *adapt_world_nav_const(const adapt_world *w) { return w->nav; }
+
+/* Every environment triangle in world space. */
+static bool environment_triangles(const adapt_world *w, float **verts, int *nv, int **tris, int *nt, adapt_error *err) {
+  int vc = 0, tc = 0;
+  for (int i = 0; i < w->environment_count; i++) {
+    const adapt_model *m = w->environment[i].model;
+    for (int k = 0; k < m->mesh_count; k++)
+      if (m->meshes[k].skin < 0) { vc += m->meshes[k].vertex_count; tc += m->meshes[k].index_count / 3; }
+  }
+  if (tc == 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: the world has no environment triangles (load a scene first, or give an OBJ file)"); return false; }
+  *verts = malloc(sizeof(float) * 3 * (size_t)vc);
+  *tris = malloc(sizeof(int) * 3 * (size_t)tc);
+  if (!*verts || !*tris) { free(*verts); free(*tris); adapt_error_set(err, ADAPT_ERR_NOMEM, "navmesh: out of memory"); return false; }
+  int v = 0, t = 0;
+  for (int i = 0; i < w->environment_count; i++) {
+    const adapt_model *m = w->environment[i].model;
+    adapt_xform x = w->environment[i].transform;
+    for (int k = 0; k < m->mesh_count; k++) {
+      const adapt_mesh *mesh = &m->meshes[k];
+      if (mesh->skin >= 0) continue;
+      int base = v;
+      for (int q = 0; q < mesh->vertex_count; q++, v++) {
+        adapt_vec3 p = adapt_xform_point(x, adapt_v3(mesh->vertices[q].pos[0], mesh->vertices[q].pos[1], mesh->vertices[q].pos[2]));
+        (*verts)[v * 3] = p.x; (*verts)[v * 3 + 1] = p.y; (*verts)[v * 3 + 2] = p.z;
+      }
+      for (int q = 0; q + 2 < mesh->index_count; q += 3, t++) {
+        (*tris)[t * 3] = base + (int)mesh->indices[q];
+        (*tris)[t * 3 + 1] = base + (int)mesh->indices[q + 1];
+        (*tris)[t * 3 + 2] = base + (int)mesh->indices[q + 2];
+      }
+    }
+  }
+  *nv = v;
+  *nt = t;
+  return true;
+}
+
+/* Replaces the navigation backend; characters keep their place, losing goals. */
+static void install_nav(adapt_world *w, adapt_nav *nav) {
+  for (int i = 0; i < w->slot_count; i++)
+    if (w->slots[i].alive) w->slots[i].c.agent = -1;
+  adapt_nav_destroy(w->nav);
+  w->nav = nav;
+}
+
+bool adapt_world_build_navmesh(adapt_world *w, const adapt_nav_build_desc *params, const char *obj_path,
+                               adapt_nav_build_report *report, adapt_error *err) {
+  adapt_nav_build_desc d = params ? *params : (adapt_nav_build_desc){0};
+  adapt_triangles obj = {0};
+  float *verts = NULL;
+  int *tris = NULL;
+  int nv = 0, nt = 0;
+  if (obj_path) {
+    char path[512];
+    if (!adapt_world_resolve_asset(w, obj_path, path, sizeof path, NULL)) snprintf(path, sizeof path, "%s", obj_path);
+    if (!adapt_obj_load(path, &obj, err)) return false;
+    d.vertices = obj.vertices; d.vertex_count = obj.vertex_count; d.triangles = obj.indices; d.triangle_count = obj.triangle_count;
+  } else {
+    if (!environment_triangles(w, &verts, &nv, &tris, &nt, err)) return false;
+    d.vertices = verts; d.vertex_count = nv; d.triangles = tris; d.triangle_count = nt;
+  }
+  adapt_nav *nav = adapt_nav_make_detour(&d, report, err);
+  adapt_triangles_free(&obj);
+  free(verts);
+  free(tris);
+  if (!nav) return false;
+  install_nav(w, nav);
+  return true;
+}
+
+bool adapt_world_use_local_navigation(adapt_world *w, const adapt_nav_local_desc *desc, adapt_error *err) {
+  adapt_nav *nav = adapt_nav_make_local(desc, err);
+  if (!nav) return false;
+  install_nav(w, nav);
+  return true;
+}
+
+static bool ensure_agent(adapt_world *w, adapt_character *c, adapt_error *err) {
+  if (!w->nav) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the world has no navigation (build_navmesh or use_local_navigation first)"); return false; }
+  if (c->agent >= 0) return true;
+  adapt_nav_agent_desc d = {0};
+  d.position = c->position;
+  c->agent = adapt_nav_add_agent(w->nav, &d, err);
+  if (c->agent < 0) {
+    char msg[ADAPT_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err ? err->message : "");
+    adapt_error_set(err, ADAPT_ERR_INVALID, "'%s': %s", c->name, msg);
+    return false;
+  }
+  return true;
+}
+
+bool adapt_character_go_to(adapt_world *w, adapt_character_id id, adapt_vec3 goal, bool snap, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "go_to: the character no longer exists"); return false; }
+  if (!ensure_agent(w, c, err)) return false;
+  return adapt_nav_set_goal(w->nav, c->agent, goal, snap, err);
+}
+
+bool adapt_character_follow(adapt_world *w, adapt_character_id id, adapt_character_id target, float distance, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id), *t = adapt_world_character(w, target);
+  if (!c || !t || c == t) { adapt_error_set(err, ADAPT_ERR_INVALID, "follow: needs two different, existing characters"); return false; }
+  if (!ensure_agent(w, c, err) || !ensure_agent(w, t, err)) return false;
+  return adapt_nav_follow(w->nav, c->agent, t->agent, distance, err);
+}
+
+void adapt_character_stop_moving(adapt_world *w, adapt_character_id id) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (c && c->agent >= 0 && w->nav) adapt_nav_stop(w->nav, c->agent);
+}
+
+bool adapt_character_set_speed(adapt_world *w, adapt_character_id id, float speed, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_speed: the character no longer exists"); return false; }
+  if (!(speed > 0) || !isfinite(speed)) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_speed: speed must be a positive number (m/s)"); return false; }
+  if (!ensure_agent(w, c, err)) return false;
+  adapt_nav_set_speed(w->nav, c->agent, speed);
+  return true;
+}
+
+adapt_nav_status adapt_character_nav_status(const adapt_world *w, adapt_character_id id, const char **reason) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (reason) *reason = NULL;
+  if (!c || c->agent < 0 || !w->nav) return ADAPT_NAV_IDLE;
+  return adapt_nav_status_of(w->nav, c->agent, reason);
+}
+
+void adapt_character_face(adapt_world *w, adapt_character_id id, adapt_facing mode, adapt_vec3 point, adapt_character_id target, float heading) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return;
+  c->facing = mode;
+  c->face_point = point;
+  c->face_character = target;
+  c->face_heading = heading;
+}

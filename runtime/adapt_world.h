@@ -21,6 +21,7 @@
 
 #include "adapt_coord.h"
 #include "adapt_model.h"
+#include "adapt_nav.h"
 #include "adapt_pose.h"
 
 #define ADAPT_MAX_ASSET_PATHS 8
@@ -49,6 +50,15 @@ typedef struct adapt_character_desc {
   const char *graph_key;    /* identity of graph_doc for sharing; NULL: graph_source */
 } adapt_character_desc;
 
+/* How a character's heading is chosen each step (DESIGN section 6), turning
+** at most turn_rate radians per second. */
+typedef enum adapt_facing {
+  ADAPT_FACE_MOVEMENT = 0,  /* the direction of its velocity (default) */
+  ADAPT_FACE_POINT,         /* a fixed point */
+  ADAPT_FACE_CHARACTER,     /* another character */
+  ADAPT_FACE_FIXED          /* a fixed heading */
+} adapt_facing;
+
 typedef struct adapt_character {
   char name[ADAPT_NAME_MAX];
   const adapt_model *model;
@@ -56,7 +66,12 @@ typedef struct adapt_character {
   float heading;            /* radians */
   adapt_vec3 velocity;      /* root velocity over the last step, world, m/s */
   adapt_coord *coord;       /* its graph instance */
-  bool root_motion;         /* apply the graph's root travel (default true) */
+  bool root_motion;         /* apply the graph's root travel (default true; not while navigating) */
+  int agent;                /* navigation agent, -1 none */
+  adapt_facing facing;
+  adapt_vec3 face_point;
+  adapt_character_id face_character;
+  float face_heading, turn_rate; /* radians, radians per second (default 120 degrees) */
   /* poses of the current frame */
   adapt_xform *local;       /* joint_count */
   adapt_xform *model_pose;  /* joint_count, model space */
@@ -109,6 +124,29 @@ adapt_graph *adapt_world_load_graph(adapt_world *world, const adapt_model *model
 /* Turns the contribution debug view on or off for every character. */
 void adapt_world_track_contributions(adapt_world *world, bool on);
 bool adapt_world_tracking_contributions(const adapt_world *world);
+/*
+** Navigation. A world has at most one navigation backend: a Recast/Detour
+** mesh built from its environment (or from an OBJ file), or the mesh-free
+** local steering. Building again replaces it (characters' agents are
+** re-created where they stand). Characters get an agent on their first
+** go_to/follow; while an agent drives a character, its root follows the
+** agent and the graph's own root travel is ignored.
+*/
+bool adapt_world_build_navmesh(adapt_world *world, const adapt_nav_build_desc *params, const char *obj_path,
+                               adapt_nav_build_report *report, adapt_error *err);
+bool adapt_world_use_local_navigation(adapt_world *world, const adapt_nav_local_desc *desc, adapt_error *err);
+adapt_nav *adapt_world_nav(adapt_world *world);
+const adapt_nav *adapt_world_nav_const(const adapt_world *world);
+
+bool adapt_character_go_to(adapt_world *world, adapt_character_id id, adapt_vec3 goal, bool snap, adapt_error *err);
+bool adapt_character_follow(adapt_world *world, adapt_character_id id, adapt_character_id target, float distance, adapt_error *err);
+void adapt_character_stop_moving(adapt_world *world, adapt_character_id id);
+bool adapt_character_set_speed(adapt_world *world, adapt_character_id id, float speed, adapt_error *err);
+adapt_nav_status adapt_character_nav_status(const adapt_world *world, adapt_character_id id, const char **reason);
+/* Orientation rule; point or target is used by the matching mode. */
+void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facing mode, adapt_vec3 point,
+                          adapt_character_id target, float heading);
+
 /* Totals of the last step over all characters. */
 adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 /* World position of a joint in the current frame. */

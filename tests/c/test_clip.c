@@ -98,7 +98,7 @@ static void root_motion(void **state) {
   assert_vec3_near(c->root_end, 2, 4, 5, 0);
   /* horizontal travel only */
   assert_vec3_near(adapt_clip_root_delta(c, 0, 1, false), 2, 0, 1, 1e-6);
-  /* across one wrap: (end - at 2.0) + (at 0.5 - start) */
+  /* looping: the average velocity, (2, 0, 5) per 3 s cycle, over 1.5 s */
   adapt_vec3 d = adapt_clip_root_delta(c, 2.0f, 3.5f, true);
   assert_vec3_near(d, (2 - 2) + 1, 0, (5 - 3) + 0.5, 1e-5);
   /* two whole cycles */

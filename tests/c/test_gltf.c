@@ -38,9 +38,13 @@ static void builtin_humanoid(void **state) {
     if (adapt_skeleton_find(m->skeleton, expected[i]) < 0) fail_msg("humanoid lacks joint %s", expected[i]);
   expect_clip(m, "idle", 4.0);
   expect_clip(m, "walk", 1.0);
-  /* walk has root motion: 1.4 m forward (+Z) per cycle */
+  /* walk has root motion: 1.4 m forward (+Z) per cycle; idle sways in place */
   const adapt_clip *walk = adapt_model_find_clip(m, "walk");
   assert_int_equal(walk->root_joint, 0);
+  assert_true(walk->has_root_motion);
+  assert_vec3_near(walk->root_velocity, 0, 0, 1.4, 1e-4);
+  assert_false(adapt_model_find_clip(m, "idle")->has_root_motion);
+  assert_vec3_near(adapt_clip_root_delta(adapt_model_find_clip(m, "idle"), 0, 1, true), 0, 0, 0, 0);
   adapt_vec3 d = adapt_clip_root_delta(walk, 0, 1, true);
   assert_vec3_near(d, 0, 0, 1.4, 1e-4);
   /* standing height: head top about 1.8 m, feet on the ground */

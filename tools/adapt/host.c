@@ -54,7 +54,7 @@ typedef struct host {
   long long frames;         /* steps seen */
   long long last_written;   /* frame of the last PNG, -1 none */
   char stem[128];           /* script name without folder and .lua */
-  bool paused, single_step, manual_camera, skeletons_key, failed;
+  bool paused, single_step, manual_camera, skeletons_key, navigation_key, failed;
   orbit cam;
   double wall_start, sim_start;
   uint8_t *pixels;
@@ -98,6 +98,7 @@ static void draw(host *h, adapt_lua_world *w) {
   adapt_render_options o = {0};
   o.skeletons = w->skeletons != h->skeletons_key;
   o.contributions = adapt_world_tracking_contributions(w->world);
+  o.navigation = w->navigation != h->navigation_key;
   adapt_renderer_draw(h->renderer, w->world, &cam, h->width, h->height, &o);
 }
 
@@ -139,6 +140,7 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
       case ADAPT_KEY_SPACE: h->paused = !h->paused; h->wall_start = now_seconds(); h->sim_start = adapt_world_time(w->world); break;
       case ADAPT_KEY_PERIOD: if (h->paused) h->single_step = true; break;
       case ADAPT_KEY_S: h->skeletons_key = !h->skeletons_key; break;
+      case ADAPT_KEY_N: h->navigation_key = !h->navigation_key; break;
       case ADAPT_KEY_F: h->manual_camera = false; break;
       case ADAPT_KEY_C: adapt_world_track_contributions(w->world, !adapt_world_tracking_contributions(w->world)); break;
       default: break;

@@ -34,8 +34,8 @@ static const char usage[] =
   "  --trace-pose         include every joint's 7 floats in the trace\n"
   "  --quiet              no progress or informational lines\n"
   "\n"
-  "Window keys: Space pause, . single step (paused), S skeletons, C joint colours by\n"
-  "choreographer, F re-frame, Esc quit.\n"
+  "Window keys: Space pause, . single step (paused), S skeletons, N navigation, C joint\n"
+  "colours by choreographer, F re-frame, Esc quit.\n"
   "Mouse: left-drag orbit, right-drag pan, wheel zoom.\n";
 
 static int bad(const char *msg, const char *arg) {

@@ -1,0 +1,134 @@
+-- Specs for navigation as scenes use it: a navmesh from the plaza, go_to,
+-- failures that come at once, moving targets, orientation, obstacles, and
+-- the mesh-free backend through the same calls.
+local adapt = require "adapt"
+
+local function flat_distance(a, b)
+  local ax, _, az = a:position()
+  local bx, _, bz
+  if type(b) == "table" then bx, bz = b[1], b[3] else bx, _, bz = b:position() end
+  return math.sqrt((ax - bx) ^ 2 + (az - bz) ^ 2)
+end
+
+local function run_until(world, seconds, done)
+  for _ = 1, math.floor(seconds * 60) do
+    world:step()
+    if done() then return true end
+  end
+  return false
+end
+
+describe("navigation on the plaza", function()
+  local world
+  before_each(function()
+    world = adapt.world{ scene = "plaza", seed = 3 }
+    local info = world:build_navmesh{}
+    assert.is_true(info.polygons > 10)
+  end)
+
+  it("walks a character to a goal around the pillars", function()
+    local ada = world:spawn{ name = "ada", at = { -8, 0, -7 } }
+    assert.is_true(ada:go_to{ 8, 0, 8 })
+    assert.are.equal("moving", (ada:nav_status()))
+    assert.is_true(run_until(world, 25, function() return ada:has_arrived() end))
+    assert.is_true(flat_distance(ada, { 8, 0, 8 }) < 0.5)
+    local path = world:find_path({ -8, 0, -7 }, { 8, 0, 8 })
+    assert.is_true(#path >= 2)
+  end)
+
+  it("fails at once for a goal off the walkable area, and says why", function()
+    local bo = world:spawn{ name = "bo", at = { 0, 0, 0 } }
+    local ok, err = bo:go_to({ 0, 0, 40 }, { snap = false })
+    assert.is_nil(ok)
+    assert.matches("'bo'", err)
+    local status, reason = bo:nav_status()
+    assert.are.equal("failed", status)
+    assert.is_string(reason)
+    assert.is_nil(world:find_path({ 0, 0, 0 }, { 0, 0, 40 }))
+  end)
+
+  it("turns toward its movement no faster than 120 degrees per second", function()
+    local cy = world:spawn{ name = "cy", at = { 0, 0, 0 }, heading = 0 }
+    assert.is_true(cy:go_to{ 0, 0, -6 }) -- straight behind it
+    local previous, fastest = cy:heading(), 0
+    for _ = 1, 120 do
+      world:step()
+      local h = cy:heading()
+      local d = math.abs((h - previous + math.pi) % (2 * math.pi) - math.pi)
+      fastest = math.max(fastest, d)
+      previous = h
+    end
+    assert.is_true(fastest <= math.rad(120) / 60 + 1e-4)
+    assert.is_true(math.abs(math.abs(cy:heading()) - math.pi) < 0.2) -- now facing -Z
+  end)
+
+  it("follows a moving character", function()
+    local leader = world:spawn{ name = "leader", at = { -6, 0, 2 } }
+    local dog = world:spawn{ name = "dog", at = { 4, 0, 4 } }
+    leader:go_to{ 6, 0, -3 }
+    assert.is_true(dog:go_to(leader, { distance = 1.5 }))
+    dog:set_speed(2.5)
+    world:run{ seconds = 15 }
+    assert.is_true(flat_distance(dog, leader) < 2.2)
+  end)
+
+  it("faces a character when told to", function()
+    local a = world:spawn{ name = "a", at = { 0, 0, 0 } }
+    local b = world:spawn{ name = "b", at = { 3, 0, 0 } }
+    a:face(b)
+    world:run{ seconds = 1 }
+    assert.is_true(math.abs(a:heading() - math.pi / 2) < 1e-3)
+    a:face(0.5)
+    world:run{ seconds = 1 }
+    assert.is_true(math.abs(a:heading() - 0.5) < 1e-3)
+  end)
+
+  it("routes around an obstacle dropped on the way", function()
+    local ed = world:spawn{ name = "ed", at = { -8, 0, 3 } }
+    ed:go_to{ 8, 0, 3 }
+    world:run{ seconds = 1 }
+    local id = world:add_obstacle{ box = { { 0, 0.5, 3 }, { 1, 1, 2.5 } } }
+    local inside = false
+    run_until(world, 30, function()
+      local x, _, z = ed:position()
+      if math.abs(x) < 1 and math.abs(z - 3) < 2.5 then inside = true end
+      return ed:has_arrived()
+    end)
+    assert.is_false(inside)
+    assert.is_true(ed:has_arrived())
+    assert.is_true(world:remove_obstacle(id))
+  end)
+
+  it("gives random walkable points near a place, from the world's seed", function()
+    local x, y, z = world:random_point({ 0, 0, 0 }, 4)
+    assert.is_number(x)
+    assert.is_true(math.sqrt(x * x + z * z) <= 4.01)
+    assert.is_true(math.abs(y) < 0.3)
+  end)
+end)
+
+describe("the mesh-free backend", function()
+  it("takes the same calls", function()
+    local world = adapt.world{}
+    world:use_local_navigation{}
+    assert.are.equal("local", world:navigation())
+    world:add_obstacle{ cylinder = { { 0, 0, 0 }, 1.0, 2 } }
+    local a = world:spawn{ name = "a", at = { -6, 0, 0.1 } }
+    local b = world:spawn{ name = "b", at = { 6, 0, 0 } }
+    a:go_to{ 6, 0, 0 }
+    b:go_to{ -6, 0, 0 }
+    local closest = math.huge
+    run_until(world, 30, function()
+      closest = math.min(closest, flat_distance(a, b))
+      return a:has_arrived() and b:has_arrived()
+    end)
+    assert.is_true(a:has_arrived() and b:has_arrived())
+    assert.is_true(closest > 0.55)
+  end)
+
+  it("is needed before go_to", function()
+    local world = adapt.world{}
+    local c = world:spawn{ name = "c" }
+    assert.has_error(function() c:go_to{ 1, 0, 1 } end)
+  end)
+end)
