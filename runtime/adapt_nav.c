@@ -29,6 +29,7 @@ struct adapt_nav {
   const adapt_nav_backend_vt *vt;
   void *self;
   int cap, count;
+  int high;                    /* one past the highest slot ever used: loops stop there */
   nav_agent *agents;
 };
 
@@ -80,6 +81,7 @@ int adapt_nav_add_agent(adapt_nav *n, const adapt_nav_agent_desc *desc, adapt_er
   nav_agent *a = &n->agents[slot];
   memset(a, 0, sizeof *a);
   a->alive = true;
+  if (slot + 1 > n->high) n->high = slot + 1;
   a->follow = -1;
   a->arrival_radius = d.arrival_radius;
   n->count++;
@@ -169,7 +171,7 @@ void adapt_nav_teleport(adapt_nav *n, int agent, adapt_vec3 p) {
 
 void adapt_nav_step(adapt_nav *n, float dt) {
   /* moving targets: re-target every FOLLOW_REPLAN seconds */
-  for (int i = 0; i < n->cap; i++) {
+  for (int i = 0; i < n->high; i++) {
     nav_agent *a = &n->agents[i];
     if (!a->alive || a->follow < 0) continue;
     a->replan_timer -= dt;
@@ -190,7 +192,7 @@ void adapt_nav_step(adapt_nav *n, float dt) {
     }
   }
   n->vt->step(n->self, dt);
-  for (int i = 0; i < n->cap; i++) {
+  for (int i = 0; i < n->high; i++) {
     nav_agent *a = &n->agents[i];
     if (!a->alive || a->status != ADAPT_NAV_MOVING) continue;
     adapt_vec3 p = n->vt->position(n->self, i);

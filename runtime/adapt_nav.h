@@ -126,4 +126,10 @@ bool adapt_nav_remove_obstacle(adapt_nav *nav, int obstacle);
 ** ahead and velocity. */
 void adapt_nav_debug_draw(const adapt_nav *nav, void (*line)(void *ud, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb), void *ud);
 
+/* Benchmark support: seconds per step of raw DetourCrowd (only its update,
+** nothing of this layer) on desc's mesh with n agents walking starts ->
+** goals for steps steps; -1 with err on failure. */
+double adapt_nav_detour_raw_bench(const adapt_nav_build_desc *desc, const adapt_vec3 *starts, const adapt_vec3 *goals, int n,
+                                  int steps, float dt, adapt_error *err);
+
 #endif

@@ -261,55 +261,44 @@ void vt_teleport(void *self, int slot, adapt_vec3 p) {
 /*
 ** DetourCrowd resolves collisions softly and sees at most 6 neighbours, so
 ** dense crowds (an antipodal circle meeting in its centre) end up with agents
-** inside each other. After its update, a few Gauss-Seidel passes over a
-** uniform grid push overlapping agents apart (half each when both walk),
+** inside each other. After its update, a few Gauss-Seidel passes push
+** overlapping agents apart (half each when both walk),
 ** moving each along the navmesh surface through its path corridor, as the
 ** crowd itself does.
 */
 void separate(detour &d) {
+  /* the crowd's own proximity grid (filled this update, before the agents
+     moved) finds the candidates: query a little wider than the contact range */
+  const dtProximityGrid *grid = d.crowd->getGrid();
   const int n = d.crowd->getAgentCount();
-  const float cell = d.agent_radius * 4.0f;
-  std::vector<int> active;
-  for (int i = 0; i < n; i++)
-    if (d.crowd->getAgent(i)->active) active.push_back(i);
-  if (active.size() < 2) return;
-  std::vector<long long> key(active.size());
-  std::vector<int> order(active.size());
+  const float margin = 0.25f;
+  unsigned short ids[32];
   for (int iter = 0; iter < 4; iter++) {
-    /* bucket by cell: sort agent positions by cell key */
-    for (size_t k = 0; k < active.size(); k++) {
-      const float *p = d.crowd->getAgent(active[k])->npos;
-      long long cx = (long long)std::floor(p[0] / cell), cz = (long long)std::floor(p[2] / cell);
-      key[k] = (cx << 32) ^ (cz & 0xffffffffll);
-      order[k] = (int)k;
-    }
-    std::sort(order.begin(), order.end(), [&](int x, int y) { return key[(size_t)x] < key[(size_t)y] || (key[(size_t)x] == key[(size_t)y] && x < y); });
     bool any = false;
-    for (size_t k = 0; k < active.size(); k++) {
-      dtCrowdAgent *a = d.crowd->getEditableAgent(active[k]);
-      if (a->state != DT_CROWDAGENT_STATE_WALKING) continue;
-      long long cx = (long long)std::floor(a->npos[0] / cell), cz = (long long)std::floor(a->npos[2] / cell);
+    for (int i = 0; i < n; i++) {
+      dtCrowdAgent *a = d.crowd->getEditableAgent(i);
+      if (!a->active || a->state != DT_CROWDAGENT_STATE_WALKING) continue;
+      float range = a->params.radius * 2.0f + margin;
+      int found = grid->queryItems(a->npos[0] - range, a->npos[2] - range, a->npos[0] + range, a->npos[2] + range, ids, 32);
       float px = 0, pz = 0;
-      for (long long gx = cx - 1; gx <= cx + 1; gx++)
-        for (long long gz = cz - 1; gz <= cz + 1; gz++) {
-          long long want = (gx << 32) ^ (gz & 0xffffffffll);
-          auto lo = std::lower_bound(order.begin(), order.end(), want, [&](int x, long long v) { return key[(size_t)x] < v; });
-          for (auto it = lo; it != order.end() && key[(size_t)*it] == want; ++it) {
-            if ((size_t)*it == k) continue;
-            const dtCrowdAgent *b = d.crowd->getAgent(active[(size_t)*it]);
-            float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2];
-            float dist = std::sqrt(dx * dx + dz * dz), r = a->params.radius + b->params.radius;
-            if (dist >= r) continue;
-            if (dist < 1e-4f) { /* exactly on top: split along a direction fixed by the indices */
-              int lo_i = active[k] < active[(size_t)*it] ? active[k] : active[(size_t)*it];
-              float ang = (float)lo_i * 2.399963f, sgn = active[k] == lo_i ? 1.0f : -1.0f;
-              dx = sgn * std::cos(ang); dz = sgn * std::sin(ang); dist = 0;
-            } else { dx /= dist; dz /= dist; }
-            float share = (b->state == DT_CROWDAGENT_STATE_WALKING ? 0.5f : 1.0f) * (r - dist);
-            px += dx * share;
-            pz += dz * share;
-          }
-        }
+      for (int k = 0; k < found; k++) {
+        int j = ids[k];
+        if (j == i) continue;
+        const dtCrowdAgent *b = d.crowd->getAgent(j);
+        if (!b->active) continue;
+        float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2];
+        float r = a->params.radius + b->params.radius, d2 = dx * dx + dz * dz;
+        if (d2 >= r * r) continue;
+        float dist = std::sqrt(d2);
+        if (dist < 1e-4f) { /* exactly on top: split along a direction fixed by the indices */
+          int lo = i < j ? i : j;
+          float ang = (float)lo * 2.399963f, sgn = i == lo ? 1.0f : -1.0f;
+          dx = sgn * std::cos(ang); dz = sgn * std::sin(ang); dist = 0;
+        } else { dx /= dist; dz /= dist; }
+        float share = (b->state == DT_CROWDAGENT_STATE_WALKING ? 0.5f : 1.0f) * (r - dist);
+        px += dx * share;
+        pz += dz * share;
+      }
       if (px == 0 && pz == 0) continue;
       any = true;
       float target[3] = {a->npos[0] + px, a->npos[1], a->npos[2] + pz};
@@ -466,7 +455,7 @@ const adapt_nav_backend_vt detour_vt = {
   vt_debug_draw,
 };
 
-adapt_nav *make(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
+detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
   auto t0 = std::chrono::steady_clock::now();
   if (!in || !in->vertices || !in->triangles || in->vertex_count < 3 || in->triangle_count < 1) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: no triangles to build from");
@@ -591,10 +580,46 @@ adapt_nav *make(const adapt_nav_build_desc *in, adapt_nav_build_report *report, 
     report->bounds_min = get3(cfg.bmin);
     report->bounds_max = get3(cfg.bmax);
   }
-  return adapt_nav_wrap(&detour_vt, d, b.max_agents, err);
+  return d;
+}
+
+adapt_nav *make(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
+  detour *d = build(in, report, err);
+  if (!d) return nullptr;
+  return adapt_nav_wrap(&detour_vt, d, in->max_agents > 0 ? in->max_agents : 1024, err);
 }
 
 } // namespace
+
+/* Raw DetourCrowd on the same mesh and agent settings: only crowd->update
+** is timed (the baseline `adapt bench nav` compares the layer against). */
+double raw_bench(const adapt_nav_build_desc *desc, const adapt_vec3 *starts, const adapt_vec3 *goals, int n, int steps, float dt,
+                 adapt_error *err) {
+  detour *d = build(desc, nullptr, err);
+  if (!d) return -1;
+  adapt_nav_agent_desc a;
+  std::memset(&a, 0, sizeof a);
+  a.radius = 0.3f; a.height = 1.8f; a.max_speed = 1.4f; a.max_accel = 8.0f; a.quality = 3;
+  std::vector<int> idx((size_t)n);
+  for (int i = 0; i < n; i++) {
+    float p[3], q[3];
+    set3(p, starts[i]);
+    dtPolyRef ref;
+    nearest_poly(*d, p, &ref, q);
+    dtCrowdAgentParams ap;
+    agent_params(ap, &a);
+    idx[(size_t)i] = d->crowd->addAgent(q, &ap);
+    float g[3], gq[3];
+    set3(g, goals[i]);
+    nearest_poly(*d, g, &ref, gq);
+    d->crowd->requestMoveTarget(idx[(size_t)i], ref, gq);
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; s++) d->crowd->update(dt, nullptr);
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  delete d;
+  return secs / steps;
+}
 
 extern "C" adapt_nav *adapt_nav_make_detour(const adapt_nav_build_desc *desc, adapt_nav_build_report *report, adapt_error *err) {
   try {
@@ -605,4 +630,14 @@ extern "C" adapt_nav *adapt_nav_make_detour(const adapt_nav_build_desc *desc, ad
     adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: unexpected error while building");
   }
   return nullptr;
+}
+
+extern "C" double adapt_nav_detour_raw_bench(const adapt_nav_build_desc *desc, const adapt_vec3 *starts, const adapt_vec3 *goals,
+                                             int n, int steps, float dt, adapt_error *err) {
+  try {
+    return raw_bench(desc, starts, goals, n, steps, dt, err);
+  } catch (...) {
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "bench: out of memory");
+    return -1;
+  }
 }

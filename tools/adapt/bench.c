@@ -162,9 +162,12 @@ static int bench_blend(int argc, char **argv) {
   return 0;
 }
 
+int bench_nav(int argc, char **argv);
+
 static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
   {"blend", "blend kernel (2, 5 inputs) and the default graph at 1..1000 characters", bench_blend},
+  {"nav", "navigation layer vs raw DetourCrowd, circle and random crowds, 10..1000 agents", bench_nav},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
 
