@@ -15,6 +15,7 @@ cjson_dep = dependency('libcjson')
 stb_dep = dependency('stb')
 tinygltf_dep = dependency('tinygltf')
 tinyobj_dep = dependency('tinyobjloader')
+expat_dep = dependency('expat')
 glfw_dep = dependency('glfw3')
 osmesa_dep = dependency('osmesa')
 # librecast-dev ships no pkg-config file
@@ -32,7 +33,7 @@ subdir('assets')
 subdir('bindings')
 # the `adapt` command, at build/adapt
 adapt_exe = executable('adapt',
-  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c', 'tools/adapt/graph_cmd.c', 'tools/adapt/bench_nav.c'),
+  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c', 'tools/adapt/graph_cmd.c', 'tools/adapt/bench_nav.c', 'tools/adapt/bench_steer.c'),
   c_args : ['-DADAPT_VERSION="' + meson.project_version() + '"',
             '-DADAPT_LUA_DIR="' + src_root / 'lua' + '"',
             '-DADAPT_SOURCE_DIR="' + src_root + '"',

@@ -13,6 +13,10 @@
 #define STUCK_SECONDS 15.0f    /* no progress for this long fails the goal (crowds are slow, not stuck) */
 #define STUCK_DISTANCE 0.1f    /* ... progress means getting this much closer */
 #define FOLLOW_REPLAN 0.25f    /* seconds between re-targetings of a moving target */
+#define STALL_SECONDS 2.0f     /* this long under STALL_SPEED of its top speed: a standoff */
+#define STALL_SPEED 0.15f
+#define YIELD_SECONDS 1.5f     /* ... then one of the pair slows down this long */
+#define YIELD_SPEED 0.2f
 
 typedef struct nav_agent {
   bool alive;
@@ -23,6 +27,8 @@ typedef struct nav_agent {
   int follow;                  /* target agent, -1 none */
   float follow_distance, replan_timer;
   float best_distance, stuck_timer;
+  float max_speed, radius, stall_timer, yield_timer; /* standoff breaking */
+  int yields;
 } nav_agent;
 
 struct adapt_nav {
@@ -84,6 +90,8 @@ int adapt_nav_add_agent(adapt_nav *n, const adapt_nav_agent_desc *desc, adapt_er
   if (slot + 1 > n->high) n->high = slot + 1;
   a->follow = -1;
   a->arrival_radius = d.arrival_radius;
+  a->max_speed = d.max_speed;
+  a->radius = d.radius;
   n->count++;
   return slot;
 }
@@ -158,7 +166,10 @@ void adapt_nav_stop(adapt_nav *n, int agent) {
 }
 
 void adapt_nav_set_speed(adapt_nav *n, int agent, float speed) {
-  if (agent_of(n, agent) && speed > 0 && isfinite(speed)) n->vt->set_speed(n->self, agent, speed);
+  nav_agent *a = agent_of(n, agent);
+  if (!a || !(speed > 0) || !isfinite(speed)) return;
+  a->max_speed = speed;
+  if (a->yield_timer <= 0) n->vt->set_speed(n->self, agent, speed);
 }
 
 void adapt_nav_teleport(adapt_nav *n, int agent, adapt_vec3 p) {
@@ -201,6 +212,28 @@ void adapt_nav_step(adapt_nav *n, float dt) {
       a->status = ADAPT_NAV_ARRIVED;
       n->vt->stop(n->self, i);
       continue;
+    }
+    /* standoffs (two agents meeting in a door, each giving way to the other)
+       are broken by courtesy: a stalled agent whose turn it is slows down
+       for a moment; turns alternate by slot and by how often it yielded */
+    if (a->yield_timer > 0 && (a->yield_timer -= dt) <= 0) n->vt->set_speed(n->self, i, a->max_speed);
+    adapt_vec3 v = n->vt->velocity(n->self, i);
+    if (sqrtf(v.x * v.x + v.z * v.z) < STALL_SPEED * a->max_speed && a->yield_timer <= 0) a->stall_timer += dt;
+    else a->stall_timer = 0;
+    /* close to a goal that others stand on: as near as it gets is arrival */
+    if (a->follow < 0 && a->stall_timer > 1.0f && d <= a->arrival_radius + 2.0f * a->radius + 0.5f) {
+      a->status = ADAPT_NAV_ARRIVED;
+      n->vt->stop(n->self, i);
+      if (a->yield_timer > 0) { a->yield_timer = 0; n->vt->set_speed(n->self, i, a->max_speed); }
+      continue;
+    }
+    if (a->stall_timer > STALL_SECONDS) {
+      a->stall_timer = 0;
+      if ((i + a->yields) % 2 == 0) {
+        a->yield_timer = YIELD_SECONDS;
+        n->vt->set_speed(n->self, i, a->max_speed * YIELD_SPEED);
+      }
+      a->yields++;
     }
     if (d < a->best_distance - STUCK_DISTANCE) { a->best_distance = d; a->stuck_timer = 0; }
     else if ((a->stuck_timer += dt) > STUCK_SECONDS) {

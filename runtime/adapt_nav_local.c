@@ -242,7 +242,10 @@ static void l_step(void *self, float dt) {
       if (ps < 1e-4f) cost = vs / fmaxf(a->max_speed, 1e-3f);               /* no goal: stay */
       else {
         float cosang = vs > 1e-4f ? (v.x * pref.x + v.z * pref.z) / (vs * ps) : 0.0f;
-        cost = 1.5f * (1.0f - cosang) + 1.0f * fabsf(ps - vs) / fmaxf(a->max_speed, 1e-3f);
+        /* keep to the right (a convention: symmetric encounters, a circle of
+           agents meeting in its centre, turn into a vortex instead of a jam) */
+        float left = vs > 1e-4f ? (pref.z * v.x - pref.x * v.z) / (vs * ps) : 0.0f;
+        cost = 1.5f * (1.0f - cosang) + 1.0f * fabsf(ps - vs) / fmaxf(a->max_speed, 1e-3f) + (left > 0 ? 0.4f * left : 0.0f);
       }
       cost += 0.3f * sqrtf(dcx * dcx + dcz * dcz) / fmaxf(a->max_speed, 1e-3f);
       if (tmin < horizon) cost += 1.5f * (horizon / fmaxf(tmin, 1e-3f) - 1.0f);

@@ -17,6 +17,7 @@ runtime_sources = files(
   'adapt_nav_detour.cpp',
   'adapt_nav_local.c',
   'adapt_obj.cpp',
+  'adapt_steer.c',
   'adapt_world.c',
   'adapt_trace.c',
   'adapt_gl.c',
@@ -29,12 +30,12 @@ runtime_sources = files(
 runtime_headers = files(
   'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_model.h',
   'adapt_world.h', 'adapt_trace.h', 'adapt_gl.h', 'adapt_render.h', 'adapt_image.h', 'adapt_offscreen.h',
-  'adapt_window.h', 'adapt_blend.h', 'adapt_choreo.h', 'adapt_graph.h', 'adapt_coord.h', 'adapt_nav.h', 'adapt_obj.h',
+  'adapt_window.h', 'adapt_blend.h', 'adapt_choreo.h', 'adapt_graph.h', 'adapt_coord.h', 'adapt_nav.h', 'adapt_obj.h', 'adapt_steer.h',
 )
 
 libadapt = library('adapt', runtime_sources,
   include_directories : runtime_inc,
-  dependencies : [m_dep, tinygltf_dep, cjson_dep, stb_dep, osmesa_dep, glfw_dep, recast_dep, tinyobj_dep],
+  dependencies : [m_dep, tinygltf_dep, cjson_dep, stb_dep, osmesa_dep, glfw_dep, recast_dep, tinyobj_dep, expat_dep],
   install : true)
 
 adapt_dep = declare_dependency(link_with : libadapt, include_directories : runtime_inc,

@@ -65,6 +65,7 @@ bench)
   "$adapt" bench --list | grep -q "^sample" || fail "bench --list"
   "$adapt" bench --list | grep -q "^blend" || fail "bench --list lacks blend"
   "$adapt" bench --list | grep -q "^nav" || fail "bench --list lacks nav"
+  "$adapt" bench steer | grep -q "^bench steer scenario=oncoming backend=detour agents=2 arrived=2 collisions=0" || fail "bench steer oncoming"
   "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
   "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"
   ;;

@@ -163,11 +163,13 @@ static int bench_blend(int argc, char **argv) {
 }
 
 int bench_nav(int argc, char **argv);
+int bench_steer(int argc, char **argv);
 
 static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
   {"blend", "blend kernel (2, 5 inputs) and the default graph at 1..1000 characters", bench_blend},
   {"nav", "navigation layer vs raw DetourCrowd, circle and random crowds, 10..1000 agents", bench_nav},
+  {"steer", "SteerBench metrics over the standard scenarios [--backend local] [SteerSuite.xml ...]", bench_steer},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
 
