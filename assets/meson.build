@@ -1,6 +1,6 @@
 # The built-in assets are generated at build time from readable source.
 gen_assets = executable('gen_assets',
-  files('humanoid/gen_assets.c', 'humanoid/rig.c', 'humanoid/clips.c', 'tools/glb_writer.c'),
+  files('humanoid/gen_assets.c', 'humanoid/rig.c', 'humanoid/clips.c', 'humanoid/gait.c', 'tools/glb_writer.c'),
   dependencies : [adapt_dep, cjson_dep],
   native : true)
 

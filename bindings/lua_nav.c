@@ -18,6 +18,7 @@
 **   c:nav_status() -> "idle" | "moving" | "arrived" | "failed", reason
 **   c:has_arrived() -> boolean
 **   c:face(point | character | heading number | nil)   nil: face the movement
+**   c:set_velocity({x, y, z} | nil)   move the root directly at this velocity
 */
 #include <math.h>
 #include <string.h>
@@ -245,6 +246,19 @@ static int l_face(lua_State *L) {
   return 0;
 }
 
+/* c:set_velocity({x, y, z} | nil): drive the root directly (no navigation) */
+static int l_set_velocity(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  if (lua_isnoneornil(L, 2)) adapt_character_drive(w->world, id, NULL);
+  else {
+    adapt_vec3 v = adapt_lua_checkvec3(L, 2, "set_velocity: the velocity");
+    adapt_character_drive(w->world, id, &v);
+  }
+  return 0;
+}
+
 static const luaL_Reg world_nav[] = {
   {"build_navmesh", l_build_navmesh}, {"use_local_navigation", l_use_local}, {"navigation", l_navigation},
   {"find_path", l_find_path}, {"random_point", l_random_point}, {"add_obstacle", l_add_obstacle},
@@ -253,7 +267,7 @@ static const luaL_Reg world_nav[] = {
 
 static const luaL_Reg character_nav[] = {
   {"go_to", l_go_to}, {"stop_moving", l_stop_moving}, {"set_speed", l_set_speed}, {"nav_status", l_nav_status},
-  {"has_arrived", l_has_arrived}, {"face", l_face}, {NULL, NULL},
+  {"has_arrived", l_has_arrived}, {"face", l_face}, {"set_velocity", l_set_velocity}, {NULL, NULL},
 };
 
 void adapt_lua_open_nav(lua_State *L) {

@@ -327,4 +327,5 @@ void adapt_registry_init(adapt_registry *r) {
   adapt_registry_add(r, &pass, NULL);
   adapt_registry_add(r, &clamp, NULL);
   adapt_registry_add(r, &cond, NULL);
+  adapt_registry_add(r, &adapt_locomotion_type, NULL);
 }

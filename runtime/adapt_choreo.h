@@ -125,14 +125,20 @@ typedef struct adapt_registry {
   adapt_choreo_type types[ADAPT_MAX_TYPES];
 } adapt_registry;
 
-/* Fills r with the built-in types: clip_player (generator), passthrough
-** (transformer), clamp and condition (filters). */
+/* Fills r with the built-in types: clip_player and locomotion (generators),
+** passthrough (transformer), clamp and condition (filters). */
 void adapt_registry_init(adapt_registry *r);
 /* Adds or replaces a type by name (the struct is copied; name and commands
 ** must outlive the registry). */
 bool adapt_registry_add(adapt_registry *r, const adapt_choreo_type *type, adapt_error *err);
 const adapt_choreo_type *adapt_registry_find(const adapt_registry *r, const char *name);
 bool adapt_choreo_accepts(const adapt_choreo_type *type, const char *command);
+
+extern const adapt_choreo_type adapt_locomotion_type;
+/* The weights the locomotion node gives velocity (vx, vz) over the named
+** clips (character frame, m/s); returns how many clips, names[i] each's. */
+int adapt_locomotion_weights(const adapt_model *model, const char *const *clips, int clip_count, float vx, float vz, float *weights,
+                             const char **names);
 
 /* Helpers for types: argument access with clear errors. */
 bool adapt_message_string(const adapt_message *m, int i, const char **out, adapt_error *err);

@@ -105,7 +105,7 @@ adapt_clip *adapt_clip_make(const adapt_clip_desc *d, adapt_error *err) {
       }
     adapt_vec3 travel = adapt_v3_sub(clip->root_end, clip->root_start);
     travel.y = 0;
-    clip->has_root_motion = adapt_v3_length(travel) > 0.01f && clip->duration > 0;
+    clip->has_root_motion = !d->in_place && adapt_v3_length(travel) > 0.01f && clip->duration > 0;
     if (clip->has_root_motion) clip->root_velocity = adapt_v3_scale(travel, 1.0f / clip->duration);
   }
   return clip;

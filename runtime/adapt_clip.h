@@ -43,6 +43,7 @@ typedef struct adapt_clip_desc {
   int track_count;
   const adapt_track_desc *tracks;
   float duration;          /* 0: the last key time of any track */
+  bool in_place;           /* the root's travel belongs to the pose (sitting down): no root motion */
 } adapt_clip_desc;
 
 typedef struct adapt_track {

@@ -17,6 +17,7 @@
 **   - vertex colour is COLOR_0 times the material's baseColorFactor
 **     (textures are not loaded).
 ** Unnamed animations are called "animation<N>" (N its index in the file).
+** An animation whose extras say {"root_motion": false} is in place.
 */
 #include <tiny_gltf.h>
 
@@ -294,6 +295,9 @@ struct loader {
       for (size_t i = 0; i < tracks.size(); i++) { tracks[i].times = times[i].data(); tracks[i].values = values[i].data(); }
       adapt_clip_desc d = {};
       d.name = name.c_str();
+      /* extras {"root_motion": false} marks a clip whose hips travel is pose (ADAPT's own assets) */
+      if (anim.extras.IsObject() && anim.extras.Has("root_motion") && anim.extras.Get("root_motion").IsBool())
+        d.in_place = !anim.extras.Get("root_motion").Get<bool>();
       d.skeleton = out->skeleton;
       d.track_count = (int)tracks.size();
       d.tracks = tracks.data();
@@ -302,6 +306,9 @@ struct loader {
       if (!clip) fail(where(e.message));
       out->clips[out->clip_count++] = clip;
     }
+    out->analysis = (adapt_clip_analysis *)calloc((size_t)out->clip_count + 1, sizeof(adapt_clip_analysis));
+    if (!out->analysis) fail("out of memory");
+    for (int i = 0; i < out->clip_count; i++) adapt_clip_analyze(out->clips[i], out->skeleton, 0, &out->analysis[i]);
   }
 
   void build_meshes() {

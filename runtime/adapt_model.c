@@ -10,6 +10,7 @@ void adapt_model_destroy(adapt_model *m) {
   if (!m) return;
   for (int i = 0; i < m->clip_count; i++) adapt_clip_destroy(m->clips[i]);
   free(m->clips);
+  free(m->analysis);
   for (int i = 0; i < m->skin_count; i++) { free(m->skins[i].joints); free(m->skins[i].inverse_bind); }
   free(m->skins);
   for (int i = 0; i < m->mesh_count; i++) { free(m->meshes[i].vertices); free(m->meshes[i].indices); }

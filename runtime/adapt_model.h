@@ -11,6 +11,7 @@
 
 #include <stdint.h>
 
+#include "adapt_analysis.h"
 #include "adapt_clip.h"
 #include "adapt_skeleton.h"
 
@@ -41,6 +42,7 @@ typedef struct adapt_model {
   adapt_skeleton *skeleton;        /* NULL for models without a skin */
   int clip_count;
   adapt_clip **clips;
+  adapt_clip_analysis *analysis; /* per clip, computed at load */
   int skin_count;
   adapt_skin *skins;
   int mesh_count;

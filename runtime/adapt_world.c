@@ -418,6 +418,10 @@ static void step_character(adapt_world *w, adapt_character *c, float dt) {
   if (driven) { /* the agent moved the root already */
     c->position = adapt_nav_position(w->nav, c->agent);
     c->velocity = adapt_nav_velocity(w->nav, c->agent);
+  } else if (c->driven) {
+    c->position = adapt_v3_add(c->position, adapt_v3_scale(c->drive_velocity, dt));
+    c->velocity = c->drive_velocity;
+    driven = true;
   }
   orient(w, c, dt);
   update_pose(w, c, dt, &d);
@@ -595,6 +599,14 @@ adapt_nav_status adapt_character_nav_status(const adapt_world *w, adapt_characte
   if (reason) *reason = NULL;
   if (!c || c->agent < 0 || !w->nav) return ADAPT_NAV_IDLE;
   return adapt_nav_status_of(w->nav, c->agent, reason);
+}
+
+void adapt_character_drive(adapt_world *w, adapt_character_id id, const adapt_vec3 *velocity) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return;
+  c->driven = velocity != NULL;
+  c->drive_velocity = velocity ? *velocity : adapt_v3(0, 0, 0);
+  if (!velocity) c->velocity = adapt_v3(0, 0, 0);
 }
 
 void adapt_character_face(adapt_world *w, adapt_character_id id, adapt_facing mode, adapt_vec3 point, adapt_character_id target, float heading) {

@@ -68,6 +68,8 @@ typedef struct adapt_character {
   adapt_coord *coord;       /* its graph instance */
   bool root_motion;         /* apply the graph's root travel (default true; not while navigating) */
   int agent;                /* navigation agent, -1 none */
+  bool driven;              /* moved at drive_velocity each step (a script's direct control) */
+  adapt_vec3 drive_velocity;
   adapt_facing facing;
   adapt_vec3 face_point;
   adapt_character_id face_character;
@@ -143,6 +145,9 @@ bool adapt_character_follow(adapt_world *world, adapt_character_id id, adapt_cha
 void adapt_character_stop_moving(adapt_world *world, adapt_character_id id);
 bool adapt_character_set_speed(adapt_world *world, adapt_character_id id, float speed, adapt_error *err);
 adapt_nav_status adapt_character_nav_status(const adapt_world *world, adapt_character_id id, const char **reason);
+/* Moves the character at velocity (m/s, world) every step from now on, or
+** stops that when velocity is NULL; locomotion follows from the velocity. */
+void adapt_character_drive(adapt_world *world, adapt_character_id id, const adapt_vec3 *velocity);
 /* Orientation rule; point or target is used by the matching mode. */
 void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facing mode, adapt_vec3 point,
                           adapt_character_id target, float heading);

@@ -7,10 +7,12 @@ runtime_sources = files(
   'adapt_skeleton.c',
   'adapt_pose.c',
   'adapt_clip.c',
+  'adapt_analysis.c',
   'adapt_model.c',
   'adapt_gltf.cpp',
   'adapt_blend.c',
   'adapt_choreo.c',
+  'adapt_locomotion.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',
@@ -28,7 +30,7 @@ runtime_sources = files(
 )
 
 runtime_headers = files(
-  'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_model.h',
+  'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_analysis.h', 'adapt_model.h',
   'adapt_world.h', 'adapt_trace.h', 'adapt_gl.h', 'adapt_render.h', 'adapt_image.h', 'adapt_offscreen.h',
   'adapt_window.h', 'adapt_blend.h', 'adapt_choreo.h', 'adapt_graph.h', 'adapt_coord.h', 'adapt_nav.h', 'adapt_obj.h', 'adapt_steer.h',
 )

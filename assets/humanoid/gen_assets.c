@@ -20,7 +20,7 @@
 #include "adapt_math.h"
 #include "rig.h"
 
-#define CLIP_FPS 30
+#define CLIP_FPS 60 /* keys a frame: linear keys then follow the IK'd feet closely */
 
 typedef struct mesh_buf {
   float *pos, *nrm, *col, *wgt;
@@ -178,12 +178,17 @@ static void write_clip(glb_writer *w, const clip_def *c, int first_joint_node) {
     for (int j = 0; j < JOINT_COUNT; j++) {
       adapt_quat q = adapt_q_euler_xyz(pose.angle[j][0] * ADAPT_PI / 180, pose.angle[j][1] * ADAPT_PI / 180,
                                        pose.angle[j][2] * ADAPT_PI / 180);
+      if (pose.has_rotation[j]) /* IK gave the whole rotation; angles add on top */
+        q = adapt_q_normalize(adapt_q_mul(adapt_q(pose.rotation[j][0], pose.rotation[j][1], pose.rotation[j][2], pose.rotation[j][3]), q));
       memcpy(&rot[(j * keys + k) * 4], &q, sizeof q);
     }
     for (int i = 0; i < 3; i++) hip[k * 3 + i] = humanoid_joints[HIPS].offset[i] + pose.hips[i];
   }
   cJSON *anim = cJSON_CreateObject();
   cJSON_AddStringToObject(anim, "name", c->name);
+  cJSON *extras = cJSON_AddObjectToObject(anim, "extras");
+  cJSON_AddBoolToObject(extras, "loops", c->loops != 0);
+  cJSON_AddBoolToObject(extras, "root_motion", !c->in_place);
   cJSON *channels = cJSON_AddArrayToObject(anim, "channels"), *samplers = cJSON_AddArrayToObject(anim, "samplers");
   int input = glb_accessor(w, times, keys, "SCALAR", 5126, 1, 0);
   for (int j = -1; j < JOINT_COUNT; j++) {

@@ -30,6 +30,10 @@ extern const joint_def humanoid_joints[JOINT_COUNT];
 typedef struct clip_pose {
   float angle[JOINT_COUNT][3];
   float hips[3];
+  /* set by leg IK: a joint's whole local rotation (x, y, z, w), used instead
+     of its angles */
+  int has_rotation[JOINT_COUNT];
+  float rotation[JOINT_COUNT][4];
 } clip_pose;
 
 /* A clip is a function of its phase p in [0, 1]. Looping clips must give the
@@ -41,6 +45,7 @@ typedef struct clip_def {
   float duration;   /* seconds */
   int loops;
   clip_fn fn;
+  int in_place;     /* 1: the hips' travel is part of the pose, not root motion (sitting) */
 } clip_def;
 
 extern const clip_def humanoid_clips[];

@@ -30,7 +30,7 @@ static adapt_clip *make_clip(adapt_skeleton *s, adapt_interp interp) {
     {0, ADAPT_CHANNEL_TRANSLATION, interp, 3, times3, trans3},
     {1, ADAPT_CHANNEL_ROTATION, interp, 2, rtimes, rot},
   };
-  adapt_clip_desc d = {"test", s, 2, tracks, 0};
+  adapt_clip_desc d = {"test", s, 2, tracks, 0, false};
   adapt_error err;
   adapt_clip *c = adapt_clip_make(&d, &err);
   if (!c) fail_msg("%s", err.message);
@@ -120,7 +120,7 @@ static void cubic_spline(void **state) {
   /* key0: in (0,0,0) value (0,0,0) out (1,0,0); key1: in (0,0,0) value (4,0,0) out (0,0,0) */
   static const float v[] = {0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0};
   adapt_track_desc tr = {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_CUBIC, 2, t, v};
-  adapt_clip_desc d = {"cubic", s, 1, &tr, 0};
+  adapt_clip_desc d = {"cubic", s, 1, &tr, 0, false};
   adapt_clip *c = adapt_clip_make(&d, NULL);
   assert_non_null(c);
   /* u = 0.5, dt = 2: h00=.5 h10=.125 h01=.5 h11=-.125 -> 0 + .125*2*1 + .5*4 + 0 = 2.25 */
@@ -136,7 +136,7 @@ static void uniform_keys_fast_path_agrees(void **state) {
   float t[31], v[31 * 3];
   for (int i = 0; i <= 30; i++) { t[i] = (float)i / 30.0f; v[i * 3] = sinf(t[i] * 3); v[i * 3 + 1] = 0; v[i * 3 + 2] = (float)i; }
   adapt_track_desc tr = {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_LINEAR, 31, t, v};
-  adapt_clip_desc d = {"uniform", s, 1, &tr, 0};
+  adapt_clip_desc d = {"uniform", s, 1, &tr, 0, false};
   adapt_clip *c = adapt_clip_make(&d, NULL);
   assert_true(c->tracks[0].uniform_dt > 0);
   for (int k = 0; k < 300; k++) {
@@ -158,7 +158,7 @@ static void rejects_bad_clips(void **state) {
   adapt_error err;
   static const float bad_times[] = {0.0f, 1.0f, 1.0f};
   adapt_track_desc tr = {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_LINEAR, 3, bad_times, trans3};
-  adapt_clip_desc d = {"bad", s, 1, &tr, 0};
+  adapt_clip_desc d = {"bad", s, 1, &tr, 0, false};
   assert_null(adapt_clip_make(&d, &err));
   assert_non_null(strstr(err.message, "strictly increasing"));
   tr.times = times3;

@@ -183,7 +183,7 @@ static void clamp_filter_limits_joints(void **state) {
     "{\"output\":\"limits\",\"nodes\":["
     "{\"name\":\"locomotion\",\"choreographer\":\"clip_player\",\"params\":{\"clip\":\"walk\"}},"
     "{\"name\":\"limits\",\"filter\":\"clamp\",\"input\":\"locomotion\",\"params\":{\"limits\":{"
-    " \"forearm_l\":{\"swing\":3,\"twist\":0}, \"thigh_r\":{\"swing\":5}}}}]}";
+    " \"forearm_l\":{\"swing\":3,\"twist\":0}, \"thigh_r\":{\"swing\":5,\"twist\":0}}}}]}";
   cJSON *doc = cJSON_Parse(json);
   adapt_error err;
   adapt_graph *g = adapt_graph_build(doc, "clamp.json", humanoid, &reg, &err);
