@@ -318,14 +318,15 @@ static void condition_update(void *state, adapt_choreo_context *ctx, const adapt
 void adapt_registry_init(adapt_registry *r) {
   memset(r, 0, sizeof *r);
   adapt_choreo_type clip = {"clip_player", ADAPT_GENERATOR, sizeof(clip_player), clip_player_commands, clip_player_validate, NULL,
-                            clip_player_init, NULL, clip_player_message, clip_player_update, NULL};
-  adapt_choreo_type pass = {"passthrough", ADAPT_TRANSFORMER, 0, NULL, NULL, NULL, NULL, NULL, NULL, passthrough_update, NULL};
-  adapt_choreo_type clamp = {"clamp", ADAPT_FILTER, sizeof(clamp_state), NULL, clamp_validate, NULL, clamp_init, NULL, NULL, clamp_update, NULL};
+                            clip_player_init, NULL, clip_player_message, clip_player_update, NULL, NULL};
+  adapt_choreo_type pass = {"passthrough", ADAPT_TRANSFORMER, 0, NULL, NULL, NULL, NULL, NULL, NULL, passthrough_update, NULL, NULL};
+  adapt_choreo_type clamp = {"clamp", ADAPT_FILTER, sizeof(clamp_state), NULL, clamp_validate, NULL, clamp_init, NULL, NULL, clamp_update, NULL, NULL};
   adapt_choreo_type cond = {"condition", ADAPT_FILTER, sizeof(condition_state), NULL, condition_validate, NULL, condition_init, NULL,
-                            NULL, condition_update, NULL};
+                            NULL, condition_update, NULL, NULL};
   adapt_registry_add(r, &clip, NULL);
   adapt_registry_add(r, &pass, NULL);
   adapt_registry_add(r, &clamp, NULL);
   adapt_registry_add(r, &cond, NULL);
   adapt_registry_add(r, &adapt_locomotion_type, NULL);
+  adapt_registry_add(r, &adapt_gesture_type, NULL);
 }

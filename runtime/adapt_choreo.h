@@ -85,6 +85,10 @@ float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name);
 void adapt_choreo_set_flag(adapt_choreo_context *ctx, const char *name, float value);
 /* Events (done_animation, done_standing, ...) queued for Lua to read. */
 void adapt_choreo_raise(adapt_choreo_context *ctx, const char *event);
+/* Moves one of the graph's weights toward target at rate per second (a
+** gesture fades itself in while it plays and out after). False when the
+** graph has no such weight. */
+bool adapt_choreo_set_weight(adapt_choreo_context *ctx, const char *weight, float target, float rate);
 
 /* ---- types ------------------------------------------------------------------ */
 
@@ -116,6 +120,10 @@ typedef struct adapt_choreo_type {
   bool (*message)(void *state, adapt_choreo_context *ctx, const adapt_message *msg, adapt_error *err);
   void (*update)(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out);
   void *user;                        /* handed back as ctx->type_user */
+  /* Optional: true while the choreographer has something to finish (a gesture
+  ** playing). The coordinator keeps updating a busy node even when its weight
+  ** is zero, so it can fade itself out and raise its events. */
+  bool (*busy)(const void *state);
 } adapt_choreo_type;
 
 #define ADAPT_MAX_TYPES 64
@@ -125,7 +133,7 @@ typedef struct adapt_registry {
   adapt_choreo_type types[ADAPT_MAX_TYPES];
 } adapt_registry;
 
-/* Fills r with the built-in types: clip_player and locomotion (generators),
+/* Fills r with the built-in types: clip_player, locomotion and gesture (generators),
 ** passthrough (transformer), clamp and condition (filters). */
 void adapt_registry_init(adapt_registry *r);
 /* Adds or replaces a type by name (the struct is copied; name and commands
@@ -135,6 +143,7 @@ const adapt_choreo_type *adapt_registry_find(const adapt_registry *r, const char
 bool adapt_choreo_accepts(const adapt_choreo_type *type, const char *command);
 
 extern const adapt_choreo_type adapt_locomotion_type;
+extern const adapt_choreo_type adapt_gesture_type;
 /* The weights the locomotion node gives velocity (vx, vz) over the named
 ** clips (character frame, m/s); returns how many clips, names[i] each's. */
 int adapt_locomotion_weights(const adapt_model *model, const char *const *clips, int clip_count, float vx, float vz, float *weights,

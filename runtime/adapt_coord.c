@@ -178,6 +178,9 @@ int adapt_coord_event_count(const adapt_coord *c) { return c->event_count; }
 float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name) { return adapt_coord_flag(ctx->coord, name); }
 void adapt_choreo_set_flag(adapt_choreo_context *ctx, const char *name, float value) { adapt_coord_set_flag(ctx->coord, name, value); }
 void adapt_choreo_raise(adapt_choreo_context *ctx, const char *event) { push_event(ctx->coord, event, ctx->node); }
+bool adapt_choreo_set_weight(adapt_choreo_context *ctx, const char *weight, float target, float rate) {
+  return adapt_coord_set_weight(ctx->coord, weight, target, rate, NULL);
+}
 
 /* ---- weights -------------------------------------------------------------- */
 
@@ -323,6 +326,10 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   /* 2. which nodes the output needs */
   bool needed[ADAPT_MAX_NODES] = {false};
   needed[g->output] = true;
+  for (int s2 = 0; s2 < g->slot_count; s2++) { /* busy choreographers finish what they started */
+    const adapt_graph_node *n = &g->nodes[g->slot_node[s2]];
+    if (n->type->busy && n->type->busy(c->state + n->state_offset)) needed[g->slot_node[s2]] = true;
+  }
   for (int k = g->node_count - 1; k >= 0; k--) {
     int i = g->order[k];
     if (!needed[i]) continue;

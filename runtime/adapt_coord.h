@@ -9,7 +9,8 @@
 **   1. weights move toward their targets (default 2.0 per second);
 **   2. working back from the output, nodes whose weight is at epsilon (and
 **      who fill no joint another input leaves uncovered) are bypassed:
-**      their choreographers are not updated (level of detail for free);
+**      their choreographers are not updated (level of detail for free),
+**      unless their type reports them busy;
 **   3. in the graph's order, generators update their shadow, transformers
 **      re-solve on the pose they are handed, filters adjust, blends mix;
 **   4. the output pose (rest for joints nothing covers) and the root travel

@@ -13,6 +13,7 @@ runtime_sources = files(
   'adapt_blend.c',
   'adapt_choreo.c',
   'adapt_locomotion.c',
+  'adapt_gesture.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',
