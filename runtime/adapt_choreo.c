@@ -329,4 +329,6 @@ void adapt_registry_init(adapt_registry *r) {
   adapt_registry_add(r, &cond, NULL);
   adapt_registry_add(r, &adapt_locomotion_type, NULL);
   adapt_registry_add(r, &adapt_gesture_type, NULL);
+  adapt_registry_add(r, &adapt_sitting_type, NULL);
+  adapt_registry_add(r, &adapt_jump_type, NULL);
 }

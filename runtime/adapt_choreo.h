@@ -133,7 +133,8 @@ typedef struct adapt_registry {
   adapt_choreo_type types[ADAPT_MAX_TYPES];
 } adapt_registry;
 
-/* Fills r with the built-in types: clip_player, locomotion and gesture (generators),
+/* Fills r with the built-in types: clip_player, locomotion, gesture, sitting
+** and jump (generators),
 ** passthrough (transformer), clamp and condition (filters). */
 void adapt_registry_init(adapt_registry *r);
 /* Adds or replaces a type by name (the struct is copied; name and commands
@@ -144,6 +145,8 @@ bool adapt_choreo_accepts(const adapt_choreo_type *type, const char *command);
 
 extern const adapt_choreo_type adapt_locomotion_type;
 extern const adapt_choreo_type adapt_gesture_type;
+extern const adapt_choreo_type adapt_sitting_type;
+extern const adapt_choreo_type adapt_jump_type;
 /* The weights the locomotion node gives velocity (vx, vz) over the named
 ** clips (character frame, m/s); returns how many clips, names[i] each's. */
 int adapt_locomotion_weights(const adapt_model *model, const char *const *clips, int clip_count, float vx, float vz, float *weights,

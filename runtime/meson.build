@@ -14,6 +14,7 @@ runtime_sources = files(
   'adapt_choreo.c',
   'adapt_locomotion.c',
   'adapt_gesture.c',
+  'adapt_sitting.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',

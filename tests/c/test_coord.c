@@ -60,16 +60,16 @@ static void bypass_skips_updates(void **state) {
   adapt_coord *c = make(figure3);
   step(c, 1, NULL);
   adapt_coord_stats st = adapt_coord_last_stats(c);
-  /* only locomotion has weight: sitting, gesture and the three transformers are bypassed */
+  /* only locomotion has weight: sitting, jump, gesture and the three transformers are bypassed */
   assert_int_equal(st.updated, 1);
-  assert_int_equal(st.skipped, 5);
+  assert_int_equal(st.skipped, 6);
   adapt_error err;
   assert_true(adapt_coord_set_weight_now(c, "gaze", 1, &err));
   assert_true(adapt_coord_set_weight_now(c, "gesture", 1, &err));
   step(c, 1, NULL);
   st = adapt_coord_last_stats(c);
   assert_int_equal(st.updated, 3);
-  assert_int_equal(st.skipped, 3);
+  assert_int_equal(st.skipped, 4);
   adapt_coord_destroy(c);
 }
 
@@ -106,7 +106,7 @@ static void messages_are_relayed(void **state) {
   (void)state;
   adapt_coord *c = make(figure3);
   assert_int_equal(send(c, "gesture", "play", "walk", true), 1);
-  assert_int_equal(send(c, NULL, "play", "idle", true), 3); /* sitting, locomotion, gesture */
+  assert_int_equal(send(c, NULL, "play", "idle", true), 2); /* locomotion and gesture take "play" */
   adapt_value v = {ADAPT_VALUE_STRING, {.string = "tango"}};
   adapt_message bad = {"play", 1, &v};
   adapt_error err;

@@ -3,6 +3,7 @@
 ** locomotion: weights at canonical velocities, planted feet (foot slide per
 ** stride), is_running, and the play override.
 */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -134,11 +135,163 @@ static void feet_stay_planted(void **state) {
   assert_near(running, 1, 0);
 }
 
+/* ---- gesture, sitting, jump ------------------------------------------- */
+
+static adapt_world *world_with(int n, adapt_character_id *ids) {
+  adapt_world_desc d = {0};
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  for (int i = 0; i < n; i++) {
+    char name[16];
+    snprintf(name, sizeof name, "c%d", i);
+    adapt_character_desc cd = {.name = name, .model = "humanoid", .position = {(float)i * 3, 0, 0}};
+    ids[i] = adapt_world_spawn(w, &cd, NULL);
+    assert_true(ids[i] != 0);
+  }
+  return w;
+}
+
+static int send(adapt_world *w, adapt_character_id id, const char *node, const char *cmd, const adapt_value *args, int argc, adapt_error *err) {
+  adapt_message m = {cmd, argc, args};
+  return adapt_coord_send(adapt_world_character(w, id)->coord, node, &m, err);
+}
+
+static bool pop(adapt_world *w, adapt_character_id id, const char *name) {
+  adapt_coord_event e;
+  while (adapt_coord_pop_event(adapt_world_character(w, id)->coord, &e))
+    if (!strcmp(e.name, name)) return true;
+  return false;
+}
+
+/* Largest angular speed of any joint between two poses dt apart (rad/s). */
+static float angular_speed(const adapt_xform *a, const adapt_xform *b, int n, float dt) {
+  float worst = 0;
+  for (int j = 0; j < n; j++) worst = fmaxf(worst, adapt_q_angle(a[j].r, b[j].r) / dt);
+  return worst;
+}
+
+static void gesture_leaves_the_legs(void **state) {
+  (void)state;
+  adapt_character_id id[2];
+  adapt_world *w = world_with(2, id);
+  adapt_vec3 v = adapt_v3(0, 0, 1.4f);
+  adapt_character_drive(w, id[0], &v);
+  adapt_character_drive(w, id[1], &v);
+  for (int i = 0; i < 30; i++) adapt_world_step(w);
+  adapt_error err;
+  adapt_value wave = {ADAPT_VALUE_STRING, {.string = "wave"}}, bad = {ADAPT_VALUE_STRING, {.string = "moonwalk"}};
+  assert_int_equal(send(w, id[0], "gesture", "play", &wave, 1, &err), 1);
+  assert_int_equal(send(w, id[0], "gesture", "play", &bad, 1, &err), -1);
+  assert_non_null(strstr(err.message, "no clip named 'moonwalk'"));
+  const adapt_skeleton *s = adapt_world_character(w, id[0])->model->skeleton;
+  const int legs[] = {adapt_skeleton_find(s, "thigh_l"), adapt_skeleton_find(s, "shin_r"), adapt_skeleton_find(s, "foot_l")};
+  int arm = adapt_skeleton_find(s, "upper_arm_r");
+  float arm_diff = 0, worst = 0;
+  adapt_xform prev[ADAPT_MAX_JOINTS];
+  memcpy(prev, adapt_world_character(w, id[0])->local, sizeof(adapt_xform) * (size_t)s->joint_count);
+  bool done = false;
+  for (int i = 0; i < 200; i++) {
+    adapt_world_step(w);
+    const adapt_character *a = adapt_world_character(w, id[0]), *b = adapt_world_character(w, id[1]);
+    for (int k = 0; k < 3; k++) assert_quat_near(a->local[legs[k]].r, b->local[legs[k]].r, 1e-5);
+    arm_diff = fmaxf(arm_diff, adapt_q_angle(a->local[arm].r, b->local[arm].r));
+    worst = fmaxf(worst, angular_speed(prev, a->local, s->joint_count, 1.0f / 60.0f));
+    memcpy(prev, a->local, sizeof(adapt_xform) * (size_t)s->joint_count);
+    done = done || pop(w, id[0], "done_animation");
+  }
+  assert_true(arm_diff > 1.0f); /* the arm went up */
+  assert_true(done);
+  float cur;
+  assert_true(adapt_coord_weight(adapt_world_character(w, id[0])->coord, "gesture", &cur, NULL));
+  assert_near(cur, 0, 1e-6); /* faded back out: the walking arm swing returns */
+  print_message("gesture: fastest joint %.1f rad/s\n", (double)worst);
+  assert_true(worst < 20.0f);
+  adapt_world_destroy(w);
+}
+
+static void sit_and_stand(void **state) {
+  (void)state;
+  adapt_character_id id;
+  adapt_world *w = world_with(1, &id);
+  for (int i = 0; i < 30; i++) adapt_world_step(w);
+  const adapt_character *c = adapt_world_character(w, id);
+  const adapt_skeleton *s = c->model->skeleton;
+  int hips = adapt_skeleton_find(s, "hips"), foot[2] = {adapt_skeleton_find(s, "foot_l"), adapt_skeleton_find(s, "foot_r")};
+  adapt_vec3 start[2], p;
+  for (int f = 0; f < 2; f++) adapt_character_joint_world(w, id, foot[f], &start[f]);
+  adapt_error err;
+  assert_int_equal(send(w, id, "sitting", "sit_down", NULL, 0, &err), 1);
+  float slide = 0, worst = 0;
+  adapt_xform prev[ADAPT_MAX_JOINTS];
+  memcpy(prev, c->local, sizeof(adapt_xform) * (size_t)s->joint_count);
+  bool sat = false, stood = false;
+  for (int i = 0; i < 60 * 6; i++) {
+    if (i == 60 * 3) assert_int_equal(send(w, id, "sitting", "stand_up", NULL, 0, &err), 1);
+    adapt_world_step(w);
+    for (int f = 0; f < 2; f++) {
+      adapt_character_joint_world(w, id, foot[f], &p);
+      slide = fmaxf(slide, sqrtf((p.x - start[f].x) * (p.x - start[f].x) + (p.z - start[f].z) * (p.z - start[f].z)));
+    }
+    worst = fmaxf(worst, angular_speed(prev, c->local, s->joint_count, 1.0f / 60.0f));
+    memcpy(prev, c->local, sizeof(adapt_xform) * (size_t)s->joint_count);
+    adapt_coord_event e;
+    while (adapt_coord_pop_event(c->coord, &e)) {
+      if (!strcmp(e.name, "done_sitting")) {
+        sat = true;
+        adapt_character_joint_world(w, id, hips, &p);
+        assert_near(p.y, 0.50, 0.03);
+        assert_near(adapt_coord_flag(c->coord, "is_sitting"), 1, 0);
+      }
+      if (!strcmp(e.name, "done_standing")) stood = true;
+    }
+  }
+  assert_true(sat && stood);
+  assert_near(adapt_coord_flag(c->coord, "is_sitting"), 0, 0);
+  float loco, sit;
+  adapt_coord_weight(c->coord, "locomotion", &loco, NULL);
+  adapt_coord_weight(c->coord, "sitting", &sit, NULL);
+  assert_near(loco, 1, 1e-6);
+  assert_near(sit, 0, 1e-6);
+  print_message("sit down and stand up: feet moved %.1f mm, fastest joint %.1f rad/s\n", (double)slide * 1000, (double)worst);
+  assert_true(slide < 0.02f);
+  assert_true(worst < 20.0f);
+  adapt_world_destroy(w);
+}
+
+static void jump_lands_on_target(void **state) {
+  (void)state;
+  const adapt_vec3 targets[3] = {{0, 0, 0.8f}, {0, 0, 1.6f}, {0.6f, 0, 2.0f}};
+  for (int t = 0; t < 3; t++) {
+    adapt_character_id id;
+    adapt_world *w = world_with(1, &id);
+    adapt_character *c = adapt_world_character(w, id);
+    c->heading = atan2f(targets[t].x, targets[t].z);
+    adapt_character_face(w, id, ADAPT_FACE_FIXED, adapt_v3(0, 0, 0), 0, c->heading);
+    adapt_value at = {ADAPT_VALUE_VEC3, {.vec3 = targets[t]}};
+    adapt_error err;
+    assert_int_equal(send(w, id, "jump", "jump", &at, 1, &err), 1);
+    bool landed = false;
+    for (int i = 0; i < 120 && !landed; i++) {
+      adapt_world_step(w);
+      landed = pop(w, id, "done_jumping");
+    }
+    assert_true(landed);
+    float miss = sqrtf((c->position.x - targets[t].x) * (c->position.x - targets[t].x) + (c->position.z - targets[t].z) * (c->position.z - targets[t].z));
+    print_message("jump to %.1f m: landed %.1f mm off\n", (double)adapt_v3_length(targets[t]), (double)miss * 1000);
+    assert_true(miss < 0.05f);
+    adapt_world_destroy(w);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(clip_library),
     cmocka_unit_test(weights_at_canonical_velocities),
     cmocka_unit_test(feet_stay_planted),
+    cmocka_unit_test(gesture_leaves_the_legs),
+    cmocka_unit_test(sit_and_stand),
+    cmocka_unit_test(jump_lands_on_target),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
