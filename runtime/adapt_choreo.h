@@ -73,6 +73,10 @@ typedef struct adapt_choreo_context {
   float heading;                    /* radians */
   float dt;                         /* seconds of this step (0 inside message) */
   adapt_xform *scratch;             /* joint_count scratch pose, free to use */
+  /* The ground under (x, z) nearest below y + 0.5 m (world), or false when
+  ** there is none (no environment). May be NULL. */
+  bool (*ground)(const void *ud, float x, float z, float y, float *height);
+  const void *ground_ud;
   adapt_vec3 root_delta;            /* out: horizontal root travel this step, skeleton root space */
   bool has_root_delta;              /* out: set when root_delta is meaningful */
   void *type_user;                  /* the type's user pointer */
@@ -135,7 +139,7 @@ typedef struct adapt_registry {
 
 /* Fills r with the built-in types: clip_player, locomotion, gesture, sitting
 ** and jump (generators),
-** passthrough (transformer), clamp and condition (filters). */
+** passthrough (transformer), clamp, condition and foot_ik (filters). */
 void adapt_registry_init(adapt_registry *r);
 /* Adds or replaces a type by name (the struct is copied; name and commands
 ** must outlive the registry). */
@@ -147,6 +151,7 @@ extern const adapt_choreo_type adapt_locomotion_type;
 extern const adapt_choreo_type adapt_gesture_type;
 extern const adapt_choreo_type adapt_sitting_type;
 extern const adapt_choreo_type adapt_jump_type;
+extern const adapt_choreo_type adapt_foot_ik_type;
 /* The weights the locomotion node gives velocity (vx, vz) over the named
 ** clips (character frame, m/s); returns how many clips, names[i] each's. */
 int adapt_locomotion_weights(const adapt_model *model, const char *const *clips, int clip_count, float vx, float vz, float *weights,

@@ -238,6 +238,8 @@ static adapt_choreo_context context_for(adapt_coord *c, const adapt_graph_node *
   ctx.scratch = scratch;
   ctx.type_user = n->type->user;
   ctx.coord = c;
+  ctx.ground = c->frame.ground;
+  ctx.ground_ud = c->frame.ground_ud;
   return ctx;
 }
 

@@ -38,6 +38,8 @@ typedef struct adapt_coord_frame {
   adapt_vec3 position, velocity; /* the character's root, world */
   float heading;
   float dt;
+  bool (*ground)(const void *ud, float x, float z, float y, float *height); /* optional */
+  const void *ground_ud;
 } adapt_coord_frame;
 
 typedef struct adapt_coord_event {

@@ -10,8 +10,10 @@
 ** by the weighted cycle duration and aligned on their left-foot contact, so
 ** feet agree while blending; standing clips (idle) run on their own time.
 ** Turning on the spot (angular speed above 0.5 rad/s while nearly still)
-** blends in the turn clips. Above params.run_speed (default 3 m/s) the node
-** publishes the flag is_running.
+** blends in the turn clips. Slower than the slowest gait, the gaits play at
+** the reduced rate (their planted feet then match the ground speed) and
+** only the last 0.3 m/s fade to standing. Above params.run_speed (default
+** 3 m/s) the node publishes the flag is_running.
 **
 ** Commands: play(clip [, loop [, speed]]) overrides the blending with one clip
 ** (with its root motion, as clip_player does) until auto(); this keeps scripts
@@ -188,7 +190,26 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   v = adapt_q_rotate(adapt_q_conj(adapt_m4_rotation(s->root_matrix)), v);
   float speed = sqrtf(v.x * v.x + v.z * v.z);
   float target[LOCO_MAX_CLIPS];
-  gradient_band(l, v.x, v.z, target);
+  /* slower than the slowest gait: play the gaits slower (feet stay planted)
+     instead of mixing them with standing, which would slide the feet; only
+     the last 0.3 m/s fade to idle */
+  float slowest = INFINITY, rate = 1.0f;
+  for (int i = 0; i < l->count; i++) {
+    float sp = sqrtf(l->vx[i] * l->vx[i] + l->vz[i] * l->vz[i]);
+    if (sp > 0.05f && i != l->turn_left && i != l->turn_right && sp < slowest) slowest = sp;
+  }
+  float qx = v.x, qz = v.z, standing = 0;
+  if (speed > 1e-3f && slowest < INFINITY && speed < slowest) {
+    rate = speed / slowest;
+    qx *= slowest / speed;
+    qz *= slowest / speed;
+    standing = speed < 0.3f ? 1.0f - speed / 0.3f : 0.0f;
+  }
+  gradient_band(l, qx, qz, target);
+  if (standing > 0 && l->idle >= 0) {
+    for (int i = 0; i < l->count; i++) target[i] *= 1 - standing;
+    target[l->idle] += standing;
+  }
   /* turning on the spot */
   float omega = 0;
   if (l->started && ctx->dt > 0) omega = atan2f(sinf(ctx->heading - l->last_heading), cosf(ctx->heading - l->last_heading)) / ctx->dt;
@@ -206,7 +227,7 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   float cycle = 0, wsum = 0;
   for (int i = 0; i < l->count; i++)
     if (i != l->idle && l->weight[i] > 1e-3f) { cycle += l->weight[i] * ctx->model->clips[l->clip[i]]->duration; wsum += l->weight[i]; }
-  if (wsum > 0) l->phase = fmodf(l->phase + ctx->dt / (cycle / wsum), 1.0f);
+  if (wsum > 0) l->phase = fmodf(l->phase + rate * ctx->dt / (cycle / wsum), 1.0f);
   l->idle_time += ctx->dt;
   /* sample the clips that count and blend them */
   adapt_xform poses[LOCO_MAX_CLIPS][ADAPT_MAX_JOINTS];

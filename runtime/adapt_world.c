@@ -43,6 +43,8 @@ struct adapt_world {
   bool track_contributions;
   adapt_coord_stats stats;
   adapt_nav *nav;
+  float *ground_tris;      /* environment triangles, world space, 9 floats each */
+  int ground_count, ground_env; /* triangles, and the environment count they were made from */
   double time;
   int64_t frame;
   uint64_t rng[4];
@@ -56,6 +58,8 @@ struct adapt_world {
   int slot_count, slot_cap;
   uint32_t spawn_counter;
 };
+
+static bool environment_triangles(const adapt_world *w, float **verts, int *nv, int **tris, int *nt, adapt_error *err);
 
 static uint64_t splitmix64(uint64_t *x) {
   uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
@@ -91,6 +95,7 @@ void adapt_world_destroy(adapt_world *w) {
     if (w->slots[i].alive) { adapt_coord_destroy(w->slots[i].c.coord); free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
   free(w->slots);
   adapt_nav_destroy(w->nav);
+  free(w->ground_tris);
   for (int i = 0; i < w->graph_count; i++) adapt_graph_destroy(w->graphs[i].graph);
   adapt_coord_scratch_destroy(w->scratch);
   for (int i = 0; i < w->model_count; i++) adapt_model_destroy(w->models[i].model);
@@ -373,9 +378,11 @@ bool adapt_character_joint_world(const adapt_world *w, adapt_character_id id, in
   return true;
 }
 
+static bool ground_query(const void *ud, float x, float z, float y, float *h) { return adapt_world_ground_height(ud, x, z, y, h); }
+
 /* Evaluates the character's graph into local, then model space. */
 static void update_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta) {
-  adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt};
+  adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, w->environment_count ? ground_query : NULL, w};
   adapt_coord_update(c->coord, &frame, w->scratch, c->local, root_delta);
   adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
   adapt_l2m_run(&l2m);
@@ -422,6 +429,10 @@ static void step_character(adapt_world *w, adapt_character *c, float dt) {
     c->position = adapt_v3_add(c->position, adapt_v3_scale(c->drive_velocity, dt));
     c->velocity = c->drive_velocity;
     driven = true;
+  }
+  if (c->agent < 0 && w->environment_count) { /* off the navmesh the root keeps to the ground */
+    float g;
+    if (adapt_world_ground_height(w, c->position.x, c->position.z, c->position.y, &g)) c->position.y = g;
   }
   orient(w, c, dt);
   update_pose(w, c, dt, &d);
@@ -616,4 +627,45 @@ void adapt_character_face(adapt_world *w, adapt_character_id id, adapt_facing mo
   c->face_point = point;
   c->face_character = target;
   c->face_heading = heading;
+}
+
+/* ---- ground ------------------------------------------------------------- */
+
+static void build_ground(adapt_world *w) {
+  free(w->ground_tris);
+  w->ground_tris = NULL;
+  w->ground_count = 0;
+  w->ground_env = w->environment_count;
+  float *verts;
+  int *tris, nv, nt;
+  if (!environment_triangles(w, &verts, &nv, &tris, &nt, NULL)) return;
+  w->ground_tris = malloc(sizeof(float) * 9 * (size_t)nt);
+  if (w->ground_tris) {
+    for (int t = 0; t < nt; t++)
+      for (int k = 0; k < 3; k++) memcpy(&w->ground_tris[t * 9 + k * 3], &verts[tris[t * 3 + k] * 3], sizeof(float) * 3);
+    w->ground_count = nt;
+  }
+  free(verts);
+  free(tris);
+}
+
+bool adapt_world_ground_height(const adapt_world *cw, float x, float z, float y, float *height) {
+  adapt_world *w = (adapt_world *)cw; /* the cache is not part of the world's observable state */
+  if (w->ground_env != w->environment_count || (!w->ground_tris && w->environment_count)) build_ground(w);
+  bool found = false;
+  float best = -INFINITY, top = y + 0.5f;
+  for (int t = 0; t < w->ground_count; t++) {
+    const float *a = &w->ground_tris[t * 9], *b = a + 3, *c = a + 6;
+    /* barycentric in the xz plane */
+    float d = (b[2] - c[2]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[2] - c[2]);
+    if (fabsf(d) < 1e-9f) continue;
+    float l1 = ((b[2] - c[2]) * (x - c[0]) + (c[0] - b[0]) * (z - c[2])) / d;
+    float l2 = ((c[2] - a[2]) * (x - c[0]) + (a[0] - c[0]) * (z - c[2])) / d;
+    float l3 = 1 - l1 - l2;
+    if (l1 < -1e-5f || l2 < -1e-5f || l3 < -1e-5f) continue;
+    float h = l1 * a[1] + l2 * b[1] + l3 * c[1];
+    if (h <= top && h > best) { best = h; found = true; }
+  }
+  if (found) *height = best;
+  return found;
 }

@@ -152,6 +152,10 @@ void adapt_character_drive(adapt_world *world, adapt_character_id id, const adap
 void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facing mode, adapt_vec3 point,
                           adapt_character_id target, float heading);
 
+/* Height of the environment under (x, z): the highest surface at or below
+** y + 0.5 m (a ray cast down against every environment triangle). */
+bool adapt_world_ground_height(const adapt_world *world, float x, float z, float y, float *height);
+
 /* Totals of the last step over all characters. */
 adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 /* World position of a joint in the current frame. */

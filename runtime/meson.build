@@ -15,6 +15,8 @@ runtime_sources = files(
   'adapt_locomotion.c',
   'adapt_gesture.c',
   'adapt_sitting.c',
+  'adapt_ik.c',
+  'adapt_footik.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',
@@ -32,7 +34,7 @@ runtime_sources = files(
 )
 
 runtime_headers = files(
-  'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_analysis.h', 'adapt_model.h',
+  'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_analysis.h', 'adapt_ik.h', 'adapt_model.h',
   'adapt_world.h', 'adapt_trace.h', 'adapt_gl.h', 'adapt_render.h', 'adapt_image.h', 'adapt_offscreen.h',
   'adapt_window.h', 'adapt_blend.h', 'adapt_choreo.h', 'adapt_graph.h', 'adapt_coord.h', 'adapt_nav.h', 'adapt_obj.h', 'adapt_steer.h',
 )

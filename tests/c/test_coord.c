@@ -41,7 +41,7 @@ static adapt_coord *make(const adapt_graph *g) {
 }
 
 static void step(adapt_coord *c, int n, adapt_xform *out) {
-  adapt_coord_frame f = {{0, 0, 0}, {0, 0, 0}, 0, 1.0f / 60.0f};
+  adapt_coord_frame f = {{0, 0, 0}, {0, 0, 0}, 0, 1.0f / 60.0f, NULL, NULL};
   adapt_xform tmp[ADAPT_MAX_JOINTS];
   for (int i = 0; i < n; i++) adapt_coord_update(c, &f, scratch, out ? out : tmp, NULL);
 }
@@ -60,15 +60,16 @@ static void bypass_skips_updates(void **state) {
   adapt_coord *c = make(figure3);
   step(c, 1, NULL);
   adapt_coord_stats st = adapt_coord_last_stats(c);
-  /* only locomotion has weight: sitting, jump, gesture and the three transformers are bypassed */
-  assert_int_equal(st.updated, 1);
+  /* only locomotion (and the foot_ik filter after it) run: sitting, jump,
+     gesture and the three transformers are bypassed */
+  assert_int_equal(st.updated, 2);
   assert_int_equal(st.skipped, 6);
   adapt_error err;
   assert_true(adapt_coord_set_weight_now(c, "gaze", 1, &err));
   assert_true(adapt_coord_set_weight_now(c, "gesture", 1, &err));
   step(c, 1, NULL);
   st = adapt_coord_last_stats(c);
-  assert_int_equal(st.updated, 3);
+  assert_int_equal(st.updated, 4);
   assert_int_equal(st.skipped, 4);
   adapt_coord_destroy(c);
 }
@@ -219,8 +220,8 @@ static void rearranging_a_shared_graph(void **state) {
   adapt_xform out[ADAPT_MAX_JOINTS];
   step(a, 5, out); /* both keep running on the rearranged graph, with their own state */
   step(b, 5, NULL);
-  assert_int_equal(adapt_coord_last_stats(a).updated, 2);
-  assert_int_equal(adapt_coord_last_stats(b).updated, 1);
+  assert_int_equal(adapt_coord_last_stats(a).updated, 3); /* locomotion, feet, gaze */
+  assert_int_equal(adapt_coord_last_stats(b).updated, 2);
   for (int j = 0; j < humanoid->skeleton->joint_count; j++) assert_near(adapt_q_dot(out[j].r, out[j].r), 1, 1e-5);
   print_message("coordinator bytes per character: %zu (shadow joints %zu = %zu bytes)\n", adapt_coord_bytes(a),
                 g->shadow_joints, g->shadow_joints * 28);

@@ -284,6 +284,57 @@ static void jump_lands_on_target(void **state) {
   }
 }
 
+/* Feet on the plaza's ramp (tilted 8 degrees), standing and walking across. */
+static void feet_on_uneven_ground(void **state) {
+  (void)state;
+  adapt_world_desc d = {0};
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  assert_true(adapt_world_add_environment(w, "plaza", adapt_xform_identity(), NULL));
+  adapt_character_desc cd = {.name = "hiker", .model = "humanoid", .position = {-9, 0, -2.0f}};
+  adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
+  const adapt_skeleton *s = adapt_world_character(w, id)->model->skeleton;
+  int foot[2] = {adapt_skeleton_find(s, "foot_l"), adapt_skeleton_find(s, "foot_r")};
+  const float ankle = 0.08f; /* the humanoid's ankle height over its sole */
+  float worst_stand = 0, worst_walk = 0;
+  for (int i = 0; i < 60; i++) adapt_world_step(w);
+  for (int i = 0; i < 30; i++) {
+    adapt_world_step(w);
+    for (int f = 0; f < 2; f++) {
+      adapt_vec3 p;
+      float g;
+      adapt_character_joint_world(w, id, foot[f], &p);
+      assert_true(adapt_world_ground_height(w, p.x, p.z, p.y, &g));
+      worst_stand = fmaxf(worst_stand, fabsf(p.y - ankle - g));
+    }
+  }
+  adapt_vec3 v = adapt_v3(0, 0, 0.8f);
+  adapt_character_drive(w, id, &v);
+  adapt_vec3 prev[2];
+  for (int f = 0; f < 2; f++) adapt_character_joint_world(w, id, foot[f], &prev[f]);
+  for (int i = 0; i < 150; i++) { /* 2.5 s up the slope */
+    adapt_world_step(w);
+    for (int f = 0; f < 2; f++) {
+      adapt_vec3 p;
+      float g;
+      adapt_character_joint_world(w, id, foot[f], &p);
+      float speed = sqrtf((p.x - prev[f].x) * (p.x - prev[f].x) + (p.z - prev[f].z) * (p.z - prev[f].z)) * 60;
+      prev[f] = p;
+      if (!adapt_world_ground_height(w, p.x, p.z, p.y, &g)) continue;
+      if (speed < 0.05f && p.y - ankle - g < 0.03f) worst_walk /* planted: under 5 cm/s */ = fmaxf(worst_walk, fabsf(p.y - ankle - g)); /* planted */
+    }
+  }
+  float g;
+  adapt_world_ground_height(w, -9, adapt_world_character(w, id)->position.z, 1, &g);
+  print_message("on the ramp: standing feet within %.1f mm of the ground, planted walking feet within %.1f mm (ground rose to %.2f m)\n",
+                (double)worst_stand * 1000, (double)worst_walk * 1000, (double)g);
+  assert_true(g > 0.2f); /* it really walked up */
+  assert_true(worst_stand <= 0.01f);
+  assert_true(worst_walk <= 0.01f);
+  adapt_world_destroy(w);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(clip_library),
@@ -292,6 +343,7 @@ int main(void) {
     cmocka_unit_test(gesture_leaves_the_legs),
     cmocka_unit_test(sit_and_stand),
     cmocka_unit_test(jump_lands_on_target),
+    cmocka_unit_test(feet_on_uneven_ground),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -15,7 +15,7 @@ describe("the humanoid's default graph", function()
   it("is the paper's Figure 3, evaluated in order", function()
     local g = ada:graph()
     assert.are.equal("humanoid", g.name)
-    assert.are.same({ "sitting", "locomotion", "jump", "gesture", "body", "jump_blend", "gesture_blend", "gaze",
+    assert.are.same({ "sitting", "locomotion", "jump", "gesture", "body", "jump_blend", "feet", "gesture_blend", "gaze",
                       "gaze_blend", "reach", "reach_blend", "reaction", "reaction_blend" }, g.order)
     assert.are.equal("transformer", g.nodes.gaze.kind)
     assert.are.equal("generator", g.nodes.gesture.kind)
@@ -24,11 +24,11 @@ describe("the humanoid's default graph", function()
 
   it("bypasses choreographers whose weight is zero", function()
     world:step()
-    assert.are.same({ 1, 6 }, { ada:stats() })
+    assert.are.same({ 2, 6 }, { ada:stats() }) -- locomotion and the foot_ik filter
     ada:set_weight_now("gaze", 1)
     world:step()
-    assert.are.same({ 2, 5 }, { ada:stats() })
-    assert.are.same({ 2, 5 }, { world:stats() })
+    assert.are.same({ 3, 5 }, { ada:stats() })
+    assert.are.same({ 3, 5 }, { world:stats() })
   end)
 
   it("fades weights at the default rate of 2 per second", function()
@@ -87,11 +87,11 @@ describe("the humanoid's default graph", function()
   it("can be rearranged while characters use it", function()
     ada:swap_nodes("gaze", "reach")
     local order = ada:graph().order
-    assert.are.equal("reach", order[8])
+    assert.are.equal("reach", order[9])
     world:step()
     assert.has_error(function() ada:swap_nodes("gaze", "body") end)
     ada:swap_nodes("reach", "gaze")
-    assert.are.equal("gaze", ada:graph().order[8])
+    assert.are.equal("gaze", ada:graph().order[9])
   end)
 end)
 

@@ -83,7 +83,7 @@ window)
 graph)
   "$adapt" graph "$root/assets/humanoid.graph.json" | grep -q "^ok: graph 'humanoid'" || fail "valid graph not ok"
   [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | head -n 1)" = "sitting" ] || fail "--order"
-  [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | wc -l)" -eq 13 ] || fail "--order line count"
+  [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | wc -l)" -eq 14 ] || fail "--order line count"
   "$adapt" graph "$root/assets/humanoid.graph.json" --derive | grep -q "^reach  *9  *6  *1.500" || fail "--derive: $("$adapt" graph "$root/assets/humanoid.graph.json" --derive)"
   "$adapt" graph "$root/assets/humanoid.graph.json" --dot | grep -q '"gesture_blend" -> "gaze"' || fail "--dot"
   printf '{"output":"a","nodes":[{"name":"a","choreographer":"passthrough","input":"b"}]}' > "$tmp/bad.json"
