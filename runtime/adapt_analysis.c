@@ -13,7 +13,8 @@ void adapt_clip_analyze(const adapt_clip *clip, const adapt_skeleton *s, int sam
   memset(a, 0, sizeof *a);
   a->foot[0] = a->foot[1] = -1;
   a->cycle = clip->duration;
-  a->velocity = clip->has_root_motion ? clip->root_velocity : adapt_v3(0, 0, 0);
+  a->velocity = clip->has_root_motion ? adapt_skeleton_root_to_model(s, clip->root_velocity) : adapt_v3(0, 0, 0);
+  a->velocity.y = 0;
   a->speed = adapt_v3_length(a->velocity);
   for (int j = 0; j < s->joint_count; j++) {
     if (s->parts[j] == ADAPT_PART_FOOT_L && a->foot[0] < 0) a->foot[0] = j;

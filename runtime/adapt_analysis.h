@@ -19,7 +19,7 @@
 #include "adapt_clip.h"
 
 typedef struct adapt_clip_analysis {
-  adapt_vec3 velocity;        /* m/s, skeleton root space, y = 0 */
+  adapt_vec3 velocity;        /* m/s, model space (the character's frame), y = 0 */
   float speed;                /* |velocity| */
   float cycle;                /* seconds */
   int foot[2];                /* joints, -1 when the rig has no foot tags */

@@ -62,7 +62,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   f->started = true;
   /* pelvis down (or up) by the lower foot's offset, then each leg to its ground */
   adapt_quat inv_root = adapt_q_conj(root.r);
-  out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_q_rotate(adapt_q_conj(adapt_m4_rotation(s->root_matrix)), adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0))));
+  out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0))));
   adapt_l2m_run(&l2m);
   for (int q = 0; q < 2; q++) {
     adapt_vec3 target = adapt_v3_add(model[f->foot[q]].t, adapt_q_rotate(inv_root, adapt_v3(0, delta[q] - f->offset, 0)));

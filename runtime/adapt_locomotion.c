@@ -50,8 +50,7 @@ static int add(locomotion *l, const adapt_model *m, int k) {
   for (int i = 0; i < l->count; i++) if (l->clip[i] == k) return i;
   const adapt_clip_analysis *a = &m->analysis[k];
   l->clip[l->count] = k;
-  /* into the character frame: the skeleton root space turned by the root matrix */
-  l->vx[l->count] = a->velocity.x;
+  l->vx[l->count] = a->velocity.x; /* model space: the character's frame */
   l->vz[l->count] = a->velocity.z;
   return l->count++;
 }
@@ -185,9 +184,8 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     return;
   }
   if (l->count == 0) return;
-  /* the root's velocity in the character's (then the skeleton root's) frame */
+  /* the root's velocity in the character's frame (= model space) */
   adapt_vec3 v = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), -ctx->heading), ctx->root_velocity);
-  v = adapt_q_rotate(adapt_q_conj(adapt_m4_rotation(s->root_matrix)), v);
   float speed = sqrtf(v.x * v.x + v.z * v.z);
   float target[LOCO_MAX_CLIPS];
   /* slower than the slowest gait: play the gaits slower (feet stay planted)

@@ -185,7 +185,7 @@ static void jump_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     adapt_vec3 step = adapt_v3_scale(travel, u - j->done_u);
     /* world -> the skeleton root's frame (the world applies heading and root matrix back) */
     step = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), -ctx->heading), step);
-    step = adapt_q_rotate(adapt_q_conj(adapt_m4_rotation(ctx->skeleton->root_matrix)), step);
+    step = adapt_skeleton_model_to_root(ctx->skeleton, step);
     ctx->root_delta = step;
     ctx->has_root_delta = true;
     j->done_u = u;

@@ -172,3 +172,14 @@ adapt_part adapt_part_from_name(const char *name) {
   if (has_any(low, root)) return ADAPT_PART_ROOT;
   return ADAPT_PART_NONE;
 }
+
+adapt_vec3 adapt_skeleton_root_to_model(const adapt_skeleton *s, adapt_vec3 v) {
+  const float *m = s->root_matrix;
+  return adapt_v3(m[0] * v.x + m[4] * v.y + m[8] * v.z, m[1] * v.x + m[5] * v.y + m[9] * v.z, m[2] * v.x + m[6] * v.y + m[10] * v.z);
+}
+
+adapt_vec3 adapt_skeleton_model_to_root(const adapt_skeleton *s, adapt_vec3 v) {
+  float inv[16];
+  if (!adapt_m4_invert(inv, s->root_matrix)) return v;
+  return adapt_v3(inv[0] * v.x + inv[4] * v.y + inv[8] * v.z, inv[1] * v.x + inv[5] * v.y + inv[9] * v.z, inv[2] * v.x + inv[6] * v.y + inv[10] * v.z);
+}

@@ -73,6 +73,11 @@ int adapt_skeleton_depth(const adapt_skeleton *skeleton, int joint);
 /* True when joint is ancestor or equal to descendant. */
 bool adapt_skeleton_is_below(const adapt_skeleton *skeleton, int descendant, int ancestor);
 
+/* Directions between the skeleton roots' space (where clips keep root
+** travel) and model space (root_matrix applied: rotation and scale). */
+adapt_vec3 adapt_skeleton_root_to_model(const adapt_skeleton *skeleton, adapt_vec3 direction);
+adapt_vec3 adapt_skeleton_model_to_root(const adapt_skeleton *skeleton, adapt_vec3 direction);
+
 /* The tag a name implies, or ADAPT_PART_NONE when it implies none. */
 adapt_part adapt_part_from_name(const char *name);
 const char *adapt_part_name(adapt_part part);       /* "arm.l", ... */

@@ -443,9 +443,9 @@ static void step_character(adapt_world *w, adapt_character *c, float dt) {
     return;
   }
   if (c->root_motion && (d.x != 0 || d.z != 0)) {
-    /* the travel is in the skeleton's root space: apply the root matrix's
-       rotation, then the character's heading */
-    d = adapt_q_rotate(adapt_m4_rotation(c->model->skeleton->root_matrix), d);
+    /* the travel is in the skeleton's root space: into model space (the
+       root matrix's rotation and scale), then the character's heading */
+    d = adapt_skeleton_root_to_model(c->model->skeleton, d);
     d.y = 0.0f;
     d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
     c->position = adapt_v3_add(c->position, d);
