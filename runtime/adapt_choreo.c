@@ -332,4 +332,6 @@ void adapt_registry_init(adapt_registry *r) {
   adapt_registry_add(r, &adapt_sitting_type, NULL);
   adapt_registry_add(r, &adapt_jump_type, NULL);
   adapt_registry_add(r, &adapt_foot_ik_type, NULL);
+  adapt_registry_add(r, &adapt_gaze_type, NULL);
+  adapt_registry_add(r, &adapt_reach_type, NULL);
 }

@@ -77,6 +77,9 @@ typedef struct adapt_choreo_context {
   ** there is none (no environment). May be NULL. */
   bool (*ground)(const void *ud, float x, float z, float y, float *height);
   const void *ground_ud;
+  /* World position of another character's joint (by name; NULL: its head,
+  ** or its root when it has none). May be NULL. */
+  bool (*character_point)(const void *ud, uint32_t character, const char *joint, adapt_vec3 *out);
   adapt_vec3 root_delta;            /* out: horizontal root travel this step, skeleton root space */
   bool has_root_delta;              /* out: set when root_delta is meaningful */
   void *type_user;                  /* the type's user pointer */
@@ -138,7 +141,7 @@ typedef struct adapt_registry {
 } adapt_registry;
 
 /* Fills r with the built-in types: clip_player, locomotion, gesture, sitting
-** and jump (generators),
+** and jump (generators), gaze and reach (transformers),
 ** passthrough (transformer), clamp, condition and foot_ik (filters). */
 void adapt_registry_init(adapt_registry *r);
 /* Adds or replaces a type by name (the struct is copied; name and commands
@@ -152,6 +155,8 @@ extern const adapt_choreo_type adapt_gesture_type;
 extern const adapt_choreo_type adapt_sitting_type;
 extern const adapt_choreo_type adapt_jump_type;
 extern const adapt_choreo_type adapt_foot_ik_type;
+extern const adapt_choreo_type adapt_gaze_type;
+extern const adapt_choreo_type adapt_reach_type;
 /* The weights the locomotion node gives velocity (vx, vz) over the named
 ** clips (character frame, m/s); returns how many clips, names[i] each's. */
 int adapt_locomotion_weights(const adapt_model *model, const char *const *clips, int clip_count, float vx, float vz, float *weights,

@@ -240,6 +240,7 @@ static adapt_choreo_context context_for(adapt_coord *c, const adapt_graph_node *
   ctx.coord = c;
   ctx.ground = c->frame.ground;
   ctx.ground_ud = c->frame.ground_ud;
+  ctx.character_point = c->frame.character_point;
   return ctx;
 }
 

@@ -39,7 +39,8 @@ typedef struct adapt_coord_frame {
   float heading;
   float dt;
   bool (*ground)(const void *ud, float x, float z, float y, float *height); /* optional */
-  const void *ground_ud;
+  const void *ground_ud;                                                    /* also for character_point */
+  bool (*character_point)(const void *ud, uint32_t character, const char *joint, adapt_vec3 *out); /* optional */
 } adapt_coord_frame;
 
 typedef struct adapt_coord_event {

@@ -40,7 +40,8 @@ static bool fik_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
 static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   (void)in;
   foot_ik *f = state;
-  if (!ctx->ground) return;
+  float probe;
+  if (!ctx->ground || !ctx->ground(ctx->ground_ud, ctx->root_position.x, ctx->root_position.z, ctx->root_position.y, &probe)) return; /* no environment */
   const adapt_skeleton *s = ctx->skeleton;
   adapt_xform *model = ctx->scratch;
   adapt_l2m_job l2m = {s, out, model, NULL};

@@ -378,11 +378,26 @@ bool adapt_character_joint_world(const adapt_world *w, adapt_character_id id, in
   return true;
 }
 
-static bool ground_query(const void *ud, float x, float z, float y, float *h) { return adapt_world_ground_height(ud, x, z, y, h); }
+static bool ground_query(const void *ud, float x, float z, float y, float *h) {
+  const adapt_world *w = ud;
+  return w->environment_count && adapt_world_ground_height(w, x, z, y, h);
+}
+
+static bool character_point(const void *ud, uint32_t id, const char *joint, adapt_vec3 *out) {
+  const adapt_world *w = ud;
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) return false;
+  int j = joint ? adapt_skeleton_find(c->model->skeleton, joint) : -1;
+  if (j < 0 && !joint) /* its head: the first joint tagged head that has no head-tagged child... the last one */
+    for (int k = 0; k < c->model->skeleton->joint_count; k++)
+      if (c->model->skeleton->parts[k] == ADAPT_PART_HEAD) j = k;
+  if (j < 0) { *out = c->position; return joint == NULL; }
+  return adapt_character_joint_world(w, id, j, out);
+}
 
 /* Evaluates the character's graph into local, then model space. */
 static void update_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta) {
-  adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, w->environment_count ? ground_query : NULL, w};
+  adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, ground_query, w, character_point};
   adapt_coord_update(c->coord, &frame, w->scratch, c->local, root_delta);
   adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
   adapt_l2m_run(&l2m);

@@ -17,6 +17,8 @@ runtime_sources = files(
   'adapt_sitting.c',
   'adapt_ik.c',
   'adapt_footik.c',
+  'adapt_gaze.c',
+  'adapt_reach.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',

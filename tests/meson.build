@@ -30,7 +30,7 @@ if sanitize.contains('address')
   lua_env.set('LD_PRELOAD', preload)
 endif
 
-c_tests = ['math', 'skeleton', 'pose', 'clip', 'gltf', 'world', 'render', 'blend', 'graph', 'coord', 'nav', 'steer', 'locomotion']
+c_tests = ['math', 'skeleton', 'pose', 'clip', 'gltf', 'world', 'render', 'blend', 'graph', 'coord', 'nav', 'steer', 'locomotion', 'procedural']
 foreach name : c_tests
   exe = executable('test_' + name, 'c/test_' + name + '.c',
     c_args : test_args, include_directories : test_inc,

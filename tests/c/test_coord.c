@@ -41,7 +41,7 @@ static adapt_coord *make(const adapt_graph *g) {
 }
 
 static void step(adapt_coord *c, int n, adapt_xform *out) {
-  adapt_coord_frame f = {{0, 0, 0}, {0, 0, 0}, 0, 1.0f / 60.0f, NULL, NULL};
+  adapt_coord_frame f = {{0, 0, 0}, {0, 0, 0}, 0, 1.0f / 60.0f, NULL, NULL, NULL};
   adapt_xform tmp[ADAPT_MAX_JOINTS];
   for (int i = 0; i < n; i++) adapt_coord_update(c, &f, scratch, out ? out : tmp, NULL);
 }

@@ -1,0 +1,185 @@
+/*
+** adapt_gaze.c -- the "gaze" transformer: head and torso turn toward a target.
+**
+** Its shadow's joints form two segments, the spine (joints tagged spine) and
+** the neck-head (joints tagged head), solved in that order on whatever pose
+** the graph hands in. For each segment, the yaw and pitch from the character's
+** forward to the target, seen from the segment's top joint, are reduced by a
+** threshold, scaled by a multiplier, clamped to a maximum bend and kept
+** within a maximum difference of the full angle; the segment's current angles
+** move toward that goal with a responsiveness (per second), and are spread
+** evenly over its joints. The defaults are the original's (degrees):
+**   spine     threshold 30, multiplier 0.75, max difference 35, max bend 90, responsiveness 3.5
+**   neck-head threshold 10, multiplier 1,    max difference 90, max bend 55, responsiveness 10
+** (params.spine / params.head override them: {threshold=, multiplier=, ...}).
+** While the flag is_running is set, the spine's max bend narrows to a third.
+**
+** set_target(point | character) aims at a point (world) or a character's
+** head; set_target() with no argument lets go. The node raises its weight
+** (params.weight, default "gaze") while it has a target and fades it after;
+** reports gaze_error (radians between the head's forward and the target).
+*/
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "adapt_choreo.h"
+
+#define DEG (ADAPT_PI / 180.0f)
+
+typedef struct segment {
+  int count, joints[16];
+  float threshold, multiplier, max_difference, max_bend, responsiveness; /* radians, per second */
+  float yaw, pitch;                                                      /* current */
+} segment;
+
+typedef struct gaze {
+  segment seg[2];
+  bool has_target, is_character, letting_go;
+  adapt_vec3 point;
+  uint32_t character;
+  char weight[ADAPT_NAME_MAX];
+} gaze;
+
+static const char *const gaze_commands[] = {"set_target", NULL};
+
+static void read_segment(const cJSON *p, segment *s) {
+  const char *keys[5] = {"threshold", "multiplier", "max_difference", "max_bend", "responsiveness"};
+  float *vals[5] = {&s->threshold, &s->multiplier, &s->max_difference, &s->max_bend, &s->responsiveness};
+  for (int k = 0; k < 5; k++) {
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(p, keys[k]);
+    if (cJSON_IsNumber(v)) *vals[k] = (float)v->valuedouble * (k == 1 || k == 4 ? 1.0f : DEG);
+  }
+}
+
+static bool gaze_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
+  gaze *g = state;
+  segment def[2] = {{0, {0}, 30 * DEG, 0.75f, 35 * DEG, 90 * DEG, 3.5f, 0, 0}, {0, {0}, 10 * DEG, 1.0f, 90 * DEG, 55 * DEG, 10.0f, 0, 0}};
+  g->seg[0] = def[0];
+  g->seg[1] = def[1];
+  for (int k = 0; k < s->shadow->covered_count; k++) {
+    int j = s->shadow->joints[k];
+    int which = s->skeleton->parts[j] == ADAPT_PART_SPINE ? 0 : s->skeleton->parts[j] == ADAPT_PART_HEAD ? 1 : -1;
+    if (which >= 0 && g->seg[which].count < 16) g->seg[which].joints[g->seg[which].count++] = j;
+  }
+  if (g->seg[1].count == 0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "gaze '%s': the shadow has no joint tagged head", s->node);
+    return false;
+  }
+  read_segment(cJSON_GetObjectItemCaseSensitive(s->params, "spine"), &g->seg[0]);
+  read_segment(cJSON_GetObjectItemCaseSensitive(s->params, "head"), &g->seg[1]);
+  const cJSON *w = cJSON_GetObjectItemCaseSensitive(s->params, "weight");
+  snprintf(g->weight, sizeof g->weight, "%s", cJSON_IsString(w) ? w->valuestring : "gaze");
+  return true;
+}
+
+static bool gaze_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
+  gaze *g = state;
+  if (m->argc == 0 || m->argv[0].type == ADAPT_VALUE_NIL) {
+    g->letting_go = true;
+    adapt_choreo_set_weight(ctx, g->weight, 0, 2.0f);
+    return true;
+  }
+  if (m->argv[0].type == ADAPT_VALUE_VEC3) { g->point = m->argv[0].as.vec3; g->is_character = false; }
+  else if (m->argv[0].type == ADAPT_VALUE_CHARACTER) { g->character = m->argv[0].as.character; g->is_character = true; }
+  else { adapt_error_set(err, ADAPT_ERR_INVALID, "set_target: give a point {x, y, z}, a character, or nothing"); return false; }
+  g->has_target = true;
+  g->letting_go = false;
+  adapt_choreo_set_weight(ctx, g->weight, 1, 2.0f);
+  return true;
+}
+
+static float signed_angle(adapt_vec3 from, adapt_vec3 to, adapt_vec3 axis) {
+  return atan2f(adapt_v3_dot(adapt_v3_cross(from, to), axis), adapt_v3_dot(from, to));
+}
+
+static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
+  gaze *g = state;
+  const adapt_skeleton *s = ctx->skeleton;
+  adapt_xform *pose = ctx->scratch; /* a full pose we can edit: the input, then our changes */
+  adapt_xform model[ADAPT_MAX_JOINTS];
+  memcpy(pose, in, sizeof(adapt_xform) * (size_t)s->joint_count);
+  adapt_vec3 target = g->point;
+  if (g->has_target && g->is_character && ctx->character_point && !ctx->character_point(ctx->ground_ud, g->character, NULL, &target))
+    g->has_target = false;
+  /* the target in model space */
+  adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
+  adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), target);
+  float error = 0;
+  for (int si = 0; si < 2; si++) {
+    segment *sg = &g->seg[si];
+    if (sg->count == 0) continue;
+    adapt_l2m_job l2m = {s, pose, model, NULL};
+    adapt_l2m_run(&l2m);
+    float goal_yaw = 0, goal_pitch = 0;
+    int top = sg->joints[0], last = sg->joints[sg->count - 1];
+    int parent = s->parents[top];
+    adapt_quat pr = parent >= 0 ? model[parent].r : adapt_q_identity();
+    adapt_vec3 up = adapt_q_rotate(pr, adapt_q_rotate(adapt_q_conj(s->rest[top].r), adapt_v3(0, 1, 0)));
+    up = adapt_v3(0, 1, 0); /* yaw about the vertical, pitch about the segment's right */
+    (void)pr;
+    if (g->has_target && !g->letting_go) {
+      adapt_vec3 from = model[last].t;
+      adapt_vec3 dir = adapt_v3_normalize(adapt_v3_sub(t, from));
+      /* the segment's forward: the character's forward turned by what the
+         animation already turned the segment's parent */
+      adapt_vec3 fwd = adapt_v3(0, 0, 1);
+      if (parent >= 0) {
+        adapt_vec3 f2 = adapt_q_rotate(adapt_q_mul(model[parent].r, adapt_q_conj(s->rest[parent].r)), fwd);
+        f2.y = 0;
+        if (adapt_v3_length(f2) > 0.1f) fwd = adapt_v3_normalize(f2);
+      }
+      adapt_vec3 flat = adapt_v3(dir.x, 0, dir.z);
+      float yaw = adapt_v3_length(flat) > 1e-4f ? signed_angle(fwd, adapt_v3_normalize(flat), up) : 0;
+      float pitch = atan2f(dir.y, adapt_v3_length(flat));
+      float bend = sg->max_bend * (si == 0 && adapt_choreo_flag(ctx, "is_running") > 0.5f ? 1.0f / 3.0f : 1.0f);
+      float angles[2] = {yaw, pitch}, goals[2];
+      for (int a = 0; a < 2; a++) {
+        float full = fabsf(angles[a]), sign = angles[a] < 0 ? -1.0f : 1.0f;
+        float v = fmaxf(0, full - sg->threshold) * sg->multiplier;
+        v = fmaxf(v, full - sg->max_difference); /* never lag more than max_difference behind */
+        v = fminf(v, bend);
+        v = fminf(v, full);
+        goals[a] = sign * v;
+      }
+      goal_yaw = goals[0];
+      goal_pitch = -goals[1]; /* a positive pitch about +X tips the head down */
+      if (si == 1) error = 0; /* measured below after applying */
+    }
+    float k = 1.0f - expf(-ctx->dt * sg->responsiveness);
+    sg->yaw += (goal_yaw - sg->yaw) * k;
+    sg->pitch += (goal_pitch - sg->pitch) * k;
+    /* spread over the segment's joints, each about axes in its parent's frame */
+    for (int q = 0; q < sg->count; q++) {
+      int j = sg->joints[q];
+      adapt_quat parent_r = s->parents[j] >= 0 ? model[s->parents[j]].r : adapt_q_identity();
+      adapt_quat inv = adapt_q_conj(parent_r);
+      adapt_vec3 right = adapt_q_rotate(model[j].r, adapt_v3(1, 0, 0));
+      adapt_quat yaw_q = adapt_q_axis_angle(adapt_q_rotate(inv, up), sg->yaw / (float)sg->count);
+      adapt_quat pitch_q = adapt_q_axis_angle(adapt_q_rotate(inv, right), sg->pitch / (float)sg->count);
+      pose[j].r = adapt_q_normalize(adapt_q_mul(yaw_q, adapt_q_mul(pitch_q, pose[j].r)));
+      adapt_l2m_job again = {s, pose, model, NULL};
+      adapt_l2m_run(&again);
+    }
+  }
+  if (g->has_target) { /* how far the head's forward is from the target */
+    adapt_l2m_job l2m = {s, pose, model, NULL};
+    adapt_l2m_run(&l2m);
+    int head = g->seg[1].joints[g->seg[1].count - 1];
+    adapt_vec3 f = adapt_q_rotate(adapt_q_mul(model[head].r, adapt_q_conj(s->rest[head].r)), adapt_v3(0, 0, 1));
+    adapt_vec3 d = adapt_v3_normalize(adapt_v3_sub(t, model[head].t));
+    error = acosf(fmaxf(-1, fminf(1, adapt_v3_dot(adapt_v3_normalize(f), d))));
+    adapt_choreo_set_flag(ctx, "gaze_error", error);
+  }
+  if (g->letting_go && fabsf(g->seg[0].yaw) + fabsf(g->seg[1].yaw) + fabsf(g->seg[0].pitch) + fabsf(g->seg[1].pitch) < 1e-3f) {
+    g->has_target = false;
+    g->letting_go = false;
+  }
+  for (int k = 0; k < ctx->shadow->covered_count; k++) out[k] = pose[ctx->shadow->joints[k]];
+}
+
+static bool gaze_busy(const void *state) { const gaze *g = state; return g->has_target; }
+
+const adapt_choreo_type adapt_gaze_type = {
+  "gaze", ADAPT_TRANSFORMER, sizeof(gaze), gaze_commands, NULL, NULL, gaze_init, NULL, gaze_message, gaze_update, NULL, gaze_busy,
+};

@@ -1,0 +1,197 @@
+/*
+** test_procedural.c -- gaze and reach: targets reached within their limits,
+** limits respected, out-of-range reaches stretched toward the target, and the
+** same reach over a standing, walking and sitting torso.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "adapt_world.h"
+#include "test_util.h"
+
+static adapt_world *world_with(adapt_character_id *id) {
+  adapt_world_desc d = {0};
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
+  *id = adapt_world_spawn(w, &cd, NULL);
+  assert_true(*id != 0);
+  return w;
+}
+
+static int send_point(adapt_world *w, adapt_character_id id, const char *node, adapt_vec3 p) {
+  adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = p}};
+  adapt_message m = {"set_target", 1, &v};
+  adapt_error err;
+  int n = adapt_coord_send(adapt_world_character(w, id)->coord, node, &m, &err);
+  if (n < 0) fail_msg("%s", err.message);
+  return n;
+}
+
+static float flag(adapt_world *w, adapt_character_id id, const char *name) { return adapt_coord_flag(adapt_world_character(w, id)->coord, name); }
+
+/* The head's yaw relative to the hips, degrees. */
+static float head_yaw(adapt_world *w, adapt_character_id id) {
+  const adapt_character *c = adapt_world_character(w, id);
+  const adapt_skeleton *s = c->model->skeleton;
+  int head = adapt_skeleton_find(s, "head"), hips = adapt_skeleton_find(s, "hips");
+  adapt_vec3 fh = adapt_q_rotate(c->model_pose[head].r, adapt_v3(0, 0, 1)), fp = adapt_q_rotate(c->model_pose[hips].r, adapt_v3(0, 0, 1));
+  return (atan2f(fh.x, fh.z) - atan2f(fp.x, fp.z)) * 180 / ADAPT_PI;
+}
+
+static void gaze_within_limits(void **state) {
+  (void)state;
+  adapt_character_id id;
+  adapt_world *w = world_with(&id);
+  /* 45 degrees to the left at eye height: inside the limits, the gaze gets
+     there but for the neck's 10 degree threshold */
+  send_point(w, id, "gaze", adapt_v3(2.0f, 1.62f, 2.0f));
+  for (int i = 0; i < 120; i++) adapt_world_step(w);
+  float e = flag(w, id, "gaze_error") * 180 / ADAPT_PI;
+  print_message("gaze at 45 degrees: %.1f degrees off, head yaw %.1f\n", (double)e, (double)head_yaw(w, id));
+  assert_true(e < 15.0f); /* the neck-head threshold (10) leaves a little by design */
+  /* straight behind: the turn stops at the limits (spine 90 + neck-head 55) */
+  send_point(w, id, "gaze", adapt_v3(0.01f, 1.62f, -3.0f));
+  for (int i = 0; i < 180; i++) adapt_world_step(w);
+  float yaw = fabsf(head_yaw(w, id));
+  print_message("gaze behind: head yaw %.1f degrees (gaze limit 145, plus the idle's own head turn of up to 6)\n", (double)yaw);
+  assert_true(yaw <= 145.0f + 6.0f);
+  assert_true(yaw > 100.0f);
+  adapt_world_destroy(w);
+}
+
+static void gaze_narrows_while_running(void **state) {
+  (void)state;
+  adapt_character_id id;
+  adapt_world *w = world_with(&id);
+  adapt_vec3 v = adapt_v3(0, 0, 4.5f);
+  adapt_character_drive(w, id, &v);
+  adapt_character_face(w, id, ADAPT_FACE_FIXED, adapt_v3(0, 0, 0), 0, 0);
+  for (int i = 0; i < 60; i++) adapt_world_step(w);
+  assert_near(flag(w, id, "is_running"), 1, 0);
+  float calm = 0, run = 0;
+  for (int i = 0; i < 120; i++) {
+    const adapt_character *c = adapt_world_character(w, id);
+    send_point(w, id, "gaze", adapt_v3(c->position.x - 5, 1.6f, c->position.z)); /* 90 degrees to the right */
+    adapt_world_step(w);
+  }
+  const adapt_character *c = adapt_world_character(w, id);
+  const adapt_skeleton *s = c->model->skeleton;
+  int chest = adapt_skeleton_find(s, "chest"), hips = adapt_skeleton_find(s, "hips");
+  adapt_vec3 fc = adapt_q_rotate(c->model_pose[chest].r, adapt_v3(0, 0, 1)), fh = adapt_q_rotate(c->model_pose[hips].r, adapt_v3(0, 0, 1));
+  run = fabsf(atan2f(fc.x, fc.z) - atan2f(fh.x, fh.z)) * 180 / ADAPT_PI;
+  (void)calm;
+  print_message("running: torso turned %.1f degrees toward a target at 90 (limit 30 while running)\n", (double)run);
+  assert_true(run <= 30.0f + 8.0f); /* the narrowed limit, plus the run cycle's own counter-rotation */
+  adapt_world_destroy(w);
+}
+
+static int reach_frames(adapt_world *w, adapt_character_id id, adapt_vec3 (*target)(adapt_world *, adapt_character_id), int max) {
+  for (int i = 1; i <= max; i++) {
+    send_point(w, id, "reach", target(w, id));
+    adapt_world_step(w);
+    if (flag(w, id, "reach_error") < 0.01f) return i;
+  }
+  return -1;
+}
+
+static adapt_vec3 in_front(adapt_world *w, adapt_character_id id) {
+  const adapt_character *c = adapt_world_character(w, id);
+  adapt_xform root = adapt_character_root(c);
+  return adapt_xform_point(root, adapt_v3(-0.25f, 1.1f, 0.4f)); /* right of the chest, ahead */
+}
+
+static adapt_vec3 low_in_front(adapt_world *w, adapt_character_id id) {
+  const adapt_character *c = adapt_world_character(w, id);
+  adapt_xform root = adapt_character_root(c);
+  return adapt_xform_point(root, adapt_v3(-0.35f, 0.8f, 0.1f)); /* over the lap */
+}
+
+static void reach_targets(void **state) {
+  (void)state;
+  const adapt_vec3 pts[4] = {{-0.35f, 1.2f, 0.4f}, {-0.1f, 1.5f, 0.45f}, {-0.55f, 1.0f, 0.1f}, {-0.2f, 0.9f, 0.35f}};
+  for (int k = 0; k < 4; k++) {
+    adapt_character_id id;
+    adapt_world *w = world_with(&id);
+    send_point(w, id, "reach", pts[k]);
+    int frames = -1;
+    for (int i = 1; i <= 120 && frames < 0; i++) {
+      adapt_world_step(w);
+      if (flag(w, id, "reach_error") < 0.01f) frames = i;
+    }
+    print_message("reach (%.2f, %.2f, %.2f): %s within 1 cm after %d frames\n", (double)pts[k].x, (double)pts[k].y, (double)pts[k].z,
+                  frames > 0 ? "reached" : "NOT", frames);
+    assert_true(frames > 0 && frames <= 60);
+    /* limits: the forearm and upper arm no further from rest than 150 degrees, the clavicle than 25 */
+    const adapt_character *c = adapt_world_character(w, id);
+    const adapt_skeleton *s = c->model->skeleton;
+    int clav = adapt_skeleton_find(s, "clavicle_r"), ua = adapt_skeleton_find(s, "upper_arm_r");
+    assert_true(adapt_q_angle(c->local[clav].r, s->rest[clav].r) <= 25.0f * ADAPT_PI / 180 + 1e-3f);
+    assert_true(adapt_q_angle(c->local[ua].r, s->rest[ua].r) <= 150.0f * ADAPT_PI / 180 + 1e-3f);
+    adapt_world_destroy(w);
+  }
+}
+
+static void out_of_range_stretches_toward(void **state) {
+  (void)state;
+  adapt_character_id id;
+  adapt_world *w = world_with(&id);
+  adapt_vec3 far = adapt_v3(-3, 1.4f, 2);
+  send_point(w, id, "reach", far);
+  for (int i = 0; i < 90; i++) adapt_world_step(w);
+  const adapt_character *c = adapt_world_character(w, id);
+  const adapt_skeleton *s = c->model->skeleton;
+  adapt_vec3 shoulder, hand;
+  adapt_character_joint_world(w, id, adapt_skeleton_find(s, "upper_arm_r"), &shoulder);
+  adapt_character_joint_world(w, id, adapt_skeleton_find(s, "fingers_r"), &hand);
+  adapt_vec3 arm = adapt_v3_sub(hand, shoulder), line = adapt_v3_normalize(adapt_v3_sub(far, shoulder));
+  float along = adapt_v3_dot(arm, line), off = adapt_v3_length(adapt_v3_sub(arm, adapt_v3_scale(line, along)));
+  print_message("out of range: hand %.2f m along the line to the target, %.1f cm off it (arm 0.62 m)\n", (double)along, (double)off * 100);
+  assert_true(along > 0.55f);
+  assert_true(off < 0.06f);
+  assert_true(flag(w, id, "reached") == 0);
+  adapt_world_destroy(w);
+}
+
+/* The same reach over three torsos: standing, walking, sitting. */
+static void reach_over_any_torso(void **state) {
+  (void)state;
+  for (int mode = 0; mode < 3; mode++) {
+    adapt_character_id id;
+    adapt_world *w = world_with(&id);
+    if (mode == 1) { adapt_vec3 v = adapt_v3(0, 0, 1.2f); adapt_character_drive(w, id, &v); }
+    if (mode == 2) {
+      adapt_message m = {"sit_down", 0, NULL};
+      adapt_coord_send(adapt_world_character(w, id)->coord, "sitting", &m, NULL);
+      for (int i = 0; i < 100; i++) adapt_world_step(w);
+    }
+    for (int i = 0; i < 30; i++) adapt_world_step(w);
+    int frames = reach_frames(w, id, mode == 2 ? low_in_front : in_front, 120);
+    const char *name[3] = {"standing", "walking", "sitting"};
+    print_message("reach over a %s torso: within 1 cm after %d frames\n", name[mode], frames);
+    assert_true(frames > 0);
+    /* and it stays there while the torso moves */
+    float worst = 0;
+    for (int i = 0; i < 60; i++) {
+      send_point(w, id, "reach", (mode == 2 ? low_in_front : in_front)(w, id));
+      adapt_world_step(w);
+      worst = fmaxf(worst, flag(w, id, "reach_error"));
+    }
+    print_message("  held for 1 s within %.1f mm\n", (double)worst * 1000);
+    assert_true(worst < 0.03f);
+    adapt_world_destroy(w);
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(gaze_within_limits),
+    cmocka_unit_test(gaze_narrows_while_running),
+    cmocka_unit_test(reach_targets),
+    cmocka_unit_test(out_of_range_stretches_toward),
+    cmocka_unit_test(reach_over_any_torso),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
