@@ -106,11 +106,15 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
   adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), target);
   float error = 0;
+  /* model space once; afterwards only the shadow's joints change, and they
+     are updated in place (depth-first: parents come first) */
+  {
+    adapt_l2m_job l2m = {s, pose, model, NULL};
+    adapt_l2m_run(&l2m);
+  }
   for (int si = 0; si < 2; si++) {
     segment *sg = &g->seg[si];
     if (sg->count == 0) continue;
-    adapt_l2m_job l2m = {s, pose, model, NULL};
-    adapt_l2m_run(&l2m);
     float goal_yaw = 0, goal_pitch = 0;
     int top = sg->joints[0], last = sg->joints[sg->count - 1];
     int parent = s->parents[top];
@@ -158,13 +162,13 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       adapt_quat yaw_q = adapt_q_axis_angle(adapt_q_rotate(inv, up), sg->yaw / (float)sg->count);
       adapt_quat pitch_q = adapt_q_axis_angle(adapt_q_rotate(inv, right), sg->pitch / (float)sg->count);
       pose[j].r = adapt_q_normalize(adapt_q_mul(yaw_q, adapt_q_mul(pitch_q, pose[j].r)));
-      adapt_l2m_job again = {s, pose, model, NULL};
-      adapt_l2m_run(&again);
+      for (int c = 0; c < ctx->shadow->covered_count; c++) {
+        int k = ctx->shadow->joints[c];
+        if (k >= j && s->parents[k] >= 0) model[k] = adapt_xform_mul(model[s->parents[k]], pose[k]);
+      }
     }
   }
   if (g->has_target) { /* how far the head's forward is from the target */
-    adapt_l2m_job l2m = {s, pose, model, NULL};
-    adapt_l2m_run(&l2m);
     int head = g->seg[1].joints[g->seg[1].count - 1];
     adapt_vec3 f = adapt_q_rotate(adapt_q_mul(model[head].r, adapt_q_conj(s->rest[head].r)), adapt_v3(0, 0, 1));
     adapt_vec3 d = adapt_v3_normalize(adapt_v3_sub(t, model[head].t));

@@ -111,6 +111,17 @@ static void refresh(const adapt_skeleton *s, const adapt_xform *pose, adapt_xfor
   model[r->effector] = adapt_xform_mul(model[r->chain[r->count - 1]], pose[r->effector]);
 }
 
+/* Model space of the chain top's ancestors (root first): all the solve needs. */
+static void ancestors(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, int joint) {
+  int path[ADAPT_MAX_JOINTS], n = 0;
+  for (int j = s->parents[joint]; j >= 0; j = s->parents[j]) path[n++] = j;
+  adapt_xform root = {adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]), adapt_m4_rotation(s->root_matrix)};
+  for (int k = n - 1; k >= 0; k--) {
+    int j = path[k];
+    model[j] = adapt_xform_mul(s->parents[j] < 0 ? root : model[s->parents[j]], pose[j]);
+  }
+}
+
 static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   reach *r = state;
   const adapt_skeleton *s = ctx->skeleton;
@@ -118,8 +129,8 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
   adapt_xform model[ADAPT_MAX_JOINTS];
   memcpy(pose, in, sizeof(adapt_xform) * (size_t)s->joint_count);
   if (!r->has_last) { for (int k = 0; k < r->count; k++) r->last[k] = in[r->chain[k]].r; r->has_last = true; }
-  adapt_l2m_job l2m = {s, pose, model, NULL};
-  adapt_l2m_run(&l2m);
+  ancestors(s, pose, model, r->chain[0]);
+  refresh(s, pose, model, r, 0);
   adapt_quat solved[MAX_CHAIN];
   if (r->letting_go) { /* back to the animation, at the speed limit */
     for (int k = 0; k < r->count; k++) solved[k] = in[r->chain[k]].r;
@@ -160,7 +171,7 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
     r->last[k] = q;
     pose[r->chain[k]].r = q;
   }
-  adapt_l2m_run(&l2m);
+  refresh(s, pose, model, r, 0);
   if (r->has_target && !r->letting_go) {
     adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
     float e = adapt_v3_length(adapt_v3_sub(adapt_xform_point(root, model[r->effector].t), r->target));

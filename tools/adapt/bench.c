@@ -165,6 +165,47 @@ static int bench_blend(int argc, char **argv) {
 
 int bench_nav(int argc, char **argv);
 
+/* Seconds per world step of one humanoid, with `node` aimed at a moving
+** target (node NULL: nothing aimed; the baseline). */
+static double step_cost(const char *node, int steps) {
+  adapt_world_desc d;
+  memset(&d, 0, sizeof d);
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
+  adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
+  adapt_character *c = adapt_world_character(w, id);
+  double t = 0;
+  for (int k = 0; k < steps + 60; k++) {
+    float a = (float)k * 0.05f;
+    adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), 0.4f)}};
+    if (!strcmp(node ? node : "", "gaze")) v.as.vec3 = adapt_v3(2 * sinf(a), 1.6f, 2);
+    adapt_message m = {"set_target", 1, &v};
+    if (node) adapt_coord_send(c->coord, node, &m, NULL);
+    double t0 = bench_now();
+    adapt_world_step(w);
+    if (k >= 60) t += bench_now() - t0;
+  }
+  adapt_world_destroy(w);
+  return t / steps;
+}
+
+/* reach and gaze: microseconds per solve, as the extra cost of a step */
+static int bench_solvers(const char *which) {
+  double base[7], with[7];
+  for (int r = 0; r < 7; r++) {
+    base[r] = step_cost(NULL, 3000);
+    with[r] = step_cost(which, 3000);
+  }
+  double b = bench_median(base, 7), x = bench_median(with, 7);
+  printf("%-8s step without %.3f us, with %.3f us: %.3f us per solve\n", which, b * 1e6, x * 1e6, (x - b) * 1e6);
+  printf("bench %s us_per_solve=%.4f\n", which, (x - b) * 1e6);
+  return 0;
+}
+static int bench_reach(int argc, char **argv) { (void)argc; (void)argv; return bench_solvers("reach"); }
+static int bench_gaze(int argc, char **argv) { (void)argc; (void)argv; return bench_solvers("gaze"); }
+
 /* Locomotion: characters driven diagonally (walk, strafe and jog share the
 ** blend) through the default humanoid graph; the whole world step per
 ** character, and how many clips the locomotion node sampled. Then the foot
@@ -224,6 +265,8 @@ static const bench_entry benches[] = {
   {"blend", "blend kernel (2, 5 inputs) and the default graph at 1..1000 characters", bench_blend},
   {"locomotion", "velocity-driven locomotion at 1..1000 characters; clip foot slide", bench_locomotion},
   {"nav", "navigation layer vs raw DetourCrowd, circle and random crowds, 10..1000 agents", bench_nav},
+  {"reach", "CCD reach toward a moving target: us per solve", bench_reach},
+  {"gaze", "gaze toward a moving target: us per solve", bench_gaze},
   {"steer", "SteerBench metrics over the standard scenarios [--backend local] [SteerSuite.xml ...]", bench_steer},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
