@@ -11,6 +11,7 @@
 **   World:derive_graph(nodes [, {model=, name=}]) -> graph table
 **   World:check_graph(graph table or file [, model]) -> true | nil, message
 **   World:register_filter(name, fn) -- a filter node type written in Lua
+**   World:register_choreographer(name, {kind=}, fn) -- a choreographer written in Lua
 **   World:stats() -> choreographers updated, skipped (last step)
 **   World:close()  (also __close and __gc)
 **
@@ -487,7 +488,8 @@ static const luaL_Reg world_methods[] = {
   {"time", l_world_time}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random},
   {"load_environment", l_world_load_environment}, {"camera", l_world_camera}, {"show", l_world_show},
   {"derive_graph", l_world_derive_graph}, {"check_graph", l_world_check_graph}, {"stats", l_world_stats},
-  {"register_filter", adapt_lua_register_filter}, {"close", l_world_close}, {NULL, NULL},
+  {"register_filter", adapt_lua_register_filter}, {"register_choreographer", adapt_lua_register_choreographer},
+  {"close", l_world_close}, {NULL, NULL},
 };
 
 static const luaL_Reg world_meta[] = {

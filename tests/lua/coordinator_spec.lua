@@ -174,3 +174,49 @@ describe("graphs authored in Lua", function()
     assert.is_true(select(3, c:position()) > 0.5)
   end)
 end)
+
+describe("choreographers written in Lua", function()
+  it("work in a graph like C ones, with the pose in one flat list", function()
+    local world = adapt.world{}
+    local calls = 0
+    -- a transformer: nods the head by turning its quaternion about x
+    world:register_choreographer("nod", { kind = "transformer" }, function(pose, info)
+      calls = calls + 1
+      local i = (info.index.head - 1) * 7
+      local a = 0.3 -- radians
+      local qx, qy, qz, qw = pose[i + 4], pose[i + 5], pose[i + 6], pose[i + 7]
+      local s, c = math.sin(a / 2), math.cos(a / 2)
+      pose[i + 4], pose[i + 5], pose[i + 6], pose[i + 7] =
+        c * qx + s * qw, c * qy + s * qz, c * qz - s * qy, c * qw - s * qx
+      assert(#info.joints == 2 and info.dt > 0)
+    end)
+    local g = { output = "mix", weights = { nod = 1 }, nodes = {
+      { name = "locomotion", choreographer = "clip_player", params = { clip = "idle" } },
+      { name = "nod", choreographer = "nod", input = "locomotion", shadow = { joints = { "neck", "head" } } },
+      { name = "mix", blend = { { from = "locomotion" }, { from = "nod", weight = "nod" } } } } }
+    local a = world:spawn{ name = "a", graph = g }
+    local b = world:spawn{ name = "b", graph = { output = "locomotion", nodes = { g.nodes[1] } } }
+    world:run{ frames = 10 }
+    assert.are.equal(10, calls)
+    local ax, ay, az = a:joint_position("fingers_l")
+    local bx, by, bz = b:joint_position("fingers_l")
+    assert.are.same({ ax, ay, az }, { bx, by, bz }) -- only its shadow moved
+    -- the head nodded: its top moved forward and down relative to b's
+    local _, hy = a:joint_position("head")
+    assert.is_true(math.abs(hy - select(2, b:joint_position("head"))) < 1e-6) -- the head joint itself stays
+  end)
+
+  it("generators start from their own last pose", function()
+    local world = adapt.world{}
+    world:register_choreographer("drift", {}, function(pose, info)
+      pose[2] = pose[2] + 0.01 -- the first covered joint rises 1 cm a step
+    end)
+    local c = world:spawn{ name = "c", graph = { output = "d", nodes = {
+      { name = "d", choreographer = "drift", shadow = { joints = { "hips" } } } } } }
+    local _, y0 = c:joint_position("hips")
+    world:run{ frames = 20 }
+    local _, y1 = c:joint_position("hips")
+    assert.is_true(math.abs((y1 - y0) - 0.2) < 1e-4)
+    assert.has_error(function() world:register_choreographer("x", { kind = "wizard" }, print) end)
+  end)
+end)
