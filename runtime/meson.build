@@ -19,6 +19,8 @@ runtime_sources = files(
   'adapt_footik.c',
   'adapt_gaze.c',
   'adapt_reach.c',
+  'adapt_bvh.c',
+  'adapt_recording.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',
@@ -36,7 +38,7 @@ runtime_sources = files(
 )
 
 runtime_headers = files(
-  'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_analysis.h', 'adapt_ik.h', 'adapt_model.h',
+  'adapt_status.h', 'adapt_math.h', 'adapt_skeleton.h', 'adapt_pose.h', 'adapt_clip.h', 'adapt_analysis.h', 'adapt_ik.h', 'adapt_bvh.h', 'adapt_model.h',
   'adapt_world.h', 'adapt_trace.h', 'adapt_gl.h', 'adapt_render.h', 'adapt_image.h', 'adapt_offscreen.h',
   'adapt_window.h', 'adapt_blend.h', 'adapt_choreo.h', 'adapt_graph.h', 'adapt_coord.h', 'adapt_nav.h', 'adapt_obj.h', 'adapt_steer.h',
 )

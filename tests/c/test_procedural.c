@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "adapt_world.h"
 #include "test_util.h"
@@ -185,6 +186,98 @@ static void reach_over_any_torso(void **state) {
   }
 }
 
+/* ---- recorded input (BVH) --------------------------------------------------- */
+
+#include "adapt_bvh.h"
+
+static void every_cmu_file_loads(void **state) {
+  (void)state;
+  static const struct { const char *file; int joints, frames; } files[] = {
+    {"01_01.bvh", 31, 2752}, {"131_01.bvh", 31, 994}, {"131_03.bvh", 31, 1102}, {"pirouette.bvh", 43, 592}};
+  for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+    char path[512];
+    snprintf(path, sizeof path, "%s/bvh-cmu/%s", ADAPT_THIRDPARTY_DIR, files[i].file);
+    adapt_error err;
+    adapt_bvh *b = adapt_bvh_load(path, &err);
+    if (!b) fail_msg("%s", err.message);
+    assert_int_equal(b->joint_count, files[i].joints);
+    assert_int_equal(b->frame_count, files[i].frames);
+    assert_near(b->frame_time, 1.0 / 120, 1e-5);
+    adapt_xform local[ADAPT_BVH_MAX_JOINTS];
+    adapt_bvh_sample(b, 1.234f, true, local);
+    for (int j = 0; j < b->joint_count; j++) assert_near(adapt_q_dot(local[j].r, local[j].r), 1, 1e-4);
+    adapt_bvh_destroy(b);
+  }
+}
+
+static void bad_bvh_names_its_line(void **state) {
+  (void)state;
+  char path[] = "/tmp/adapt-bvh-XXXXXX";
+  int fd = mkstemp(path);
+  const char *text = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                     " End Site\n {\n OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 2\nFrame Time: 0.01\n0 0 0 0 0 0\n0 0 0 0 0\n";
+  assert_true(write(fd, text, strlen(text)) == (ssize_t)strlen(text));
+  close(fd);
+  adapt_error err;
+  assert_null(adapt_bvh_load(path, &err));
+  char want[300];
+  snprintf(want, sizeof want, "%s:15:", path); /* the second motion line has 5 values for 6 channels */
+  if (!strstr(err.message, want)) fail_msg("expected '%s' in: %s", want, err.message);
+  FILE *f = fopen(path, "w");
+  fputs("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 zero\n", f);
+  fclose(f);
+  assert_null(adapt_bvh_load(path, &err));
+  snprintf(want, sizeof want, "%s:4: expected a number (got 'zero')", path);
+  if (!strstr(err.message, want)) fail_msg("expected '%s' in: %s", want, err.message);
+  unlink(path);
+}
+
+/* The paper's Kinect demo with recorded data: the recording drives the upper
+** body while locomotion keeps the legs of a walking character. */
+static void recording_over_walking_legs(void **state) {
+  (void)state;
+  char json[2048];
+  snprintf(json, sizeof json,
+           "{\"output\":\"mix\",\"weights\":{\"mocap\":1},\"nodes\":["
+           "{\"name\":\"locomotion\",\"choreographer\":\"locomotion\"},"
+           "{\"name\":\"mocap\",\"choreographer\":\"recording\",\"params\":{\"file\":\"%s/bvh-cmu/01_01.bvh\"},"
+           " \"shadow\":{\"below\":\"spine1\"}},"
+           "{\"name\":\"mix\",\"blend\":[{\"from\":\"locomotion\"},{\"from\":\"mocap\",\"weight\":\"mocap\"}]}]}",
+           ADAPT_THIRDPARTY_DIR);
+  cJSON *doc = cJSON_Parse(json);
+  const char *plain = "{\"output\":\"locomotion\",\"nodes\":[{\"name\":\"locomotion\",\"choreographer\":\"locomotion\"}]}";
+  cJSON *plain_doc = cJSON_Parse(plain);
+  adapt_world_desc d = {0};
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_error err;
+  adapt_character_desc a = {.name = "performer", .model = "humanoid", .graph_doc = doc, .graph_source = "kinect demo"};
+  adapt_character_desc b = {.name = "walker", .model = "humanoid", .position = {2, 0, 0}, .graph_doc = plain_doc, .graph_source = "plain"};
+  adapt_character_id ia = adapt_world_spawn(w, &a, &err), ib = adapt_world_spawn(w, &b, &err);
+  if (!ia || !ib) fail_msg("%s", err.message);
+  adapt_vec3 v = adapt_v3(0, 0, 1.4f);
+  adapt_character_drive(w, ia, &v);
+  adapt_character_drive(w, ib, &v);
+  const adapt_skeleton *s = adapt_world_character(w, ia)->model->skeleton;
+  int legs[3] = {adapt_skeleton_find(s, "thigh_l"), adapt_skeleton_find(s, "shin_r"), adapt_skeleton_find(s, "foot_l")};
+  int arm = adapt_skeleton_find(s, "upper_arm_l");
+  float arm_diff = 0;
+  for (int i = 0; i < 240; i++) {
+    adapt_world_step(w);
+    const adapt_character *ca = adapt_world_character(w, ia), *cb = adapt_world_character(w, ib);
+    for (int k = 0; k < 3; k++) assert_quat_near(ca->local[legs[k]].r, cb->local[legs[k]].r, 1e-5);
+    arm_diff = fmaxf(arm_diff, adapt_q_angle(ca->local[arm].r, cb->local[arm].r));
+    /* bone lengths: only rotations are copied */
+    for (int j = 1; j < s->joint_count; j++)
+      assert_near(adapt_v3_length(adapt_v3_sub(ca->model_pose[j].t, ca->model_pose[s->parents[j]].t)), s->bone_length[j], 1e-4);
+  }
+  print_message("recorded upper body over walking legs: arms differ from plain walking by up to %.0f degrees\n", (double)(arm_diff * 180 / ADAPT_PI));
+  assert_true(arm_diff > 0.3f);
+  adapt_world_destroy(w);
+  cJSON_Delete(doc);
+  cJSON_Delete(plain_doc);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(gaze_within_limits),
@@ -192,6 +285,9 @@ int main(void) {
     cmocka_unit_test(reach_targets),
     cmocka_unit_test(out_of_range_stretches_toward),
     cmocka_unit_test(reach_over_any_torso),
+    cmocka_unit_test(every_cmu_file_loads),
+    cmocka_unit_test(bad_bvh_names_its_line),
+    cmocka_unit_test(recording_over_walking_legs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
