@@ -259,10 +259,24 @@ static int l_set_velocity(lua_State *L) {
   return 0;
 }
 
+/* world:throw{ from = {x,y,z}, velocity = {x,y,z}, radius = 0.11, mass = 0.45 } -> id */
+static int l_throw(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  lua_getfield(L, 2, "from");
+  lua_getfield(L, 2, "velocity");
+  adapt_vec3 from = adapt_lua_checkvec3(L, -2, "throw: from"), vel = adapt_lua_checkvec3(L, -1, "throw: velocity");
+  adapt_error err;
+  int id = adapt_world_throw(w->world, from, vel, field_number(L, 2, "radius", 0.11f), field_number(L, 2, "mass", 0.45f), &err);
+  if (id < 0) return luaL_error(L, "%s", err.message);
+  lua_pushinteger(L, id);
+  return 1;
+}
+
 static const luaL_Reg world_nav[] = {
   {"build_navmesh", l_build_navmesh}, {"use_local_navigation", l_use_local}, {"navigation", l_navigation},
   {"find_path", l_find_path}, {"random_point", l_random_point}, {"add_obstacle", l_add_obstacle},
-  {"remove_obstacle", l_remove_obstacle}, {NULL, NULL},
+  {"remove_obstacle", l_remove_obstacle}, {"throw", l_throw}, {NULL, NULL},
 };
 
 static const luaL_Reg character_nav[] = {

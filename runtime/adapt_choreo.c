@@ -335,4 +335,5 @@ void adapt_registry_init(adapt_registry *r) {
   adapt_registry_add(r, &adapt_gaze_type, NULL);
   adapt_registry_add(r, &adapt_reach_type, NULL);
   adapt_registry_add(r, &adapt_recording_type, NULL);
+  adapt_registry_add(r, &adapt_reaction_type, NULL);
 }

@@ -141,7 +141,7 @@ typedef struct adapt_registry {
 } adapt_registry;
 
 /* Fills r with the built-in types: clip_player, locomotion, gesture, sitting
-** jump and recording (generators), gaze and reach (transformers),
+** jump and recording (generators), gaze, reach and reaction (transformers),
 ** passthrough (transformer), clamp, condition and foot_ik (filters). */
 void adapt_registry_init(adapt_registry *r);
 /* Adds or replaces a type by name (the struct is copied; name and commands
@@ -158,6 +158,7 @@ extern const adapt_choreo_type adapt_foot_ik_type;
 extern const adapt_choreo_type adapt_gaze_type;
 extern const adapt_choreo_type adapt_reach_type;
 extern const adapt_choreo_type adapt_recording_type;
+extern const adapt_choreo_type adapt_reaction_type;
 /* The weights the locomotion node gives velocity (vx, vz) over the named
 ** clips (character frame, m/s); returns how many clips, names[i] each's. */
 int adapt_locomotion_weights(const adapt_model *model, const char *const *clips, int clip_count, float vx, float vz, float *weights,

@@ -174,6 +174,7 @@ bool adapt_coord_pop_event(adapt_coord *c, adapt_coord_event *out) {
 }
 
 int adapt_coord_event_count(const adapt_coord *c) { return c->event_count; }
+void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node) { push_event(c, name, node); }
 
 float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name) { return adapt_coord_flag(ctx->coord, name); }
 void adapt_choreo_set_flag(adapt_choreo_context *ctx, const char *name, float value) { adapt_coord_set_flag(ctx->coord, name, value); }

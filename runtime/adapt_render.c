@@ -470,6 +470,19 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
     }
   }
   if (o.navigation && adapt_world_nav_const(w_)) adapt_nav_debug_draw(adapt_world_nav_const(w_), nav_line, r);
+  for (int i = 0; i < ADAPT_MAX_PROPS; i++) { /* thrown props: a ring of lines around each */
+    const adapt_prop *p = adapt_world_prop(w_, i);
+    if (!p) continue;
+    for (int k = 0; k < 12; k++) {
+      float a0 = (float)k * ADAPT_PI / 6, a1 = (float)(k + 1) * ADAPT_PI / 6;
+      for (int plane = 0; plane < 2; plane++) {
+        adapt_vec3 u = plane ? adapt_v3(1, 0, 0) : adapt_v3(0, 0, 1), v = adapt_v3(0, 1, 0);
+        adapt_renderer_line(r, adapt_v3_add(p->position, adapt_v3_add(adapt_v3_scale(u, p->radius * cosf(a0)), adapt_v3_scale(v, p->radius * sinf(a0)))),
+                            adapt_v3_add(p->position, adapt_v3_add(adapt_v3_scale(u, p->radius * cosf(a1)), adapt_v3_scale(v, p->radius * sinf(a1)))),
+                            adapt_v3(0.95f, 0.85f, 0.1f));
+      }
+    }
+  }
   if (o.contributions) { /* DESIGN's Figure 2: each joint in the mix of its choreographers' colours */
     float *w = malloc(sizeof(float) * ADAPT_MAX_JOINTS * ADAPT_MAX_NODES);
     for (int i = 0; i < n && w; i++) {

@@ -43,6 +43,7 @@ struct adapt_world {
   bool track_contributions;
   adapt_coord_stats stats;
   adapt_nav *nav;
+  adapt_prop props[ADAPT_MAX_PROPS];
   float *ground_tris;      /* environment triangles, world space, 9 floats each */
   int ground_count, ground_env; /* triangles, and the environment count they were made from */
   double time;
@@ -471,8 +472,11 @@ static void step_character(adapt_world *w, adapt_character *c, float dt) {
   c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, before), 1.0f / dt);
 }
 
+static void step_props(adapt_world *w);
+
 void adapt_world_step(adapt_world *w) {
   w->stats.updated = w->stats.skipped = 0;
+  step_props(w);
   if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) step_character(w, &w->slots[i].c, (float)w->dt);
@@ -683,4 +687,59 @@ bool adapt_world_ground_height(const adapt_world *cw, float x, float z, float y,
   }
   if (found) *height = best;
   return found;
+}
+
+/* ---- props ------------------------------------------------------------------ */
+
+int adapt_world_throw(adapt_world *w, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass, adapt_error *err) {
+  if (!isfinite(from.x + from.y + from.z + velocity.x + velocity.y + velocity.z) || !(radius > 0) || !(mass > 0)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "throw: position and velocity must be finite, radius and mass positive");
+    return -1;
+  }
+  for (int i = 0; i < ADAPT_MAX_PROPS; i++)
+    if (!w->props[i].alive) {
+      w->props[i] = (adapt_prop){true, from, velocity, radius, mass, 5.0f};
+      return i;
+    }
+  adapt_error_set(err, ADAPT_ERR_INVALID, "throw: more than %d props in flight", ADAPT_MAX_PROPS);
+  return -1;
+}
+
+const adapt_prop *adapt_world_prop(const adapt_world *w, int i) {
+  return i >= 0 && i < ADAPT_MAX_PROPS && w->props[i].alive ? &w->props[i] : NULL;
+}
+
+static void step_props(adapt_world *w) {
+  const float dt = (float)w->dt;
+  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
+    adapt_prop *p = &w->props[i];
+    if (!p->alive) continue;
+    if ((p->life -= dt) <= 0) { p->alive = false; continue; }
+    p->velocity.y -= 9.81f * dt;
+    p->position = adapt_v3_add(p->position, adapt_v3_scale(p->velocity, dt));
+    float g = 0;
+    if (!ground_query(w, p->position.x, p->position.z, p->position.y, &g)) g = 0;
+    if (p->position.y - p->radius < g) { p->position.y = g + p->radius; if (p->velocity.y < 0) p->velocity.y *= -0.5f; p->velocity.x *= 0.8f; p->velocity.z *= 0.8f; }
+    for (int k = 0; k < w->slot_count; k++) {
+      adapt_character *c = &w->slots[k].c;
+      if (!w->slots[k].alive) continue;
+      /* the capsule's axis: a vertical segment over the root */
+      float y = fminf(fmaxf(p->position.y, c->position.y + 0.3f), c->position.y + 1.6f);
+      adapt_vec3 axis = adapt_v3(c->position.x, y, c->position.z), d = adapt_v3_sub(p->position, axis);
+      float dist = adapt_v3_length(d), reach = 0.25f + p->radius;
+      adapt_vec3 rel = adapt_v3_sub(p->velocity, c->velocity);
+      if (dist >= reach || dist < 1e-6f || adapt_v3_dot(rel, d) >= 0) continue; /* apart, or already leaving */
+      adapt_vec3 n = adapt_v3_scale(d, 1.0f / dist);
+      adapt_vec3 point = adapt_v3_sub(p->position, adapt_v3_scale(n, p->radius));
+      adapt_vec3 impulse = adapt_v3_scale(rel, p->mass);
+      adapt_value args[2] = {{ADAPT_VALUE_VEC3, {.vec3 = point}}, {ADAPT_VALUE_VEC3, {.vec3 = impulse}}};
+      adapt_message m = {"hit", 2, args};
+      adapt_coord_send(c->coord, "reaction", &m, NULL); /* characters without a reaction node just stop the ball */
+      adapt_coord_raise_event(c->coord, "prop_hit", NULL);
+      /* bounce off: reflect the approach, lose half */
+      float vn = adapt_v3_dot(rel, n);
+      p->velocity = adapt_v3_add(p->velocity, adapt_v3_scale(n, -1.5f * vn));
+      p->position = adapt_v3_add(axis, adapt_v3_scale(n, reach + 1e-3f));
+    }
+  }
 }

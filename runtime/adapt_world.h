@@ -156,6 +156,22 @@ void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facin
 ** y + 0.5 m (a ray cast down against every environment triangle). */
 bool adapt_world_ground_height(const adapt_world *world, float x, float z, float y, float *height);
 
+/*
+** Props: thrown balls under gravity. One that meets a character's capsule
+** (radius 0.25 m, from 0.3 m to 1.6 m above its root) hits it: the
+** character's node "reaction" is sent hit(point, impulse = mass * velocity),
+** the event prop_hit is raised on the character, and the ball bounces off.
+** Balls bounce on the ground and are removed after `life` seconds.
+*/
+#define ADAPT_MAX_PROPS 64
+typedef struct adapt_prop {
+  bool alive;
+  adapt_vec3 position, velocity;
+  float radius, mass, life;
+} adapt_prop;
+int adapt_world_throw(adapt_world *world, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass, adapt_error *err);
+const adapt_prop *adapt_world_prop(const adapt_world *world, int index); /* NULL past the end or dead */
+
 /* Totals of the last step over all characters. */
 adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 /* World position of a joint in the current frame. */

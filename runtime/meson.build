@@ -21,6 +21,7 @@ runtime_sources = files(
   'adapt_reach.c',
   'adapt_bvh.c',
   'adapt_recording.c',
+  'adapt_reaction.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',

@@ -225,7 +225,7 @@ static void rearranging_a_shared_graph(void **state) {
   for (int j = 0; j < humanoid->skeleton->joint_count; j++) assert_near(adapt_q_dot(out[j].r, out[j].r), 1, 1e-5);
   print_message("coordinator bytes per character: %zu (shadow joints %zu = %zu bytes)\n", adapt_coord_bytes(a),
                 g->shadow_joints, g->shadow_joints * 28);
-  assert_true(adapt_coord_bytes(a) < 8192);
+  assert_true(adapt_coord_bytes(a) < 16384); /* 9 choreographer states (the ragdoll the largest) and their shadows */
   adapt_coord_destroy(a);
   adapt_coord_destroy(b);
   adapt_graph_destroy(g);

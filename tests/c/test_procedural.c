@@ -278,6 +278,94 @@ static void recording_over_walking_legs(void **state) {
   cJSON_Delete(plain_doc);
 }
 
+/* ---- physical reaction ------------------------------------------------------ */
+
+/* One blow of `impulse` N s at the chest of a standing character, watched
+   for a second beside an unstruck twin. */
+static void strike(float impulse, float *moved_out, float *stretch_out, float *residual_out, float *first_out, float *max_out) {
+  adapt_world_desc d = {0};
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_character_desc ca = {.name = "struck", .model = "humanoid"}, cb = {.name = "twin", .model = "humanoid", .position = {3, 0, 0}};
+  adapt_character_id a = adapt_world_spawn(w, &ca, NULL), b = adapt_world_spawn(w, &cb, NULL);
+  for (int i = 0; i < 10; i++) adapt_world_step(w);
+  adapt_value args[2] = {{ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(0, 1.4f, 0.1f)}}, {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(0, 0, -impulse)}}};
+  adapt_message m = {"hit", 2, args};
+  adapt_error err;
+  assert_int_equal(adapt_coord_send(adapt_world_character(w, a)->coord, "reaction", &m, &err), 1);
+  const adapt_skeleton *s = adapt_world_character(w, a)->model->skeleton;
+  int head = adapt_skeleton_find(s, "head");
+  float stretch = 0, residual = 0, first_energy = NAN, max_energy = -INFINITY, moved = 0;
+  bool done = false;
+  for (int i = 0; i < 60; i++) { /* 1 s: buckle 0.3 s, recover 0.5 s */
+    adapt_world_step(w);
+    adapt_coord *c = adapt_world_character(w, a)->coord;
+    stretch = fmaxf(stretch, adapt_coord_flag(c, "ragdoll_stretch"));
+    residual = fmaxf(residual, adapt_coord_flag(c, "ragdoll_residual"));
+    float e = adapt_coord_flag(c, "ragdoll_energy");
+    if (isnan(first_energy)) first_energy = e;
+    max_energy = fmaxf(max_energy, e);
+    adapt_vec3 pa, pb;
+    adapt_character_joint_world(w, a, head, &pa);
+    adapt_character_joint_world(w, b, head, &pb);
+    moved = fmaxf(moved, adapt_v3_length(adapt_v3_sub(adapt_v3_sub(pa, pb), adapt_v3(-3, 0, 0))));
+    adapt_coord_event ev;
+    while (adapt_coord_pop_event(c, &ev)) done = done || !strcmp(ev.name, "done_reacting");
+  }
+  assert_true(done);
+  /* back to the animation: the same pose as the twin */
+  const adapt_character *A = adapt_world_character(w, a), *B = adapt_world_character(w, b);
+  for (int j = 0; j < s->joint_count; j++) assert_quat_near(A->local[j].r, B->local[j].r, 1e-4);
+  adapt_world_destroy(w);
+  *moved_out = moved, *stretch_out = stretch, *residual_out = residual, *first_out = first_energy, *max_out = max_energy;
+}
+
+static void ragdoll_buckles_and_recovers(void **state) {
+  (void)state;
+  float last_moved = 0;
+  const float impulses[] = {5, 40, 400}; /* a shove, a heavy blow, far beyond anything real */
+  for (int k = 0; k < 3; k++) {
+    float moved, stretch, residual, first, most;
+    strike(impulses[k], &moved, &stretch, &residual, &first, &most);
+    print_message("ragdoll, %g N s: head knocked %.1f cm, bones within %.3f%% (passes alone %.1f%%), energy %.2f J at the blow, at most %.2f J after\n",
+                  (double)impulses[k], (double)moved * 100, (double)stretch * 100, (double)residual * 100, (double)first, (double)most);
+    assert_true(moved > 0.05f);
+    assert_true(moved >= last_moved); /* a harder blow moves the head at least as far */
+    assert_true(stretch <= 0.01f);
+    assert_true(first > 0);
+    assert_true(most <= first * 1.01f + 1e-3f); /* kinetic plus potential never grows: no explosion */
+    last_moved = moved;
+  }
+}
+
+static void thrown_ball_hits(void **state) {
+  (void)state;
+  adapt_character_id id;
+  adapt_world *w = world_with(&id);
+  adapt_error err;
+  /* from 4 m in front, at chest height, toward the character */
+  assert_true(adapt_world_throw(w, adapt_v3(0, 1.5f, 4), adapt_v3(0, 1.0f, -9), 0.11f, 0.45f, &err) >= 0);
+  bool hit = false;
+  float moved = 0;
+  int head = adapt_skeleton_find(adapt_world_character(w, id)->model->skeleton, "head");
+  adapt_vec3 start;
+  adapt_character_joint_world(w, id, head, &start);
+  for (int i = 0; i < 60; i++) {
+    adapt_world_step(w);
+    adapt_coord_event ev;
+    while (adapt_coord_pop_event(adapt_world_character(w, id)->coord, &ev)) hit = hit || !strcmp(ev.name, "prop_hit");
+    adapt_vec3 p;
+    adapt_character_joint_world(w, id, head, &p);
+    moved = fmaxf(moved, adapt_v3_length(adapt_v3_sub(p, start)));
+  }
+  print_message("thrown ball: %s, head moved up to %.1f cm\n", hit ? "hit" : "missed", (double)moved * 100);
+  assert_true(hit);
+  assert_true(moved > 0.02f);
+  assert_int_equal(adapt_world_throw(w, adapt_v3(NAN, 0, 0), adapt_v3(0, 0, 0), 0.1f, 1, &err), -1);
+  adapt_world_destroy(w);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(gaze_within_limits),
@@ -288,6 +376,8 @@ int main(void) {
     cmocka_unit_test(every_cmu_file_loads),
     cmocka_unit_test(bad_bvh_names_its_line),
     cmocka_unit_test(recording_over_walking_legs),
+    cmocka_unit_test(ragdoll_buckles_and_recovers),
+    cmocka_unit_test(thrown_ball_hits),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -220,3 +220,27 @@ describe("choreographers written in Lua", function()
     assert.has_error(function() world:register_choreographer("x", { kind = "wizard" }, print) end)
   end)
 end)
+
+describe("physical reactions", function()
+  it("a ball thrown at a character buckles it and hands it back to the animation", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    world:throw{ from = { 0, 1.5, 4 }, velocity = { 0, 1, -9 } }
+    world:run{ seconds = 1.5 }
+    local names = {}
+    for _, e in ipairs(ada:events()) do names[#names + 1] = e.name end
+    assert.are.same({ "prop_hit", "done_reacting" }, names)
+    assert.has_error(function() world:throw{ from = { 0, "up", 0 }, velocity = { 0, 0, 1 } } end)
+    assert.has_error(function() world:throw{ from = { 0, 1, 0 }, velocity = { 0, 0, 1 }, radius = -1 } end)
+  end)
+
+  it("take a blow sent as a message, with the point and the impulse", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    assert.are.equal(1, ada:send("reaction", "hit", { 0, 1.4, 0.1 }, { 0, 0, -40 }))
+    world:step()
+    assert.is_true(ada:flag("ragdoll_energy") > 1)
+    assert.is_true(ada:flag("ragdoll_stretch") <= 0.01)
+    assert.has_error(function() ada:send("reaction", "hit", "chest") end)
+  end)
+end)
