@@ -14,7 +14,8 @@
 ** (params.spine / params.head override them: {threshold=, multiplier=, ...}).
 ** While the flag is_running is set, the spine's max bend narrows to a third.
 **
-** set_target(point | character) aims at a point (world) or a character's
+** set(segment, parameter, value) changes one of them for this character
+** (degrees, as above). set_target(point | character) aims at a point (world) or a character's
 ** head; set_target() with no argument lets go. The node raises its weight
 ** (params.weight, default "gaze") while it has a target and fades it after;
 ** reports gaze_error (radians between the head's forward and the target).
@@ -41,7 +42,7 @@ typedef struct gaze {
   char weight[ADAPT_NAME_MAX];
 } gaze;
 
-static const char *const gaze_commands[] = {"set_target", NULL};
+static const char *const gaze_commands[] = {"set_target", "set", NULL};
 
 static void read_segment(const cJSON *p, segment *s) {
   const char *keys[5] = {"threshold", "multiplier", "max_difference", "max_bend", "responsiveness"};
@@ -73,8 +74,32 @@ static bool gaze_init(void *state, const adapt_choreo_setup *s, adapt_error *err
   return true;
 }
 
+/* set(segment, parameter, value): "spine" or "head"; a parameter of
+   read_segment's, in degrees (multiplier: a factor, responsiveness: per second) */
+static bool gaze_set(gaze *g, const adapt_message *m, adapt_error *err) {
+  static const char *const keys[5] = {"threshold", "multiplier", "max_difference", "max_bend", "responsiveness"};
+  if (m->argc != 3 || m->argv[0].type != ADAPT_VALUE_STRING || m->argv[1].type != ADAPT_VALUE_STRING || m->argv[2].type != ADAPT_VALUE_NUMBER ||
+      !isfinite(m->argv[2].as.number)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "set: give the segment (\"spine\" or \"head\"), the parameter and a number");
+    return false;
+  }
+  const char *which = m->argv[0].as.string, *key = m->argv[1].as.string;
+  segment *seg = !strcmp(which, "spine") ? &g->seg[0] : !strcmp(which, "head") ? &g->seg[1] : NULL;
+  if (!seg) { adapt_error_set(err, ADAPT_ERR_INVALID, "set: no gaze segment '%s' (spine, head)", which); return false; }
+  float *vals[5] = {&seg->threshold, &seg->multiplier, &seg->max_difference, &seg->max_bend, &seg->responsiveness};
+  for (int k = 0; k < 5; k++)
+    if (!strcmp(key, keys[k])) {
+      if (m->argv[2].as.number < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "set: %s must not be negative", key); return false; }
+      *vals[k] = (float)m->argv[2].as.number * (k == 1 || k == 4 ? 1.0f : DEG);
+      return true;
+    }
+  adapt_error_set(err, ADAPT_ERR_INVALID, "set: no gaze parameter '%s' (threshold, multiplier, max_difference, max_bend, responsiveness)", key);
+  return false;
+}
+
 static bool gaze_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
   gaze *g = state;
+  if (!strcmp(m->command, "set")) return gaze_set(g, m, err);
   if (m->argc == 0 || m->argv[0].type == ADAPT_VALUE_NIL) {
     g->letting_go = true;
     adapt_choreo_set_weight(ctx, g->weight, 0, 2.0f);

@@ -16,7 +16,8 @@
 **   - no joint turns faster than params.max_speed (6 rad/s), so reaches are
 **     not instant.
 ** A target out of reach ends with the arm stretched along the line to it.
-** set_target(point) (world) starts, set_target() lets go (the weight,
+** set(parameter, value) changes iterations, tolerance, relax or max_speed for
+** this character. set_target(point) (world) starts, set_target() lets go (the weight,
 ** params.weight default "reach", fades). Publishes reach_error (metres) and
 ** reached (0/1), and raises the event reached when the hand first gets there.
 */
@@ -40,7 +41,7 @@ typedef struct reach {
   char weight[ADAPT_NAME_MAX];
 } reach;
 
-static const char *const reach_commands[] = {"set_target", NULL};
+static const char *const reach_commands[] = {"set_target", "set", NULL};
 
 static float default_limit(const char *name) {
   if (strstr(name, "clavicle") || strstr(name, "Shoulder") || strstr(name, "shoulder") || strstr(name, "Collar")) return 25;
@@ -86,8 +87,26 @@ static bool reach_init(void *state, const adapt_choreo_setup *s, adapt_error *er
   return true;
 }
 
+/* set(parameter, value): iterations, tolerance, relax or max_speed */
+static bool reach_set(reach *r, const adapt_message *m, adapt_error *err) {
+  if (m->argc != 2 || m->argv[0].type != ADAPT_VALUE_STRING || m->argv[1].type != ADAPT_VALUE_NUMBER || !isfinite(m->argv[1].as.number) ||
+      m->argv[1].as.number < 0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "set: give the parameter and a number not below 0");
+    return false;
+  }
+  const char *key = m->argv[0].as.string;
+  double v = m->argv[1].as.number;
+  if (!strcmp(key, "iterations")) r->iterations = v > 1000 ? 1000 : (int)v;
+  else if (!strcmp(key, "tolerance")) r->tolerance = (float)v;
+  else if (!strcmp(key, "relax")) r->relax = v > 1 ? 1.0f : (float)v;
+  else if (!strcmp(key, "max_speed")) r->max_speed = (float)v;
+  else { adapt_error_set(err, ADAPT_ERR_INVALID, "set: no reach parameter '%s' (iterations, tolerance, relax, max_speed)", key); return false; }
+  return true;
+}
+
 static bool reach_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
   reach *r = state;
+  if (!strcmp(m->command, "set")) return reach_set(r, m, err);
   if (m->argc == 0 || m->argv[0].type == ADAPT_VALUE_NIL) {
     if (r->has_target) { r->letting_go = true; r->release = 1.0f; }
     adapt_choreo_set_weight(ctx, r->weight, 0, 2.0f);

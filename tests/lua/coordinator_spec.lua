@@ -244,3 +244,37 @@ describe("physical reactions", function()
     assert.has_error(function() ada:send("reaction", "hit", "chest") end)
   end)
 end)
+
+describe("gaze and reach from Lua", function()
+  it("look at another character, within limits set per character", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local bob = world:spawn{ name = "bob", at = { 2, 0, 1 } }
+    ada:send("gaze", "set", "head", "max_bend", 20)
+    ada:send("gaze", "set_target", bob)
+    world:run{ seconds = 2 }
+    -- bob is about 63 degrees to the side: the spine takes its share, the head
+    -- stops at 20 degrees; at the original's 55 only the thresholds' dead zone is left
+    assert.is_true(ada:weight("gaze") > 0.99)
+    local held_back = ada:flag("gaze_error")
+    ada:send("gaze", "set", "head", "max_bend", 55)
+    world:run{ seconds = 2 }
+    assert.is_true(held_back > 0.25)
+    assert.is_true(ada:flag("gaze_error") < 0.15)
+    assert.has_error(function() ada:send("gaze", "set", "tail", "max_bend", 20) end)
+    assert.has_error(function() ada:send("gaze", "set", "head", "wobble", 1) end)
+  end)
+
+  it("reach for a point and report it", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local reached = false
+    ada:on("reached", function() reached = true end)
+    ada:send("reach", "set", "tolerance", 0.005)
+    ada:send("reach", "set_target", { -0.35, 1.2, 0.35 })
+    world:run{ seconds = 1.5 }
+    assert.is_true(reached)
+    assert.is_true(ada:flag("reach_error") <= 0.005)
+    assert.has_error(function() ada:send("reach", "set", "tolerance", -1) end)
+  end)
+end)

@@ -37,6 +37,13 @@ determinism)
   head -n 1 "$tmp/a.jsonl" | grep -q '^{"frame":1,"t":0.016667,"characters":\[{"name":"walker1","pos":\[' || fail "unexpected trace line: $(head -c 200 "$tmp/a.jsonl")"
   grep -q '"pose":\[\[' "$tmp/a.jsonl" || fail "no poses in the trace"
   ;;
+procedural_scene)
+  out=$(ADAPT_THIRDPARTY="$root/../shared/thirdparty" "$adapt" run "$root/scripts/procedural.lua" --headless --out "$tmp" --size 320x180) || fail "exit status $?"
+  echo "$out" | grep -q "carl reached the point" || fail "Carl did not reach: $out"
+  [ "$(echo "$out" | grep -c "dana was hit by the ball")" -eq 2 ] || fail "expected two hits on Dana: $out"
+  echo "$out" | grep -q "Mia stays home" && fail "the motion capture was not found: $out"
+  echo "$out" | grep -q "adapt: wrote $tmp/procedural_000198.png" || fail "no last frame: $out"
+  ;;
 missing_script)
   "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
   [ $status -eq 2 ] || fail "exit status $status, expected 2"
