@@ -40,7 +40,12 @@ typedef struct gaze {
   adapt_vec3 point;
   uint32_t character;
   char weight[ADAPT_NAME_MAX];
+  int path_count;                   /* the shadow and its ancestors, parents first: */
+  uint8_t path[ADAPT_MAX_JOINTS];   /* the only joints whose model space the solve needs */
+  adapt_xform root;                 /* the skeleton root's model transform */
 } gaze;
+
+_Static_assert(ADAPT_MAX_JOINTS <= 256, "gaze paths store joints in bytes");
 
 static const char *const gaze_commands[] = {"set_target", "set", NULL};
 
@@ -71,6 +76,12 @@ static bool gaze_init(void *state, const adapt_choreo_setup *s, adapt_error *err
   read_segment(cJSON_GetObjectItemCaseSensitive(s->params, "head"), &g->seg[1]);
   const cJSON *w = cJSON_GetObjectItemCaseSensitive(s->params, "weight");
   snprintf(g->weight, sizeof g->weight, "%s", cJSON_IsString(w) ? w->valuestring : "gaze");
+  bool needed[ADAPT_MAX_JOINTS] = {false};
+  for (int k = 0; k < s->shadow->covered_count; k++)
+    for (int j = s->shadow->joints[k]; j >= 0 && !needed[j]; j = s->skeleton->parents[j]) needed[j] = true;
+  for (int j = 0; j < s->skeleton->joint_count; j++)
+    if (needed[j]) g->path[g->path_count++] = (uint8_t)j;
+  g->root = adapt_l2m_root(s->skeleton);
   return true;
 }
 
@@ -118,36 +129,54 @@ static float signed_angle(adapt_vec3 from, adapt_vec3 to, adapt_vec3 axis) {
   return atan2f(adapt_v3_dot(adapt_v3_cross(from, to), axis), adapt_v3_dot(from, to));
 }
 
+/* Model space along the path, refreshed lazily: entries before *valid are
+   current. ensure() brings them up to joint j; touched() marks j's subtree
+   stale after its local rotation changed (j itself is recomputed). */
+typedef struct path_state {
+  const gaze *g;
+  const adapt_skeleton *s;
+  const adapt_xform *pose;
+  adapt_xform *model, root;
+  int valid;
+} path_state;
+
+static void ensure(path_state *p, int j) {
+  while (p->valid < p->g->path_count && p->g->path[p->valid] <= j) {
+    int k = p->g->path[p->valid++], parent = p->s->parents[k];
+    p->model[k] = adapt_xform_mul(parent < 0 ? p->root : p->model[parent], p->pose[k]);
+  }
+}
+
+static void touched(path_state *p, int j) {
+  int i = p->valid - 1;
+  while (i > 0 && p->g->path[i] > j) i--;
+  p->valid = i; /* j and everything after it are recomputed on demand */
+  ensure(p, j);
+}
+
 static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   gaze *g = state;
   const adapt_skeleton *s = ctx->skeleton;
-  adapt_xform *pose = ctx->scratch; /* a full pose we can edit: the input, then our changes */
+  adapt_xform *pose = ctx->scratch; /* the input on the path, then our changes */
   adapt_xform model[ADAPT_MAX_JOINTS];
-  memcpy(pose, in, sizeof(adapt_xform) * (size_t)s->joint_count);
+  for (int k = 0; k < g->path_count; k++) pose[g->path[k]] = in[g->path[k]];
+  path_state ps = {g, s, pose, model, g->root, 0};
   adapt_vec3 target = g->point;
   if (g->has_target && g->is_character && ctx->character_point && !ctx->character_point(ctx->ground_ud, g->character, NULL, &target))
     g->has_target = false;
   /* the target in model space */
   adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
   adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), target);
-  float error = 0;
-  /* model space once; afterwards only the shadow's joints change, and they
-     are updated in place (depth-first: parents come first) */
-  {
-    adapt_l2m_job l2m = {s, pose, model, NULL};
-    adapt_l2m_run(&l2m);
-  }
+  const adapt_vec3 up = adapt_v3(0, 1, 0); /* yaw about the vertical, pitch about each joint's right */
+  const bool running = adapt_choreo_flag(ctx, "is_running") > 0.5f;
   for (int si = 0; si < 2; si++) {
     segment *sg = &g->seg[si];
     if (sg->count == 0) continue;
     float goal_yaw = 0, goal_pitch = 0;
     int top = sg->joints[0], last = sg->joints[sg->count - 1];
     int parent = s->parents[top];
-    adapt_quat pr = parent >= 0 ? model[parent].r : adapt_q_identity();
-    adapt_vec3 up = adapt_q_rotate(pr, adapt_q_rotate(adapt_q_conj(s->rest[top].r), adapt_v3(0, 1, 0)));
-    up = adapt_v3(0, 1, 0); /* yaw about the vertical, pitch about the segment's right */
-    (void)pr;
     if (g->has_target && !g->letting_go) {
+      ensure(&ps, last);
       adapt_vec3 from = model[last].t;
       adapt_vec3 dir = adapt_v3_normalize(adapt_v3_sub(t, from));
       /* the segment's forward: the character's forward turned by what the
@@ -159,9 +188,10 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
         if (adapt_v3_length(f2) > 0.1f) fwd = adapt_v3_normalize(f2);
       }
       adapt_vec3 flat = adapt_v3(dir.x, 0, dir.z);
-      float yaw = adapt_v3_length(flat) > 1e-4f ? signed_angle(fwd, adapt_v3_normalize(flat), up) : 0;
-      float pitch = atan2f(dir.y, adapt_v3_length(flat));
-      float bend = sg->max_bend * (si == 0 && adapt_choreo_flag(ctx, "is_running") > 0.5f ? 1.0f / 3.0f : 1.0f);
+      float flat_len = adapt_v3_length(flat);
+      float yaw = flat_len > 1e-4f ? signed_angle(fwd, adapt_v3_scale(flat, 1.0f / flat_len), up) : 0;
+      float pitch = atan2f(dir.y, flat_len);
+      float bend = sg->max_bend * (si == 0 && running ? 1.0f / 3.0f : 1.0f);
       float angles[2] = {yaw, pitch}, goals[2];
       for (int a = 0; a < 2; a++) {
         float full = fabsf(angles[a]), sign = angles[a] < 0 ? -1.0f : 1.0f;
@@ -173,31 +203,31 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       }
       goal_yaw = goals[0];
       goal_pitch = -goals[1]; /* a positive pitch about +X tips the head down */
-      if (si == 1) error = 0; /* measured below after applying */
     }
     float k = 1.0f - expf(-ctx->dt * sg->responsiveness);
     sg->yaw += (goal_yaw - sg->yaw) * k;
     sg->pitch += (goal_pitch - sg->pitch) * k;
-    /* spread over the segment's joints, each about axes in its parent's frame */
+    /* spread over the segment's joints, each about axes in its parent's frame:
+       the same two small rotations for every joint of the segment */
+    float half_yaw = 0.5f * sg->yaw / (float)sg->count, half_pitch = 0.5f * sg->pitch / (float)sg->count;
+    float sy = sinf(half_yaw), cy = cosf(half_yaw), sp = sinf(half_pitch), cp = cosf(half_pitch);
     for (int q = 0; q < sg->count; q++) {
       int j = sg->joints[q];
-      adapt_quat parent_r = s->parents[j] >= 0 ? model[s->parents[j]].r : adapt_q_identity();
-      adapt_quat inv = adapt_q_conj(parent_r);
-      adapt_vec3 right = adapt_q_rotate(model[j].r, adapt_v3(1, 0, 0));
-      adapt_quat yaw_q = adapt_q_axis_angle(adapt_q_rotate(inv, up), sg->yaw / (float)sg->count);
-      adapt_quat pitch_q = adapt_q_axis_angle(adapt_q_rotate(inv, right), sg->pitch / (float)sg->count);
+      ensure(&ps, j);
+      adapt_quat inv = s->parents[j] >= 0 ? adapt_q_conj(model[s->parents[j]].r) : adapt_q_conj(ps.root.r);
+      adapt_vec3 yaw_axis = adapt_q_rotate(inv, up), right = adapt_q_rotate(inv, adapt_q_rotate(model[j].r, adapt_v3(1, 0, 0)));
+      adapt_quat yaw_q = adapt_q(yaw_axis.x * sy, yaw_axis.y * sy, yaw_axis.z * sy, cy);
+      adapt_quat pitch_q = adapt_q(right.x * sp, right.y * sp, right.z * sp, cp);
       pose[j].r = adapt_q_normalize(adapt_q_mul(yaw_q, adapt_q_mul(pitch_q, pose[j].r)));
-      for (int c = 0; c < ctx->shadow->covered_count; c++) {
-        int k = ctx->shadow->joints[c];
-        if (k >= j && s->parents[k] >= 0) model[k] = adapt_xform_mul(model[s->parents[k]], pose[k]);
-      }
+      touched(&ps, j);
     }
   }
   if (g->has_target) { /* how far the head's forward is from the target */
     int head = g->seg[1].joints[g->seg[1].count - 1];
+    ensure(&ps, head);
     adapt_vec3 f = adapt_q_rotate(adapt_q_mul(model[head].r, adapt_q_conj(s->rest[head].r)), adapt_v3(0, 0, 1));
     adapt_vec3 d = adapt_v3_normalize(adapt_v3_sub(t, model[head].t));
-    error = acosf(fmaxf(-1, fminf(1, adapt_v3_dot(adapt_v3_normalize(f), d))));
+    float error = acosf(fmaxf(-1, fminf(1, adapt_v3_dot(adapt_v3_normalize(f), d))));
     adapt_choreo_set_flag(ctx, "gaze_error", error);
   }
   if (g->letting_go && fabsf(g->seg[0].yaw) + fabsf(g->seg[1].yaw) + fabsf(g->seg[0].pitch) + fabsf(g->seg[1].pitch) < 1e-3f) {

@@ -13,13 +13,6 @@ adapt_vec3 adapt_v3_normalize(adapt_vec3 a) {
   return len > 0.0f ? adapt_v3_scale(a, 1.0f / len) : a;
 }
 
-adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
-  return adapt_q(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-                 a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-                 a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-                 a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
-}
-
 adapt_quat adapt_q_normalize(adapt_quat q) {
   float len2 = adapt_q_dot(q, q);
   if (!(len2 > 0.0f)) return adapt_q_identity();
@@ -50,13 +43,6 @@ adapt_quat adapt_q_from_to(adapt_vec3 from, adapt_vec3 to) {
   }
   adapt_vec3 c = adapt_v3_cross(a, b);
   return adapt_q_normalize(adapt_q(c.x, c.y, c.z, 1.0f + d));
-}
-
-adapt_vec3 adapt_q_rotate(adapt_quat q, adapt_vec3 v) {
-  /* v' = v + 2w(u x v) + 2 u x (u x v), u = q.xyz */
-  adapt_vec3 u = adapt_v3(q.x, q.y, q.z);
-  adapt_vec3 t = adapt_v3_scale(adapt_v3_cross(u, v), 2.0f);
-  return adapt_v3_add(adapt_v3_add(v, adapt_v3_scale(t, q.w)), adapt_v3_cross(u, t));
 }
 
 adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t) {
@@ -93,13 +79,6 @@ adapt_quat adapt_q_blend(const adapt_quat *q, const float *w, int n) {
     sum.x += wi * q[i].x; sum.y += wi * q[i].y; sum.z += wi * q[i].z; sum.w += wi * q[i].w;
   }
   return adapt_q_normalize(sum);
-}
-
-adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
-  adapt_xform out;
-  out.t = adapt_v3_add(p.t, adapt_q_rotate(p.r, c.t));
-  out.r = adapt_q_mul(p.r, c.r);
-  return out;
 }
 
 adapt_xform adapt_xform_inverse(adapt_xform x) {

@@ -41,12 +41,23 @@ static inline adapt_quat adapt_q(float x, float y, float z, float w) { adapt_qua
 static inline adapt_quat adapt_q_identity(void) { return adapt_q(0, 0, 0, 1); }
 static inline float adapt_q_dot(adapt_quat a, adapt_quat b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 static inline adapt_quat adapt_q_conj(adapt_quat q) { return adapt_q(-q.x, -q.y, -q.z, q.w); }
-adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b);          /* a then... : rotates by b first, then a */
+/* a then... : rotates by b first, then a (inline: the hot loops live on it) */
+static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
+  return adapt_q(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+                 a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+                 a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+                 a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+}
 adapt_quat adapt_q_normalize(adapt_quat q);                  /* zero quaternion becomes identity */
 adapt_quat adapt_q_axis_angle(adapt_vec3 axis, float angle); /* axis need not be unit */
 adapt_quat adapt_q_euler_xyz(float x, float y, float z);     /* R = Rz * Ry * Rx (x applied first) */
 adapt_quat adapt_q_from_to(adapt_vec3 from, adapt_vec3 to);  /* shortest arc; inputs need not be unit */
-adapt_vec3 adapt_q_rotate(adapt_quat q, adapt_vec3 v);
+static inline adapt_vec3 adapt_q_rotate(adapt_quat q, adapt_vec3 v) {
+  /* v' = v + 2w(u x v) + 2 u x (u x v), u = q.xyz */
+  adapt_vec3 u = adapt_v3(q.x, q.y, q.z);
+  adapt_vec3 t = adapt_v3_scale(adapt_v3_cross(u, v), 2.0f);
+  return adapt_v3_add(adapt_v3_add(v, adapt_v3_scale(t, q.w)), adapt_v3_cross(u, t));
+}
 adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t); /* shortest path, normalized */
 adapt_quat adapt_q_slerp(adapt_quat a, adapt_quat b, float t); /* shortest path */
 float adapt_q_angle(adapt_quat a, adapt_quat b);             /* angle between rotations, [0, pi] */
@@ -64,7 +75,13 @@ static inline adapt_xform adapt_xform_identity(void) {
   adapt_xform x = {{0, 0, 0}, {0, 0, 0, 1}};
   return x;
 }
-adapt_xform adapt_xform_mul(adapt_xform parent, adapt_xform child); /* child expressed in parent */
+/* child expressed in parent */
+static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
+  adapt_xform out;
+  out.t = adapt_v3_add(p.t, adapt_q_rotate(p.r, c.t));
+  out.r = adapt_q_mul(p.r, c.r);
+  return out;
+}
 adapt_xform adapt_xform_inverse(adapt_xform x);
 adapt_vec3 adapt_xform_point(adapt_xform x, adapt_vec3 p);
 

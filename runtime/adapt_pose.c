@@ -50,6 +50,19 @@ bool adapt_l2m_validate(const adapt_l2m_job *job) {
   return job && job->skeleton && job->local && (job->model || job->matrices);
 }
 
+adapt_xform adapt_l2m_root(const adapt_skeleton *s) {
+  adapt_xform root = {adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]), adapt_m4_rotation(s->root_matrix)};
+  return root;
+}
+
+void adapt_l2m_partial(const adapt_skeleton *s, const adapt_xform *local, adapt_xform *model, const uint8_t *joints, int count) {
+  adapt_xform root = adapt_l2m_root(s);
+  for (int k = 0; k < count; k++) {
+    int j = joints[k], p = s->parents[j];
+    model[j] = adapt_xform_mul(p < 0 ? root : model[p], local[j]);
+  }
+}
+
 bool adapt_l2m_run(const adapt_l2m_job *job) {
   if (!adapt_l2m_validate(job)) return false;
   const adapt_skeleton *s = job->skeleton;

@@ -45,6 +45,15 @@ typedef struct adapt_l2m_job {
 bool adapt_l2m_validate(const adapt_l2m_job *job);
 bool adapt_l2m_run(const adapt_l2m_job *job); /* false (and no work) when invalid */
 
+/* The root's model transform (root_matrix without its scale). */
+adapt_xform adapt_l2m_root(const adapt_skeleton *skeleton);
+/* Model space of some joints only, for solvers that touch a few: joints[]
+** ascending and closed under parents (every listed joint's parent is listed),
+** model[] indexed by joint. Rigid chain (rotation and translation): for a
+** skeleton with rest scale the translations are what the rigid chain gives,
+** not the scaled ones adapt_l2m_run puts in model[].t. */
+void adapt_l2m_partial(const adapt_skeleton *skeleton, const adapt_xform *local, adapt_xform *model, const uint8_t *joints, int count);
+
 /*
 ** Joint mask: which joints of a skeleton a shadow covers. A joint mask is a
 ** byte per joint (1 covered, 0 not) plus the sorted list of covered joints.

@@ -15,6 +15,8 @@
 #include "adapt_blend.h"
 #include "adapt_clip.h"
 #include "adapt_world.h"
+#include "adapt_coord.h"
+#include "adapt_graph.h"
 #include "adapt_model.h"
 #include "adapt_pose.h"
 
@@ -191,16 +193,60 @@ static double step_cost(const char *node, int steps) {
   return t / steps;
 }
 
-/* reach and gaze: microseconds per solve, as the extra cost of a step */
+/* Seconds per solve of the humanoid's `node` alone: its type's update
+** called directly on the walking pose, in the character's real context (its
+** coordinator for flags), the target moving every call. */
+static double solve_cost(const char *node, int solves) {
+  adapt_world_desc d;
+  memset(&d, 0, sizeof d);
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
+  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
+  adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
+  adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+  for (int k = 0; k < 30; k++) adapt_world_step(w);
+  adapt_character *c = adapt_world_character(w, id);
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  const adapt_graph_node *n = &g->nodes[adapt_graph_find_node(g, node)];
+  const adapt_skeleton *s = c->model->skeleton;
+  void *state = calloc(1, n->type->state_size);
+  adapt_choreo_setup setup = {s, c->model, &n->mask, n->params, n->name, n->type->user};
+  adapt_error err;
+  if (!n->type->init(state, &setup, &err)) { fprintf(stderr, "bench: %s\n", err.message); exit(1); }
+  static adapt_xform scratch[ADAPT_MAX_JOINTS], out[ADAPT_MAX_JOINTS];
+  adapt_choreo_context ctx = {.skeleton = s, .model = c->model, .shadow = &n->mask, .node = n->name, .root_position = c->position,
+                              .heading = c->heading, .dt = 1.0f / 60, .scratch = scratch, .type_user = n->type->user, .coord = c->coord};
+  double t0 = 0;
+  for (int k = 0; k < solves + 60; k++) {
+    if (k == 60) t0 = bench_now();
+    float a = (float)k * 0.05f;
+    adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), 0.4f)}};
+    if (!strcmp(node, "gaze")) v.as.vec3 = adapt_v3(2 * sinf(a), 1.6f, 2);
+    adapt_message m = {"set_target", 1, &v};
+    n->type->message(state, &ctx, &m, NULL);
+    n->type->update(state, &ctx, c->local, out);
+  }
+  double t = (bench_now() - t0) / solves;
+  if (n->type->destroy) n->type->destroy(state);
+  free(state);
+  adapt_world_destroy(w);
+  return t;
+}
+
+/* reach and gaze: microseconds per solve, the solver alone and as the extra
+** cost of a world step (with its blend node, messages and coordinator) */
 static int bench_solvers(const char *which) {
-  double base[7], with[7];
+  double base[7], with[7], alone[7];
   for (int r = 0; r < 7; r++) {
     base[r] = step_cost(NULL, 3000);
     with[r] = step_cost(which, 3000);
+    alone[r] = solve_cost(which, 20000);
   }
-  double b = bench_median(base, 7), x = bench_median(with, 7);
-  printf("%-8s step without %.3f us, with %.3f us: %.3f us per solve\n", which, b * 1e6, x * 1e6, (x - b) * 1e6);
-  printf("bench %s us_per_solve=%.4f\n", which, (x - b) * 1e6);
+  double b = bench_median(base, 7), x = bench_median(with, 7), a = bench_median(alone, 7);
+  printf("%-8s step without %.3f us, with %.3f us: %.3f us more per step; the solve alone %.3f us\n", which, b * 1e6, x * 1e6,
+         (x - b) * 1e6, a * 1e6);
+  printf("bench %s us_per_solve=%.4f us_per_step_extra=%.4f\n", which, a * 1e6, (x - b) * 1e6);
   return 0;
 }
 static int bench_reach(int argc, char **argv) { (void)argc; (void)argv; return bench_solvers("reach"); }
