@@ -126,12 +126,12 @@ static bool gaze_message(void *state, adapt_choreo_context *ctx, const adapt_mes
 }
 
 static float signed_angle(adapt_vec3 from, adapt_vec3 to, adapt_vec3 axis) {
-  return atan2f(adapt_v3_dot(adapt_v3_cross(from, to), axis), adapt_v3_dot(from, to));
+  return adapt_atan2_fast(adapt_v3_dot(adapt_v3_cross(from, to), axis), adapt_v3_dot(from, to));
 }
 
-/* Model space along the path, refreshed lazily: entries before *valid are
+/* Model space along the path, refreshed lazily: entries before valid are
    current. ensure() brings them up to joint j; touched() marks j's subtree
-   stale after its local rotation changed (j itself is recomputed). */
+   stale after its local rotation changed (j itself is updated). */
 typedef struct path_state {
   const gaze *g;
   const adapt_skeleton *s;
@@ -150,8 +150,9 @@ static void ensure(path_state *p, int j) {
 static void touched(path_state *p, int j) {
   int i = p->valid - 1;
   while (i > 0 && p->g->path[i] > j) i--;
-  p->valid = i; /* j and everything after it are recomputed on demand */
-  ensure(p, j);
+  p->valid = i + 1; /* everything after j is recomputed on demand */
+  int parent = p->s->parents[j]; /* j's position stands: only its rotation changed */
+  p->model[j].r = adapt_q_mul(parent < 0 ? p->root.r : p->model[parent].r, p->pose[j].r);
 }
 
 static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
@@ -190,7 +191,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       adapt_vec3 flat = adapt_v3(dir.x, 0, dir.z);
       float flat_len = adapt_v3_length(flat);
       float yaw = flat_len > 1e-4f ? signed_angle(fwd, adapt_v3_scale(flat, 1.0f / flat_len), up) : 0;
-      float pitch = atan2f(dir.y, flat_len);
+      float pitch = adapt_atan2_fast(dir.y, flat_len);
       float bend = sg->max_bend * (si == 0 && running ? 1.0f / 3.0f : 1.0f);
       float angles[2] = {yaw, pitch}, goals[2];
       for (int a = 0; a < 2; a++) {
@@ -215,7 +216,8 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       int j = sg->joints[q];
       ensure(&ps, j);
       adapt_quat inv = s->parents[j] >= 0 ? adapt_q_conj(model[s->parents[j]].r) : adapt_q_conj(ps.root.r);
-      adapt_vec3 yaw_axis = adapt_q_rotate(inv, up), right = adapt_q_rotate(inv, adapt_q_rotate(model[j].r, adapt_v3(1, 0, 0)));
+      /* the vertical and the joint's right (its own +X), both in its parent's frame */
+      adapt_vec3 yaw_axis = adapt_q_rotate(inv, up), right = adapt_q_rotate(pose[j].r, adapt_v3(1, 0, 0));
       adapt_quat yaw_q = adapt_q(yaw_axis.x * sy, yaw_axis.y * sy, yaw_axis.z * sy, cy);
       adapt_quat pitch_q = adapt_q(right.x * sp, right.y * sp, right.z * sp, cp);
       pose[j].r = adapt_q_normalize(adapt_q_mul(yaw_q, adapt_q_mul(pitch_q, pose[j].r)));

@@ -35,6 +35,17 @@ static inline adapt_vec3 adapt_v3_lerp(adapt_vec3 a, adapt_vec3 b, float t) {
   return adapt_v3(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t);
 }
 float adapt_v3_length(adapt_vec3 a);
+/* atan2 within 2e-6 rad (a minimax polynomial on [0, 1] and octant
+** folding): for solvers that take several a step; atan2(0, 0) is 0. */
+static inline float adapt_atan2_fast(float y, float x) {
+  float ax = x < 0 ? -x : x, ay = y < 0 ? -y : y, mx = ax > ay ? ax : ay, mn = ax > ay ? ay : ax;
+  if (mx == 0) return 0;
+  float a = mn / mx, s = a * a;
+  float r = a * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
+  if (ay > ax) r = 1.57079633f - r;
+  if (x < 0) r = 3.14159265f - r;
+  return y < 0 ? -r : r;
+}
 adapt_vec3 adapt_v3_normalize(adapt_vec3 a);   /* zero vector stays zero */
 
 static inline adapt_quat adapt_q(float x, float y, float z, float w) { adapt_quat q = {x, y, z, w}; return q; }
