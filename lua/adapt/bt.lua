@@ -1,0 +1,479 @@
+--- Parameterized behavior trees (DESIGN section 5).
+--
+-- A tree is a description made of nodes (`bt.sequence{...}`, `bt.wait(2)`,
+-- leaves from plain functions); a tree function of actors and places returns
+-- one, so one definition serves any cast. `bt.runner(tree, options)` makes a
+-- running instance that the scheduler (or a test) ticks:
+--
+--   runner:tick()       -> "running" | "success" | "failure"
+--   runner:terminate()  -> true once everything has stopped; call it every
+--                          tick until it does (a reach fades out first)
+--
+-- Every node instance obeys the same two calls, so termination reaches the
+-- leaves through any nesting. Leaves run as coroutines: `coroutine.yield()`
+-- (or `bt.yield()`) means "still running", returning true or nothing means
+-- success, returning false means failure. A Lua error anywhere fails the whole
+-- tree with a message naming the node path and file:line; runner.error keeps it.
+-- @module adapt.bt
+local bt = {}
+
+local RUNNING, SUCCESS, FAILURE = "running", "success", "failure"
+bt.RUNNING, bt.SUCCESS, bt.FAILURE = RUNNING, SUCCESS, FAILURE
+
+local Node = {}
+Node.__index = Node
+bt.Node = Node
+
+local function node(kind, fields)
+  fields.kind = kind
+  return setmetatable(fields, Node)
+end
+
+local function is_node(x) return getmetatable(x) == Node end
+bt.is_node = is_node
+
+local function check_children(kind, list)
+  if type(list) ~= "table" then error("bt." .. kind .. ": give a list of nodes", 3) end
+  for i, c in ipairs(list) do
+    if not is_node(c) then error(("bt.%s: child %d is a %s, not a node"):format(kind, i, type(c)), 3) end
+  end
+  return list
+end
+
+--- Names a node in paths and traces: `bt.sequence{...}:named "greet"`.
+function Node:named(label)
+  self.label = label
+  return self
+end
+
+-- ---- instances --------------------------------------------------------------
+
+-- make(node, runner, path) -> instance with tick() and terminate()
+local make
+
+local function child_path(path, n, i)
+  local name = n.label or n.display or n.kind
+  return i and ("%s/%d:%s"):format(path, i, name) or (path .. "/" .. name)
+end
+
+local function record(runner, inst, status)
+  if runner.trace then
+    local t = runner.trace
+    t[#t + 1] = { tick = runner.ticks, path = inst.path, status = status }
+  end
+  return status
+end
+
+-- Ticks a child instance, recording its status.
+local function tick(inst)
+  local s = inst:tick()
+  return record(inst.runner, inst, s)
+end
+
+-- Terminates a list of instances; true when all have stopped.
+local function terminate_all(list)
+  local done = true
+  for _, inst in pairs(list) do
+    if inst and not inst.stopped then
+      if inst:terminate() then inst.stopped = true else done = false end
+    end
+  end
+  return done
+end
+
+local kinds = {}
+
+-- A leaf: the function runs as a coroutine with the leaf's arguments.
+kinds.leaf = function(n, inst)
+  local co, live = nil, false
+  function inst:tick()
+    if not co then co, live = coroutine.create(n.run), true end
+    local ok, result = coroutine.resume(co, table.unpack(n.args, 1, n.args.n))
+    if not ok then
+      live = false
+      self.runner:fail(self.path, result, co)
+      return FAILURE
+    end
+    if coroutine.status(co) ~= "dead" then return RUNNING end
+    co, live = nil, false
+    return result == false and FAILURE or SUCCESS
+  end
+  function inst:terminate()
+    if not live or not n.stop then live = false; return true end
+    local ok, done = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
+    if not ok then self.runner:fail(self.path .. " (stopping)", done); live = false; return true end
+    if done ~= false then live = false; return true end
+    return false
+  end
+end
+
+local function composite(mode)
+  return function(n, inst)
+    local i, current, finishing = 1, nil, nil
+    function inst:tick()
+      while true do
+        if finishing then return finishing end
+        if not n.children[i] then return mode == "sequence" and SUCCESS or FAILURE end
+        current = current or make(n.children[i], inst.runner, child_path(inst.path, n.children[i], i))
+        local s = tick(current)
+        if s == RUNNING then return RUNNING end
+        current = nil
+        if (mode == "sequence" and s == FAILURE) or (mode == "selector" and s == SUCCESS) then
+          finishing = s
+        else
+          i = i + 1
+        end
+      end
+    end
+    function inst:terminate()
+      return not current or terminate_all({ current })
+    end
+  end
+end
+kinds.sequence = composite("sequence")
+kinds.selector = composite("selector")
+
+-- parallel: all must succeed (the first failure ends it); race: the first to
+-- finish decides. Either way the others are terminated before it reports.
+local function concurrent(mode)
+  return function(n, inst)
+    local children, results, verdict = {}, {}, nil
+    for i, c in ipairs(n.children) do children[i] = make(c, inst.runner, child_path(inst.path, c, i)) end
+    function inst:tick()
+      if not verdict then
+        local all_done = true
+        for i, c in ipairs(children) do
+          if not results[i] then
+            local s = tick(c)
+            if s ~= RUNNING then
+              results[i] = s
+              c.stopped = true
+              if mode == "race" or s == FAILURE then verdict = s; break end
+            else
+              all_done = false
+            end
+          end
+        end
+        if not verdict and all_done then verdict = SUCCESS end
+      end
+      if verdict then
+        if terminate_all(children) then return verdict end
+        return RUNNING -- the others are still winding down
+      end
+      return RUNNING
+    end
+    function inst:terminate() return terminate_all(children) end
+  end
+end
+kinds.parallel = concurrent("parallel")
+kinds.race = concurrent("race")
+
+-- loop: count times (the first failure fails it), until a status, or
+-- forever (whatever the child reports). An until- or forever-loop starts at
+-- most one iteration a tick, so an instant child cannot hang the scheduler.
+kinds.loop = function(n, inst)
+  local done, current = 0, nil
+  function inst:tick()
+    while true do
+      if n.count and done >= n.count then return SUCCESS end
+      current = current or make(n.child, inst.runner, child_path(inst.path, n.child))
+      local s = tick(current)
+      if s == RUNNING then return RUNNING end
+      current = nil
+      done = done + 1
+      if n.until_status then
+        if s == n.until_status then return SUCCESS end
+        return RUNNING
+      end
+      if not n.count then return RUNNING end
+      if s == FAILURE then return FAILURE end
+    end
+  end
+  function inst:terminate() return not current or terminate_all({ current }) end
+end
+
+-- weighted random choices; entries keep their weights paired with them
+local function weighted_order(runner, entries)
+  local pool, order = {}, {}
+  for i, e in ipairs(entries) do pool[i] = e end
+  while #pool > 0 do
+    local total = 0
+    for _, e in ipairs(pool) do total = total + e.weight end
+    local r, pick = runner.random() * total, #pool
+    for k, e in ipairs(pool) do
+      if r < e.weight then pick = k; break end
+      r = r - e.weight
+    end
+    order[#order + 1] = table.remove(pool, pick)
+  end
+  return order
+end
+
+kinds.random = function(n, inst)
+  local order = weighted_order(inst.runner, n.entries)
+  if n.mode == "one" then order = { order[1] } end
+  local i, current = 1, nil -- paths keep each child's own index, whatever the draw
+  function inst:tick()
+    while true do
+      local e = order[i]
+      if not e then return n.mode == "selector" and FAILURE or SUCCESS end
+      current = current or make(e.node, inst.runner, child_path(inst.path, e.node, e.index))
+      local s = tick(current)
+      if s == RUNNING then return RUNNING end
+      current = nil
+      if n.mode == "one" then return s end
+      if (n.mode == "sequence" and s == FAILURE) or (n.mode == "selector" and s == SUCCESS) then return s end
+      i = i + 1
+    end
+  end
+  function inst:terminate() return not current or terminate_all({ current }) end
+  inst.drawn = order
+end
+
+-- decorators
+kinds.map = function(n, inst) -- invert / succeed / fail
+  local child = make(n.child, inst.runner, child_path(inst.path, n.child))
+  function inst:tick()
+    local s = tick(child)
+    if s == RUNNING then return RUNNING end
+    child.stopped = true
+    return n.map[s]
+  end
+  function inst:terminate() return terminate_all({ child }) end
+end
+
+kinds.constant = function(n, inst)
+  function inst:tick() return n.status end
+  function inst:terminate() return true end
+end
+
+kinds.wait = function(n, inst)
+  local until_t
+  function inst:tick()
+    until_t = until_t or inst.runner.clock() + n.seconds
+    return inst.runner.clock() >= until_t - 1e-9 and SUCCESS or RUNNING
+  end
+  function inst:terminate() return true end
+end
+
+kinds.timeout = function(n, inst)
+  local child, deadline, verdict = make(n.child, inst.runner, child_path(inst.path, n.child)), nil, nil
+  function inst:tick()
+    deadline = deadline or inst.runner.clock() + n.seconds
+    if not verdict then
+      local s = tick(child)
+      if s ~= RUNNING then child.stopped = true; return s end
+      if inst.runner.clock() >= deadline - 1e-9 then verdict = FAILURE end
+    end
+    if verdict then return terminate_all({ child }) and verdict or RUNNING end
+    return RUNNING
+  end
+  function inst:terminate() return terminate_all({ child }) end
+end
+
+local function check(runner, path, fn, ...)
+  local ok, v = pcall(fn, ...)
+  if not ok then runner:fail(path, v); return false end
+  return v and true or false
+end
+
+kinds.condition = function(n, inst)
+  function inst:tick() return check(inst.runner, inst.path, n.predicate) and SUCCESS or FAILURE end
+  function inst:terminate() return true end
+end
+
+-- assert: the child runs while the predicate holds; it fails (after the
+-- child has stopped) the first tick the predicate is false.
+kinds.assert = function(n, inst)
+  local child, verdict = make(n.child, inst.runner, child_path(inst.path, n.child)), nil
+  function inst:tick()
+    if not verdict and not check(inst.runner, inst.path, n.predicate) then verdict = FAILURE end
+    if verdict then return terminate_all({ child }) and verdict or RUNNING end
+    local s = tick(child)
+    if s ~= RUNNING then child.stopped = true end
+    return s
+  end
+  function inst:terminate() return terminate_all({ child }) end
+end
+
+-- guard: runs `yes` while the predicate holds and `no` (or fails) while it
+-- does not; when the predicate changes, the running branch is terminated
+-- (over as many ticks as it takes) and the other branch starts afresh.
+kinds.guard = function(n, inst)
+  local branch, active, switching = nil, nil, false
+  function inst:tick()
+    local want = check(inst.runner, inst.path, n.predicate)
+    if branch and active ~= want then switching = true end
+    if switching then
+      if not terminate_all({ branch }) then return RUNNING end
+      branch, switching = nil, false
+    end
+    if not branch then
+      active = want
+      local target = want and n.yes or n.no
+      if not target then return FAILURE end
+      branch = make(target, inst.runner, child_path(inst.path, target, want and 1 or 2))
+    end
+    local s = tick(branch)
+    if s ~= RUNNING then branch.stopped = true; branch = nil end
+    return s
+  end
+  function inst:terminate() return not branch or terminate_all({ branch }) end
+end
+
+make = function(n, runner, path)
+  local inst = { runner = runner, path = path, node = n }
+  local k = kinds[n.kind]
+  if not k then error("bt: unknown node kind '" .. tostring(n.kind) .. "'") end
+  k(n, inst)
+  return inst
+end
+
+-- ---- constructors -------------------------------------------------------------
+
+--- A leaf from a plain function, run as a coroutine with `...` as arguments.
+-- `stop`, when given, is called on termination with the same arguments until
+-- it returns something other than false.
+function bt.leaf(run, stop, ...)
+  if type(run) == "table" then
+    return node("leaf", { run = run.run, stop = run.stop, label = run.name, args = table.pack(table.unpack(run.args or {})) })
+  end
+  if type(run) ~= "function" then error("bt.leaf: give a function", 2) end
+  return node("leaf", { run = run, stop = stop, args = table.pack(...) })
+end
+
+--- Inside a leaf: still running, come back next tick.
+bt.yield = coroutine.yield
+
+function bt.sequence(children) return node("sequence", { children = check_children("sequence", children) }) end
+function bt.selector(children) return node("selector", { children = check_children("selector", children) }) end
+function bt.parallel(children) return node("parallel", { children = check_children("parallel", children) }) end
+function bt.race(children) return node("race", { children = check_children("race", children) }) end
+
+--- loop(n, child): n times (fails on the first failure); loop(child): forever.
+function bt.loop(count, child)
+  if child == nil then count, child = nil, count end
+  if not is_node(child) then error("bt.loop: give a count and a node, or a node", 2) end
+  if count ~= nil and (type(count) ~= "number" or count < 0) then error("bt.loop: the count must be a number >= 0", 2) end
+  return node("loop", { count = count, child = child })
+end
+function bt.until_success(child) return node("loop", { child = child, until_status = SUCCESS }) end
+function bt.until_failure(child) return node("loop", { child = child, until_status = FAILURE }) end
+
+local function entries(kind, list)
+  if type(list) ~= "table" then error("bt." .. kind .. ": give a list", 3) end
+  local out = {}
+  for i, e in ipairs(list) do
+    local w, n = 1, e
+    if not is_node(e) then
+      if type(e) ~= "table" or type(e[1]) ~= "number" or not is_node(e[2]) then
+        error(("bt.%s: entry %d must be a node or {weight, node}"):format(kind, i), 3)
+      end
+      w, n = e[1], e[2]
+      if w < 0 then error(("bt.%s: entry %d has a negative weight"):format(kind, i), 3) end
+    end
+    out[i] = { weight = w, node = n, index = i }
+  end
+  return out
+end
+
+--- Runs one child, drawn by weight: entries are nodes (weight 1) or {weight, node}.
+function bt.random(list) return node("random", { entries = entries("random", list), mode = "one" }) end
+--- Tries the children in a weighted random order until one succeeds.
+function bt.random_selector(list) return node("random", { entries = entries("random_selector", list), mode = "selector" }) end
+--- Runs all children in a weighted random order (the first failure fails it).
+function bt.random_sequence(list) return node("random", { entries = entries("random_sequence", list), mode = "sequence" }) end
+
+function bt.invert(child) return node("map", { display = "invert", child = child, map = { success = FAILURE, failure = SUCCESS } }) end
+--- succeed(child): success whatever the child reports; succeed(): success at once.
+function bt.succeed(child)
+  if child == nil then return node("constant", { display = "succeed", status = SUCCESS }) end
+  return node("map", { display = "succeed", child = child, map = { success = SUCCESS, failure = SUCCESS } })
+end
+function bt.fail(child)
+  if child == nil then return node("constant", { display = "fail", status = FAILURE }) end
+  return node("map", { display = "fail", child = child, map = { success = FAILURE, failure = FAILURE } })
+end
+
+function bt.wait(seconds)
+  if type(seconds) ~= "number" or seconds < 0 then error("bt.wait: give seconds >= 0", 2) end
+  return node("wait", { seconds = seconds })
+end
+function bt.timeout(seconds, child)
+  if type(seconds) ~= "number" or not is_node(child) then error("bt.timeout: give seconds and a node", 2) end
+  return node("timeout", { seconds = seconds, child = child })
+end
+function bt.condition(predicate)
+  if type(predicate) ~= "function" then error("bt.condition: give a function", 2) end
+  return node("condition", { predicate = predicate })
+end
+function bt.assert(predicate, child)
+  if type(predicate) ~= "function" or not is_node(child) then error("bt.assert: give a function and a node", 2) end
+  return node("assert", { predicate = predicate, child = child })
+end
+--- guard(predicate, yes [, no]): reactive: switches branch when the predicate changes.
+function bt.guard(predicate, yes, no)
+  if type(predicate) ~= "function" or not is_node(yes) or (no ~= nil and not is_node(no)) then
+    error("bt.guard: give a function and one or two nodes", 2)
+  end
+  return node("guard", { predicate = predicate, yes = yes, no = no })
+end
+
+-- ---- runners ------------------------------------------------------------------
+
+local Runner = {}
+Runner.__index = Runner
+
+--- A running instance of a tree.
+-- options: name (the path's root, default "tree"), clock (a function giving
+-- seconds; default os.clock), random (a function giving [0, 1); default
+-- math.random), trace (true: keep {tick, path, status} records in runner.trace)
+function bt.runner(tree, options)
+  if not is_node(tree) then error("bt.runner: give a node", 2) end
+  options = options or {}
+  local r = setmetatable({
+    name = options.name or "tree",
+    clock = options.clock or os.clock,
+    random = options.random or math.random,
+    trace = options.trace and {} or nil,
+    ticks = 0,
+    status = RUNNING,
+    error = nil,
+  }, Runner)
+  r.root = make(tree, r, r.name .. "/" .. (tree.label or tree.display or tree.kind))
+  return r
+end
+
+-- Records the first error: the node path, then the message (file:line first).
+function Runner:fail(path, message, co)
+  if self.error then return end
+  local msg = tostring(message)
+  if co then msg = debug.traceback(co, msg) end
+  self.error = path .. ": " .. msg
+end
+
+--- One tick; a finished runner keeps reporting its result.
+function Runner:tick()
+  if self.status ~= RUNNING then return self.status end
+  self.ticks = self.ticks + 1
+  if not self.error then
+    local s = tick(self.root)
+    if not self.error then self.status = s; return s end
+  end
+  -- a Lua error fails the tree: what is still running winds down first
+  if terminate_all({ self.root }) then self.status = FAILURE end
+  return self.status == RUNNING and RUNNING or FAILURE
+end
+
+--- Asks the tree to stop; true once it has (the status is then "terminated",
+-- or "failure" after an error). Call it every tick until it returns true.
+function Runner:terminate()
+  if self.status ~= RUNNING then return true end
+  if terminate_all({ self.root }) then
+    self.status = self.error and FAILURE or "terminated"
+    return true
+  end
+  return false
+end
+
+return bt

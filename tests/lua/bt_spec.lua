@@ -1,0 +1,183 @@
+-- Specs for adapt.bt: node semantics, termination over several ticks,
+-- weighted random pairing, errors naming the node path, the status trace.
+local bt = require "adapt.bt"
+
+-- A leaf that runs for `ticks` ticks then reports `result`; stopping it takes
+-- `stop_ticks` ticks. `log` collects what happened.
+local function task(name, ticks, result, log, stop_ticks)
+  local stopping = 0
+  return bt.leaf {
+    name = name,
+    run = function()
+      log[#log + 1] = name .. " start"
+      for _ = 1, ticks do bt.yield() end
+      log[#log + 1] = name .. " " .. tostring(result)
+      return result
+    end,
+    stop = function()
+      stopping = stopping + 1
+      if stopping <= (stop_ticks or 0) then return false end
+      log[#log + 1] = name .. " stopped"
+      return true
+    end,
+  }
+end
+
+-- Ticks a runner until it finishes; returns its status and how many ticks.
+local function run(tree, options)
+  local r = bt.runner(tree, options)
+  for i = 1, 1000 do
+    local s = r:tick()
+    if s ~= "running" then return s, i, r end
+  end
+  error("did not finish")
+end
+
+describe("behavior tree nodes", function()
+  local cases = {
+    { "sequence succeeds when all do", function(l) return bt.sequence{ task("a", 1, true, l), task("b", 0, true, l) } end, "success", 2 },
+    { "sequence fails at the first failure", function(l) return bt.sequence{ task("a", 0, false, l), task("b", 0, true, l) } end, "failure", 1 },
+    { "selector succeeds at the first success", function(l) return bt.selector{ task("a", 0, false, l), task("b", 2, true, l) } end, "success", 3 },
+    { "selector fails when all do", function(l) return bt.selector{ task("a", 0, false, l), task("b", 0, false, l) } end, "failure", 1 },
+    { "parallel succeeds when all do", function(l) return bt.parallel{ task("a", 1, true, l), task("b", 3, true, l) } end, "success", 4 },
+    { "parallel fails at the first failure", function(l) return bt.parallel{ task("a", 1, false, l), task("b", 9, true, l) } end, "failure", 2 },
+    { "race: the first to finish decides", function(l) return bt.race{ task("a", 2, false, l), task("b", 9, true, l) } end, "failure", 3 },
+    { "loop n times (the next round starts in the tick the last ended)", function(l) return bt.loop(3, task("a", 1, true, l)) end, "success", 4 },
+    { "loop n fails on a failure", function(l) return bt.loop(3, task("a", 0, false, l)) end, "failure", 1 },
+    { "loop until success", function(l)
+        local n = 0
+        return bt.until_success(bt.leaf(function() n = n + 1; return n >= 3 end))
+      end, "success", 3 },
+    { "loop until failure", function(l)
+        local n = 0
+        return bt.until_failure(bt.leaf(function() n = n + 1; return n < 4 end))
+      end, "success", 4 },
+    { "invert", function(l) return bt.invert(task("a", 0, true, l)) end, "failure", 1 },
+    { "succeed", function(l) return bt.succeed(task("a", 0, false, l)) end, "success", 1 },
+    { "fail", function(l) return bt.fail(task("a", 0, true, l)) end, "failure", 1 },
+    { "a bare succeed", function() return bt.succeed() end, "success", 1 },
+    { "condition", function() return bt.condition(function() return false end) end, "failure", 1 },
+  }
+  for _, case in ipairs(cases) do
+    it(case[1], function()
+      local log = {}
+      local status, ticks = run(case[2](log))
+      assert.are.equal(case[3], status)
+      assert.are.equal(case[4], ticks)
+    end)
+  end
+
+  it("wait and timeout use the clock they are given", function()
+    local t = 0
+    local clock = function() return t end
+    local r = bt.runner(bt.wait(1), { clock = clock })
+    for _ = 1, 8 do assert.are.equal("running", r:tick()); t = t + 0.125 end
+    assert.are.equal("success", r:tick())
+    t = 0
+    local log = {}
+    r = bt.runner(bt.timeout(0.5, task("slow", 100, true, log, 2)), { clock = clock })
+    local ticks = 0
+    repeat ticks = ticks + 1; t = t + 0.1 until r:tick() ~= "running"
+    assert.are.equal("failure", r.status)
+    assert.are.same({ "slow start", "slow stopped" }, log)
+    assert.are.equal(8, ticks) -- the 6th tick meets the deadline and asks to stop; two more to stop
+  end)
+
+  it("assert fails its child the tick the condition stops holding", function()
+    local ok, log = true, {}
+    local r = bt.runner(bt.assert(function() return ok end, task("a", 100, true, log)))
+    assert.are.equal("running", r:tick())
+    ok = false
+    assert.are.equal("failure", r:tick())
+    assert.are.same({ "a start", "a stopped" }, log)
+  end)
+
+  it("guard interrupts its child when the condition changes, over as many ticks as stopping takes", function()
+    local danger, log = false, {}
+    local r = bt.runner(bt.guard(function() return not danger end, task("stroll", 100, true, log, 2), task("flee", 1, true, log)))
+    r:tick(); r:tick()
+    danger = true
+    assert.are.equal("running", r:tick()) -- stroll asked to stop (1 of 3)
+    assert.are.equal("running", r:tick())
+    assert.are.equal("running", r:tick()) -- stroll stopped, flee starts
+    assert.are.equal("success", r:tick())
+    assert.are.same({ "stroll start", "stroll stopped", "flee start", "flee true" }, log)
+  end)
+end)
+
+describe("termination", function()
+  it("reaches every running leaf through any nesting and can take several ticks", function()
+    local log = {}
+    local tree = bt.sequence{ bt.parallel{ task("a", 100, true, log, 3), bt.loop(task("b", 2, true, log, 1)) } }
+    local r = bt.runner(tree)
+    for _ = 1, 5 do r:tick() end
+    local ticks = 1
+    while not r:terminate() do ticks = ticks + 1 end
+    assert.are.equal(4, ticks)
+    assert.are.equal("terminated", r.status)
+    assert.is_true(#log >= 3)
+    assert.are.equal("a stopped", log[#log - 1] == "b stopped" and "a stopped" or log[#log])
+  end)
+
+  it("a parallel that fails stops its other children before it reports", function()
+    local log = {}
+    local status, ticks = run(bt.parallel{ task("b", 50, true, log, 2), task("a", 0, false, log) })
+    assert.are.equal("failure", status)
+    assert.are.equal(3, ticks)
+    assert.are.same({ "b start", "a start", "a false", "b stopped" }, log)
+  end)
+end)
+
+describe("weighted random choices", function()
+  it("keep each weight with its child", function()
+    local counts = { a = 0, b = 0, c = 0 }
+    local function pick(name) return bt.leaf(function() counts[name] = counts[name] + 1 end) end
+    local seed = 12345
+    local function lcg() seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648 end
+    for _ = 1, 4000 do
+      run(bt.random{ { 1, pick "a" }, { 0, pick "b" }, { 3, pick "c" } }, { random = lcg })
+    end
+    assert.are.equal(0, counts.b)
+    assert.is_true(math.abs(counts.c / counts.a - 3) < 0.3, ("c/a = %.2f"):format(counts.c / counts.a))
+  end)
+
+  it("random sequences run everything once, random selectors stop at a success", function()
+    local log = {}
+    local s = run(bt.random_sequence{ task("a", 0, true, log), { 5, task("b", 0, true, log) }, task("c", 0, true, log) })
+    assert.are.equal("success", s)
+    table.sort(log)
+    assert.are.same({ "a start", "a true", "b start", "b true", "c start", "c true" }, log)
+    log = {}
+    s = run(bt.random_selector{ task("a", 0, true, log), task("b", 0, true, log) })
+    assert.are.equal("success", s)
+    assert.are.equal(2, #log)
+  end)
+
+  it("refuse entries that are not nodes", function()
+    assert.has_error(function() bt.random{ { "heavy", bt.succeed() } } end)
+    assert.has_error(function() bt.random{ { -1, bt.succeed() } } end)
+    assert.has_error(function() bt.sequence{ bt.succeed(), 42 } end)
+  end)
+end)
+
+describe("errors and traces", function()
+  it("a Lua error fails the tree with the node path and file:line", function()
+    local log = {}
+    local tree = bt.parallel{ task("steady", 100, true, log, 1), bt.sequence{ bt.wait(0), bt.leaf(function() error("boom") end):named "faulty" } }
+    local r = bt.runner(tree:named "demo", { name = "ada" })
+    local s
+    repeat s = r:tick() until s ~= "running"
+    assert.are.equal("failure", s)
+    assert.matches("^ada/demo/2:sequence/2:faulty: .*bt_spec.lua:%d+: boom", r.error)
+    assert.are.equal("steady stopped", log[#log])
+  end)
+
+  it("record which nodes ran, with what result, at which tick", function()
+    local r = bt.runner(bt.sequence{ bt.wait(0), bt.invert(bt.fail()) }, { trace = true, clock = function() return 0 end })
+    r:tick()
+    local lines = {}
+    for _, e in ipairs(r.trace) do lines[#lines + 1] = ("%d %s %s"):format(e.tick, e.path, e.status) end
+    assert.are.same({ "1 tree/sequence/1:wait success", "1 tree/sequence/2:invert/fail failure", "1 tree/sequence/2:invert success",
+                      "1 tree/sequence success" }, lines)
+  end)
+end)
