@@ -41,6 +41,7 @@ void adapt_lua_open_character(lua_State *L);
 void adapt_lua_dispatch_events(lua_State *L, int world_idx);
 /* Adds the navigation methods to World and Character. */
 void adapt_lua_open_nav(lua_State *L);
+void adapt_lua_open_body(lua_State *L); /* the Body layer: reach_for, gaze_at, walk_to, gesture, ... */
 /* world:register_filter(name, fn), world:register_choreographer(name, {kind=}, fn) */
 int adapt_lua_register_filter(lua_State *L);
 int adapt_lua_register_choreographer(lua_State *L);

@@ -23,6 +23,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "adapt_coord.h"
 #include "lua_common.h"
 
 static float field_number(lua_State *L, int t, const char *k, float fallback) {
@@ -177,6 +178,11 @@ static int l_go_to(lua_State *L) {
   }
   adapt_error err;
   bool ok;
+  if (adapt_coord_flag(c->coord, "is_sitting") > 0.5f) { /* the Body layer's rule: sitting and walking exclude each other */
+    luaL_pushfail(L);
+    lua_pushfstring(L, "'%s' is sitting; stand up first", c->name);
+    return 2;
+  }
   if (lua_isuserdata(L, 2)) {
     adapt_character_id target;
     adapt_lua_checkcharacter(L, 2, NULL, &target);

@@ -521,6 +521,7 @@ int luaopen_adapt_core(lua_State *L) {
   lua_pop(L, 1);
   adapt_lua_open_character(L);
   adapt_lua_open_nav(L);
+  adapt_lua_open_body(L);
   if (lua_getfield(L, LUA_REGISTRYINDEX, WORLDS_KEY) != LUA_TTABLE) {
     lua_pop(L, 1);
     lua_newtable(L);

@@ -9,7 +9,8 @@
 ** (default "locomotion"), and gives them back once standing. The clips keep
 ** the feet where they stand (leg IK in the clip), which is what removes the
 ** foot slide of the stand-to-sit blend: both ends of every fade are poses
-** with the same planted feet. Publishes is_sitting.
+** with the same planted feet. Publishes is_sitting (from sit_down until
+** fully standing again) and is_seated (while fully seated).
 **
 ** jump: jump(target) plays params.clip (default "jump") over the body with
 ** the root travelling on the clip's flight phase toward target (a point), so
@@ -77,6 +78,7 @@ static bool sit_message(void *state, adapt_choreo_context *ctx, const adapt_mess
   if (!strcmp(m->command, "stand_up")) {
     if (st->state == STANDING || st->state == STANDING_UP) return true;
     st->state = STANDING_UP;
+    adapt_choreo_set_flag(ctx, "is_seated", 0);
     st->time = 0;
     return true;
   }
@@ -100,7 +102,7 @@ static void sit_update(void *state, adapt_choreo_context *ctx, const adapt_xform
       break;
     case SITTING_DOWN:
       sample_into(ctx, st->down, st->time, false, out);
-      if (st->time >= ctx->model->clips[st->down]->duration) { st->state = SITTING; st->time = 0; adapt_choreo_raise(ctx, "done_sitting"); }
+      if (st->time >= ctx->model->clips[st->down]->duration) { st->state = SITTING; st->time = 0; adapt_choreo_set_flag(ctx, "is_seated", 1); adapt_choreo_raise(ctx, "done_sitting"); }
       break;
     case SITTING:
       sample_into(ctx, st->idle, st->time, true, out);

@@ -22,6 +22,7 @@ runtime_sources = files(
   'adapt_bvh.c',
   'adapt_recording.c',
   'adapt_reaction.c',
+  'adapt_body.c',
   'adapt_graph.c',
   'adapt_coord.c',
   'adapt_nav.c',

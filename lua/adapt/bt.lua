@@ -419,6 +419,9 @@ function bt.guard(predicate, yes, no)
   return node("guard", { predicate = predicate, yes = yes, no = no })
 end
 
+--- An event definition (see adapt.behavior): bt.event{ name, roles, priority, tree }.
+function bt.event(def) return require("adapt.behavior").event(def) end
+
 -- ---- runners ------------------------------------------------------------------
 
 local Runner = {}

@@ -25,4 +25,12 @@ function adapt.degrees(d)
   return d * math.pi / 180
 end
 
+--- Behavior: actors (blocking leaves over a character), events and the scheduler.
+local actor = require "adapt.actor"
+local behavior = require "adapt.behavior"
+adapt.actor = actor.new
+adapt.event = behavior.event
+adapt.scheduler = behavior.scheduler
+adapt.bt = require "adapt.bt"
+
 return adapt

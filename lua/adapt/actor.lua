@@ -1,0 +1,194 @@
+--- The Actor layer (DESIGN section 4): the Body layer's commands as blocking
+-- behavior-tree leaves. Each leaf starts its task, reports "running" each
+-- tick until the task succeeds or fails, and obeys termination, which may
+-- take several ticks (a reach or a gaze fades its weight out before the leaf
+-- reports it has stopped).
+--
+--   local a = adapt.actor(character)
+--   bt.sequence{ a:go_to{ 3, 0, 1 }, a:face(bob), a:gesture "wave" }
+--
+-- Targets are points, actors, characters, or functions giving one when the
+-- leaf starts ("three metres from wherever I am then").
+--
+-- go_to fails at once on an unreachable goal or a seated character, gesture
+-- on an unknown name; `a.why` keeps the last failure's message.
+-- @module adapt.actor
+local bt = require "adapt.bt"
+
+local Actor = {}
+Actor.__index = Actor
+
+local actor = {}
+
+--- Wraps a character. Two actors of one character are the same actor.
+local cache = setmetatable({}, { __mode = "k" })
+function actor.new(character)
+  if type(character) ~= "userdata" or not character.exists then error("adapt.actor: give a character", 2) end
+  local a = cache[character]
+  if not a then
+    a = setmetatable({ character = character, name = character.name }, Actor)
+    cache[character] = a
+  end
+  return a
+end
+
+function Actor:__tostring() return "Actor(" .. tostring(self.name) .. ")" end
+
+-- The world clock through the character (seconds of simulation time).
+local function now(c) return c:clock() end
+
+local function failed(self, message)
+  self.why = message
+  return false
+end
+
+-- The character behind an actor or a character; points pass through; a
+-- function is asked for the target when the leaf starts.
+local function target_of(t)
+  if type(t) == "function" then t = t() end
+  if getmetatable(t) == Actor then return t.character end
+  return t
+end
+
+--- Walks to a point or an actor (stopping 1 m short); success on arrival.
+function Actor:go_to(target)
+  local c = self.character
+  return bt.leaf {
+    name = "go_to",
+    run = function()
+      local ok, why = c:go_to(target_of(target))
+      if not ok then return failed(self, why) end
+      while true do
+        local status, reason = c:nav_status()
+        if status == "arrived" then return true end
+        if status == "failed" or status == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
+        bt.yield()
+      end
+    end,
+    stop = function() c:stop_moving(); return true end,
+  }
+end
+
+--- Turns toward a point or an actor; success when facing it within 10 degrees.
+function Actor:face(target)
+  local c = self.character
+  return bt.leaf {
+    name = "face",
+    run = function()
+      local t = target_of(target)
+      c:face(t)
+      local started = now(c)
+      while true do
+        local x, _, z = c:position()
+        local tx, tz
+        if type(t) == "userdata" then tx, _, tz = t:position() else tx, tz = t[1], t[3] end
+        local want = math.atan(tx - x, tz - z)
+        local diff = math.abs((c:heading() - want + math.pi) % (2 * math.pi) - math.pi)
+        if diff < math.rad(10) or (tx - x) ^ 2 + (tz - z) ^ 2 < 1e-4 then return true end
+        if now(c) - started > 5 then return failed(self, "face: still turning after 5 s") end
+        bt.yield()
+      end
+    end,
+  }
+end
+
+-- Leaves whose task lasts until it is called off: the gaze.
+local function fading(c, weight, off)
+  local asked = false
+  return function()
+    if not asked then off(); asked = true end
+    if c:weight(weight) < 0.01 then asked = false; return true end
+    return false
+  end
+end
+
+--- Looks at a point or an actor until terminated (the gaze fades out then).
+function Actor:gaze_at(target)
+  local c = self.character
+  return bt.leaf {
+    name = "gaze_at",
+    run = function()
+      c:gaze_at(target_of(target))
+      while true do bt.yield() end
+    end,
+    stop = fading(c, "gaze", function() c:gaze_at(nil) end),
+  }
+end
+
+--- Reaches for a point or an actor's head; success when the hand is there,
+-- failure after `seconds` (default 3) without getting there.
+function Actor:reach_for(target, seconds)
+  local c = self.character
+  return bt.leaf {
+    name = "reach_for",
+    run = function()
+      c:reach_for(target_of(target))
+      local started = now(c)
+      while true do
+        bt.yield()
+        if c:body().reached then return true end
+        if now(c) - started > (seconds or 3) then
+          return failed(self, ("reach_for: %.2f m short after %g s"):format(c:body().reach_error, seconds or 3))
+        end
+      end
+    end,
+    stop = fading(c, "reach", function() c:reach_for(nil) end),
+  }
+end
+
+--- Plays an upper-body gesture once; success when it has finished.
+function Actor:gesture(name)
+  local c = self.character
+  return bt.leaf {
+    name = "gesture " .. tostring(name),
+    run = function()
+      local ok, why = pcall(c.gesture, c, name)
+      if not ok then return failed(self, why) end
+      local started, length = now(c), c:clip_duration(name) or 5
+      local seen = false
+      while true do
+        bt.yield()
+        local playing = c:flag("is_gesturing") > 0.5
+        if playing then seen = true elseif seen then return true end
+        if now(c) - started > length + 1 then return true end
+      end
+    end,
+    stop = function()
+      c:gesture(nil)
+      return c:flag("is_gesturing") < 0.5
+    end,
+  }
+end
+
+--- Sits down where it stands; success once fully seated. Terminated, it stands up.
+function Actor:sit_down()
+  local c = self.character
+  return bt.leaf {
+    name = "sit_down",
+    run = function()
+      local ok, why = pcall(c.sit_down, c)
+      if not ok then return failed(self, why) end
+      while c:flag("is_seated") < 0.5 do bt.yield() end
+      return true
+    end,
+    stop = function()
+      c:stand_up()
+      return c:flag("is_sitting") < 0.5
+    end,
+  }
+end
+
+--- Stands up; success once standing.
+function Actor:stand_up()
+  local c = self.character
+  return bt.leaf {
+    name = "stand_up",
+    run = function()
+      c:stand_up()
+      while c:flag("is_sitting") > 0.5 do bt.yield() end
+      return true
+    end,
+  }
+end
+
+return actor

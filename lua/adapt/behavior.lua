@@ -1,0 +1,275 @@
+--- Events and the scheduler (DESIGN section 5).
+--
+-- An event is a pre-authored tree over actors:
+--
+--   local conversation = adapt.event{ name = "conversation", roles = { "a1", "a2" },
+--                                     priority = 0.5, tree = function(a1, a2, place) ... end }
+--
+-- A scheduler ticks every active tree on the behavior clock (30 Hz of
+-- simulation time by default). Each character has a behavior process holding
+-- its personal tree (priority 0, the lowest). Starting an event whose
+-- priority is higher than each participant's current tree terminates those
+-- trees gracefully (over as many ticks as they need), waits until every
+-- participant is ready, then starts; meanwhile and during the event the
+-- participants' personal trees get no ticks. When the event ends (success,
+-- failure or termination) the personal trees start again. An event that is
+-- not eligible is refused with a reason, or queued with `{ queue = true }`.
+--
+-- Event instances are tables whose `state` is one of: queued, waiting,
+-- running, terminating, success, failure, terminated, refused (`why` says why).
+-- @module adapt.behavior
+local bt = require "adapt.bt"
+local actor = require "adapt.actor"
+
+local behavior = {}
+
+local Event = {}
+Event.__index = Event
+
+--- Defines an event: name, roles (a list of role names), priority (> 0),
+-- tree (a function of one actor per role, then the event's parameters).
+function behavior.event(def)
+  if type(def) ~= "table" then error("adapt.event: give a table { name, roles, priority, tree }", 2) end
+  if type(def.name) ~= "string" or def.name == "" then error("adapt.event: a name is needed", 2) end
+  if type(def.roles) ~= "table" or #def.roles == 0 then error("adapt.event '" .. def.name .. "': roles must list at least one role", 2) end
+  local priority = def.priority or 1
+  if type(priority) ~= "number" or priority <= 0 then
+    error("adapt.event '" .. def.name .. "': the priority must be a number above 0 (personal trees have 0)", 2)
+  end
+  if type(def.tree) ~= "function" then error("adapt.event '" .. def.name .. "': tree must be a function of the roles", 2) end
+  return setmetatable({ name = def.name, roles = def.roles, priority = priority, tree = def.tree }, Event)
+end
+
+local Scheduler = {}
+Scheduler.__index = Scheduler
+
+--- A scheduler over a world. options: hz (behavior ticks per simulated
+-- second, default 30), trace (true: keep every tree's node status trace).
+function behavior.scheduler(world, options)
+  options = options or {}
+  local hz = options.hz or 30
+  if type(hz) ~= "number" or hz <= 0 then error("adapt.scheduler: hz must be a positive number", 2) end
+  local s = setmetatable({
+    world = world, period = 1 / hz, behind = 0, ticks = 0,
+    processes = {}, order = {}, events = {}, trace = options.trace and {} or nil,
+  }, Scheduler)
+  world:on_step(function() s:advance(world:dt()) end)
+  return s
+end
+
+local function clock_of(s) return function() return s.world:time() end end
+local function random_of(s) return function() return s.world:random() end end
+
+local function report(s, what, message)
+  io.stderr:write(("adapt: %s failed: %s\n"):format(what, message))
+  s.errors = s.errors or {}
+  s.errors[#s.errors + 1] = what .. ": " .. message
+end
+
+-- A character's process, made on first use.
+function Scheduler:process(character)
+  local a = actor.new(character)
+  local p = self.processes[a]
+  if not p then
+    p = { actor = a, name = a.name }
+    self.processes[a] = p
+    self.order[#self.order + 1] = p
+  end
+  return p
+end
+
+local function new_personal_runner(s, p)
+  if not p.personal then p.runner = nil; return end
+  local ok, tree = pcall(p.personal, p.actor)
+  if not ok or not bt.is_node(tree) then
+    report(s, "personal tree of '" .. p.name .. "'", ok and "the function did not return a node" or tostring(tree))
+    p.runner = nil
+    return
+  end
+  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.trace ~= nil })
+end
+
+--- Gives a character its personal tree: a function of its actor that
+-- returns a node (called afresh each time the tree starts), or a node.
+function Scheduler:set_personal(character, tree)
+  local p = self:process(character)
+  if bt.is_node(tree) then
+    local node = tree
+    tree = function() return node end
+  end
+  if type(tree) ~= "function" then error("set_personal: give a function of the actor or a node", 2) end
+  p.personal = tree
+  p.stopping = p.runner ~= nil and not p.owner -- the old one winds down first
+  if not p.stopping and not p.owner then new_personal_runner(self, p) end
+end
+
+--- What a character is doing: "event <name>", "personal", "suspended" or "idle".
+function Scheduler:doing(character)
+  local p = self:process(character)
+  if p.owner then return p.owner.state == "running" and ("event " .. p.owner.event.name) or "suspended" end
+  if p.runner and p.runner.status == "running" then return "personal" end
+  return "idle"
+end
+
+--- Starts an event with its cast (one character or actor per role) and its
+-- parameters. options (a table after the parameters, marked by .queue):
+-- use `scheduler:start(event, {cast...}, {params...}, {queue = true})`.
+-- Returns the instance (check its state: it may be refused).
+function Scheduler:start(event, cast, params, options)
+  if getmetatable(event) ~= Event then error("start: give an event made by adapt.event", 2) end
+  if type(cast) ~= "table" or #cast ~= #event.roles then
+    error(("start '%s': give %d cast members (%s)"):format(event.name, #event.roles, table.concat(event.roles, ", ")), 2)
+  end
+  local inst = { event = event, cast = {}, params = params or {}, options = options or {}, state = "waiting" }
+  local seen = {}
+  for i, c in ipairs(cast) do
+    local a = (type(c) == "table" and c.character) and c or actor.new(c)
+    if seen[a] then inst.state, inst.why = "refused", ("'%s' is cast twice"):format(a.name); return inst end
+    seen[a] = true
+    inst.cast[i] = a
+  end
+  self.events[#self.events + 1] = inst
+  self:admit(inst)
+  return inst
+end
+
+-- Takes the cast if the event outranks what each member is doing.
+function Scheduler:admit(inst)
+  for _, a in ipairs(inst.cast) do
+    local p = self:process(a.character)
+    local current = p.owner and p.owner.event.priority or 0
+    if inst.event.priority <= current then
+      local why = ("'%s' is in '%s' (priority %g, this event has %g)"):format(a.name, p.owner.event.name, current, inst.event.priority)
+      if inst.options.queue then inst.state, inst.why = "queued", why else inst.state, inst.why = "refused", why end
+      return false
+    end
+  end
+  for _, a in ipairs(inst.cast) do
+    local p = self:process(a.character)
+    if p.owner then p.owner.preempted_by = inst; self:stop(p.owner) end
+    p.owner = inst
+  end
+  inst.state, inst.why = "waiting", nil
+  return true
+end
+
+--- Ends a running or waiting event gracefully (over as many ticks as it takes).
+function Scheduler:stop(inst)
+  if inst.state == "running" or inst.state == "waiting" then inst.state = "terminating" end
+  if inst.state == "queued" then inst.state = "terminated" end
+end
+
+local function finished(state) return state == "success" or state == "failure" or state == "terminated" or state == "refused" end
+
+local function release(s, inst)
+  for _, a in ipairs(inst.cast) do
+    local p = s:process(a.character)
+    if p.owner == inst then
+      p.owner = nil
+      p.runner = nil -- the personal tree starts afresh next tick
+      p.resume = true
+    end
+  end
+end
+
+-- Is every cast member free: personal trees wound down, previous events over?
+local function ready(s, inst)
+  local all = true
+  for _, a in ipairs(inst.cast) do
+    local p = s:process(a.character)
+    if p.runner then
+      if p.runner:terminate() then p.runner = nil else all = false end
+    end
+    for _, other in ipairs(s.events) do
+      if other ~= inst and not finished(other.state) and other.state ~= "queued" then
+        for _, b in ipairs(other.cast) do if b == a then all = false end end
+      end
+    end
+  end
+  return all
+end
+
+local function begin(s, inst)
+  local args = {}
+  for i, a in ipairs(inst.cast) do args[i] = a end
+  for _, v in ipairs(inst.params) do args[#args + 1] = v end
+  local ok, tree = pcall(inst.event.tree, table.unpack(args))
+  if not ok or not bt.is_node(tree) then
+    inst.state, inst.why = "failure", ok and "the tree function did not return a node" or tostring(tree)
+    report(s, "event '" .. inst.event.name .. "'", inst.why)
+    release(s, inst)
+    return
+  end
+  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.trace ~= nil })
+  inst.state = "running"
+end
+
+--- One behavior tick (the world's steps call this through advance).
+function Scheduler:tick()
+  self.ticks = self.ticks + 1
+  for _, inst in ipairs(self.events) do
+    if inst.state == "queued" then self:admit(inst) end
+  end
+  for _, inst in ipairs(self.events) do
+    if inst.state == "waiting" and ready(self, inst) then begin(self, inst) end
+    if inst.state == "running" then
+      local status = inst.runner:tick()
+      if status ~= "running" then
+        inst.state = status
+        if inst.runner.error then inst.why = inst.runner.error; report(self, "event '" .. inst.event.name .. "'", inst.why) end
+        release(self, inst)
+      end
+    elseif inst.state == "terminating" then
+      if not inst.runner or inst.runner:terminate() then
+        inst.state = "terminated"
+        release(self, inst)
+      end
+    end
+  end
+  -- drop finished events from the active list (the instances keep their state)
+  local active = {}
+  for _, inst in ipairs(self.events) do if not finished(inst.state) then active[#active + 1] = inst end end
+  self.events = active
+  for _, p in ipairs(self.order) do
+    if not p.owner then
+      if p.stopping then
+        if not p.runner or p.runner:terminate() then p.stopping = false; new_personal_runner(self, p) end
+      else
+        if p.resume or (p.personal and not p.runner) then
+          p.resume = false
+          if not p.runner then new_personal_runner(self, p) end
+        end
+        if p.runner and p.runner.status == "running" then
+          local before = p.runner.error
+          p.runner:tick()
+          if p.runner.error and not before then report(self, "personal tree of '" .. p.name .. "'", p.runner.error) end
+        end
+      end
+    end
+  end
+  if self.trace then
+    for _, p in ipairs(self.order) do
+      if p.runner and p.runner.trace then
+        for _, e in ipairs(p.runner.trace) do self.trace[#self.trace + 1] = e end
+        p.runner.trace = {}
+      end
+    end
+    for _, inst in ipairs(self.events) do
+      if inst.runner and inst.runner.trace then
+        for _, e in ipairs(inst.runner.trace) do self.trace[#self.trace + 1] = e end
+        inst.runner.trace = {}
+      end
+    end
+  end
+end
+
+--- Advances the behavior clock by dt seconds of simulation, ticking as due.
+function Scheduler:advance(dt)
+  self.behind = self.behind + dt
+  while self.behind >= self.period - 1e-9 do
+    self.behind = self.behind - self.period
+    self:tick()
+  end
+end
+
+return behavior
