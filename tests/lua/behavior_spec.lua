@@ -1,0 +1,189 @@
+-- Specs for the Body and Actor layers, events and the scheduler: the
+-- conversation end to end, suspension, priority, errors, determinism.
+local adapt = require "adapt"
+local bt = require "adapt.bt"
+
+local function distance(c, p)
+  local x, _, z = c:position()
+  return math.sqrt((x - p[1]) ^ 2 + (z - p[3]) ^ 2)
+end
+
+-- A personal tree that counts its ticks.
+local function counting(counter)
+  return function(me)
+    return bt.loop(bt.leaf(function() counter[me.name] = (counter[me.name] or 0) + 1 end))
+  end
+end
+
+describe("the Body layer", function()
+  local world, ada
+  before_each(function()
+    world = adapt.world{}
+    world:use_local_navigation()
+    ada = world:spawn{ name = "ada" }
+  end)
+
+  it("commands return at once and queries report progress", function()
+    assert.is_true(ada:reach_for{ -0.35, 1.2, 0.35 })
+    assert.is_true(ada:can_reach{ -0.35, 1.2, 0.35 })
+    assert.is_false(ada:can_reach{ 5, 1, 0 })
+    world:run{ seconds = 1.5 }
+    local b = ada:body()
+    assert.is_true(b.reaching and b.reached)
+    assert.is_true(b.reach_error < 0.01)
+    assert.is_true(b.weights.reach > 0.99)
+    ada:reach_for(nil)
+    world:run{ seconds = 1 }
+    assert.is_false(ada:body().reaching)
+  end)
+
+  it("keeps sitting and walking apart", function()
+    ada:sit_down()
+    world:run{ seconds = 0.2 }
+    local ok, why = ada:go_to{ 3, 0, 3 }
+    assert.is_nil(ok)
+    assert.matches("sitting; stand up first", why)
+    world:run{ seconds = 3 }
+    ada:stand_up()
+    world:run{ seconds = 3 }
+    assert.is_false(ada:body().is_sitting)
+    assert.is_true(ada:go_to{ 3, 0, 3 })
+    world:step()
+    assert.has_error(function() ada:sit_down() end, "sit_down: 'ada' is walking; stop moving first")
+    assert.has_error(function() ada:gesture "tango" end)
+  end)
+end)
+
+describe("Actor leaves", function()
+  it("report success, failure, and stop over several ticks", function()
+    local world = adapt.world{}
+    world:use_local_navigation()
+    local ada = adapt.actor(world:spawn{ name = "ada" })
+    local clock = function() return world:time() end
+    local r = bt.runner(ada:gesture "tango", { clock = clock })
+    assert.are.equal("failure", r:tick())
+    assert.matches("tango", ada.why)
+    -- a reach called off fades out before the leaf reports it stopped
+    -- (the target is out of range, so the leaf is still running)
+    r = bt.runner(ada:reach_for({ -2, 1.2, 0.5 }, 30), { clock = clock })
+    for _ = 1, 20 do r:tick(); world:step(); world:step() end
+    local ticks = 1
+    while not r:terminate() do ticks = ticks + 1; world:step(); world:step() end
+    assert.is_true(ticks > 5, "stopping took " .. ticks .. " ticks")
+    assert.is_true(ada.character:weight("reach") < 0.01)
+    -- go_to succeeds on arrival
+    r = bt.runner(ada:go_to{ 2, 0, 1 }, { clock = clock })
+    local s
+    for _ = 1, 600 do s = r:tick(); if s ~= "running" then break end; world:step() end
+    assert.are.equal("success", s)
+    assert.is_true(distance(ada.character, { 2, 0, 1 }) < 0.6)
+  end)
+end)
+
+describe("events and the scheduler", function()
+  local conversation = dofile("events/conversation.lua")
+
+  it("run the conversation of Figure 7 end to end, then hand back to the personal trees", function()
+    local world = adapt.world{ seed = 2 }
+    world:use_local_navigation()
+    local alice = world:spawn{ name = "alice", at = { -3, 0, 0 } }
+    local bob = world:spawn{ name = "bob", at = { 3, 0, 1 } }
+    local director = adapt.scheduler(world)
+    local counter = {}
+    director:set_personal(alice, counting(counter))
+    director:set_personal(bob, counting(counter))
+    world:run{ seconds = 0.5 }
+    local before = { alice = counter.alice, bob = counter.bob }
+    assert.is_true(before.alice > 10)
+    local gestures = 0
+    alice:on("done_animation", function() gestures = gestures + 1 end)
+    bob:on("done_animation", function() gestures = gestures + 1 end)
+    local place = { 0, 0, 0.5 }
+    local talk = director:start(conversation, { alice, bob }, { place })
+    local suspended_ticks, close_and_facing = 0, false
+    for _ = 1, 60 * 40 do
+      world:step()
+      if talk.state == "running" then
+        suspended_ticks = suspended_ticks + (counter.alice - before.alice) + (counter.bob - before.bob)
+        before.alice, before.bob = counter.alice, counter.bob
+        if distance(alice, place) < 1 and distance(bob, place) < 1 and alice:body().gazing and bob:body().gazing then
+          close_and_facing = true
+        end
+        assert.are.equal("event conversation", director:doing(alice))
+      end
+      if talk.state ~= "running" and talk.state ~= "waiting" then break end
+    end
+    assert.are.equal("success", talk.state)
+    assert.are.equal(0, suspended_ticks) -- no personal ticks during the event
+    assert.is_true(close_and_facing)
+    assert.is_true(gestures >= 6, "gestures: " .. gestures)
+    world:run{ seconds = 0.5 }
+    assert.is_true(counter.alice > before.alice and counter.bob > before.bob) -- the personal trees resumed
+  end)
+
+  it("preempt lower priorities, refuse or queue otherwise", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local director = adapt.scheduler(world)
+    local log = {}
+    local function holding(name, priority)
+      return adapt.event{ name = name, roles = { "who" }, priority = priority, tree = function(who)
+        return bt.leaf {
+          run = function() log[#log + 1] = name .. " runs"; while true do bt.yield() end end,
+          stop = function() log[#log + 1] = name .. " stops"; return true end,
+        }
+      end }
+    end
+    local low, high = holding("low", 0.3), holding("high", 0.9)
+    local a = director:start(low, { ada })
+    world:run{ seconds = 0.2 }
+    assert.are.equal("running", a.state)
+    local b = director:start(high, { ada })
+    world:run{ seconds = 0.2 }
+    assert.are.equal("terminated", a.state)
+    assert.are.equal("running", b.state)
+    assert.are.same({ "low runs", "low stops", "high runs" }, log)
+    local c = director:start(holding("again", 0.5), { ada })
+    assert.are.equal("refused", c.state)
+    assert.matches("'ada' is in 'high' %(priority 0.9", c.why)
+    local d = director:start(holding("later", 0.5), { ada }, {}, { queue = true })
+    assert.are.equal("queued", d.state)
+    director:stop(b)
+    world:run{ seconds = 0.2 }
+    assert.are.equal("terminated", b.state)
+    assert.are.equal("running", d.state)
+    assert.has_error(function() adapt.event{ name = "x", roles = {}, tree = print } end)
+    assert.has_error(function() director:start(low, { ada, ada }) end)
+  end)
+
+  it("a Lua error in one tree fails that tree and the others keep running", function()
+    local world = adapt.world{}
+    local ada, bo = world:spawn{ name = "ada" }, world:spawn{ name = "bo", at = { 2, 0, 0 } }
+    local director = adapt.scheduler(world)
+    local counter = {}
+    director:set_personal(ada, function() return bt.sequence{ bt.wait(0.1), bt.leaf(function() error("oops") end) } end)
+    director:set_personal(bo, counting(counter))
+    world:run{ seconds = 1 }
+    assert.are.equal(1, #director.errors)
+    assert.matches("personal tree of 'ada': ada/sequence/2:leaf: .*behavior_spec.lua:%d+: oops", director.errors[1])
+    assert.is_true(counter.bo >= 29)
+  end)
+
+  it("give identical traces for identical seeds", function()
+    local function trace(seed)
+      local world = adapt.world{ seed = seed }
+      world:use_local_navigation()
+      local director = adapt.scheduler(world, { trace = true })
+      for i = 1, 3 do director:set_personal(world:spawn{ name = "w" .. i, at = { 3 * i, 0, 0 } }, dofile("events/wander.lua")) end
+      world:run{ seconds = 6 }
+      local lines = {}
+      for _, e in ipairs(director.trace) do lines[#lines + 1] = e.tick .. " " .. e.path .. " " .. e.status end
+      local x, _, z = world:find("w1"):position()
+      return table.concat(lines, "\n") .. ("\n%.4f %.4f"):format(x, z)
+    end
+    local a, b, c = trace(7), trace(7), trace(8)
+    assert.are.equal(a, b)
+    assert.are_not.equal(a, c)
+    assert.is_true(#a > 1000)
+  end)
+end)
