@@ -32,5 +32,9 @@ adapt.actor = actor.new
 adapt.event = behavior.event
 adapt.scheduler = behavior.scheduler
 adapt.bt = require "adapt.bt"
+local objects = require "adapt.objects"
+adapt.smart_object = objects.smart_object
+adapt.chair = objects.chair
+adapt.theater = objects.theater
 
 return adapt

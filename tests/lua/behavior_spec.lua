@@ -187,3 +187,55 @@ describe("events and the scheduler", function()
     assert.is_true(#a > 1000)
   end)
 end)
+
+describe("smart objects", function()
+  it("five people, three chairs: three sit, two fail cleanly", function()
+    local world = adapt.world{ seed = 3 }
+    world:use_local_navigation()
+    local chairs = adapt.theater{ at = { -1.2, 0, 3 }, rows = 1, seats = 3 }
+    local director = adapt.scheduler(world)
+    local sit = dofile("events/sit_in_free_chair.lua")
+    local people, runs = {}, {}
+    for i = 1, 5 do
+      people[i] = world:spawn{ name = "p" .. i, at = { -4 + 2 * i, 0, -2 } }
+      runs[i] = director:start(sit, { people[i] }, { chairs })
+    end
+    for _ = 1, 60 * 30 do
+      world:step()
+      local busy = false
+      for _, r in ipairs(runs) do busy = busy or r.state == "running" or r.state == "waiting" end
+      if not busy then break end
+    end
+    local sat, failed = 0, 0
+    for i, r in ipairs(runs) do
+      if r.state == "success" then
+        sat = sat + 1
+        assert.is_true(people[i]:body().is_sitting)
+      else
+        failed = failed + 1
+        assert.are.equal("failure", r.state)
+        assert.is_false(people[i]:body().is_sitting)
+        assert.matches("'row 1 seat %d' is taken by 'p%d'", adapt.actor(people[i]).why)
+      end
+    end
+    assert.are.equal(3, sat)
+    assert.are.equal(2, failed)
+    local occupants = {}
+    for _, c in ipairs(chairs) do
+      assert.is_not_nil(c.occupant)
+      assert.is_nil(c.reserved_by)
+      occupants[c.occupant.name] = true
+      assert.is_true(distance(c.occupant.character, c.at) < 0.6)
+    end
+    local n = 0
+    for _ in pairs(occupants) do n = n + 1 end
+    assert.are.equal(3, n) -- one person a chair
+    -- stand: the chair is free again
+    local who = chairs[1].occupant
+    local stand = director:start(adapt.event{ name = "stand", roles = { "who" }, tree = function(me) return chairs[1]:use("stand", me) end }, { who })
+    world:run{ seconds = 4 }
+    assert.are.equal("success", stand.state)
+    assert.is_true(chairs[1]:is_free())
+    assert.has_error(function() chairs[1]:use("dance", who) end, "'row 1 seat 1' has no affordance 'dance' (it has: sit, stand)")
+  end)
+end)
