@@ -204,9 +204,95 @@ local function begin(s, inst)
   inst.state = "running"
 end
 
+-- ---- triggers ------------------------------------------------------------------
+
+local function inside(region, c)
+  local x, _, z = c:position()
+  if region.radius then
+    local p = region.center or { 0, 0, 0 }
+    return (x - p[1]) ^ 2 + (z - p[3]) ^ 2 <= region.radius ^ 2
+  end
+  return x >= region.min[1] and x <= region.max[1] and z >= region.min[2] and z <= region.max[2]
+end
+
+--- Starts an event when something happens. def: event, and one of
+--   region = { center = {x, y, z}, radius = r } or { min = {x, z}, max = {x, z} },
+--            on = "enter" (default) or "exit": per character crossing it
+--   at = t (seconds of simulation), every = t (seconds)
+--   when = function(world) -> boolean (starts on each false-to-true change)
+--   collision = true: a prop hit a character
+-- cast = function(character_or_nil, world) -> cast list, params list (default:
+-- the character that crossed or was hit, no parameters; time and predicate
+-- triggers must give one). options = { queue = true } queues when not eligible.
+-- Returns the trigger; trigger.started lists the instances it started.
+function Scheduler:trigger(def)
+  if type(def) ~= "table" or getmetatable(def.event) ~= Event then error("trigger: give { event = an adapt.event, ... }", 2) end
+  local kinds = (def.region and 1 or 0) + (def.at and 1 or 0) + (def.every and 1 or 0) + (def.when and 1 or 0) + (def.collision and 1 or 0)
+  if kinds ~= 1 then error("trigger: give exactly one of region, at, every, when, collision", 2) end
+  if def.region and not (def.region.radius or (def.region.min and def.region.max)) then
+    error("trigger: a region is { center =, radius = } or { min = {x, z}, max = {x, z} }", 2)
+  end
+  if (def.at or def.every or def.when) and type(def.cast) ~= "function" then error("trigger: time and predicate triggers need a cast function", 2) end
+  if def.every and not (type(def.every) == "number" and def.every > 0) then error("trigger: every must be a positive number of seconds", 2) end
+  local t = { def = def, started = {}, inside = {}, next_time = def.at or def.every, was = false, hits = {} }
+  self.triggers = self.triggers or {}
+  self.triggers[#self.triggers + 1] = t
+  return t
+end
+
+local function fire(s, t, character)
+  local cast, params
+  if t.def.cast then
+    local ok, a, b = pcall(t.def.cast, character, s.world)
+    if not ok then report(s, "trigger of '" .. t.def.event.name .. "'", tostring(a)); return end
+    cast, params = a, b
+  else
+    cast = { character }
+  end
+  local inst = s:start(t.def.event, cast, params or {}, t.def.options)
+  t.started[#t.started + 1] = inst
+end
+
+local function check_triggers(s)
+  local now = s.world:time()
+  for _, t in ipairs(s.triggers or {}) do
+    local d = t.def
+    if d.region then
+      for _, c in ipairs(s.world:characters()) do
+        local key = c.name
+        local is_in = inside(d.region, c)
+        local was = t.inside[key]
+        t.inside[key] = is_in
+        if was ~= nil and was ~= is_in and ((d.on or "enter") == "enter") == is_in then fire(s, t, c) end
+      end
+    elseif d.at or d.every then
+      if t.next_time and now >= t.next_time - 1e-9 then
+        t.next_time = d.every and (t.next_time + d.every) or nil
+        fire(s, t, nil)
+      end
+    elseif d.when then
+      local ok, v = pcall(d.when, s.world)
+      if not ok then report(s, "trigger predicate of '" .. d.event.name .. "'", tostring(v)); v = false end
+      if v and not t.was then fire(s, t, nil) end
+      t.was = v and true or false
+    elseif d.collision then
+      for _, c in ipairs(s.world:characters()) do
+        if not t.hits[c.name] then
+          t.hits[c.name] = { count = 0 }
+          local counter = t.hits[c.name]
+          c:on("prop_hit", function() counter.count = counter.count + 1 end)
+        end
+        local h = t.hits[c.name]
+        if h.count > 0 then h.count = 0; fire(s, t, c) end
+      end
+    end
+  end
+end
+
 --- One behavior tick (the world's steps call this through advance).
 function Scheduler:tick()
   self.ticks = self.ticks + 1
+  check_triggers(self)
   for _, inst in ipairs(self.events) do
     if inst.state == "queued" then self:admit(inst) end
   end

@@ -239,3 +239,46 @@ describe("smart objects", function()
     assert.has_error(function() chairs[1]:use("dance", who) end, "'row 1 seat 1' has no affordance 'dance' (it has: sit, stand)")
   end)
 end)
+
+describe("triggers", function()
+  local function marker(log, name)
+    return adapt.event{ name = name, roles = { "who" }, priority = 0.6, tree = function(who, note)
+      return bt.leaf(function() log[#log + 1] = ("%s %s %s"):format(name, who.name, tostring(note)) end)
+    end }
+  end
+
+  it("start events on regions, times, predicates and collisions, with the cast they choose", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada", at = { -3, 0, 0 } }
+    local bo = world:spawn{ name = "bo", at = { 3, 0, 0 } }
+    local director = adapt.scheduler(world)
+    local log = {}
+    director:trigger{ event = marker(log, "entered"), region = { center = { 0, 0, 0 }, radius = 1 } }
+    director:trigger{ event = marker(log, "left"), region = { min = { -5, -1 }, max = { -2, 1 } }, on = "exit" }
+    director:trigger{ event = marker(log, "at"), at = 0.5, cast = function() return { bo }, { "half" } end }
+    local every = director:trigger{ event = marker(log, "every"), every = 1, cast = function() return { bo }, {} end }
+    local close = false
+    director:trigger{ event = marker(log, "close"), when = function() return close end, cast = function() return { ada }, {} end }
+    director:trigger{ event = marker(log, "hit"), collision = true }
+    ada:set_velocity{ 1.5, 0, 0 } -- walks out of the left box, then into the circle
+    world:run{ seconds = 2.2 }
+    close = true
+    world:run{ seconds = 0.2 }
+    close = false
+    world:run{ seconds = 0.2 }
+    close = true
+    world:throw{ from = { 3, 1.4, 4 }, velocity = { 0, 1, -9 } }
+    world:run{ seconds = 1 }
+    local seen = {}
+    for _, line in ipairs(log) do seen[line] = (seen[line] or 0) + 1 end
+    assert.are.equal(1, seen["left ada nil"])
+    assert.are.equal(1, seen["entered ada nil"])
+    assert.are.equal(1, seen["at bo half"])
+    assert.are.equal(3, seen["every bo nil"])
+    assert.are.equal(2, seen["close ada nil"])
+    assert.are.equal(1, seen["hit bo nil"])
+    assert.are.equal(3, #every.started)
+    assert.has_error(function() director:trigger{ event = marker(log, "x"), at = 1 } end) -- no cast
+    assert.has_error(function() director:trigger{ event = marker(log, "x"), at = 1, every = 2, cast = print } end)
+  end)
+end)
