@@ -1,0 +1,41 @@
+-- The `adapt bench behavior` workload: N agents on the mesh-free navigation,
+-- each with the wander personal tree (events/wander.lua); the time of the
+-- scheduler's behavior ticks alone (the world steps between them are not
+-- counted), per agent per tick. Median of 5 runs of 30 ticks each.
+local adapt = require "adapt"
+local wander = require "events.wander"
+
+local function median(t)
+  table.sort(t)
+  return t[(#t + 1) // 2]
+end
+
+for _, n in ipairs{ 100, 1000 } do
+  local world = adapt.world{ seed = 1 }
+  world:use_local_navigation()
+  local director = adapt.scheduler(world, { hz = 30 })
+  local side = math.ceil(math.sqrt(n))
+  for i = 0, n - 1 do
+    local c = world:spawn{ name = "w" .. i, at = { (i % side) * 2.5, 0, (i // side) * 2.5 } }
+    director:set_personal(c, wander)
+  end
+  -- the scheduler ticks inside world steps; time them by wrapping tick
+  local spent, ticks = 0, 0
+  local tick = director.tick
+  director.tick = function(self)
+    local t0 = os.clock()
+    tick(self)
+    spent, ticks = spent + (os.clock() - t0), ticks + 1
+  end
+  world:run{ seconds = 1 } -- warm up: everyone under way
+  local runs = {}
+  for _ = 1, 5 do
+    spent, ticks = 0, 0
+    world:run{ seconds = 1 }
+    runs[#runs + 1] = spent / ticks / n * 1e6
+  end
+  local us = median(runs)
+  print(("%-28s %6d agents %10.3f us per agent tick"):format("behavior (wander)", n, us))
+  print(("bench behavior agents=%d us_per_agent_tick=%.4f"):format(n, us))
+  world:close()
+end
