@@ -7,6 +7,7 @@
 **                 reaching, reached, gazing, reach_error, gaze_error,
 **                 weights = { reach, gaze, gesture, sitting } }
 **   c:can_reach(point) -> boolean     c:clock() -> its world's time (s)
+**   c:attach(prop, joint)  c:hand_to(other)  c:drop()  c:held() -> prop or nil
 **
 ** c:go_to (lua_nav.c) keeps the Body layer's rule: a seated character
 ** does not walk off (nil and a message). Commands return true, or raise an error naming the problem (a seated
@@ -106,6 +107,48 @@ static int l_can_reach(lua_State *L) {
   return 1;
 }
 
+/* c:attach(prop, joint = "hand_r"), c:hand_to(other), c:drop(), c:held() -> prop or nil */
+static int l_attach(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  int prop = (int)luaL_checkinteger(L, 2);
+  adapt_error err;
+  if (!adapt_body_attach(w->world, id, prop, luaL_optstring(L, 3, "hand_r"), &err)) return luaL_error(L, "%s", err.message);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+static int l_hand_to(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id, other;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_lua_checkcharacter(L, 2, NULL, &other);
+  adapt_error err;
+  if (!adapt_body_hand_to(w->world, id, other, &err)) return luaL_error(L, "%s", err.message);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+static int l_drop(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_error err;
+  if (!adapt_body_drop(w->world, id, &err)) return luaL_error(L, "%s", err.message);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+static int l_held(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  int prop = adapt_body_held(w->world, id);
+  if (prop < 0) lua_pushnil(L); else lua_pushinteger(L, prop);
+  return 1;
+}
+
 /* c:clock(): its world's simulation time (seconds), for leaves that time out */
 static int l_clock(lua_State *L) {
   adapt_lua_world *w;
@@ -116,7 +159,8 @@ static int l_clock(lua_State *L) {
 
 static const luaL_Reg character_body[] = {
   {"reach_for", l_reach_for}, {"gaze_at", l_gaze_at}, {"gesture", l_gesture},
-  {"sit_down", l_sit_down}, {"stand_up", l_stand_up}, {"body", l_body}, {"can_reach", l_can_reach}, {"clock", l_clock}, {NULL, NULL},
+  {"sit_down", l_sit_down}, {"stand_up", l_stand_up}, {"body", l_body}, {"can_reach", l_can_reach}, {"clock", l_clock},
+  {"attach", l_attach}, {"hand_to", l_hand_to}, {"drop", l_drop}, {"held", l_held}, {NULL, NULL},
 };
 
 void adapt_lua_open_body(lua_State *L) {

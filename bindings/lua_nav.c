@@ -279,10 +279,34 @@ static int l_throw(lua_State *L) {
   return 1;
 }
 
+/* world:place{ at = {x,y,z}, radius = 0.1, mass = 0.5 } -> prop (stays until removed) */
+static int l_place(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  lua_getfield(L, 2, "at");
+  adapt_vec3 at = adapt_lua_checkvec3(L, -1, "place: at");
+  adapt_error err;
+  int id = adapt_world_place(w->world, at, field_number(L, 2, "radius", 0.1f), field_number(L, 2, "mass", 0.5f), &err);
+  if (id < 0) return luaL_error(L, "%s", err.message);
+  lua_pushinteger(L, id);
+  return 1;
+}
+
+/* world:prop(id) -> x, y, z, holder name (or nil); nil when there is no such prop */
+static int l_prop(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  const adapt_prop *p = adapt_world_prop(w->world, (int)luaL_checkinteger(L, 2));
+  if (!p) { lua_pushnil(L); return 1; }
+  adapt_lua_pushvec3(L, p->position);
+  const adapt_character *h = p->holder ? adapt_world_character_const(w->world, p->holder) : NULL;
+  if (h) lua_pushstring(L, h->name); else lua_pushnil(L);
+  return 4;
+}
+
 static const luaL_Reg world_nav[] = {
   {"build_navmesh", l_build_navmesh}, {"use_local_navigation", l_use_local}, {"navigation", l_navigation},
   {"find_path", l_find_path}, {"random_point", l_random_point}, {"add_obstacle", l_add_obstacle},
-  {"remove_obstacle", l_remove_obstacle}, {"throw", l_throw}, {NULL, NULL},
+  {"remove_obstacle", l_remove_obstacle}, {"throw", l_throw}, {"place", l_place}, {"prop", l_prop}, {NULL, NULL},
 };
 
 static const luaL_Reg character_nav[] = {

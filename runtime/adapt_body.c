@@ -149,3 +149,57 @@ bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec
   }
   return false;
 }
+
+int adapt_body_held(const adapt_world *w, adapt_character_id id) {
+  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
+    const adapt_prop *p = adapt_world_prop(w, i);
+    if (p && p->holder == id) return i;
+  }
+  return -1;
+}
+
+bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const char *joint, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "attach", err);
+  if (!c) return false;
+  adapt_prop *p = adapt_world_prop_mut(w, prop);
+  if (!p) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: no prop %d", prop); return false; }
+  int j = adapt_skeleton_find(c->model->skeleton, joint ? joint : "hand_r");
+  if (j < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' has no joint '%s'", c->name, joint ? joint : "hand_r"); return false; }
+  if (adapt_body_held(w, id) >= 0 && adapt_body_held(w, id) != prop) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' already holds prop %d; drop it first", c->name, adapt_body_held(w, id));
+    return false;
+  }
+  p->holder = id;
+  p->joint = j;
+  p->life = INFINITY;
+  adapt_character_joint_world(w, id, j, &p->position);
+  p->velocity = adapt_v3(0, 0, 0);
+  return true;
+}
+
+bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_id other, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "hand_to", err);
+  if (!c) return false;
+  adapt_character *o = adapt_world_character(w, other);
+  if (!o) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: the other character is gone"); return false; }
+  int prop = adapt_body_held(w, id);
+  if (prop < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' holds nothing", c->name); return false; }
+  const adapt_prop *p = adapt_world_prop(w, prop);
+  const char *joint = c->model->skeleton->names[p->joint];
+  if (adapt_body_held(w, other) >= 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' already holds something", o->name); return false; }
+  char name[ADAPT_NAME_MAX];
+  snprintf(name, sizeof name, "%s", joint);
+  if (adapt_skeleton_find(o->model->skeleton, name) < 0) snprintf(name, sizeof name, "hand_r");
+  return adapt_body_attach(w, other, prop, name, err);
+}
+
+bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "drop", err);
+  if (!c) return false;
+  int prop = adapt_body_held(w, id);
+  if (prop < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "drop: '%s' holds nothing", c->name); return false; }
+  adapt_prop *p = adapt_world_prop_mut(w, prop);
+  p->holder = 0;
+  p->velocity = adapt_v3(0, 0, 0);
+  return true;
+}

@@ -33,6 +33,16 @@ bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name,
 bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err);
 bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err);
 
+/* Props (adapt_world.h): attach one to a joint (by name, e.g. "hand_r"; it
+** follows the joint), hand what this character holds to another (into the
+** same-named joint of the other), drop it (it falls from where it is). A prop
+** has one holder at a time; attaching a held prop takes it over. */
+bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const char *joint, adapt_error *err);
+bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_id other, adapt_error *err);
+bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err);
+/* The prop a character holds, or -1. */
+int adapt_body_held(const adapt_world *w, adapt_character_id id);
+
 typedef struct adapt_body_state {
   bool moving, has_arrived, nav_failed; /* navigation */
   bool is_sitting, is_gesturing;

@@ -473,6 +473,7 @@ static void step_character(adapt_world *w, adapt_character *c, float dt) {
 }
 
 static void step_props(adapt_world *w);
+static void follow_holders(adapt_world *w);
 
 void adapt_world_step(adapt_world *w) {
   w->stats.updated = w->stats.skipped = 0;
@@ -480,6 +481,7 @@ void adapt_world_step(adapt_world *w) {
   if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) step_character(w, &w->slots[i].c, (float)w->dt);
+  follow_holders(w);
   w->frame++;
   w->time = (double)w->frame * w->dt;
 }
@@ -698,11 +700,42 @@ int adapt_world_throw(adapt_world *w, adapt_vec3 from, adapt_vec3 velocity, floa
   }
   for (int i = 0; i < ADAPT_MAX_PROPS; i++)
     if (!w->props[i].alive) {
-      w->props[i] = (adapt_prop){true, from, velocity, radius, mass, 5.0f};
+      w->props[i] = (adapt_prop){true, from, velocity, radius, mass, 5.0f, 0, -1};
       return i;
     }
   adapt_error_set(err, ADAPT_ERR_INVALID, "throw: more than %d props in flight", ADAPT_MAX_PROPS);
   return -1;
+}
+
+int adapt_world_place(adapt_world *w, adapt_vec3 at, float radius, float mass, adapt_error *err) {
+  int i = adapt_world_throw(w, at, adapt_v3(0, 0, 0), radius, mass, err);
+  if (i >= 0) w->props[i].life = INFINITY;
+  return i;
+}
+
+bool adapt_world_remove_prop(adapt_world *w, int i) {
+  if (i < 0 || i >= ADAPT_MAX_PROPS || !w->props[i].alive) return false;
+  w->props[i].alive = false;
+  return true;
+}
+
+adapt_prop *adapt_world_prop_mut(adapt_world *w, int i) {
+  return i >= 0 && i < ADAPT_MAX_PROPS && w->props[i].alive ? &w->props[i] : NULL;
+}
+
+/* Held props follow their holder's joint (after the poses of this step). */
+static void follow_holders(adapt_world *w) {
+  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
+    adapt_prop *p = &w->props[i];
+    if (!p->alive || !p->holder) continue;
+    adapt_vec3 at;
+    if (adapt_character_joint_world(w, p->holder, p->joint, &at)) {
+      p->velocity = adapt_v3_scale(adapt_v3_sub(at, p->position), 1.0f / (float)w->dt);
+      p->position = at;
+    } else {
+      p->holder = 0; /* its holder is gone: it falls */
+    }
+  }
 }
 
 const adapt_prop *adapt_world_prop(const adapt_world *w, int i) {
@@ -713,13 +746,14 @@ static void step_props(adapt_world *w) {
   const float dt = (float)w->dt;
   for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
     adapt_prop *p = &w->props[i];
-    if (!p->alive) continue;
+    if (!p->alive || p->holder) continue;
     if ((p->life -= dt) <= 0) { p->alive = false; continue; }
     p->velocity.y -= 9.81f * dt;
     p->position = adapt_v3_add(p->position, adapt_v3_scale(p->velocity, dt));
     float g = 0;
     if (!ground_query(w, p->position.x, p->position.z, p->position.y, &g)) g = 0;
     if (p->position.y - p->radius < g) { p->position.y = g + p->radius; if (p->velocity.y < 0) p->velocity.y *= -0.5f; p->velocity.x *= 0.8f; p->velocity.z *= 0.8f; }
+    if (adapt_v3_length(p->velocity) < 2.0f) continue; /* a prop at rest or rolling does not strike anyone */
     for (int k = 0; k < w->slot_count; k++) {
       adapt_character *c = &w->slots[k].c;
       if (!w->slots[k].alive) continue;

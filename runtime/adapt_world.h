@@ -161,15 +161,23 @@ bool adapt_world_ground_height(const adapt_world *world, float x, float z, float
 ** (radius 0.25 m, from 0.3 m to 1.6 m above its root) hits it: the
 ** character's node "reaction" is sent hit(point, impulse = mass * velocity),
 ** the event prop_hit is raised on the character, and the ball bounces off.
-** Balls bounce on the ground and are removed after `life` seconds.
+** Balls bounce on the ground and are removed after `life` seconds. Placed
+** props (adapt_world_place) stay until removed; a prop held by a character
+** (adapt_body_attach) follows its joint each step and neither falls nor hits.
 */
 #define ADAPT_MAX_PROPS 64
 typedef struct adapt_prop {
   bool alive;
   adapt_vec3 position, velocity;
-  float radius, mass, life;
+  float radius, mass, life;      /* life: seconds left (INFINITY: placed) */
+  adapt_character_id holder;     /* 0: free */
+  int joint;                     /* the holder's joint */
 } adapt_prop;
 int adapt_world_throw(adapt_world *world, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass, adapt_error *err);
+/* A prop at rest at `at` (it falls to the ground if above it). */
+int adapt_world_place(adapt_world *world, adapt_vec3 at, float radius, float mass, adapt_error *err);
+bool adapt_world_remove_prop(adapt_world *world, int index);
+adapt_prop *adapt_world_prop_mut(adapt_world *world, int index); /* NULL past the end or dead */
 const adapt_prop *adapt_world_prop(const adapt_world *world, int index); /* NULL past the end or dead */
 
 /* Totals of the last step over all characters. */

@@ -54,6 +54,36 @@ describe("the Body layer", function()
   end)
 end)
 
+describe("props in hand", function()
+  it("are attached to a hand, handed over and dropped", function()
+    local world = adapt.world{}
+    local ada, bo = world:spawn{ name = "ada" }, world:spawn{ name = "bo", at = { 0.8, 0, 0.6 }, heading = math.pi }
+    local cup = world:place{ at = { 0.3, 1.0, 0.3 } }
+    ada:attach(cup, "hand_r")
+    world:run{ seconds = 0.5 }
+    local x, y, z, holder = world:prop(cup)
+    local hx, hy, hz = ada:joint_position("hand_r")
+    assert.are.equal("ada", holder)
+    assert.is_true(math.abs(x - hx) + math.abs(y - hy) + math.abs(z - hz) < 1e-4)
+    assert.are.equal(cup, ada:held())
+    ada:hand_to(bo)
+    world:step()
+    x, y, z, holder = world:prop(cup)
+    assert.are.equal("bo", holder)
+    assert.is_nil(ada:held())
+    hx, hy, hz = bo:joint_position("hand_r")
+    assert.is_true(math.abs(x - hx) + math.abs(y - hy) + math.abs(z - hz) < 1e-4)
+    bo:drop()
+    world:run{ seconds = 3 }
+    x, y, z, holder = world:prop(cup)
+    assert.is_nil(holder)
+    assert.is_true(math.abs(y - 0.1) < 0.02, "resting at " .. y) -- on the ground (radius 0.1), still there
+    assert.has_error(function() bo:drop() end, "drop: 'bo' holds nothing")
+    assert.has_error(function() ada:attach(cup, "tail") end, "attach: 'ada' has no joint 'tail'")
+    assert.has_error(function() ada:attach(99) end, "attach: no prop 99")
+  end)
+end)
+
 describe("Actor leaves", function()
   it("report success, failure, and stop over several ticks", function()
     local world = adapt.world{}
@@ -100,13 +130,15 @@ describe("events and the scheduler", function()
     bob:on("done_animation", function() gestures = gestures + 1 end)
     local place = { 0, 0, 0.5 }
     local talk = director:start(conversation, { alice, bob }, { place })
-    local suspended_ticks, close_and_facing = 0, false
+    local suspended_ticks, close_and_facing, best_gaze = 0, false, math.huge
     for _ = 1, 60 * 40 do
       world:step()
       if talk.state == "running" then
         suspended_ticks = suspended_ticks + (counter.alice - before.alice) + (counter.bob - before.bob)
         before.alice, before.bob = counter.alice, counter.bob
-        if distance(alice, place) < 1 and distance(bob, place) < 1 and alice:body().gazing and bob:body().gazing then
+        local a, b = alice:body(), bob:body()
+        if distance(alice, place) < 1 and distance(bob, place) < 1 and a.gazing and b.gazing then
+          best_gaze = math.min(best_gaze, math.max(a.gaze_error, b.gaze_error))
           close_and_facing = true
         end
         assert.are.equal("event conversation", director:doing(alice))
@@ -116,6 +148,8 @@ describe("events and the scheduler", function()
     assert.are.equal("success", talk.state)
     assert.are.equal(0, suspended_ticks) -- no personal ticks during the event
     assert.is_true(close_and_facing)
+    print(("conversation: both within 1 m, heads at best %.1f degrees off each other"):format(math.deg(best_gaze)))
+    assert.is_true(best_gaze < math.rad(30)) -- looking at each other, within the gaze's dead zones
     assert.is_true(gestures >= 6, "gestures: " .. gestures)
     world:run{ seconds = 0.5 }
     assert.is_true(counter.alice > before.alice and counter.bob > before.bob) -- the personal trees resumed
