@@ -9,6 +9,7 @@
 #include <lauxlib.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lua_json.h"
@@ -26,6 +27,29 @@ static bool is_array(lua_State *L, int idx, int *n) {
   }
   *n = (int)count;
   return count == max;
+}
+
+static int by_name(const void *a, const void *b) {
+  return strcmp((*(cJSON *const *)a)->string, (*(cJSON *const *)b)->string);
+}
+
+/* Object members in name order: Lua's table order changes from run to run
+   (string hashes are seeded), and traces must be byte-identical. */
+static void sort_members(cJSON *o) {
+  int n = 0;
+  for (cJSON *c = o->child; c; c = c->next) n++;
+  if (n < 2) return;
+  cJSON **v = malloc(sizeof *v * (size_t)n);
+  if (!v) return; /* unsorted but complete */
+  n = 0;
+  for (cJSON *c = o->child; c; c = c->next) v[n++] = c;
+  qsort(v, (size_t)n, sizeof *v, by_name);
+  for (int i = 0; i < n; i++) {
+    v[i]->prev = i > 0 ? v[i - 1] : v[n - 1]; /* cJSON: the first child's prev is the last */
+    v[i]->next = i + 1 < n ? v[i + 1] : NULL;
+  }
+  o->child = v[0];
+  free(v);
 }
 
 static cJSON *convert(lua_State *L, int idx, int depth, char *path, size_t cap, char *err, size_t errcap) {
@@ -74,6 +98,7 @@ static cJSON *convert(lua_State *L, int idx, int depth, char *path, size_t cap, 
       cJSON_AddItemToObject(out, lua_tostring(L, -2), v);
       lua_pop(L, 1);
     }
+    sort_members(out);
   }
   path[base] = '\0';
   return out;

@@ -345,6 +345,17 @@ static int l_world_on_step(lua_State *L) {
   return 0;
 }
 
+/* world:trace_note(value): a JSON-able Lua value for this frame's trace line */
+static int l_world_trace_note(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checkany(L, 2);
+  char err[256];
+  cJSON *v = adapt_lua_to_json(L, 2, err, sizeof err);
+  if (!v) return luaL_error(L, "trace_note: %s", err);
+  adapt_world_trace_note(w->world, v);
+  return 0;
+}
+
 static int l_world_time(lua_State *L) { lua_pushnumber(L, adapt_world_time(adapt_lua_checkworld(L, 1)->world)); return 1; }
 static int l_world_frame(lua_State *L) { lua_pushinteger(L, (lua_Integer)adapt_world_frame(adapt_lua_checkworld(L, 1)->world)); return 1; }
 static int l_world_dt(lua_State *L) { lua_pushnumber(L, adapt_world_dt(adapt_lua_checkworld(L, 1)->world)); return 1; }
@@ -485,7 +496,7 @@ static int l_world_tostring(lua_State *L) {
 static const luaL_Reg world_methods[] = {
   {"spawn", l_world_spawn}, {"find", l_world_find}, {"characters", l_world_characters},
   {"despawn", l_world_despawn}, {"step", l_world_step}, {"run", l_world_run}, {"on_step", l_world_on_step},
-  {"time", l_world_time}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random},
+  {"time", l_world_time}, {"trace_note", l_world_trace_note}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random},
   {"load_environment", l_world_load_environment}, {"camera", l_world_camera}, {"show", l_world_show},
   {"derive_graph", l_world_derive_graph}, {"check_graph", l_world_check_graph}, {"stats", l_world_stats},
   {"register_filter", adapt_lua_register_filter}, {"register_choreographer", adapt_lua_register_choreographer},

@@ -45,6 +45,8 @@ char *adapt_trace_format(const adapt_world *w, bool with_pose) {
     }
     cJSON_AddItemToArray(chars, co);
   }
+  const cJSON *notes = adapt_world_trace_notes(w);
+  if (notes) cJSON_AddItemToObject(o, "notes", cJSON_Duplicate(notes, true));
   char *s = cJSON_PrintUnformatted(o);
   cJSON_Delete(o);
   return s;

@@ -3,6 +3,8 @@
 **
 ** One line per traced frame, written with cJSON:
 **   {"frame":N,"t":SECONDS,"characters":[{"name":..,"pos":[x,y,z],"heading":RAD}, ...]}
+** followed by "notes": [...] when scripts noted something for this frame
+** (the behavior scheduler notes node statuses: {"tick", "path", "status"}).
 ** With poses, each character also carries "pose": [[px,py,pz,qx,qy,qz,qw], ...],
 ** its local joint transforms in skeleton order (the 28-byte pose, as numbers).
 ** Numbers are rounded to 6 decimals, so traces are compact and, for the same

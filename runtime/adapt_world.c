@@ -44,6 +44,7 @@ struct adapt_world {
   adapt_coord_stats stats;
   adapt_nav *nav;
   adapt_prop props[ADAPT_MAX_PROPS];
+  cJSON *trace_notes;      /* this frame's notes for the trace (an array), or NULL */
   float *ground_tris;      /* environment triangles, world space, 9 floats each */
   int ground_count, ground_env; /* triangles, and the environment count they were made from */
   double time;
@@ -92,6 +93,7 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
 
 void adapt_world_destroy(adapt_world *w) {
   if (!w) return;
+  cJSON_Delete(w->trace_notes);
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) { adapt_coord_destroy(w->slots[i].c.coord); free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
   free(w->slots);
@@ -477,6 +479,8 @@ static void follow_holders(adapt_world *w);
 
 void adapt_world_step(adapt_world *w) {
   w->stats.updated = w->stats.skipped = 0;
+  cJSON_Delete(w->trace_notes); /* notes belong to the frame they were made in */
+  w->trace_notes = NULL;
   step_props(w);
   if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
   for (int i = 0; i < w->slot_count; i++)
@@ -485,6 +489,14 @@ void adapt_world_step(adapt_world *w) {
   w->frame++;
   w->time = (double)w->frame * w->dt;
 }
+
+void adapt_world_trace_note(adapt_world *w, cJSON *note) {
+  if (!note) return;
+  if (!w->trace_notes) w->trace_notes = cJSON_CreateArray();
+  cJSON_AddItemToArray(w->trace_notes, note);
+}
+
+const cJSON *adapt_world_trace_notes(const adapt_world *w) { return w->trace_notes; }
 
 double adapt_world_time(const adapt_world *w) { return w->time; }
 int64_t adapt_world_frame(const adapt_world *w) { return w->frame; }

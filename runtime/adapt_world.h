@@ -180,6 +180,12 @@ bool adapt_world_remove_prop(adapt_world *world, int index);
 adapt_prop *adapt_world_prop_mut(adapt_world *world, int index); /* NULL past the end or dead */
 const adapt_prop *adapt_world_prop(const adapt_world *world, int index); /* NULL past the end or dead */
 
+/* Notes for the trace of the current frame (behavior statuses, say): the
+** world takes ownership of note; the trace writes them as "notes": [...] and
+** the next step clears them. */
+void adapt_world_trace_note(adapt_world *world, cJSON *note);
+const cJSON *adapt_world_trace_notes(const adapt_world *world); /* NULL: none */
+
 /* Totals of the last step over all characters. */
 adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 /* World position of a joint in the current frame. */

@@ -44,7 +44,9 @@ local Scheduler = {}
 Scheduler.__index = Scheduler
 
 --- A scheduler over a world. options: hz (behavior ticks per simulated
--- second, default 30), trace (true: keep every tree's node status trace).
+-- second, default 30), trace (true: keep every tree's node statuses in
+-- scheduler.trace as {tick, path, status}, and note them in the world's JSON
+-- trace as {"behavior_tick", "nodes": [{"path", "status"}]}).
 function behavior.scheduler(world, options)
   options = options or {}
   local hz = options.hz or 30
@@ -334,18 +336,20 @@ function Scheduler:tick()
     end
   end
   if self.trace then
-    for _, p in ipairs(self.order) do
-      if p.runner and p.runner.trace then
-        for _, e in ipairs(p.runner.trace) do self.trace[#self.trace + 1] = e end
-        p.runner.trace = {}
+    -- this tick's node statuses: kept in self.trace and noted in the JSON trace
+    local fresh = {}
+    local function take(runner)
+      if runner and runner.trace then
+        for _, e in ipairs(runner.trace) do
+          self.trace[#self.trace + 1] = e
+          fresh[#fresh + 1] = { path = e.path, status = e.status }
+        end
+        runner.trace = {}
       end
     end
-    for _, inst in ipairs(self.events) do
-      if inst.runner and inst.runner.trace then
-        for _, e in ipairs(inst.runner.trace) do self.trace[#self.trace + 1] = e end
-        inst.runner.trace = {}
-      end
-    end
+    for _, p in ipairs(self.order) do take(p.runner) end
+    for _, inst in ipairs(self.events) do take(inst.runner) end
+    if #fresh > 0 then self.world:trace_note{ behavior_tick = self.ticks, nodes = fresh } end
   end
 end
 

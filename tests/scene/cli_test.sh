@@ -44,6 +44,12 @@ procedural_scene)
   echo "$out" | grep -q "Mia stays home" && fail "the motion capture was not found: $out"
   echo "$out" | grep -q "adapt: wrote $tmp/procedural_000198.png" || fail "no last frame: $out"
   ;;
+behavior_trace)
+  "$adapt" run "$here/wander_trace.lua" --headless --quiet --out "$tmp" --trace "$tmp/t.jsonl" > /dev/null || fail "exit status $?"
+  grep -q '"notes":\[{"behavior_tick":1,"nodes":\[{"path":"w/loop/sequence/1:random/[0-9]:go_to","status":"running"}' "$tmp/t.jsonl" ||
+    fail "no behavior statuses in the trace: $(sed -n 2p "$tmp/t.jsonl" | head -c 300)"
+  [ "$(grep -c '"behavior_tick"' "$tmp/t.jsonl")" -eq 30 ] || fail "expected 30 behavior ticks (30 Hz for 1 s) in the trace"
+  ;;
 missing_script)
   "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
   [ $status -eq 2 ] || fail "exit status $status, expected 2"
