@@ -356,6 +356,16 @@ static int l_world_trace_note(lua_State *L) {
   return 0;
 }
 
+/* world:draw_line(a, b, {r, g, b} = white): a marker line that stays; world:clear_lines() */
+static int l_world_draw_line(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  adapt_vec3 a = adapt_lua_checkvec3(L, 2, "draw_line: a"), b = adapt_lua_checkvec3(L, 3, "draw_line: b");
+  adapt_vec3 rgb = lua_isnoneornil(L, 4) ? adapt_v3(1, 1, 1) : adapt_lua_checkvec3(L, 4, "draw_line: the colour");
+  if (!adapt_world_add_line(w->world, a, b, rgb)) return luaL_error(L, "draw_line: more than %d marker lines", ADAPT_MAX_MARKER_LINES);
+  return 0;
+}
+static int l_world_clear_lines(lua_State *L) { adapt_world_clear_lines(adapt_lua_checkworld(L, 1)->world); return 0; }
+
 static int l_world_time(lua_State *L) { lua_pushnumber(L, adapt_world_time(adapt_lua_checkworld(L, 1)->world)); return 1; }
 static int l_world_frame(lua_State *L) { lua_pushinteger(L, (lua_Integer)adapt_world_frame(adapt_lua_checkworld(L, 1)->world)); return 1; }
 static int l_world_dt(lua_State *L) { lua_pushnumber(L, adapt_world_dt(adapt_lua_checkworld(L, 1)->world)); return 1; }
@@ -496,7 +506,7 @@ static int l_world_tostring(lua_State *L) {
 static const luaL_Reg world_methods[] = {
   {"spawn", l_world_spawn}, {"find", l_world_find}, {"characters", l_world_characters},
   {"despawn", l_world_despawn}, {"step", l_world_step}, {"run", l_world_run}, {"on_step", l_world_on_step},
-  {"time", l_world_time}, {"trace_note", l_world_trace_note}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random},
+  {"time", l_world_time}, {"trace_note", l_world_trace_note}, {"draw_line", l_world_draw_line}, {"clear_lines", l_world_clear_lines}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random},
   {"load_environment", l_world_load_environment}, {"camera", l_world_camera}, {"show", l_world_show},
   {"derive_graph", l_world_derive_graph}, {"check_graph", l_world_check_graph}, {"stats", l_world_stats},
   {"register_filter", adapt_lua_register_filter}, {"register_choreographer", adapt_lua_register_choreographer},

@@ -13,6 +13,7 @@ return bt.event {
     table.sort(nearest_first, function(a, b) return distance(a) < distance(b) end)
     local tries = {}
     for i, chair in ipairs(nearest_first) do tries[i] = chair:use("sit", who) end
+    tries[#tries + 1] = bt.fail(bt.leaf(function() who.why = "every chair is taken" end))
     return bt.selector(tries)
   end,
 }

@@ -45,6 +45,8 @@ struct adapt_world {
   adapt_nav *nav;
   adapt_prop props[ADAPT_MAX_PROPS];
   cJSON *trace_notes;      /* this frame's notes for the trace (an array), or NULL */
+  adapt_marker_line *lines; /* marker lines, ADAPT_MAX_MARKER_LINES once allocated */
+  int line_count;
   float *ground_tris;      /* environment triangles, world space, 9 floats each */
   int ground_count, ground_env; /* triangles, and the environment count they were made from */
   double time;
@@ -94,6 +96,7 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
 void adapt_world_destroy(adapt_world *w) {
   if (!w) return;
   cJSON_Delete(w->trace_notes);
+  free(w->lines);
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) { adapt_coord_destroy(w->slots[i].c.coord); free(w->slots[i].c.local); free(w->slots[i].c.model_pose); }
   free(w->slots);
@@ -497,6 +500,20 @@ void adapt_world_trace_note(adapt_world *w, cJSON *note) {
 }
 
 const cJSON *adapt_world_trace_notes(const adapt_world *w) { return w->trace_notes; }
+
+bool adapt_world_add_line(adapt_world *w, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb) {
+  if (!w->lines && !(w->lines = malloc(sizeof *w->lines * ADAPT_MAX_MARKER_LINES))) return false;
+  if (w->line_count >= ADAPT_MAX_MARKER_LINES) return false;
+  w->lines[w->line_count++] = (adapt_marker_line){a, b, rgb};
+  return true;
+}
+
+void adapt_world_clear_lines(adapt_world *w) { w->line_count = 0; }
+
+int adapt_world_lines(const adapt_world *w, const adapt_marker_line **lines) {
+  *lines = w->lines;
+  return w->line_count;
+}
 
 double adapt_world_time(const adapt_world *w) { return w->time; }
 int64_t adapt_world_frame(const adapt_world *w) { return w->frame; }

@@ -186,6 +186,14 @@ const adapt_prop *adapt_world_prop(const adapt_world *world, int index); /* NULL
 void adapt_world_trace_note(adapt_world *world, cJSON *note);
 const cJSON *adapt_world_trace_notes(const adapt_world *world); /* NULL: none */
 
+/* Marker lines drawn with the scene (smart objects, regions, ...), world
+** space, rgb 0..1; they stay until cleared. add returns false when full. */
+#define ADAPT_MAX_MARKER_LINES 4096
+typedef struct adapt_marker_line { adapt_vec3 a, b, rgb; } adapt_marker_line;
+bool adapt_world_add_line(adapt_world *world, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb);
+void adapt_world_clear_lines(adapt_world *world);
+int adapt_world_lines(const adapt_world *world, const adapt_marker_line **lines);
+
 /* Totals of the last step over all characters. */
 adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 /* World position of a joint in the current frame. */

@@ -87,11 +87,40 @@ function Object:use(name, actor)
   }
 end
 
+--- Draws the object as marker lines in the world (a cross on the ground,
+-- unless the object has its own shape).
+function Object:draw(world)
+  if self.shape then return self.shape(self, world) end
+  local x, y, z = self.at[1], self.at[2], self.at[3]
+  world:draw_line({ x - 0.2, y + 0.01, z }, { x + 0.2, y + 0.01, z }, { 0.9, 0.6, 0.1 })
+  world:draw_line({ x, y + 0.01, z - 0.2 }, { x, y + 0.01, z + 0.2 }, { 0.9, 0.6, 0.1 })
+end
+
+-- A chair's outline: seat, legs and back (the back behind the sitter).
+local function chair_shape(self, world)
+  local s, c = math.sin(self.heading), math.cos(self.heading)
+  local function at(dx, dy, dz) -- dx right, dz forward, from the seat's centre on the floor
+    return { self.at[1] + dx * c + dz * s, self.at[2] + dy, self.at[3] - dx * s + dz * c }
+  end
+  local colour, h, r = { 0.55, 0.35, 0.2 }, 0.45, 0.22
+  local corners = { { -r, -r }, { r, -r }, { r, r }, { -r, r } }
+  for i, p in ipairs(corners) do
+    local q = corners[i % 4 + 1]
+    world:draw_line(at(p[1], h, p[2] - 0.15), at(q[1], h, q[2] - 0.15), colour)  -- the seat
+    world:draw_line(at(p[1], 0, p[2] - 0.15), at(p[1], h, p[2] - 0.15), colour)  -- a leg
+  end
+  world:draw_line(at(-r, h, -r - 0.15), at(-r, 0.95, -r - 0.15), colour)         -- the back
+  world:draw_line(at(r, h, -r - 0.15), at(r, 0.95, -r - 0.15), colour)
+  world:draw_line(at(-r, 0.95, -r - 0.15), at(r, 0.95, -r - 0.15), colour)
+  world:draw_line(at(-r, 0.75, -r - 0.15), at(r, 0.75, -r - 0.15), colour)
+end
+
 -- ---- chairs and theaters --------------------------------------------------
 
 --- A chair with the paper's "sit" affordance (Figure 8: reserve it, go to
 -- the sit point, face away from the back, sit down; the reservation is
--- given back on failure) and "stand". def: name, at, heading.
+-- given back on failure) and "stand". def: name, at, heading, world (to
+-- draw it in).
 function objects.chair(def)
   def = def or {}
   local chair
@@ -123,11 +152,15 @@ function objects.chair(def)
       end,
     },
   }
+  chair.shape = chair_shape
+  if def.world then chair:draw(def.world) end
   return chair
 end
 
---- Rows of chairs facing +Z from `at` (the back-left seat): rows, seats,
--- spacing (metres between seats, default 1.2) and row_gap (default 1.5).
+--- Rows of chairs from `at` along +X (seats) and +Z (rows), facing `heading`
+-- (default 0: +Z): rows, seats,
+-- spacing (metres between seats, default 1.2) and row_gap (default 1.5);
+-- world, when given, gets them drawn.
 function objects.theater(def)
   def = def or {}
   local at, rows, seats = def.at or { 0, 0, 0 }, def.rows or 2, def.seats or 4
@@ -138,7 +171,7 @@ function objects.theater(def)
       chairs[#chairs + 1] = objects.chair {
         name = ("row %d seat %d"):format(r, s),
         at = { at[1] + (s - 1) * spacing, at[2] or 0, at[3] + (r - 1) * gap },
-        heading = def.heading or 0,
+        heading = def.heading or 0, world = def.world,
       }
     end
   end

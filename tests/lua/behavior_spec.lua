@@ -249,7 +249,7 @@ describe("smart objects", function()
         failed = failed + 1
         assert.are.equal("failure", r.state)
         assert.is_false(people[i]:body().is_sitting)
-        assert.matches("'row 1 seat %d' is taken by 'p%d'", adapt.actor(people[i]).why)
+        assert.are.equal("every chair is taken", adapt.actor(people[i]).why)
       end
     end
     assert.are.equal(3, sat)

@@ -50,6 +50,15 @@ behavior_trace)
     fail "no behavior statuses in the trace: $(sed -n 2p "$tmp/t.jsonl" | head -c 300)"
   [ "$(grep -c '"behavior_tick"' "$tmp/t.jsonl")" -eq 30 ] || fail "expected 30 behavior ticks (30 Hz for 1 s) in the trace"
   ;;
+theater_scene)
+  out=$("$adapt" run "$root/scripts/theater.lua" --headless --out "$tmp" --size 320x180 --quiet) || fail "exit status $?"
+  [ "$(echo "$out" | grep -c ': seated$')" -eq 6 ] || fail "expected six seated: $out"
+  [ "$(echo "$out" | grep -c 'no seat (every chair is taken)')" -eq 2 ] || fail "expected two without a seat: $out"
+  ;;
+conversation_scene)
+  out=$("$adapt" run "$root/scripts/conversation.lua" --headless --out "$tmp" --size 320x180 --quiet) || fail "exit status $?"
+  echo "$out" | grep -q "conversation: success" || fail "the conversation did not succeed: $out"
+  ;;
 missing_script)
   "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
   [ $status -eq 2 ] || fail "exit status $status, expected 2"
