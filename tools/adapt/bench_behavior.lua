@@ -1,7 +1,9 @@
 -- The `adapt bench behavior` workload: N agents on the mesh-free navigation,
 -- each with the wander personal tree (events/wander.lua); the time of the
 -- scheduler's behavior ticks alone (the world steps between them are not
--- counted), per agent per tick. Median of 5 runs of 30 ticks each.
+-- counted), per agent per tick. Median of 5 runs of 30 ticks each. Then the
+-- same ticks back to back with no world steps between (warm caches): the
+-- difference is what the world's steps evict.
 local adapt = require "adapt"
 local wander = require "events.wander"
 
@@ -35,7 +37,15 @@ for _, n in ipairs{ 100, 1000 } do
     runs[#runs + 1] = spent / ticks / n * 1e6
   end
   local us = median(runs)
-  print(("%-28s %6d agents %10.3f us per agent tick"):format("behavior (wander)", n, us))
-  print(("bench behavior agents=%d us_per_agent_tick=%.4f"):format(n, us))
+  director.tick = tick
+  local warm = {}
+  for _ = 1, 5 do
+    local t0 = os.clock()
+    for _ = 1, 30 do director:tick() end
+    warm[#warm + 1] = (os.clock() - t0) / 30 / n * 1e6
+  end
+  local warm_us = median(warm)
+  print(("%-28s %6d agents %10.3f us per agent tick (%.3f back to back)"):format("behavior (wander)", n, us, warm_us))
+  print(("bench behavior agents=%d us_per_agent_tick=%.4f back_to_back=%.4f"):format(n, us, warm_us))
   world:close()
 end
