@@ -83,7 +83,12 @@ function Object:use(name, actor)
         bt.yield()
       end
     end,
-    stop = function() return not runner or runner:terminate() end,
+    stop = function()
+      if runner and not runner:terminate() then return false end
+      runner = nil
+      if object.reserved_by == actor then object.reserved_by = nil end -- called off before it got there
+      return true
+    end,
   }
 end
 

@@ -272,6 +272,22 @@ describe("smart objects", function()
     assert.is_true(chairs[1]:is_free())
     assert.has_error(function() chairs[1]:use("dance", who) end, "'row 1 seat 1' has no affordance 'dance' (it has: sit, stand)")
   end)
+
+  it("give the reservation back when a sit is called off on the way", function()
+    local world = adapt.world{}
+    world:use_local_navigation()
+    local chair = adapt.chair{ name = "armchair", at = { 0, 0, 4 } }
+    local director = adapt.scheduler(world)
+    local ada = world:spawn{ name = "ada" }
+    local visit = director:start(adapt.event{ name = "sit", roles = { "who" }, tree = function(me) return chair:use("sit", me) end }, { ada })
+    world:run{ seconds = 0.5 }
+    assert.are.equal("ada", chair.reserved_by.name)
+    director:stop(visit)
+    world:run{ seconds = 0.5 }
+    assert.are.equal("terminated", visit.state)
+    assert.is_true(chair:is_free())
+    assert.is_false(ada:body().moving)
+  end)
 end)
 
 describe("triggers", function()
