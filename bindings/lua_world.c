@@ -23,6 +23,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <time.h>
 
 #include "lua_common.h"
 #include "lua_json.h"
@@ -517,6 +519,23 @@ static const luaL_Reg world_meta[] = {
   {"__gc", l_world_gc}, {"__close", l_world_gc}, {"__tostring", l_world_tostring}, {"__index", NULL}, {NULL, NULL},
 };
 
+/* core.file_stamp(path) -> a string that changes when the file does
+   (modification time in ns and size), or nil when it cannot be read */
+static int l_file_stamp(lua_State *L) {
+  struct stat st;
+  if (stat(luaL_checkstring(L, 1), &st) != 0) { lua_pushnil(L); return 1; }
+  lua_pushfstring(L, "%I.%I:%I", (lua_Integer)st.st_mtim.tv_sec, (lua_Integer)st.st_mtim.tv_nsec, (lua_Integer)st.st_size);
+  return 1;
+}
+
+/* core.wall_clock() -> seconds (monotonic) */
+static int l_wall_clock(lua_State *L) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  lua_pushnumber(L, (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9);
+  return 1;
+}
+
 static int l_asset_dirs(lua_State *L) {
   lua_newtable(L);
   adapt_world_desc d;
@@ -530,7 +549,7 @@ static int l_asset_dirs(lua_State *L) {
 }
 
 static const luaL_Reg module_functions[] = {
-  {"world", l_world_new}, {"asset_dirs", l_asset_dirs}, {NULL, NULL},
+  {"world", l_world_new}, {"asset_dirs", l_asset_dirs}, {"file_stamp", l_file_stamp}, {"wall_clock", l_wall_clock}, {NULL, NULL},
 };
 
 int luaopen_adapt_core(lua_State *L) {

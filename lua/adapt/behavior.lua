@@ -20,6 +20,7 @@
 -- @module adapt.behavior
 local bt = require "adapt.bt"
 local actor = require "adapt.actor"
+local reload = require "adapt.reload"
 
 local behavior = {}
 
@@ -37,11 +38,20 @@ function behavior.event(def)
     error("adapt.event '" .. def.name .. "': the priority must be a number above 0 (personal trees have 0)", 2)
   end
   if type(def.tree) ~= "function" then error("adapt.event '" .. def.name .. "': tree must be a function of the roles", 2) end
-  return setmetatable({ name = def.name, roles = def.roles, priority = priority, tree = def.tree }, Event)
+  if def.on_reload ~= nil and def.on_reload ~= "restart" and def.on_reload ~= "finish" then
+    error("adapt.event '" .. def.name .. "': on_reload is \"restart\" (the default) or \"finish\"", 2)
+  end
+  return setmetatable({ name = def.name, roles = def.roles, priority = priority, tree = def.tree, on_reload = def.on_reload }, Event)
 end
 
 local Scheduler = {}
 Scheduler.__index = Scheduler
+
+-- every scheduler hears about reloads (weakly held: a dropped one is forgotten)
+local schedulers = setmetatable({}, { __mode = "k" })
+reload.on_reload(function(name, old, new)
+  for s in pairs(schedulers) do s:reloaded(name, old, new) end
+end)
 
 --- A scheduler over a world. options: hz (behavior ticks per simulated
 -- second, default 30), trace (true: keep every tree's node statuses in
@@ -56,6 +66,7 @@ function behavior.scheduler(world, options)
     processes = {}, order = {}, events = {}, trace = options.trace and {} or nil,
   }, Scheduler)
   world:on_step(function() s:advance(world:dt()) end)
+  schedulers[s] = true
   return s
 end
 
@@ -95,14 +106,37 @@ end
 -- returns a node (called afresh each time the tree starts), or a node.
 function Scheduler:set_personal(character, tree)
   local p = self:process(character)
+  local source = tree
   if bt.is_node(tree) then
     local node = tree
     tree = function() return node end
   end
   if type(tree) ~= "function" then error("set_personal: give a function of the actor or a node", 2) end
+  p.source = source
   p.personal = tree
   p.stopping = p.runner ~= nil and not p.owner -- the old one winds down first
   if not p.stopping and not p.owner then new_personal_runner(self, p) end
+end
+
+-- After a module reloaded: running instances of a changed event restart (or
+-- finish, as the event says); personal trees made by a changed function
+-- restart with the new one.
+function Scheduler:reloaded(_, old, new)
+  if getmetatable(new) == Event then
+    for _, inst in ipairs(self.events) do
+      if inst.event == new and (new.on_reload or "restart") == "restart" and (inst.state == "running" or inst.state == "waiting") then
+        inst.restart = true
+        self:stop(inst)
+      end
+    end
+  end
+  for _, p in ipairs(self.order) do
+    if p.source ~= nil and p.source == old then
+      if type(new) == "function" or bt.is_node(new) then
+        self:set_personal(p.actor.character, new)
+      end
+    end
+  end
 end
 
 --- What a character is doing: "event <name>", "personal", "suspended" or "idle".
@@ -309,8 +343,13 @@ function Scheduler:tick()
       end
     elseif inst.state == "terminating" then
       if not inst.runner or inst.runner:terminate() then
-        inst.state = "terminated"
-        release(self, inst)
+        if inst.restart then -- reloaded: the same cast and parameters, the new tree
+          inst.restart, inst.runner, inst.state = false, nil, "waiting"
+          inst.restarts = (inst.restarts or 0) + 1
+        else
+          inst.state = "terminated"
+          release(self, inst)
+        end
       end
     end
   end

@@ -2,6 +2,7 @@
 -- The C core lives in `adapt.core`; this file is the Lua face of it.
 -- @module adapt
 local core = require "adapt.core"
+local reload = require "adapt.reload" -- first, so it sees every module the scene requires
 
 local adapt = {}
 
@@ -12,8 +13,23 @@ adapt.version = core.version
 --   `scene` (environment asset name or path), `assets` (extra asset folders)
 -- @return World
 function adapt.world(desc)
-  return core.world(desc or {})
+  local world = core.world(desc or {})
+  world:on_step(function() reload.poll() end) -- changed modules reload between steps
+  return world
 end
+
+--- Reloads module `name` now (nil: every module whose file changed); true
+-- (or a count), or nil and the error when the file fails (the old version stays).
+function adapt.reload(name)
+  if name then return reload.module(name) end
+  return reload.changed()
+end
+
+--- Seconds of wall time (monotonic), for measuring.
+adapt.wall_clock = core.wall_clock
+
+--- The last reload's outcome: { error = message or nil, reloads = n, last = name }
+adapt.reload_status = reload.status
 
 --- Folders searched for named assets, in order.
 function adapt.asset_dirs()
