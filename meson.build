@@ -33,7 +33,7 @@ subdir('assets')
 subdir('bindings')
 # the `adapt` command, at build/adapt
 adapt_exe = executable('adapt',
-  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c', 'tools/adapt/graph_cmd.c', 'tools/adapt/bench_nav.c', 'tools/adapt/bench_steer.c', 'tools/adapt/bench_behavior.c'),
+  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c', 'tools/adapt/graph_cmd.c', 'tools/adapt/bench_nav.c', 'tools/adapt/bench_steer.c', 'tools/adapt/bench_behavior.c', 'tools/adapt/console.c'),
   c_args : ['-DADAPT_VERSION="' + meson.project_version() + '"',
             '-DADAPT_LUA_DIR="' + src_root / 'lua' + '"',
             '-DADAPT_SOURCE_DIR="' + src_root + '"',

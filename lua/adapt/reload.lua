@@ -37,7 +37,9 @@ end
 local lua_searcher = package.searchers[2]
 package.searchers[2] = function(name)
   local loader, file = lua_searcher(name)
-  if type(loader) == "function" and type(file) == "string" and is_watchable(file) and not watched[name] then
+  -- the runtime's own modules (adapt.*) are not reloaded: their state is the scene's
+  if type(loader) == "function" and type(file) == "string" and is_watchable(file) and not watched[name]
+     and name ~= "adapt" and not name:match("^adapt%.") then
     watched[name] = { file = file, stamp = core.file_stamp(file) }
     order[#order + 1] = name
   end
@@ -99,6 +101,15 @@ function reload.changed()
       if reload.module(name) then n = n + 1 end
       w.stamp = stamp -- a broken file is not retried until it changes again
     end
+  end
+  return n
+end
+
+--- Reloads every watched module (key R); returns how many loaded cleanly.
+function reload.all()
+  local n = 0
+  for _, name in ipairs(order) do
+    if reload.module(name) then n = n + 1 end
   end
   return n
 end

@@ -26,6 +26,7 @@
 #include "adapt_offscreen.h"
 #include "adapt_render.h"
 #include "adapt_trace.h"
+#include "console.h"
 #include "adapt_window.h"
 
 #ifndef ADAPT_LUA_DIR
@@ -55,6 +56,8 @@ typedef struct host {
   long long last_written;   /* frame of the last PNG, -1 none */
   char stem[128];           /* script name without folder and .lua */
   bool paused, single_step, manual_camera, skeletons_key, navigation_key, failed;
+  bool reload_requested;       /* key R: reload every watched module between steps */
+  console *console;            /* --console, or NULL */
   orbit cam;
   double wall_start, sim_start;
   uint8_t *pixels;
@@ -142,6 +145,7 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
       case ADAPT_KEY_S: h->skeletons_key = !h->skeletons_key; break;
       case ADAPT_KEY_N: h->navigation_key = !h->navigation_key; break;
       case ADAPT_KEY_F: h->manual_camera = false; break;
+      case ADAPT_KEY_R: h->reload_requested = true; break;
       case ADAPT_KEY_C: adapt_world_track_contributions(w->world, !adapt_world_tracking_contributions(w->world)); break;
       default: break;
     }
@@ -165,10 +169,30 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
 }
 
 /* The after-step hook. */
+/* Key R: every module the scene loaded from a file, reloaded (adapt.reload). */
+static void reload_all(lua_State *L) {
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "loaded");
+  lua_getfield(L, -1, "adapt.reload");
+  if (lua_istable(L, -1)) {
+    lua_getfield(L, -1, "all");
+    if (lua_isfunction(L, -1) && lua_pcall(L, 0, 1, 0) == LUA_OK)
+      fprintf(stderr, "adapt: reloaded %d module%s\n", (int)lua_tointeger(L, -1), lua_tointeger(L, -1) == 1 ? "" : "s");
+    else if (lua_isstring(L, -1))
+      fprintf(stderr, "adapt: reload: %s\n", lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 3);
+}
+
 static bool after_step(void *ud, lua_State *L, adapt_lua_world *w) {
-  (void)L;
   host *h = ud;
   h->frames++;
+  if (h->reload_requested) { h->reload_requested = false; reload_all(L); }
+  if (h->console && adapt_lua_push_current_world(L)) {
+    console_poll(h->console, L, -1);
+    lua_pop(L, 1);
+  }
   if (h->trace) {
     adapt_error err;
     if (!adapt_trace_frame(h->trace, w->world, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h->failed = true; return false; }
@@ -304,6 +328,7 @@ int host_run(const run_options *opt) {
     fprintf(stderr, "adapt: %s %s (%s, %dx%d)\n", headless ? "headless" : "window", script, adapt_renderer_name(h.renderer), h.width,
             h.height);
 
+  if (opt->console && !(h.console = console_open(opt->console_port, opt->quiet))) return 2;
   lua_State *L = luaL_newstate();
   luaL_openlibs(L);
   set_paths(L, script);
@@ -351,6 +376,7 @@ int host_run(const run_options *opt) {
     }
   }
   lua_close(L);
+  console_close(h.console);
   if (h.trace && !adapt_trace_close(h.trace, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h.failed = true; }
   adapt_renderer_destroy(h.renderer); /* while its context is still current */
   adapt_window_destroy(h.window);

@@ -20,6 +20,8 @@ typedef struct run_options {
   const char *trace_path;
   bool trace_pose;
   bool quiet;
+  bool console;             /* --console: Lua from stdin (and console_port) between steps */
+  int console_port;         /* 0: stdin only */
 } run_options;
 
 /* Runs a scene; returns the process exit status (0 ok, 1 script error,

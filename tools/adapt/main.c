@@ -33,9 +33,11 @@ static const char usage[] =
   "  --trace FILE.jsonl   write one JSON line per step ('-' for stdout)\n"
   "  --trace-pose         include every joint's 7 floats in the trace\n"
   "  --quiet              no progress or informational lines\n"
+  "  --console            evaluate Lua lines from stdin in the running scene\n"
+  "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
   "\n"
   "Window keys: Space pause, . single step (paused), S skeletons, N navigation, C joint\n"
-  "colours by choreographer, F re-frame, Esc quit.\n"
+  "colours by choreographer, R reload changed modules, F re-frame, Esc quit.\n"
   "Mouse: left-drag orbit, right-drag pan, wheel zoom.\n";
 
 static int bad(const char *msg, const char *arg) {
@@ -63,6 +65,14 @@ static int cmd_run(int argc, char **argv) {
     if (strcmp(a, "--headless") == 0) o.headless = 1;
     else if (strcmp(a, "--trace-pose") == 0) o.trace_pose = 1;
     else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
+    else if (strcmp(a, "--console") == 0) o.console = 1;
+    else if (strcmp(a, "--console-port") == 0) {
+      long long port;
+      if (!v || !parse_long(v, &port) || port < 1 || port > 65535) return bad("--console-port needs a port 1..65535, got", v ? v : "nothing");
+      o.console = 1;
+      o.console_port = (int)port;
+      i++;
+    }
     else if (strcmp(a, "--frames") == 0) {
       if (!v || !parse_long(v, &o.frames) || o.frames < 0) return bad("--frames needs a count >= 0, got", v ? v : "nothing");
       i++;

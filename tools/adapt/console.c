@@ -1,0 +1,165 @@
+/*
+** console.c -- the live console (see console.h): stdin and a loopback TCP
+** socket, polled without blocking between steps.
+*/
+#include "console.h"
+
+#include <arpa/inet.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <lauxlib.h>
+
+#define MAX_CLIENTS 4
+#define LINE_MAX_BYTES 8192
+
+typedef struct source {
+  int fd;                     /* -1: closed */
+  char buf[LINE_MAX_BYTES];
+  size_t len;
+} source;
+
+struct console {
+  source in;                  /* stdin */
+  int listen_fd;              /* -1: none */
+  source clients[MAX_CLIENTS];
+};
+
+static void set_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK); }
+
+console *console_open(int port, bool quiet) {
+  console *c = calloc(1, sizeof *c);
+  if (!c) return NULL;
+  c->in.fd = STDIN_FILENO;
+  c->listen_fd = -1;
+  for (int i = 0; i < MAX_CLIENTS; i++) c->clients[i].fd = -1;
+  if (port > 0) {
+    int fd = socket(AF_INET, SOCK_STREAM, 0);
+    int one = 1;
+    struct sockaddr_in a;
+    memset(&a, 0, sizeof a);
+    a.sin_family = AF_INET;
+    a.sin_port = htons((uint16_t)port);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK); /* loopback only */
+    if (fd < 0 || setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one) != 0 || bind(fd, (struct sockaddr *)&a, sizeof a) != 0 ||
+        listen(fd, MAX_CLIENTS) != 0) {
+      fprintf(stderr, "adapt: console: cannot listen on 127.0.0.1:%d: %s\n", port, strerror(errno));
+      if (fd >= 0) close(fd);
+      free(c);
+      return NULL;
+    }
+    set_nonblocking(fd);
+    c->listen_fd = fd;
+  }
+  if (!quiet) {
+    if (port > 0) fprintf(stderr, "adapt: console on stdin and 127.0.0.1:%d (one Lua chunk per line; `world` is the scene)\n", port);
+    else fprintf(stderr, "adapt: console on stdin (one Lua chunk per line; `world` is the scene)\n");
+  }
+  return c;
+}
+
+static void reply(int fd, const char *s) {
+  size_t n = strlen(s);
+  while (n > 0) {
+    ssize_t k = write(fd, s, n);
+    if (k <= 0) { if (k < 0 && errno == EINTR) continue; return; }
+    s += k;
+    n -= (size_t)k;
+  }
+}
+
+/* Evaluates one line; the answer (values or the error) goes to out_fd. */
+static void evaluate(lua_State *L, int world_index, const char *line, int out_fd) {
+  int top = lua_gettop(L);
+  lua_pushvalue(L, world_index);
+  lua_setglobal(L, "world");
+  char *expr = malloc(strlen(line) + 8);
+  if (!expr) return;
+  sprintf(expr, "return %s", line);
+  int status = luaL_loadbuffer(L, expr, strlen(expr), "=console");
+  free(expr);
+  if (status != LUA_OK) {
+    lua_pop(L, 1);
+    status = luaL_loadbuffer(L, line, strlen(line), "=console");
+  }
+  if (status == LUA_OK) status = lua_pcall(L, 0, LUA_MULTRET, 0);
+  int n = lua_gettop(L) - top; /* results, or the error message */
+  luaL_Buffer b;
+  luaL_buffinit(L, &b); /* may push a slot: the values are addressed from top */
+  if (status != LUA_OK) {
+    luaL_addstring(&b, "error: ");
+    const char *msg = lua_tostring(L, top + 1);
+    luaL_addstring(&b, msg ? msg : "(an error object that is not a string)");
+    luaL_addchar(&b, '\n');
+  } else {
+    for (int i = 1; i <= n; i++) {
+      luaL_tolstring(L, top + i, NULL);
+      luaL_addvalue(&b);
+      luaL_addchar(&b, i < n ? '\t' : '\n');
+    }
+  }
+  luaL_pushresult(&b);
+  reply(out_fd, lua_tostring(L, -1));
+  lua_settop(L, top);
+}
+
+/* Reads what is there; false at end of input (the source is closed). */
+static bool drain(source *s, lua_State *L, int world_index, int out_fd) {
+  for (;;) {
+    struct pollfd p = {s->fd, POLLIN, 0};
+    if (poll(&p, 1, 0) <= 0 || !(p.revents & (POLLIN | POLLHUP))) return true;
+    ssize_t k = read(s->fd, s->buf + s->len, sizeof s->buf - 1 - s->len);
+    if (k < 0 && (errno == EAGAIN || errno == EINTR)) return true;
+    if (k <= 0) { /* end of input: evaluate a last unterminated line */
+      if (s->len > 0) { s->buf[s->len] = '\0'; evaluate(L, world_index, s->buf, out_fd); s->len = 0; }
+      return false;
+    }
+    s->len += (size_t)k;
+    char *start = s->buf, *nl;
+    while ((nl = memchr(start, '\n', s->len - (size_t)(start - s->buf)))) {
+      *nl = '\0';
+      if (nl > start && nl[-1] == '\r') nl[-1] = '\0';
+      if (*start) evaluate(L, world_index, start, out_fd);
+      start = nl + 1;
+    }
+    s->len -= (size_t)(start - s->buf);
+    memmove(s->buf, start, s->len);
+    if (s->len >= sizeof s->buf - 1) { reply(out_fd, "error: line too long (8 KiB at most)\n"); s->len = 0; }
+  }
+}
+
+void console_poll(console *c, lua_State *L, int world_index) {
+  world_index = lua_absindex(L, world_index);
+  if (c->in.fd >= 0 && !drain(&c->in, L, world_index, STDOUT_FILENO)) c->in.fd = -1;
+  fflush(stdout);
+  if (c->listen_fd >= 0) {
+    int fd;
+    while ((fd = accept(c->listen_fd, NULL, NULL)) >= 0) {
+      int slot = -1;
+      for (int i = 0; i < MAX_CLIENTS && slot < 0; i++) if (c->clients[i].fd < 0) slot = i;
+      if (slot < 0) { reply(fd, "error: too many console clients\n"); close(fd); continue; }
+      set_nonblocking(fd);
+      c->clients[slot].fd = fd;
+      c->clients[slot].len = 0;
+    }
+    for (int i = 0; i < MAX_CLIENTS; i++)
+      if (c->clients[i].fd >= 0 && !drain(&c->clients[i], L, world_index, c->clients[i].fd)) {
+        close(c->clients[i].fd);
+        c->clients[i].fd = -1;
+      }
+  }
+}
+
+void console_close(console *c) {
+  if (!c) return;
+  if (c->listen_fd >= 0) close(c->listen_fd);
+  for (int i = 0; i < MAX_CLIENTS; i++) if (c->clients[i].fd >= 0) close(c->clients[i].fd);
+  free(c);
+}
