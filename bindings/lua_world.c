@@ -528,6 +528,20 @@ static int l_file_stamp(lua_State *L) {
   return 1;
 }
 
+/* core.json(value [, pretty]) -> the value as JSON text (keys in order) */
+static int l_json(lua_State *L) {
+  luaL_checkany(L, 1);
+  char err[256];
+  cJSON *v = adapt_lua_to_json(L, 1, err, sizeof err);
+  if (!v) return luaL_error(L, "json: %s", err);
+  char *text = lua_toboolean(L, 2) ? cJSON_Print(v) : cJSON_PrintUnformatted(v);
+  cJSON_Delete(v);
+  if (!text) return luaL_error(L, "json: out of memory");
+  lua_pushstring(L, text);
+  free(text);
+  return 1;
+}
+
 /* core.wall_clock() -> seconds (monotonic) */
 static int l_wall_clock(lua_State *L) {
   struct timespec ts;
@@ -549,7 +563,7 @@ static int l_asset_dirs(lua_State *L) {
 }
 
 static const luaL_Reg module_functions[] = {
-  {"world", l_world_new}, {"asset_dirs", l_asset_dirs}, {"file_stamp", l_file_stamp}, {"wall_clock", l_wall_clock}, {NULL, NULL},
+  {"world", l_world_new}, {"asset_dirs", l_asset_dirs}, {"file_stamp", l_file_stamp}, {"wall_clock", l_wall_clock}, {"json", l_json}, {NULL, NULL},
 };
 
 int luaopen_adapt_core(lua_State *L) {

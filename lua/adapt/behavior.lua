@@ -139,6 +139,49 @@ function Scheduler:reloaded(_, old, new)
   end
 end
 
+--- Every active tree with its nodes' latest statuses: a list of
+-- { title, kind = "personal" | "event", who = {names}, state, tree = bt.snapshot }.
+function Scheduler:snapshot()
+  local out = {}
+  for _, inst in ipairs(self.events) do
+    if inst.runner then
+      local who = {}
+      for i, a in ipairs(inst.cast) do who[i] = a.name end
+      local tree = bt.snapshot(inst.runner)
+      tree.title = ("%s (%s): %s"):format(inst.event.name, table.concat(who, ", "), inst.state)
+      out[#out + 1] = { title = tree.title, kind = "event", name = inst.event.name, who = who, state = inst.state, tree = tree }
+    end
+  end
+  for _, p in ipairs(self.order) do
+    if p.runner and not p.owner then
+      local tree = bt.snapshot(p.runner)
+      tree.title = ("%s: personal tree, %s"):format(p.name, p.runner.status)
+      out[#out + 1] = { title = tree.title, kind = "personal", who = { p.name }, state = p.runner.status, tree = tree }
+    end
+  end
+  return out
+end
+
+--- Writes every scheduler's snapshot to PREFIX.json and PREFIX.dot; returns
+-- how many trees.
+function behavior.export_trees(prefix)
+  local all = {}
+  for s in pairs(schedulers) do
+    for _, t in ipairs(s:snapshot()) do all[#all + 1] = t end
+  end
+  table.sort(all, function(a, b) return a.title < b.title end)
+  local trees = {}
+  for i, t in ipairs(all) do trees[i] = t.tree end
+  local core = require "adapt.core"
+  local f = assert(io.open(prefix .. ".json", "w"))
+  f:write(core.json(#all > 0 and all or {}, true), "\n")
+  f:close()
+  f = assert(io.open(prefix .. ".dot", "w"))
+  f:write(bt.dot(trees))
+  f:close()
+  return #all
+end
+
 --- What a character is doing: "event <name>", "personal", "suspended" or "idle".
 function Scheduler:doing(character)
   local p = self:process(character)

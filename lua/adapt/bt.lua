@@ -57,6 +57,7 @@ local function child_path(path, n, i)
 end
 
 local function record(runner, inst, status)
+  runner.last[inst.path] = status -- for snapshots: each node's latest status
   if runner.trace then
     local t = runner.trace
     t[#t + 1] = { tick = runner.ticks, path = inst.path, status = status }
@@ -75,7 +76,13 @@ local function terminate_all(list)
   local done = true
   for _, inst in pairs(list) do
     if inst and not inst.stopped then
-      if inst:terminate() then inst.stopped = true else done = false end
+      if inst:terminate() then
+        inst.stopped = true
+        if inst.runner.last[inst.path] == RUNNING or inst.runner.last[inst.path] == "terminating" then inst.runner.last[inst.path] = "terminated" end
+      else
+        done = false
+        inst.runner.last[inst.path] = "terminating"
+      end
     end
   end
   return done
@@ -419,6 +426,70 @@ function bt.guard(predicate, yes, no)
   return node("guard", { predicate = predicate, yes = yes, no = no })
 end
 
+-- ---- snapshots ----------------------------------------------------------------
+
+-- The children of a node description with the index its paths use.
+local function children_of(n)
+  local k = n.kind
+  if k == "sequence" or k == "selector" or k == "parallel" or k == "race" then
+    local out = {}
+    for i, c in ipairs(n.children) do out[i] = { c, i } end
+    return out
+  elseif k == "random" then
+    local out = {}
+    for i, e in ipairs(n.entries) do out[i] = { e.node, e.index } end
+    return out
+  elseif k == "guard" then
+    local out = { { n.yes, 1 } }
+    if n.no then out[2] = { n.no, 2 } end
+    return out
+  elseif n.child then
+    return { { n.child, nil } }
+  end
+  return {}
+end
+
+--- The tree as nested tables { name, kind, path, status, children }, each
+-- node with its latest status ("idle" for nodes that have not run).
+function bt.snapshot(runner)
+  local function walk(n, path)
+    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = runner.last[path] or "idle", children = {} }
+    for _, c in ipairs(children_of(n)) do out.children[#out.children + 1] = walk(c[1], child_path(path, c[1], c[2])) end
+    if #out.children == 0 then out.children = nil end -- leaves
+    return out
+  end
+  return walk(runner.root.node, runner.root.path)
+end
+
+local colours = { running = "#f0c040", success = "#60c060", failure = "#e06050", terminating = "#c080e0", terminated = "#a0a0a0", idle = "#ffffff" }
+
+-- A DOT string: quotes and backslashes escaped, newlines as \n.
+local function quote(text)
+  return '"' .. text:gsub('[\\"]', '\\%0'):gsub("\n", "\\n") .. '"'
+end
+
+--- Graphviz DOT of snapshots ({ snapshot, ... }), one cluster each.
+function bt.dot(snapshots)
+  local lines, id = { "digraph trees {", "  node [shape=box, style=filled, fontname=\"sans\"];" }, 0
+  for k, snap in ipairs(snapshots) do
+    lines[#lines + 1] = ("  subgraph cluster_%d { label=%s;"):format(k, quote(snap.title or snap.path))
+    local function walk(s)
+      id = id + 1
+      local me = "n" .. id
+      lines[#lines + 1] = ("    %s [label=%s, fillcolor=\"%s\"];"):format(me, quote(s.name .. "\n" .. s.status), colours[s.status] or "#ffffff")
+      for _, c in ipairs(s.children or {}) do
+        local child = walk(c)
+        lines[#lines + 1] = ("    %s -> %s;"):format(me, child)
+      end
+      return me
+    end
+    walk(snap)
+    lines[#lines + 1] = "  }"
+  end
+  lines[#lines + 1] = "}"
+  return table.concat(lines, "\n") .. "\n"
+end
+
 --- An event definition (see adapt.behavior): bt.event{ name, roles, priority, tree }.
 function bt.event(def) return require("adapt.behavior").event(def) end
 
@@ -442,6 +513,7 @@ function bt.runner(tree, options)
     ticks = 0,
     status = RUNNING,
     error = nil,
+    last = {},
   }, Runner)
   r.root = make(tree, r, r.name .. "/" .. (tree.label or tree.display or tree.kind))
   return r

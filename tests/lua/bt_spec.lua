@@ -181,3 +181,28 @@ describe("errors and traces", function()
                       "1 tree/sequence success" }, lines)
   end)
 end)
+
+describe("snapshots", function()
+  it("show each node's latest status, terminating ones included, as tables and as DOT", function()
+    local stops = 0
+    local hold = bt.leaf { name = "hold", run = function() while true do bt.yield() end end,
+                           stop = function() stops = stops + 1; return stops > 2 end }
+    local r = bt.runner(bt.sequence{ bt.wait(0), hold, bt.succeed() }, { name = "ada", clock = function() return 0 end })
+    r:tick()
+    local function statuses(snap, out)
+      out = out or {}
+      out[snap.path] = snap.status
+      for _, c in ipairs(snap.children or {}) do statuses(c, out) end
+      return out
+    end
+    assert.are.same({ ["ada/sequence"] = "running", ["ada/sequence/1:wait"] = "success", ["ada/sequence/2:hold"] = "running",
+                      ["ada/sequence/3:succeed"] = "idle" }, statuses(bt.snapshot(r)))
+    assert.is_false(r:terminate())
+    assert.are.equal("terminating", statuses(bt.snapshot(r))["ada/sequence/2:hold"])
+    repeat until r:terminate()
+    assert.are.equal("terminated", statuses(bt.snapshot(r))["ada/sequence/2:hold"])
+    local dot = bt.dot{ bt.snapshot(r) }
+    assert.matches('label="hold\\nterminated"', dot, 1, true)
+    assert.matches("^digraph trees {", dot)
+  end)
+end)

@@ -91,6 +91,14 @@ LUA
   kill $pid 2>/dev/null; wait $pid 2>/dev/null
   [ "$answer" = "ada is here" ] || fail "socket console answered '$answer'; output: $(cat "$tmp/out.txt")"
   ;;
+trees)
+  "$adapt" run "$root/scripts/conversation.lua" --headless --seconds 6 --size 160x120 --quiet --out "$tmp" --trees "$tmp/trees" > /dev/null ||
+    fail "exit status $?"
+  grep -q '"title":	"conversation (alice, bob): running"' "$tmp/trees.json" || fail "no running conversation in trees.json: $(head -c 300 "$tmp/trees.json")"
+  grep -q '"title":	"carl: personal tree, running"' "$tmp/trees.json" || fail "no personal tree in trees.json"
+  grep -q '"path":	"conversation/sequence/1:parallel/1:go_to"' "$tmp/trees.json" || fail "no node paths in trees.json"
+  head -n 1 "$tmp/trees.dot" | grep -q '^digraph trees {' || fail "trees.dot is not DOT"
+  ;;
 missing_script)
   "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
   [ $status -eq 2 ] || fail "exit status $status, expected 2"

@@ -375,6 +375,24 @@ int host_run(const run_options *opt) {
       fprintf(stderr, "adapt: the script created no world; nothing to show\n");
     }
   }
+  if (opt->trees_prefix && status == 0) { /* the behavior trees as they stand */
+    lua_getglobal(L, "require");
+    lua_pushstring(L, "adapt.behavior");
+    if (lua_pcall(L, 1, 1, 0) == LUA_OK && lua_istable(L, -1)) {
+      lua_getfield(L, -1, "export_trees");
+      lua_pushstring(L, opt->trees_prefix);
+      if (lua_pcall(L, 1, 1, 0) == LUA_OK) {
+        if (!opt->quiet) fprintf(stderr, "adapt: wrote %s.json and %s.dot (%d trees)\n", opt->trees_prefix, opt->trees_prefix, (int)lua_tointeger(L, -1));
+      } else {
+        fprintf(stderr, "adapt: --trees: %s\n", lua_tostring(L, -1));
+        status = 2;
+      }
+      lua_pop(L, 1);
+    } else {
+      fprintf(stderr, "adapt: --trees: %s\n", lua_tostring(L, -1));
+    }
+    lua_pop(L, 1);
+  }
   lua_close(L);
   console_close(h.console);
   if (h.trace && !adapt_trace_close(h.trace, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h.failed = true; }

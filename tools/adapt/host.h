@@ -22,6 +22,7 @@ typedef struct run_options {
   bool quiet;
   bool console;             /* --console: Lua from stdin (and console_port) between steps */
   int console_port;         /* 0: stdin only */
+  const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */
 } run_options;
 
 /* Runs a scene; returns the process exit status (0 ok, 1 script error,

@@ -35,6 +35,7 @@ static const char usage[] =
   "  --quiet              no progress or informational lines\n"
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
+  "  --trees PREFIX       at the end, every active behavior tree to PREFIX.json and PREFIX.dot\n"
   "\n"
   "Window keys: Space pause, . single step (paused), S skeletons, N navigation, C joint\n"
   "colours by choreographer, R reload changed modules, F re-frame, Esc quit.\n"
@@ -96,6 +97,10 @@ static int cmd_run(int argc, char **argv) {
       if (!v) return bad("--out needs a folder", NULL);
       o.out_dir = v;
       o.out_given = 1;
+      i++;
+    } else if (strcmp(a, "--trees") == 0) {
+      if (!v) return bad("--trees needs a file prefix", NULL);
+      o.trees_prefix = v;
       i++;
     } else if (strcmp(a, "--trace") == 0) {
       if (!v) return bad("--trace needs a file", NULL);
