@@ -26,6 +26,7 @@ struct adapt_coord {
   event events[ADAPT_MAX_EVENTS];
   int event_head, event_count;
   adapt_coord_stats stats;
+  bool ran[ADAPT_MAX_NODES];     /* choreographers and filters updated in the last step */
   adapt_coord_frame frame;
   bool track;
   float *contrib;                /* joint_count * slot_count, when tracking */
@@ -369,6 +370,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
     float *contrib = track ? s->contrib + (size_t)i * J * S : NULL;
     delta[i] = adapt_v3(0, 0, 0);
     has_delta[i] = false;
+    c->ran[i] = needed[i] && n->kind == ADAPT_NODE_CHOREO;
     if (!needed[i]) {
       if (n->kind == ADAPT_NODE_CHOREO) c->stats.skipped++;
       continue;
@@ -442,6 +444,8 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   if (root_delta && has_delta[g->output]) *root_delta = delta[g->output];
   if (track && c->contrib) memcpy(c->contrib, s->contrib + (size_t)g->output * J * S, sizeof(float) * (size_t)J * S);
 }
+
+bool adapt_coord_node_ran(const adapt_coord *c, int node) { return node >= 0 && node < c->graph->node_count && c->ran[node]; }
 
 adapt_coord_stats adapt_coord_last_stats(const adapt_coord *c) { return c->stats; }
 

@@ -81,6 +81,9 @@ void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node)
 void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_coord_scratch *scratch, adapt_xform *out,
                         adapt_vec3 *root_delta);
 adapt_coord_stats adapt_coord_last_stats(const adapt_coord *c);
+/* Whether choreographer (or filter) node `node` was updated in the last step;
+** false for bypassed ones and for blends. */
+bool adapt_coord_node_ran(const adapt_coord *c, int node);
 
 /* Debug view (DESIGN's joint colours): when on, each update records how much
 ** each choreographer node contributed to each output joint. contributions()

@@ -2,6 +2,7 @@
 ** adapt_trace.c -- JSON-lines traces with cJSON.
 */
 #include "adapt_trace.h"
+#include "adapt_graph.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -11,7 +12,7 @@
 
 struct adapt_trace {
   FILE *f;
-  bool with_pose, is_stdout;
+  bool with_pose, with_graph, is_stdout;
   char path[512];
 };
 
@@ -26,7 +27,26 @@ static cJSON *vec(const float *f, int n) {
   return a;
 }
 
-char *adapt_trace_format(const adapt_world *w, bool with_pose) {
+static cJSON *graph_state(const adapt_character *c) {
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  cJSON *o = cJSON_CreateObject(), *weights = cJSON_AddObjectToObject(o, "weights");
+  for (int k = 0; k < g->weight_count; k++) {
+    float now = 0;
+    adapt_coord_weight(c->coord, g->weight_names[k], &now, NULL);
+    cJSON_AddNumberToObject(weights, g->weight_names[k], round6(now));
+  }
+  cJSON *updated = cJSON_AddArrayToObject(o, "updated"), *bypassed = cJSON_AddArrayToObject(o, "bypassed");
+  for (int k = 0; k < g->node_count; k++) {
+    const adapt_graph_node *n = &g->nodes[g->order[k]];
+    if (n->kind != ADAPT_NODE_CHOREO) continue;
+    cJSON_AddItemToArray(adapt_coord_node_ran(c->coord, g->order[k]) ? updated : bypassed, cJSON_CreateString(n->name));
+  }
+  return o;
+}
+
+char *adapt_trace_format(const adapt_world *w, bool with_pose) { return adapt_trace_format_ex(w, with_pose, false); }
+
+char *adapt_trace_format_ex(const adapt_world *w, bool with_pose, bool with_graph) {
   cJSON *o = cJSON_CreateObject();
   cJSON_AddNumberToObject(o, "frame", (double)adapt_world_frame(w));
   cJSON_AddNumberToObject(o, "t", round6(adapt_world_time(w)));
@@ -43,6 +63,7 @@ char *adapt_trace_format(const adapt_world *w, bool with_pose) {
       cJSON *pose = cJSON_AddArrayToObject(co, "pose");
       for (int j = 0; j < c->model->skeleton->joint_count; j++) cJSON_AddItemToArray(pose, vec(&c->local[j].t.x, 7));
     }
+    if (with_graph) cJSON_AddItemToObject(co, "graph", graph_state(c));
     cJSON_AddItemToArray(chars, co);
   }
   const cJSON *notes = adapt_world_trace_notes(w);
@@ -51,6 +72,8 @@ char *adapt_trace_format(const adapt_world *w, bool with_pose) {
   cJSON_Delete(o);
   return s;
 }
+
+void adapt_trace_set_graph(adapt_trace *t, bool with_graph) { t->with_graph = with_graph; }
 
 adapt_trace *adapt_trace_open(const char *path, bool with_pose, adapt_error *err) {
   adapt_trace *t = calloc(1, sizeof *t);
@@ -67,7 +90,7 @@ adapt_trace *adapt_trace_open(const char *path, bool with_pose, adapt_error *err
 }
 
 bool adapt_trace_frame(adapt_trace *t, const adapt_world *w, adapt_error *err) {
-  char *line = adapt_trace_format(w, t->with_pose);
+  char *line = adapt_trace_format_ex(w, t->with_pose, t->with_graph);
   if (!line) return adapt_error_set(err, ADAPT_ERR_NOMEM, "trace: out of memory") == ADAPT_OK;
   bool ok = fputs(line, t->f) >= 0 && fputc('\n', t->f) != EOF;
   free(line);

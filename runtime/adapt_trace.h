@@ -22,11 +22,15 @@ typedef struct adapt_trace adapt_trace;
 
 /* Opens (truncates) path; "-" is standard output. */
 adapt_trace *adapt_trace_open(const char *path, bool with_pose, adapt_error *err);
+/* Also write each character's graph state: "graph": {"weights": {name: value},
+** "updated": [nodes], "bypassed": [nodes]} (the animation inspector, headless). */
+void adapt_trace_set_graph(adapt_trace *trace, bool with_graph);
 /* Appends the world's current frame. False on a write error (err says why). */
 bool adapt_trace_frame(adapt_trace *trace, const adapt_world *world, adapt_error *err);
 bool adapt_trace_close(adapt_trace *trace, adapt_error *err);
 
 /* The frame as one JSON line without the newline; caller frees with free(). */
 char *adapt_trace_format(const adapt_world *world, bool with_pose);
+char *adapt_trace_format_ex(const adapt_world *world, bool with_pose, bool with_graph);
 
 #endif

@@ -99,6 +99,13 @@ trees)
   grep -q '"path":	"conversation/sequence/1:parallel/1:go_to"' "$tmp/trees.json" || fail "no node paths in trees.json"
   head -n 1 "$tmp/trees.dot" | grep -q '^digraph trees {' || fail "trees.dot is not DOT"
   ;;
+trace_graph)
+  "$adapt" run "$root/scripts/demo.lua" --headless --frames 2 --size 160x120 --quiet --out "$tmp" --trace "$tmp/t.jsonl" --trace-graph > /dev/null ||
+    fail "exit status $?"
+  head -n 1 "$tmp/t.jsonl" | grep -q '"graph":{"weights":{"sitting":0,"locomotion":1,' || fail "no weights: $(head -c 300 "$tmp/t.jsonl")"
+  head -n 1 "$tmp/t.jsonl" | grep -q '"updated":\["locomotion","feet"\],"bypassed":\["sitting","jump","gesture","gaze","reach","reaction"\]' ||
+    fail "no updated/bypassed lists: $(head -c 400 "$tmp/t.jsonl")"
+  ;;
 missing_script)
   "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
   [ $status -eq 2 ] || fail "exit status $status, expected 2"

@@ -321,7 +321,8 @@ int host_run(const run_options *opt) {
     adapt_offscreen_destroy(h.offscreen);
     free(h.pixels);
     return 2;
-  }
+  }  if (h.trace) adapt_trace_set_graph(h.trace, opt->trace_graph);
+
   h.progress = headless && !opt->quiet && isatty(2);
   h.wall_start = now_seconds();
   if (!opt->quiet)

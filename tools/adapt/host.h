@@ -19,6 +19,7 @@ typedef struct run_options {
   long long seed;           /* -1: the script's own */
   const char *trace_path;
   bool trace_pose;
+  bool trace_graph;         /* each character's weights and updated/bypassed nodes */
   bool quiet;
   bool console;             /* --console: Lua from stdin (and console_port) between steps */
   int console_port;         /* 0: stdin only */

@@ -32,6 +32,7 @@ static const char usage[] =
   "  --seed N             seed for every world the script creates\n"
   "  --trace FILE.jsonl   write one JSON line per step ('-' for stdout)\n"
   "  --trace-pose         include every joint's 7 floats in the trace\n"
+  "  --trace-graph        include each character's weights and updated/bypassed choreographers\n"
   "  --quiet              no progress or informational lines\n"
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
@@ -65,6 +66,7 @@ static int cmd_run(int argc, char **argv) {
     const char *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (strcmp(a, "--headless") == 0) o.headless = 1;
     else if (strcmp(a, "--trace-pose") == 0) o.trace_pose = 1;
+    else if (strcmp(a, "--trace-graph") == 0) o.trace_graph = 1;
     else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
     else if (strcmp(a, "--console") == 0) o.console = 1;
     else if (strcmp(a, "--console-port") == 0) {
