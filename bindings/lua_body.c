@@ -16,6 +16,8 @@
 #include <string.h>
 
 #include "adapt_body.h"
+#include "adapt_coord.h"
+#include "adapt_graph.h"
 #include "lua_common.h"
 
 static adapt_target check_target(lua_State *L, int idx, const char *what) {
@@ -149,6 +151,34 @@ static int l_held(lua_State *L) {
   return 1;
 }
 
+/* c:graph_state() -> { weights = {name = value}, updated = {nodes}, bypassed = {nodes} } */
+static int l_graph_state(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  lua_createtable(L, 0, 3);
+  lua_createtable(L, 0, g->weight_count);
+  for (int k = 0; k < g->weight_count; k++) {
+    float now = 0;
+    adapt_coord_weight(c->coord, g->weight_names[k], &now, NULL);
+    lua_pushnumber(L, now);
+    lua_setfield(L, -2, g->weight_names[k]);
+  }
+  lua_setfield(L, -2, "weights");
+  lua_newtable(L);
+  lua_newtable(L);
+  int nu = 0, nb = 0;
+  for (int k = 0; k < g->node_count; k++) {
+    const adapt_graph_node *n = &g->nodes[g->order[k]];
+    if (n->kind != ADAPT_NODE_CHOREO) continue;
+    bool ran = adapt_coord_node_ran(c->coord, g->order[k]);
+    lua_pushstring(L, n->name);
+    lua_rawseti(L, ran ? -3 : -2, ran ? ++nu : ++nb);
+  }
+  lua_setfield(L, -3, "bypassed");
+  lua_setfield(L, -2, "updated");
+  return 1;
+}
+
 /* c:clock(): its world's simulation time (seconds), for leaves that time out */
 static int l_clock(lua_State *L) {
   adapt_lua_world *w;
@@ -159,7 +189,7 @@ static int l_clock(lua_State *L) {
 
 static const luaL_Reg character_body[] = {
   {"reach_for", l_reach_for}, {"gaze_at", l_gaze_at}, {"gesture", l_gesture},
-  {"sit_down", l_sit_down}, {"stand_up", l_stand_up}, {"body", l_body}, {"can_reach", l_can_reach}, {"clock", l_clock},
+  {"sit_down", l_sit_down}, {"stand_up", l_stand_up}, {"body", l_body}, {"can_reach", l_can_reach}, {"clock", l_clock}, {"graph_state", l_graph_state},
   {"attach", l_attach}, {"hand_to", l_hand_to}, {"drop", l_drop}, {"held", l_held}, {NULL, NULL},
 };
 

@@ -3,6 +3,16 @@
 */
 #include "adapt_render.h"
 
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#endif
+#include <stb/stb_easy_font.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -35,6 +45,8 @@ struct adapt_renderer {
   gpu_model models[MAX_GPU_MODELS];
   int model_count;
   line_vertex *lines;       /* pairs */
+  line_vertex *text;        /* overlay triangles, pixel coordinates */
+  int text_count, text_cap;
   int line_count, line_cap; /* vertices */
   line_vertex *points;
   int point_count, point_cap;
@@ -194,6 +206,7 @@ void adapt_renderer_destroy(adapt_renderer *r) {
   gl->DeleteProgram(r->mesh_prog);
   gl->DeleteProgram(r->line_prog);
   free(r->lines);
+  free(r->text);
   free(r->points);
   free(r->joint_buf);
   free(r);
@@ -253,6 +266,48 @@ static bool push_vertex(line_vertex **buf, int *count, int *cap, adapt_vec3 p, a
   v->pos[0] = p.x; v->pos[1] = p.y; v->pos[2] = p.z;
   v->color[0] = c.x; v->color[1] = c.y; v->color[2] = c.z;
   return true;
+}
+
+void adapt_renderer_text(adapt_renderer *r, float x, float y, float scale, const char *text, adapt_vec3 rgb) {
+  /* stb_easy_font gives quads (4 vertices of 16 bytes each); we keep triangles */
+  static char quads[16 * 4 * 2048];
+  char line[1024];
+  float ly = y;
+  for (const char *p = text; *p;) {
+    size_t n = strcspn(p, "\n");
+    if (n >= sizeof line) n = sizeof line - 1;
+    memcpy(line, p, n);
+    line[n] = '\0';
+    unsigned char col[4] = {255, 255, 255, 255};
+    int q = stb_easy_font_print(0, 0, line, col, quads, sizeof quads);
+    for (int k = 0; k < q; k++) {
+      const float *v[4];
+      for (int c = 0; c < 4; c++) v[c] = (const float *)(quads + (size_t)(k * 4 + c) * 16);
+      static const int tri[6] = {0, 1, 2, 0, 2, 3};
+      for (int t = 0; t < 6; t++)
+        if (!push_vertex(&r->text, &r->text_count, &r->text_cap, adapt_v3(x + v[tri[t]][0] * scale, ly + v[tri[t]][1] * scale, 0), rgb)) return;
+    }
+    ly += 12.0f * scale;
+    p += n;
+    if (*p == '\n') p++;
+  }
+}
+
+/* The overlay: text triangles over everything, pixel coordinates from the top left. */
+static void draw_text(adapt_renderer *r, int width, int height) {
+  if (r->text_count < 3) { r->text_count = 0; return; }
+  adapt_gl *gl = &r->gl;
+  float ortho[16] = {2.0f / (float)width, 0, 0, 0, 0, -2.0f / (float)height, 0, 0, 0, 0, 1, 0, -1, 1, 0, 1};
+  gl->Disable(GL_DEPTH_TEST);
+  gl->UseProgram(r->line_prog);
+  gl->UniformMatrix4fv(r->ul_view_proj, 1, GL_FALSE, ortho);
+  gl->BindVertexArray(r->line_vao);
+  gl->BindBuffer(GL_ARRAY_BUFFER, r->line_vbo);
+  gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(line_vertex) * (size_t)r->text_count), r->text, GL_STREAM_DRAW);
+  gl->DrawArrays(GL_TRIANGLES, 0, r->text_count - r->text_count % 3);
+  gl->BindVertexArray(0);
+  gl->Enable(GL_DEPTH_TEST);
+  r->text_count = 0;
 }
 
 void adapt_renderer_line(adapt_renderer *r, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb) {
@@ -520,6 +575,7 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
   }
   draw_debug(r, vp);
   gl->Enable(GL_DEPTH_TEST);
+  draw_text(r, width, height);
 }
 
 void adapt_renderer_read_pixels(adapt_renderer *r, int width, int height, uint8_t *rgba) {

@@ -48,6 +48,9 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *world, const adap
 /* Queues a debug line or point (world space, rgb 0..1) for the next draw. */
 void adapt_renderer_line(adapt_renderer *r, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb);
 void adapt_renderer_point(adapt_renderer *r, adapt_vec3 p, float size, adapt_vec3 rgb);
+/* Queues overlay text at pixel (x, y) from the top left; scale 1 is about
+** 12 pixels a line; "\n" starts a new line. Drawn over everything. */
+void adapt_renderer_text(adapt_renderer *r, float x, float y, float scale, const char *text, adapt_vec3 rgb);
 
 /* Reads the current framebuffer into rgba (width*height*4), top row first. */
 void adapt_renderer_read_pixels(adapt_renderer *r, int width, int height, uint8_t *rgba);

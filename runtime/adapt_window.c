@@ -68,6 +68,7 @@ static void on_key(GLFWwindow *h, int key, int scancode, int action, int mods) {
     case GLFW_KEY_F: push_key(w, ADAPT_KEY_F); break;
     case GLFW_KEY_N: push_key(w, ADAPT_KEY_N); break;
     case GLFW_KEY_TAB: push_key(w, ADAPT_KEY_TAB); break;
+    case GLFW_KEY_I: push_key(w, ADAPT_KEY_I); break;
     default: break;
   }
 }

@@ -13,7 +13,7 @@ typedef struct adapt_window adapt_window;
 
 typedef enum adapt_key {
   ADAPT_KEY_NONE = 0, ADAPT_KEY_SPACE, ADAPT_KEY_PERIOD, ADAPT_KEY_ESCAPE, ADAPT_KEY_R, ADAPT_KEY_S, ADAPT_KEY_TAB,
-  ADAPT_KEY_C, ADAPT_KEY_F, ADAPT_KEY_N
+  ADAPT_KEY_C, ADAPT_KEY_F, ADAPT_KEY_N, ADAPT_KEY_I
 } adapt_key;
 
 typedef struct adapt_window_input {

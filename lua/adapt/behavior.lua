@@ -162,6 +162,13 @@ function Scheduler:snapshot()
   return out
 end
 
+--- The live schedulers (for inspectors).
+function behavior.schedulers()
+  local out = {}
+  for s in pairs(schedulers) do out[#out + 1] = s end
+  return out
+end
+
 --- Writes every scheduler's snapshot to PREFIX.json and PREFIX.dot; returns
 -- how many trees.
 function behavior.export_trees(prefix)

@@ -332,3 +332,20 @@ describe("triggers", function()
     assert.has_error(function() director:trigger{ event = marker(log, "x"), at = 1, every = 2, cast = print } end)
   end)
 end)
+
+describe("the inspector", function()
+  it("lists who does what, the selected one's tree with live statuses, and its graph", function()
+    local world = adapt.world{}
+    local ada, bo = world:spawn{ name = "ada" }, world:spawn{ name = "bo", at = { 2, 0, 0 } }
+    local director = adapt.scheduler(world)
+    director:set_personal(ada, bt.sequence{ bt.wait(0), bt.leaf(function() while true do bt.yield() end end):named "idle about" })
+    world:run{ seconds = 0.2 }
+    local text = require("adapt.inspect").text(world, 1)
+    assert.matches("> ada +personal", text)
+    assert.matches("  bo +idle", text)
+    assert.matches("ada: personal tree, running\n  sequence  running\n    wait  success\n    idle about  running", text, 1, true)
+    assert.matches("ada's graph: .*locomotion 1.00", text)
+    assert.matches("updated: locomotion feet", text, 1, true)
+    assert.matches("> bo", require("adapt.inspect").text(world, 2))
+  end)
+end)

@@ -106,6 +106,13 @@ trace_graph)
   head -n 1 "$tmp/t.jsonl" | grep -q '"updated":\["locomotion","feet"\],"bypassed":\["sitting","jump","gesture","gaze","reach","reaction"\]' ||
     fail "no updated/bypassed lists: $(head -c 400 "$tmp/t.jsonl")"
   ;;
+overlay)
+  "$adapt" run "$root/scripts/theater.lua" --headless --seconds 1 --size 320x180 --quiet --out "$tmp/plain" > /dev/null || fail "exit status $?"
+  "$adapt" run "$root/scripts/theater.lua" --headless --seconds 1 --size 320x180 --quiet --out "$tmp/inspected" --overlay > /dev/null ||
+    fail "exit status $? with --overlay"
+  cmp -s "$tmp/plain/theater_000060.png" "$tmp/inspected/theater_000060.png" && fail "--overlay drew nothing"
+  [ "$(wc -c < "$tmp/inspected/theater_000060.png")" -gt "$(wc -c < "$tmp/plain/theater_000060.png")" ] || fail "the overlay frame is not busier"
+  ;;
 missing_script)
   "$adapt" run "$tmp/nope.lua" --headless 2> "$tmp/err"; status=$?
   [ $status -eq 2 ] || fail "exit status $status, expected 2"

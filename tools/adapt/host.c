@@ -58,6 +58,9 @@ typedef struct host {
   bool paused, single_step, manual_camera, skeletons_key, navigation_key, failed;
   bool reload_requested;       /* key R: reload every watched module between steps */
   console *console;            /* --console, or NULL */
+  lua_State *L;                /* the scene's state, for the inspector */
+  bool overlay;                /* the inspector overlay is on */
+  int selected;                /* the inspected character, 1-based */
   orbit cam;
   double wall_start, sim_start;
   uint8_t *pixels;
@@ -102,6 +105,23 @@ static void draw(host *h, adapt_lua_world *w) {
   o.skeletons = w->skeletons != h->skeletons_key;
   o.contributions = adapt_world_tracking_contributions(w->world);
   o.navigation = w->navigation != h->navigation_key;
+  if (h->overlay && h->L) { /* the inspector: adapt.inspect.text(world, selected) */
+    lua_State *L = h->L;
+    int top = lua_gettop(L);
+    lua_getglobal(L, "require");
+    lua_pushstring(L, "adapt.inspect");
+    if (lua_pcall(L, 1, 1, 0) == LUA_OK) {
+      lua_getfield(L, -1, "text");
+      if (adapt_lua_push_current_world(L)) {
+        lua_pushinteger(L, h->selected);
+        if (lua_pcall(L, 2, 1, 0) == LUA_OK && lua_isstring(L, -1))
+          adapt_renderer_text(h->renderer, 12, 12, 1.5f, lua_tostring(L, -1), adapt_v3(0.08f, 0.08f, 0.1f));
+        else if (lua_isstring(L, -1))
+          adapt_renderer_text(h->renderer, 12, 12, 1.5f, lua_tostring(L, -1), adapt_v3(0.7f, 0.1f, 0.1f));
+      }
+    }
+    lua_settop(L, top);
+  }
   adapt_renderer_draw(h->renderer, w->world, &cam, h->width, h->height, &o);
 }
 
@@ -146,6 +166,8 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
       case ADAPT_KEY_N: h->navigation_key = !h->navigation_key; break;
       case ADAPT_KEY_F: h->manual_camera = false; break;
       case ADAPT_KEY_R: h->reload_requested = true; break;
+      case ADAPT_KEY_I: h->overlay = !h->overlay; break;
+      case ADAPT_KEY_TAB: h->selected++; break;
       case ADAPT_KEY_C: adapt_world_track_contributions(w->world, !adapt_world_tracking_contributions(w->world)); break;
       default: break;
     }
@@ -331,6 +353,9 @@ int host_run(const run_options *opt) {
 
   if (opt->console && !(h.console = console_open(opt->console_port, opt->quiet))) return 2;
   lua_State *L = luaL_newstate();
+  h.L = L;
+  h.overlay = opt->overlay;
+  h.selected = 1;
   luaL_openlibs(L);
   set_paths(L, script);
   h.lua.after_step = after_step;

@@ -23,6 +23,7 @@ typedef struct run_options {
   bool quiet;
   bool console;             /* --console: Lua from stdin (and console_port) between steps */
   int console_port;         /* 0: stdin only */
+  bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */
 } run_options;
 

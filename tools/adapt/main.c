@@ -36,10 +36,12 @@ static const char usage[] =
   "  --quiet              no progress or informational lines\n"
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
+  "  --overlay            draw the inspector (trees, graph, reload errors) over the frames\n"
   "  --trees PREFIX       at the end, every active behavior tree to PREFIX.json and PREFIX.dot\n"
   "\n"
   "Window keys: Space pause, . single step (paused), S skeletons, N navigation, C joint\n"
-  "colours by choreographer, R reload changed modules, F re-frame, Esc quit.\n"
+  "colours by choreographer, R reload modules, I inspector, Tab next character, F re-frame,\n"
+  "Esc quit.\n"
   "Mouse: left-drag orbit, right-drag pan, wheel zoom.\n";
 
 static int bad(const char *msg, const char *arg) {
@@ -69,6 +71,7 @@ static int cmd_run(int argc, char **argv) {
     else if (strcmp(a, "--trace-graph") == 0) o.trace_graph = 1;
     else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
     else if (strcmp(a, "--console") == 0) o.console = 1;
+    else if (strcmp(a, "--overlay") == 0) o.overlay = 1;
     else if (strcmp(a, "--console-port") == 0) {
       long long port;
       if (!v || !parse_long(v, &port) || port < 1 || port > 65535) return bad("--console-port needs a port 1..65535, got", v ? v : "nothing");

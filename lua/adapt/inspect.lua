@@ -1,0 +1,67 @@
+--- The inspector overlay's text (window key I; `adapt run --overlay` draws it
+-- into headless frames too): the characters with what each is doing, the
+-- selected one's behavior tree with every node's live status, its pose
+-- graph's weights with the choreographers updated or bypassed this frame,
+-- and the last reload error. Tab selects the next character.
+-- @module adapt.inspect
+local reload = require "adapt.reload"
+local behavior = require "adapt.behavior"
+
+local inspect = {}
+
+local function tree_lines(snap, depth, out)
+  out[#out + 1] = ("%s%s  %s"):format(("  "):rep(depth), snap.name, snap.status)
+  for _, c in ipairs(snap.children or {}) do tree_lines(c, depth + 1, out) end
+  return out
+end
+
+--- The overlay for `world`, character number `selected` (1-based, wraps).
+function inspect.text(world, selected)
+  local lines = {}
+  local status = reload.status()
+  if status.error then lines[#lines + 1] = "RELOAD FAILED, the previous version runs: " .. status.error end
+  local characters = world:characters()
+  if #characters == 0 then
+    lines[#lines + 1] = "no characters"
+    return table.concat(lines, "\n")
+  end
+  local index = ((selected or 1) - 1) % #characters + 1
+  local chosen = characters[index]
+  local scheds = behavior.schedulers()
+  lines[#lines + 1] = ("t = %.2f s   characters (Tab: next):"):format(world:time())
+  for i, c in ipairs(characters) do
+    local doing = "-"
+    for _, s in ipairs(scheds) do
+      if s.world == world then doing = s:doing(c) end
+    end
+    lines[#lines + 1] = ("%s %-12s %s"):format(i == index and ">" or " ", c.name, doing)
+  end
+  -- the selected one's trees
+  for _, s in ipairs(scheds) do
+    if s.world == world then
+      for _, t in ipairs(s:snapshot()) do
+        for _, who in ipairs(t.who) do
+          if who == chosen.name then
+            lines[#lines + 1] = ""
+            lines[#lines + 1] = t.title
+            tree_lines(t.tree, 1, lines)
+          end
+        end
+      end
+    end
+  end
+  -- and its pose graph
+  local g = chosen:graph_state()
+  local names = {}
+  for name in pairs(g.weights) do names[#names + 1] = name end
+  table.sort(names)
+  local weights = {}
+  for _, name in ipairs(names) do weights[#weights + 1] = ("%s %.2f"):format(name, g.weights[name]) end
+  lines[#lines + 1] = ""
+  lines[#lines + 1] = chosen.name .. "'s graph: " .. table.concat(weights, "  ")
+  lines[#lines + 1] = "  updated: " .. table.concat(g.updated, " ")
+  lines[#lines + 1] = "  bypassed: " .. table.concat(g.bypassed, " ")
+  return table.concat(lines, "\n")
+end
+
+return inspect
