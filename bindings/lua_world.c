@@ -24,6 +24,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/inotify.h>
+#include <unistd.h>
+#include <errno.h>
 #include <time.h>
 
 #include "lua_common.h"
@@ -528,6 +531,67 @@ static int l_file_stamp(lua_State *L) {
   return 1;
 }
 
+/* ---- file watching (inotify) -------------------------------------------------
+** core.watcher() -> a Watcher, or nil when inotify is unavailable (the caller
+** polls instead). w:add(dir) watches a folder for files written, created or
+** moved in (editors often save by renaming); w:changed() -> the paths of the
+** files that changed since the last call (never blocks). */
+#define ADAPT_WATCHER_MT "adapt.Watcher"
+#define WATCH_MAX 64
+typedef struct watcher { int fd; int count; int wd[WATCH_MAX]; char dir[WATCH_MAX][512]; } watcher;
+
+static int l_watcher(lua_State *L) {
+  int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (fd < 0) { lua_pushnil(L); return 1; }
+  watcher *w = lua_newuserdatauv(L, sizeof *w, 0);
+  memset(w, 0, sizeof *w);
+  w->fd = fd;
+  luaL_setmetatable(L, ADAPT_WATCHER_MT);
+  return 1;
+}
+
+static int l_watcher_add(lua_State *L) {
+  watcher *w = luaL_checkudata(L, 1, ADAPT_WATCHER_MT);
+  const char *dir = luaL_checkstring(L, 2);
+  for (int i = 0; i < w->count; i++) if (strcmp(w->dir[i], dir) == 0) { lua_pushboolean(L, 1); return 1; }
+  if (w->fd < 0 || w->count >= WATCH_MAX) { lua_pushboolean(L, 0); return 1; }
+  int wd = inotify_add_watch(w->fd, dir, IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE);
+  if (wd < 0) { lua_pushboolean(L, 0); return 1; }
+  w->wd[w->count] = wd;
+  snprintf(w->dir[w->count], sizeof w->dir[0], "%s", dir);
+  w->count++;
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+static int l_watcher_changed(lua_State *L) {
+  watcher *w = luaL_checkudata(L, 1, ADAPT_WATCHER_MT);
+  lua_newtable(L);
+  int n = 0;
+  char buf[8192] __attribute__((aligned(__alignof__(struct inotify_event))));
+  for (;;) {
+    ssize_t len = w->fd >= 0 ? read(w->fd, buf, sizeof buf) : -1;
+    if (len <= 0) break; /* EAGAIN: nothing more */
+    for (char *p = buf; p < buf + len;) {
+      struct inotify_event *e = (struct inotify_event *)p;
+      for (int i = 0; i < w->count; i++)
+        if (w->wd[i] == e->wd && e->len > 0) {
+          lua_pushfstring(L, "%s/%s", w->dir[i], e->name);
+          lua_rawseti(L, -2, ++n);
+        }
+      p += sizeof *e + e->len;
+    }
+  }
+  return 1;
+}
+
+static int l_watcher_gc(lua_State *L) {
+  watcher *w = luaL_checkudata(L, 1, ADAPT_WATCHER_MT);
+  if (w->fd >= 0) close(w->fd);
+  w->fd = -1;
+  return 0;
+}
+
 /* core.json(value [, pretty]) -> the value as JSON text (keys in order) */
 static int l_json(lua_State *L) {
   luaL_checkany(L, 1);
@@ -563,7 +627,7 @@ static int l_asset_dirs(lua_State *L) {
 }
 
 static const luaL_Reg module_functions[] = {
-  {"world", l_world_new}, {"asset_dirs", l_asset_dirs}, {"file_stamp", l_file_stamp}, {"wall_clock", l_wall_clock}, {"json", l_json}, {NULL, NULL},
+  {"world", l_world_new}, {"asset_dirs", l_asset_dirs}, {"file_stamp", l_file_stamp}, {"wall_clock", l_wall_clock}, {"json", l_json}, {"watcher", l_watcher}, {NULL, NULL},
 };
 
 int luaopen_adapt_core(lua_State *L) {
@@ -576,6 +640,14 @@ int luaopen_adapt_core(lua_State *L) {
   adapt_lua_open_character(L);
   adapt_lua_open_nav(L);
   adapt_lua_open_body(L);
+  if (luaL_newmetatable(L, ADAPT_WATCHER_MT)) {
+    static const luaL_Reg watcher_methods[] = {{"add", l_watcher_add}, {"changed", l_watcher_changed}, {NULL, NULL}};
+    lua_pushcfunction(L, l_watcher_gc);
+    lua_setfield(L, -2, "__gc");
+    luaL_newlib(L, watcher_methods);
+    lua_setfield(L, -2, "__index");
+  }
+  lua_pop(L, 1);
   if (lua_getfield(L, LUA_REGISTRYINDEX, WORLDS_KEY) != LUA_TTABLE) {
     lua_pop(L, 1);
     lua_newtable(L);

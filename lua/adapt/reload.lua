@@ -1,6 +1,7 @@
 --- Hot reload: modules a scene loaded with `require` from files (events/,
 -- scripts/, lua/, or next to the scene) are watched and reloaded between
--- steps when they change (polled every 50 ms of wall time), on demand with
+-- steps when they change (inotify on Linux, noticed at the next step; else
+-- polled every 50 ms of wall time), on demand with
 -- `adapt.reload(name)` (no name: every changed module), or with key R in the
 -- window.
 --
@@ -22,6 +23,7 @@ local core = require "adapt.core"
 local reload = {}
 
 local watched = {}      -- name -> { file =, stamp = }
+local inotify = core.watcher() -- nil: poll the files' stamps instead
 local order = {}        -- names, in load order
 local listeners = {}    -- fn(name, old, new)
 local status = { error = nil, reloads = 0, last = nil }
@@ -42,6 +44,7 @@ package.searchers[2] = function(name)
      and name ~= "adapt" and not name:match("^adapt%.") then
     watched[name] = { file = file, stamp = core.file_stamp(file) }
     order[#order + 1] = name
+    if inotify then inotify:add(file:match("^(.*)/[^/]*$") or ".") end
   end
   return loader, file
 end
@@ -114,12 +117,21 @@ function reload.all()
   return n
 end
 
---- Called between steps: checks the files at most every reload.interval seconds.
+--- Called between steps. With inotify, a changed file is reloaded at the next
+-- step; without it the files are checked every reload.interval seconds.
 function reload.poll()
+  if inotify then
+    local paths = inotify:changed()
+    if #paths == 0 then return 0 end
+    return reload.changed() -- stamps decide which modules really changed
+  end
   local now = core.wall_clock()
   if now < next_poll then return 0 end
   next_poll = now + reload.interval
   return reload.changed()
 end
+
+--- "inotify" or "polling": how changes are noticed.
+function reload.method() return inotify and "inotify" or "polling" end
 
 return reload
