@@ -75,7 +75,7 @@ local world = adapt.world{}
 world:spawn{ name = "ada" }
 local t0 = adapt.wall_clock()
 world:on_step(function() while adapt.wall_clock() - t0 < world:time() / 10 do end end) -- 10x slower than real time
-world:run{ seconds = 30 }
+world:run{ seconds = 200 } -- 20 s of wall time at most; the check ends it once answered
 LUA
   "$adapt" run "$tmp/long.lua" --headless --console-port "$port" --quiet --out "$tmp" < /dev/null > "$tmp/out.txt" 2>&1 &
   pid=$!
