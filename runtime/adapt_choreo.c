@@ -63,6 +63,30 @@ bool adapt_message_number(const adapt_message *m, int i, double fallback, double
   return true;
 }
 
+int adapt_choreo_find_clip(const adapt_model *model, const char *name, const char *what, adapt_error *err) {
+  int k = adapt_model_find_clip_index(model, name);
+  if (k >= 0) return k;
+  char list[256] = "";
+  size_t len = 0;
+  for (int i = 0; i < model->clip_count && len < sizeof list - 1; i++)
+    len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", model->clips[i]->name);
+  adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "%s: no clip named '%s' (clips: %s)", what, name, model->clip_count ? list : "none");
+  return -1;
+}
+
+bool adapt_message_play(const adapt_message *m, const adapt_model *model, int *clip, bool *loop, float *speed, adapt_error *err) {
+  const char *name;
+  double looping = 1, sp = 1;
+  if (!adapt_message_string(m, 0, &name, err)) return false;
+  if (m->argc > 1 && m->argv[1].type == ADAPT_VALUE_BOOL) looping = m->argv[1].as.boolean;
+  else if (!adapt_message_number(m, 1, 1, &looping, err)) return false;
+  if (!adapt_message_number(m, 2, 1, &sp, err)) return false;
+  if ((*clip = adapt_choreo_find_clip(model, name, m->command, err)) < 0) return false;
+  *loop = looping != 0;
+  *speed = (float)sp;
+  return true;
+}
+
 static const char *param_string(const cJSON *params, const char *key) {
   const cJSON *v = cJSON_GetObjectItemCaseSensitive(params, key);
   return cJSON_IsString(v) ? v->valuestring : NULL;
@@ -110,24 +134,13 @@ static bool clip_player_init(void *state, const adapt_choreo_setup *s, adapt_err
 static bool clip_player_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
   clip_player *p = state;
   if (strcmp(m->command, "play") == 0) {
-    const char *name;
-    double loop = 1, speed = 1;
-    if (!adapt_message_string(m, 0, &name, err)) return false;
-    if (m->argc > 1 && m->argv[1].type == ADAPT_VALUE_BOOL) loop = m->argv[1].as.boolean;
-    else if (!adapt_message_number(m, 1, 1, &loop, err)) return false;
-    if (!adapt_message_number(m, 2, 1, &speed, err)) return false;
-    int k = adapt_model_find_clip_index(ctx->model, name);
-    if (k < 0) {
-      char list[256] = "";
-      size_t len = 0;
-      for (int i = 0; i < ctx->model->clip_count && len < sizeof list - 1; i++)
-        len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", ctx->model->clips[i]->name);
-      adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "play: no clip named '%s' (clips: %s)", name, ctx->model->clip_count ? list : "none");
-      return false;
-    }
+    int k;
+    bool loop;
+    float speed;
+    if (!adapt_message_play(m, ctx->model, &k, &loop, &speed, err)) return false;
     p->clip = k;
-    p->loop = loop != 0;
-    p->speed = (float)speed;
+    p->loop = loop;
+    p->speed = speed;
     p->time = speed < 0 ? ctx->model->clips[k]->duration : 0.0f;
     p->finished = false;
     return true;

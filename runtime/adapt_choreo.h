@@ -167,5 +167,11 @@ int adapt_locomotion_weights(const adapt_model *model, const char *const *clips,
 /* Helpers for types: argument access with clear errors. */
 bool adapt_message_string(const adapt_message *m, int i, const char **out, adapt_error *err);
 bool adapt_message_number(const adapt_message *m, int i, double fallback, double *out, adapt_error *err);
+/* A clip of the model by name; -1 with an error naming what asked and listing
+** the model's clips when there is none. */
+int adapt_choreo_find_clip(const adapt_model *model, const char *name, const char *what, adapt_error *err);
+/* The arguments of play(name, loop = true, speed = 1): the clip (found as
+** above), whether it loops (a boolean or a number), its speed. */
+bool adapt_message_play(const adapt_message *m, const adapt_model *model, int *clip, bool *loop, float *speed, adapt_error *err);
 
 #endif

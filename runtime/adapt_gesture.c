@@ -59,15 +59,8 @@ static bool gesture_message(void *state, adapt_choreo_context *ctx, const adapt_
   }
   const char *name;
   if (!adapt_message_string(m, 0, &name, err)) return false;
-  int k = adapt_model_find_clip_index(ctx->model, name);
-  if (k < 0) {
-    char list[256] = "";
-    size_t len = 0;
-    for (int i = 0; i < ctx->model->clip_count && len < sizeof list - 1; i++)
-      len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", ctx->model->clips[i]->name);
-    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "gesture: no clip named '%s' (clips: %s)", name, list);
-    return false;
-  }
+  int k = adapt_choreo_find_clip(ctx->model, name, "gesture", err);
+  if (k < 0) return false;
   g->clip = k;
   g->time = 0;
   g->fading = false;

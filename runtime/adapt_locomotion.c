@@ -133,24 +133,13 @@ static bool loco_message(void *state, adapt_choreo_context *ctx, const adapt_mes
     return true;
   }
   if (!strcmp(m->command, "play")) {
-    const char *name;
-    double loop = 1, speed = 1;
-    if (!adapt_message_string(m, 0, &name, err)) return false;
-    if (m->argc > 1 && m->argv[1].type == ADAPT_VALUE_BOOL) loop = m->argv[1].as.boolean;
-    else if (!adapt_message_number(m, 1, 1, &loop, err)) return false;
-    if (!adapt_message_number(m, 2, 1, &speed, err)) return false;
-    int k = adapt_model_find_clip_index(ctx->model, name);
-    if (k < 0) {
-      char list[256] = "";
-      size_t len = 0;
-      for (int i = 0; i < ctx->model->clip_count && len < sizeof list - 1; i++)
-        len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", ctx->model->clips[i]->name);
-      adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "play: no clip named '%s' (clips: %s)", name, list);
-      return false;
-    }
+    int k;
+    bool loop;
+    float speed;
+    if (!adapt_message_play(m, ctx->model, &k, &loop, &speed, err)) return false;
     l->forced = k;
-    l->forced_loop = loop != 0;
-    l->forced_speed = (float)speed;
+    l->forced_loop = loop;
+    l->forced_speed = speed;
     l->forced_time = speed < 0 ? ctx->model->clips[k]->duration : 0;
     l->forced_done = false;
     return true;

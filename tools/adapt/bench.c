@@ -106,6 +106,15 @@ static double blend_ns_per_joint(int inputs) {
   return bench_median(t, REPS) * 1e9;
 }
 
+/* A bench world over the built-in assets; NULL (err says why) on failure. */
+static adapt_world *bench_world(adapt_error *err) {
+  adapt_world_desc d;
+  memset(&d, 0, sizeof d);
+  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
+  return adapt_world_make(&d, err);
+}
+
 static int bench_blend(int argc, char **argv) {
   (void)argc; (void)argv;
   double b2 = blend_ns_per_joint(2), b5 = blend_ns_per_joint(5);
@@ -120,12 +129,8 @@ static int bench_blend(int argc, char **argv) {
   static const int counts[] = {1, 150, 500, 1000};
   printf("\n%-34s %10s %14s %14s\n", "default graph (walk+gesture+gaze)", "agents", "us/character", "steps/s");
   for (size_t c = 0; c < sizeof counts / sizeof counts[0]; c++) {
-    adapt_world_desc d;
-    memset(&d, 0, sizeof d);
-    d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
-    d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
     adapt_error err;
-    adapt_world *w = adapt_world_make(&d, &err);
+    adapt_world *w = bench_world(&err);
     if (!w) { fprintf(stderr, "bench blend: %s\n", err.message); return 1; }
     size_t bytes = 0, shadow_joints = 0;
     for (int i = 0; i < counts[c]; i++) {
@@ -167,22 +172,25 @@ static int bench_blend(int argc, char **argv) {
 
 int bench_nav(int argc, char **argv);
 
+/* Step k's target for a reach (in front of the right shoulder, circling) or
+** a gaze (swinging side to side at head height). */
+static adapt_value moving_target(const char *node, int k) {
+  float a = (float)k * 0.05f;
+  adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), 0.4f)}};
+  if (node && !strcmp(node, "gaze")) v.as.vec3 = adapt_v3(2 * sinf(a), 1.6f, 2);
+  return v;
+}
+
 /* Seconds per world step of one humanoid, with `node` aimed at a moving
 ** target (node NULL: nothing aimed; the baseline). */
 static double step_cost(const char *node, int steps) {
-  adapt_world_desc d;
-  memset(&d, 0, sizeof d);
-  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
-  d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
-  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_world *w = bench_world(NULL);
   adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
   adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
   adapt_character *c = adapt_world_character(w, id);
   double t = 0;
   for (int k = 0; k < steps + 60; k++) {
-    float a = (float)k * 0.05f;
-    adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), 0.4f)}};
-    if (!strcmp(node ? node : "", "gaze")) v.as.vec3 = adapt_v3(2 * sinf(a), 1.6f, 2);
+    adapt_value v = moving_target(node, k);
     adapt_message m = {"set_target", 1, &v};
     if (node) adapt_coord_send(c->coord, node, &m, NULL);
     double t0 = bench_now();
@@ -197,11 +205,7 @@ static double step_cost(const char *node, int steps) {
 ** called directly on the walking pose, in the character's real context (its
 ** coordinator for flags), the target moving every call. */
 static double solve_cost(const char *node, int solves) {
-  adapt_world_desc d;
-  memset(&d, 0, sizeof d);
-  d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
-  d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
-  adapt_world *w = adapt_world_make(&d, NULL);
+  adapt_world *w = bench_world(NULL);
   adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
   adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
   adapt_character_play(w, id, "walk", true, 1.0f, NULL);
@@ -220,9 +224,7 @@ static double solve_cost(const char *node, int solves) {
   double t0 = 0;
   for (int k = 0; k < solves + 60; k++) {
     if (k == 60) t0 = bench_now();
-    float a = (float)k * 0.05f;
-    adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), 0.4f)}};
-    if (!strcmp(node, "gaze")) v.as.vec3 = adapt_v3(2 * sinf(a), 1.6f, 2);
+    adapt_value v = moving_target(node, k);
     adapt_message m = {"set_target", 1, &v};
     n->type->message(state, &ctx, &m, NULL);
     n->type->update(state, &ctx, c->local, out);
@@ -261,12 +263,8 @@ static int bench_locomotion(int argc, char **argv) {
   static const int counts[] = {1, 150, 500, 1000};
   printf("%-30s %8s %14s %14s\n", "locomotion (1.9 m/s diagonal)", "agents", "us/character", "steps/s");
   for (size_t c = 0; c < sizeof counts / sizeof counts[0]; c++) {
-    adapt_world_desc d;
-    memset(&d, 0, sizeof d);
-    d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
-    d.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
     adapt_error err;
-    adapt_world *w = adapt_world_make(&d, &err);
+    adapt_world *w = bench_world(&err);
     if (!w) { fprintf(stderr, "bench locomotion: %s\n", err.message); return 1; }
     adapt_vec3 v = adapt_v3(1.1f, 0, 1.55f);
     for (int i = 0; i < counts[c]; i++) {
