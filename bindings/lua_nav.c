@@ -23,7 +23,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "adapt_coord.h"
+#include "adapt_body.h"
 #include "lua_common.h"
 
 static float field_number(lua_State *L, int t, const char *k, float fallback) {
@@ -176,21 +176,16 @@ static int l_go_to(lua_State *L) {
     distance = field_number(L, 3, "distance", 1.0f);
     lua_pop(L, 1);
   }
-  adapt_error err;
-  bool ok;
-  if (adapt_coord_flag(c->coord, "is_sitting") > 0.5f) { /* the Body layer's rule: sitting and walking exclude each other */
-    luaL_pushfail(L);
-    lua_pushfstring(L, "'%s' is sitting; stand up first", c->name);
-    return 2;
-  }
+  /* the Body layer's go_to: sitting and walking exclude each other */
+  adapt_target target = {ADAPT_TARGET_POINT, {0, 0, 0}, 0};
   if (lua_isuserdata(L, 2)) {
-    adapt_character_id target;
-    adapt_lua_checkcharacter(L, 2, NULL, &target);
-    ok = adapt_character_follow(w->world, id, target, distance, &err);
+    target.kind = ADAPT_TARGET_CHARACTER;
+    adapt_lua_checkcharacter(L, 2, NULL, &target.character);
   } else {
-    adapt_vec3 goal = adapt_lua_checkvec3(L, 2, "go_to: the goal");
-    ok = adapt_character_go_to(w->world, id, goal, snap, &err);
+    target.point = adapt_lua_checkvec3(L, 2, "go_to: the goal");
   }
+  adapt_error err;
+  bool ok = adapt_body_go_to(w->world, id, target, distance, snap, &err);
   if (!ok) {
     if (!adapt_world_nav(w->world)) return luaL_error(L, "go_to: %s", err.message);
     luaL_pushfail(L);

@@ -535,7 +535,7 @@ static int l_file_stamp(lua_State *L) {
 ** core.watcher() -> a Watcher, or nil when inotify is unavailable (the caller
 ** polls instead). w:add(dir) watches a folder for files written, created or
 ** moved in (editors often save by renaming); w:changed() -> the paths of the
-** files that changed since the last call (never blocks). */
+** files that changed since the last call, or nil for none (never blocks). */
 #define ADAPT_WATCHER_MT "adapt.Watcher"
 #define WATCH_MAX 64
 typedef struct watcher { int fd; int count; int wd[WATCH_MAX]; char dir[WATCH_MAX][512]; } watcher;
@@ -566,8 +566,8 @@ static int l_watcher_add(lua_State *L) {
 
 static int l_watcher_changed(lua_State *L) {
   watcher *w = luaL_checkudata(L, 1, ADAPT_WATCHER_MT);
-  lua_newtable(L);
   int n = 0;
+  lua_pushnil(L); /* the table is made only when something changed: this runs every step */
   char buf[8192] __attribute__((aligned(__alignof__(struct inotify_event))));
   for (;;) {
     ssize_t len = w->fd >= 0 ? read(w->fd, buf, sizeof buf) : -1;
@@ -576,6 +576,7 @@ static int l_watcher_changed(lua_State *L) {
       struct inotify_event *e = (struct inotify_event *)p;
       for (int i = 0; i < w->count; i++)
         if (w->wd[i] == e->wd && e->len > 0) {
+          if (n == 0) { lua_pop(L, 1); lua_newtable(L); }
           lua_pushfstring(L, "%s/%s", w->dir[i], e->name);
           lua_rawseti(L, -2, ++n);
         }

@@ -61,13 +61,13 @@ bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target t, a
 
 static bool seated(const adapt_character *c) { return adapt_coord_flag(c->coord, "is_sitting") > 0.5f; }
 
-bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
+bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target t, float distance, bool snap, adapt_error *err) {
   adapt_character *c = body_of(w, id, "go_to", err);
   if (!c) return false;
   if (t.kind == ADAPT_TARGET_NONE) { adapt_character_stop_moving(w, id); return true; }
-  if (seated(c)) { adapt_error_set(err, ADAPT_ERR_INVALID, "go_to: '%s' is sitting; stand up first", c->name); return false; }
-  if (t.kind == ADAPT_TARGET_CHARACTER) return adapt_character_follow(w, id, t.character, 1.0f, err);
-  return adapt_character_go_to(w, id, t.point, true, err);
+  if (seated(c)) { adapt_error_set(err, ADAPT_ERR_INVALID, "sitting; stand up first"); return false; }
+  if (t.kind == ADAPT_TARGET_CHARACTER) return adapt_character_follow(w, id, t.character, distance, err);
+  return adapt_character_go_to(w, id, t.point, snap, err);
 }
 
 bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
@@ -165,8 +165,9 @@ bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const ch
   if (!p) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: no prop %d", prop); return false; }
   int j = adapt_skeleton_find(c->model->skeleton, joint ? joint : "hand_r");
   if (j < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' has no joint '%s'", c->name, joint ? joint : "hand_r"); return false; }
-  if (adapt_body_held(w, id) >= 0 && adapt_body_held(w, id) != prop) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' already holds prop %d; drop it first", c->name, adapt_body_held(w, id));
+  int held = adapt_body_held(w, id);
+  if (held >= 0 && held != prop) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' already holds prop %d; drop it first", c->name, held);
     return false;
   }
   p->holder = id;

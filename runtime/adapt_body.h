@@ -25,8 +25,9 @@ typedef struct adapt_target {
 
 bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
-/* A point: navigate there; a character: follow it, stopping 1 m short. */
-bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
+/* A point: navigate there (snap: to the nearest walkable point); a character:
+** follow it, stopping `distance` metres short. */
+bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target, float distance, bool snap, adapt_error *err);
 bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 /* An upper-body clip for its duration; NULL stops the current one. */
 bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err);

@@ -35,7 +35,7 @@
 
 typedef struct reaction {
   int count;                    /* particles: [0] the anchor, then the shadow joints */
-  int joint[RAG_MAX], parent[RAG_MAX], grand[RAG_MAX]; /* particle indices, -1 */
+  int joint[RAG_MAX], parent[RAG_MAX], grand[RAG_MAX], child[RAG_MAX]; /* particle indices, -1 */
   float length[RAG_MAX], min_span[RAG_MAX];
   adapt_vec3 p[RAG_MAX], q[RAG_MAX]; /* position and previous, model space */
   bool active;
@@ -62,6 +62,10 @@ static bool reaction_init(void *state, const adapt_choreo_setup *s, adapt_error 
     r->parent[i] = r->grand[i] = -1;
     for (int m = 0; m < i; m++) if (r->joint[m] == sk->parents[j]) r->parent[i] = m;
     if (r->parent[i] >= 0) r->grand[i] = r->parent[r->parent[i]];
+  }
+  for (int i = 0; i < r->count; i++) { /* the first child: the bone direction a joint's rotation follows */
+    r->child[i] = -1;
+    for (int c = r->count - 1; c > i; c--) if (r->parent[c] == i) r->child[i] = c;
   }
   const cJSON *v;
   r->buckle = (v = cJSON_GetObjectItemCaseSensitive(s->params, "buckle")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 0.3f;
@@ -202,8 +206,7 @@ static void reaction_update(void *state, adapt_choreo_context *ctx, const adapt_
   adapt_xform pose[ADAPT_MAX_JOINTS];
   memcpy(pose, in, sizeof(adapt_xform) * (size_t)s->joint_count);
   for (int i = 1; i < r->count; i++) {
-    int j = r->joint[i], child = -1;
-    for (int c = i + 1; c < r->count && child < 0; c++) if (r->parent[c] == i) child = c;
+    int j = r->joint[i], child = r->child[i];
     adapt_quat parent_sim = r->parent[i] >= 0 ? (r->parent[i] == 0 ? model[r->joint[0]].r : sim[r->joint[r->parent[i]]]) : model[s->parents[j]].r;
     adapt_quat m = model[j].r;
     if (child >= 0) {

@@ -121,8 +121,7 @@ end
 -- step; without it the files are checked every reload.interval seconds.
 function reload.poll()
   if inotify then
-    local paths = inotify:changed()
-    if #paths == 0 then return 0 end
+    if not inotify:changed() then return 0 end
     return reload.changed() -- stamps decide which modules really changed
   end
   local now = core.wall_clock()
