@@ -64,6 +64,7 @@ function behavior.scheduler(world, options)
   local s = setmetatable({
     world = world, period = 1 / hz, behind = 0, ticks = 0,
     processes = {}, order = {}, events = {}, trace = options.trace and {} or nil,
+    pending = options.trace and {} or nil, -- the runners' shared sink for this tick's statuses
   }, Scheduler)
   world:on_step(function() s:advance(world:dt()) end)
   schedulers[s] = true
@@ -99,7 +100,7 @@ local function new_personal_runner(s, p)
     p.runner = nil
     return
   end
-  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.trace ~= nil })
+  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending })
 end
 
 --- Gives a character its personal tree: a function of its actor that
@@ -197,10 +198,10 @@ function Scheduler:doing(character)
   return "idle"
 end
 
---- Starts an event with its cast (one character or actor per role) and its
--- parameters. options (a table after the parameters, marked by .queue):
--- use `scheduler:start(event, {cast...}, {params...}, {queue = true})`.
--- Returns the instance (check its state: it may be refused).
+--- Starts an event: scheduler:start(event, { cast... }, { params... }, options).
+-- The cast has one character or actor per role; options.queue = true queues
+-- an event that is not eligible yet instead of refusing it. Returns the
+-- instance (check its state: it may be refused).
 function Scheduler:start(event, cast, params, options)
   if getmetatable(event) ~= Event then error("start: give an event made by adapt.event", 2) end
   if type(cast) ~= "table" or #cast ~= #event.roles then
@@ -253,7 +254,6 @@ local function release(s, inst)
     if p.owner == inst then
       p.owner = nil
       p.runner = nil -- the personal tree starts afresh next tick
-      p.resume = true
     end
   end
 end
@@ -286,7 +286,7 @@ local function begin(s, inst)
     release(s, inst)
     return
   end
-  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.trace ~= nil })
+  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.pending })
   inst.state = "running"
 end
 
@@ -412,10 +412,7 @@ function Scheduler:tick()
       if p.stopping then
         if not p.runner or p.runner:terminate() then p.stopping = false; new_personal_runner(self, p) end
       else
-        if p.resume or (p.personal and not p.runner) then
-          p.resume = false
-          if not p.runner then new_personal_runner(self, p) end
-        end
+        if p.personal and not p.runner then new_personal_runner(self, p) end
         if p.runner and p.runner.status == "running" then
           local before = p.runner.error
           p.runner:tick()
@@ -424,21 +421,16 @@ function Scheduler:tick()
       end
     end
   end
-  if self.trace then
-    -- this tick's node statuses: kept in self.trace and noted in the JSON trace
+  if self.trace and #self.pending > 0 then
+    -- this tick's node statuses, from every runner (finished ones too): kept
+    -- in self.trace and noted in the JSON trace
     local fresh = {}
-    local function take(runner)
-      if runner and runner.trace then
-        for _, e in ipairs(runner.trace) do
-          self.trace[#self.trace + 1] = e
-          fresh[#fresh + 1] = { path = e.path, status = e.status }
-        end
-        runner.trace = {}
-      end
+    for i, e in ipairs(self.pending) do
+      self.trace[#self.trace + 1] = e
+      fresh[i] = { path = e.path, status = e.status }
+      self.pending[i] = nil
     end
-    for _, p in ipairs(self.order) do take(p.runner) end
-    for _, inst in ipairs(self.events) do take(inst.runner) end
-    if #fresh > 0 then self.world:trace_note{ behavior_tick = self.ticks, nodes = fresh } end
+    self.world:trace_note{ behavior_tick = self.ticks, nodes = fresh }
   end
 end
 

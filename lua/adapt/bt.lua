@@ -234,7 +234,6 @@ kinds.random = function(n, inst)
     end
   end
   function inst:terminate() return not current or terminate_all({ current }) end
-  inst.drawn = order
 end
 
 -- decorators
@@ -501,7 +500,8 @@ Runner.__index = Runner
 --- A running instance of a tree.
 -- options: name (the path's root, default "tree"), clock (a function giving
 -- seconds; default os.clock), random (a function giving [0, 1); default
--- math.random), trace (true: keep {tick, path, status} records in runner.trace)
+-- math.random), trace (true: keep {tick, path, status} records in runner.trace;
+-- a table: append them to it, so several runners can share one sink)
 function bt.runner(tree, options)
   if not is_node(tree) then error("bt.runner: give a node", 2) end
   options = options or {}
@@ -509,7 +509,7 @@ function bt.runner(tree, options)
     name = options.name or "tree",
     clock = options.clock or os.clock,
     random = options.random or math.random,
-    trace = options.trace and {} or nil,
+    trace = type(options.trace) == "table" and options.trace or (options.trace and {} or nil),
     ticks = 0,
     status = RUNNING,
     error = nil,
