@@ -57,7 +57,7 @@ local function child_path(path, n, i)
 end
 
 local function record(runner, inst, status)
-  runner.last[inst.path] = status -- for snapshots: each node's latest status
+  inst.last = status -- for snapshots: the node's latest status, kept on the instance just ticked
   if runner.trace then
     local t = runner.trace
     t[#t + 1] = { tick = runner.ticks, path = inst.path, status = status }
@@ -78,10 +78,10 @@ local function terminate_all(list)
     if inst and not inst.stopped then
       if inst:terminate() then
         inst.stopped = true
-        if inst.runner.last[inst.path] == RUNNING or inst.runner.last[inst.path] == "terminating" then inst.runner.last[inst.path] = "terminated" end
+        if inst.last == RUNNING or inst.last == "terminating" then inst.last = "terminated" end
       else
         done = false
-        inst.runner.last[inst.path] = "terminating"
+        inst.last = "terminating"
       end
     end
   end
@@ -329,6 +329,7 @@ end
 
 make = function(n, runner, path)
   local inst = { runner = runner, path = path, node = n }
+  runner.instances[path] = inst -- the newest instance at each path, for snapshots
   local k = kinds[n.kind]
   if not k then error("bt: unknown node kind '" .. tostring(n.kind) .. "'") end
   k(n, inst)
@@ -452,7 +453,8 @@ end
 -- node with its latest status ("idle" for nodes that have not run).
 function bt.snapshot(runner)
   local function walk(n, path)
-    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = runner.last[path] or "idle", children = {} }
+    local inst = runner.instances[path]
+    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = inst and inst.last or "idle", children = {} }
     for _, c in ipairs(children_of(n)) do out.children[#out.children + 1] = walk(c[1], child_path(path, c[1], c[2])) end
     if #out.children == 0 then out.children = nil end -- leaves
     return out
@@ -513,7 +515,7 @@ function bt.runner(tree, options)
     ticks = 0,
     status = RUNNING,
     error = nil,
-    last = {},
+    instances = {},
   }, Runner)
   r.root = make(tree, r, r.name .. "/" .. (tree.label or tree.display or tree.kind))
   return r
