@@ -31,16 +31,11 @@ build_root = meson.current_build_dir()
 subdir('runtime')
 subdir('assets')
 subdir('bindings')
-# the `adapt` command, at build/adapt
-adapt_exe = executable('adapt',
-  files('tools/adapt/main.c', 'tools/adapt/host.c', 'tools/adapt/bench.c', 'tools/adapt/graph_cmd.c', 'tools/adapt/bench_nav.c', 'tools/adapt/bench_steer.c', 'tools/adapt/bench_behavior.c', 'tools/adapt/console.c'),
-  c_args : ['-DADAPT_VERSION="' + meson.project_version() + '"',
-            '-DADAPT_LUA_DIR="' + src_root / 'lua' + '"',
-            '-DADAPT_SOURCE_DIR="' + src_root + '"',
-            '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"',
-            '-DADAPT_ASSET_DIRS="' + assets_build_dir + ':' + assets_source_dir + '"',
-            '-DADAPT_SOURCE_ASSETS_DIR="' + assets_source_dir + '"'],
-  dependencies : [adapt_lua_dep, lua_dep],
+subdir('tools')
+adapt_exe = executable('adapt', adapt_sources,
+  c_args : adapt_c_args, cpp_args : adapt_c_args,
+  dependencies : [adapt_lua_dep, lua_dep, adapt_render_dep, adapt_steer_dep, recast_dep],
+  include_directories : include_directories('tools'),
   install : true)
 if get_option('tests')
   subdir('tests')

@@ -13,8 +13,8 @@
 #include <lua.h>
 #include <stdbool.h>
 
-#include "adapt_render.h"
-#include "adapt_world.h"
+#include "world/adapt_camera.h"
+#include "world/adapt_world.h"
 
 int luaopen_adapt_core(lua_State *L);
 

@@ -15,9 +15,9 @@
 */
 #include <string.h>
 
-#include "adapt_body.h"
-#include "adapt_coord.h"
-#include "adapt_graph.h"
+#include "world/adapt_body.h"
+#include "anim/adapt_coord.h"
+#include "anim/adapt_graph.h"
 #include "lua_common.h"
 
 static adapt_target check_target(lua_State *L, int idx, const char *what) {

@@ -23,7 +23,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "adapt_body.h"
+#include "world/adapt_body.h"
 #include "lua_common.h"
 
 static float field_number(lua_State *L, int t, const char *k, float fallback) {

@@ -1,5 +1,6 @@
 # Lua bindings: a static library the `adapt` host links, and the C module
-# adapt/core.so that stock lua5.4 (and busted) can require.
+# adapt/core.so that stock lua5.4 (and busted) can require. They link the
+# core only: no GL library is loaded by `require "adapt"`.
 asset_dirs = assets_build_dir + ':' + assets_source_dir
 binding_sources = files('lua_world.c', 'lua_character.c', 'lua_json.c', 'lua_filters.c', 'lua_nav.c', 'lua_body.c')
 binding_args = ['-DADAPT_ASSET_DIRS="' + asset_dirs + '"', '-DADAPT_VERSION="' + meson.project_version() + '"']

@@ -30,18 +30,22 @@ if sanitize.contains('address')
   lua_env.set('LD_PRELOAD', preload)
 endif
 
-c_tests = ['math', 'skeleton', 'pose', 'clip', 'gltf', 'world', 'render', 'blend', 'graph', 'coord', 'nav', 'steer', 'locomotion', 'procedural']
-foreach name : c_tests
+# Core tests link adapt_core only (no GL, no windowing); render tests link
+# adapt_render; the steering test links the scenario tools.
+c_tests = {'math' : [], 'skeleton' : [], 'pose' : [], 'clip' : [], 'gltf' : [], 'world' : [], 'blend' : [], 'graph' : [],
+  'coord' : [], 'nav' : [], 'locomotion' : [], 'procedural' : [],
+  'render' : [adapt_render_dep], 'steer' : [adapt_steer_dep]}
+foreach name, deps : c_tests
   exe = executable('test_' + name, 'c/test_' + name + '.c',
     c_args : test_args, include_directories : test_inc,
-    dependencies : [adapt_dep, cmocka_dep])
+    dependencies : [adapt_dep, cmocka_dep] + deps)
   test(name, exe, suite : 'c', depends : builtin_assets, timeout : 120, env : test_env)
 endforeach
 
 xvfb_run = find_program('xvfb-run', required : false)
 window_exe = executable('test_window', 'c/test_window.c',
   c_args : test_args, include_directories : test_inc,
-  dependencies : [adapt_dep, cmocka_dep])
+  dependencies : [adapt_render_dep, cmocka_dep])
 if xvfb_run.found()
   test('window', xvfb_run, args : ['-a', '-s', '-screen 0 1280x1024x24', window_exe],
     suite : 'c', depends : builtin_assets, timeout : 120, env : window_env)

@@ -13,7 +13,7 @@
 */
 #include <math.h>
 
-#include "adapt_math.h"
+#include "core/adapt_math.h"
 #include "gait.h"
 #include "rig.h"
 

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "adapt_math.h"
+#include "core/adapt_math.h"
 
 #define DEG (ADAPT_PI / 180.0f)
 

@@ -17,7 +17,7 @@
 #include <string.h>
 
 #include "../tools/glb_writer.h"
-#include "adapt_math.h"
+#include "core/adapt_math.h"
 #include "rig.h"
 
 #define CLIP_FPS 60 /* keys a frame: linear keys then follow the IK'd feet closely */

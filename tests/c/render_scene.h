@@ -5,8 +5,8 @@
 #ifndef ADAPT_RENDER_SCENE_H
 #define ADAPT_RENDER_SCENE_H
 
-#include "adapt_render.h"
-#include "adapt_world.h"
+#include "render/adapt_render.h"
+#include "world/adapt_world.h"
 
 #define SCENE_W 320
 #define SCENE_H 240

@@ -5,7 +5,7 @@
 */
 #include <string.h>
 
-#include "adapt_blend.h"
+#include "core/adapt_blend.h"
 #include "test_util.h"
 
 static adapt_quat yaw(float deg) { return adapt_q_axis_angle(adapt_v3(0, 1, 0), deg * ADAPT_PI / 180); }

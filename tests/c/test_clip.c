@@ -4,7 +4,7 @@
 */
 #include <string.h>
 
-#include "adapt_clip.h"
+#include "core/adapt_clip.h"
 #include "test_util.h"
 
 static adapt_skeleton *two_joints(void) {

@@ -6,7 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_coord.h"
+#include "anim/adapt_coord.h"
+#include "io/adapt_gltf.h"
 #include "test_util.h"
 
 static adapt_registry reg;

@@ -8,8 +8,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "adapt_model.h"
-#include "adapt_pose.h"
+#include "core/adapt_model.h"
+#include "io/adapt_gltf.h"
+#include "core/adapt_pose.h"
 #include "test_util.h"
 
 static adapt_model *load(const char *path) {

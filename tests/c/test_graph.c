@@ -5,7 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_graph.h"
+#include "anim/adapt_graph.h"
+#include "io/adapt_gltf.h"
 #include "test_util.h"
 
 static adapt_registry reg;

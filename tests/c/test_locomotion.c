@@ -7,7 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_world.h"
+#include "world/adapt_world.h"
+#include "io/adapt_gltf.h"
+#include "anim/choreographers/adapt_locomotion.h"
 #include "test_util.h"
 
 static adapt_model *humanoid;

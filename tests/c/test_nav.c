@@ -9,8 +9,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "adapt_nav.h"
-#include "adapt_obj.h"
+#include "nav/adapt_nav.h"
+#include "io/adapt_obj.h"
 #include "test_util.h"
 
 #define DT (1.0f / 60.0f)

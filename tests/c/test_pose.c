@@ -3,7 +3,7 @@
 */
 #include <string.h>
 
-#include "adapt_pose.h"
+#include "core/adapt_pose.h"
 #include "test_util.h"
 
 static void serialization_is_28_bytes_little_endian(void **state) {

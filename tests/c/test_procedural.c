@@ -8,7 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "adapt_world.h"
+#include "world/adapt_world.h"
 #include "test_util.h"
 
 static adapt_world *world_with(adapt_character_id *id) {
@@ -188,7 +188,7 @@ static void reach_over_any_torso(void **state) {
 
 /* ---- recorded input (BVH) --------------------------------------------------- */
 
-#include "adapt_bvh.h"
+#include "io/adapt_bvh.h"
 
 static void every_cmu_file_loads(void **state) {
   (void)state;

@@ -3,7 +3,7 @@
 */
 #include <string.h>
 
-#include "adapt_skeleton.h"
+#include "core/adapt_skeleton.h"
 #include "test_util.h"
 
 static adapt_skeleton *chain(void) {

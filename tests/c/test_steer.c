@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "adapt_steer.h"
+#include "steer/adapt_steer.h"
 #include "test_util.h"
 
 #define SUITE ADAPT_THIRDPARTY_DIR "/steersuite-testcases"

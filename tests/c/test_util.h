@@ -11,7 +11,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "adapt_math.h"
+#include "core/adapt_math.h"
 
 #define assert_near(a, b, tol)                                                                   \
   do {                                                                                           \

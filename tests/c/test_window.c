@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_image.h"
-#include "adapt_offscreen.h"
-#include "adapt_window.h"
+#include "render/adapt_image.h"
+#include "render/adapt_offscreen.h"
+#include "render/adapt_window.h"
 #include "render_scene.h"
 #include "test_util.h"
 

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_trace.h"
-#include "adapt_world.h"
+#include "world/adapt_trace.h"
+#include "world/adapt_world.h"
 #include "test_util.h"
 
 static adapt_world *make(uint64_t seed) {

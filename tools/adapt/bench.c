@@ -12,13 +12,14 @@
 #include <string.h>
 #include <time.h>
 
-#include "adapt_blend.h"
-#include "adapt_clip.h"
-#include "adapt_world.h"
-#include "adapt_coord.h"
-#include "adapt_graph.h"
-#include "adapt_model.h"
-#include "adapt_pose.h"
+#include "core/adapt_blend.h"
+#include "io/adapt_gltf.h"
+#include "core/adapt_clip.h"
+#include "world/adapt_world.h"
+#include "anim/adapt_coord.h"
+#include "anim/adapt_graph.h"
+#include "core/adapt_model.h"
+#include "core/adapt_pose.h"
 
 #ifndef ADAPT_ASSETS_BUILD_DIR
 #define ADAPT_ASSETS_BUILD_DIR "build/assets"

@@ -22,4 +22,11 @@ int bench_main(int argc, char **argv);
 double bench_now(void);
 double bench_median(double *values, int n); /* sorts values */
 
+#include "nav/adapt_nav.h"
+/* Seconds per step of raw DetourCrowd (only its update, nothing of the
+** navigation layer) on desc's mesh with n agents walking starts -> goals for
+** steps steps; -1 with err on failure (bench_detour.cpp). */
+double bench_detour_raw(const adapt_nav_build_desc *desc, const adapt_vec3 *starts, const adapt_vec3 *goals, int n, int steps,
+                        float dt, adapt_error *err);
+
 #endif

@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_nav.h"
+#include "nav/adapt_nav.h"
 #include "bench.h"
 
 typedef struct scene_mesh { float v[3 * 128]; int t[3 * 128]; int nv, nt; } scene_mesh; /* 21 quads */
@@ -103,7 +103,7 @@ int bench_nav(int argc, char **argv) {
       adapt_error err;
       for (int r = 0; r < 3; r++) {
         lt[r] = layer_run(&d, starts, goals, n, steps);
-        rt[r] = adapt_nav_detour_raw_bench(&d, starts, goals, n, steps, 1.0f / 60.0f, &err);
+        rt[r] = bench_detour_raw(&d, starts, goals, n, steps, 1.0f / 60.0f, &err);
         if (lt[r] < 0 || rt[r] < 0) { fprintf(stderr, "bench nav: %s\n", err.message); free(starts); free(goals); return 1; }
         if (n >= 500) { lt[1] = lt[2] = lt[0]; rt[1] = rt[2] = rt[0]; break; } /* 600 steps is long enough */
       }

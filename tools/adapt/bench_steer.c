@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "adapt_steer.h"
+#include "steer/adapt_steer.h"
 #include "bench.h"
 
 static void row(const adapt_steer_scenario *s, const char *backend) {

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt_graph.h"
-#include "adapt_world.h"
+#include "anim/adapt_graph.h"
+#include "world/adapt_world.h"
 
 #ifndef ADAPT_ASSET_DIRS
 #define ADAPT_ASSET_DIRS ""

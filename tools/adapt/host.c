@@ -21,13 +21,13 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "adapt_image.h"
+#include "render/adapt_image.h"
 #include "adapt_lua.h"
-#include "adapt_offscreen.h"
-#include "adapt_render.h"
-#include "adapt_trace.h"
+#include "render/adapt_offscreen.h"
+#include "render/adapt_render.h"
+#include "world/adapt_trace.h"
 #include "console.h"
-#include "adapt_window.h"
+#include "render/adapt_window.h"
 
 #ifndef ADAPT_LUA_DIR
 #define ADAPT_LUA_DIR "lua"

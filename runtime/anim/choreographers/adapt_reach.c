@@ -1,0 +1,190 @@
+/*
+** adapt_reach.c -- the "reach" node type; its contract is in adapt_reach.h.
+*/
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "anim/choreographers/adapt_reach.h"
+
+#define MAX_CHAIN 12
+
+typedef struct reach {
+  int count, chain[MAX_CHAIN], effector; /* chain top .. the hand */
+  float limit[MAX_CHAIN];
+  adapt_quat last[MAX_CHAIN];            /* last step's local rotations */
+  bool has_last, has_target, reached, letting_go;
+  float release;                         /* seconds left letting go */
+  adapt_vec3 target;                     /* world */
+  int iterations;
+  float tolerance, relax, max_speed;
+  char weight[ADAPT_NAME_MAX];
+} reach;
+
+static const char *const reach_commands[] = {"set_target", "set", NULL};
+
+static float default_limit(const char *name) {
+  if (strstr(name, "clavicle") || strstr(name, "Shoulder") || strstr(name, "shoulder") || strstr(name, "Collar")) return 25;
+  if (strstr(name, "upper") || strstr(name, "Upper") || strstr(name, "Arm") || strstr(name, "arm")) {
+    if (strstr(name, "fore") || strstr(name, "Fore") || strstr(name, "Lower") || strstr(name, "lower")) return 150;
+    return 150;
+  }
+  if (strstr(name, "hand") || strstr(name, "Hand") || strstr(name, "wrist") || strstr(name, "Palm")) return 80;
+  return 90;
+}
+
+static bool reach_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
+  reach *r = state;
+  const adapt_skeleton *sk = s->skeleton;
+  /* the hand: the shadow's deepest joint tagged hand with a covered child */
+  int hand = -1;
+  for (int k = 0; k < s->shadow->covered_count; k++) {
+    int j = s->shadow->joints[k];
+    adapt_part p = (adapt_part)sk->parts[j];
+    if ((p == ADAPT_PART_HAND_L || p == ADAPT_PART_HAND_R) && (hand < 0 || adapt_skeleton_depth(sk, j) < adapt_skeleton_depth(sk, hand))) hand = j;
+  }
+  if (hand < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach '%s': the shadow has no joint tagged hand.l or hand.r", s->node); return false; }
+  r->effector = -1;
+  for (int j = hand + 1; j < sk->joint_count && r->effector < 0; j++)
+    if (sk->parents[j] == hand) r->effector = j;
+  if (r->effector < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach '%s': the hand '%s' has no child joint to reach with", s->node, sk->names[hand]); return false; }
+  int chain[MAX_CHAIN], n = 0;
+  for (int j = hand; j >= 0 && s->shadow->covers[j] && n < MAX_CHAIN; j = sk->parents[j]) chain[n++] = j;
+  r->count = n;
+  for (int k = 0; k < n; k++) r->chain[k] = chain[n - 1 - k]; /* top first */
+  const cJSON *limits = cJSON_GetObjectItemCaseSensitive(s->params, "limits");
+  for (int k = 0; k < n; k++) {
+    const cJSON *l = cJSON_GetObjectItemCaseSensitive(limits, sk->names[r->chain[k]]);
+    r->limit[k] = (float)(cJSON_IsNumber(l) ? l->valuedouble : default_limit(sk->names[r->chain[k]])) * ADAPT_PI / 180.0f;
+  }
+  const cJSON *v;
+  r->iterations = (v = cJSON_GetObjectItemCaseSensitive(s->params, "iterations")) && cJSON_IsNumber(v) ? (int)v->valuedouble : 100;
+  r->tolerance = (v = cJSON_GetObjectItemCaseSensitive(s->params, "tolerance")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 0.01f;
+  r->relax = (v = cJSON_GetObjectItemCaseSensitive(s->params, "relax")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 0.05f;
+  r->max_speed = (v = cJSON_GetObjectItemCaseSensitive(s->params, "max_speed")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 6.0f;
+  const cJSON *w = cJSON_GetObjectItemCaseSensitive(s->params, "weight");
+  snprintf(r->weight, sizeof r->weight, "%s", cJSON_IsString(w) ? w->valuestring : "reach");
+  return true;
+}
+
+/* set(parameter, value): iterations, tolerance, relax or max_speed */
+static bool reach_set(reach *r, const adapt_message *m, adapt_error *err) {
+  if (m->argc != 2 || m->argv[0].type != ADAPT_VALUE_STRING || m->argv[1].type != ADAPT_VALUE_NUMBER || !isfinite(m->argv[1].as.number) ||
+      m->argv[1].as.number < 0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "set: give the parameter and a number not below 0");
+    return false;
+  }
+  const char *key = m->argv[0].as.string;
+  double v = m->argv[1].as.number;
+  if (!strcmp(key, "iterations")) r->iterations = v > 1000 ? 1000 : (int)v;
+  else if (!strcmp(key, "tolerance")) r->tolerance = (float)v;
+  else if (!strcmp(key, "relax")) r->relax = v > 1 ? 1.0f : (float)v;
+  else if (!strcmp(key, "max_speed")) r->max_speed = (float)v;
+  else { adapt_error_set(err, ADAPT_ERR_INVALID, "set: no reach parameter '%s' (iterations, tolerance, relax, max_speed)", key); return false; }
+  return true;
+}
+
+static bool reach_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
+  reach *r = state;
+  if (!strcmp(m->command, "set")) return reach_set(r, m, err);
+  if (m->argc == 0 || m->argv[0].type == ADAPT_VALUE_NIL) {
+    if (r->has_target) { r->letting_go = true; r->release = 1.0f; }
+    adapt_choreo_set_weight(ctx, r->weight, 0, 2.0f);
+    return true;
+  }
+  if (m->argv[0].type != ADAPT_VALUE_VEC3) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_target: give a point {x, y, z} or nothing"); return false; }
+  r->target = m->argv[0].as.vec3;
+  r->has_target = true;
+  r->letting_go = false;
+  r->reached = false;
+  adapt_choreo_set_weight(ctx, r->weight, 1, 3.0f);
+  return true;
+}
+
+/* model[] for the chain from index k down (the arm only: cheap) */
+static void refresh(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, const reach *r, int from) {
+  for (int k = from; k < r->count; k++) {
+    int j = r->chain[k];
+    model[j] = adapt_xform_mul(model[s->parents[j]], pose[j]);
+  }
+  model[r->effector] = adapt_xform_mul(model[r->chain[r->count - 1]], pose[r->effector]);
+}
+
+/* Model space of the chain top's ancestors (root first): all the solve needs. */
+static void ancestors(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, int joint) {
+  int path[ADAPT_MAX_JOINTS], n = 0;
+  for (int j = s->parents[joint]; j >= 0; j = s->parents[j]) path[n++] = j;
+  adapt_xform root = {adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]), adapt_m4_rotation(s->root_matrix)};
+  for (int k = n - 1; k >= 0; k--) {
+    int j = path[k];
+    model[j] = adapt_xform_mul(s->parents[j] < 0 ? root : model[s->parents[j]], pose[j]);
+  }
+}
+
+static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
+  reach *r = state;
+  const adapt_skeleton *s = ctx->skeleton;
+  adapt_xform *pose = ctx->scratch;
+  adapt_xform model[ADAPT_MAX_JOINTS];
+  memcpy(pose, in, sizeof(adapt_xform) * (size_t)s->joint_count);
+  if (!r->has_last) { for (int k = 0; k < r->count; k++) r->last[k] = in[r->chain[k]].r; r->has_last = true; }
+  ancestors(s, pose, model, r->chain[0]);
+  refresh(s, pose, model, r, 0);
+  adapt_quat solved[MAX_CHAIN];
+  if (r->letting_go) { /* back to the animation, at the speed limit */
+    for (int k = 0; k < r->count; k++) solved[k] = in[r->chain[k]].r;
+    if ((r->release -= ctx->dt) <= 0) { r->has_target = false; r->letting_go = false; }
+  } else if (r->has_target) {
+    adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
+    adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), r->target);
+    for (int k = 0; k < r->count; k++) pose[r->chain[k]].r = r->last[k]; /* start from last step's arm */
+    refresh(s, pose, model, r, 0);
+    for (int it = 0; it < r->iterations; it++) {
+      if (adapt_v3_length(adapt_v3_sub(model[r->effector].t, t)) < r->tolerance * 0.5f) break;
+      for (int k = r->count - 1; k >= 0; k--) {
+        int j = r->chain[k];
+        /* relax toward the animated posture */
+        pose[j].r = adapt_q_nlerp(pose[j].r, in[j].r, r->relax);
+        refresh(s, pose, model, r, k);
+        adapt_vec3 to_eff = adapt_v3_sub(model[r->effector].t, model[j].t), to_tgt = adapt_v3_sub(t, model[j].t);
+        if (adapt_v3_length(to_eff) < 1e-5f || adapt_v3_length(to_tgt) < 1e-5f) continue;
+        adapt_quat turn = adapt_q_from_to(to_eff, to_tgt);
+        adapt_quat parent_r = model[s->parents[j]].r;
+        adapt_quat local = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_r), adapt_q_mul(turn, model[j].r)));
+        /* the joint's limit: no further than limit[k] from rest */
+        float ang = adapt_q_angle(local, s->rest[j].r);
+        if (ang > r->limit[k]) local = adapt_q_slerp(s->rest[j].r, local, r->limit[k] / ang);
+        pose[j].r = local;
+        refresh(s, pose, model, r, k);
+      }
+    }
+    for (int k = 0; k < r->count; k++) solved[k] = pose[r->chain[k]].r;
+  } else {
+    for (int k = 0; k < r->count; k++) solved[k] = in[r->chain[k]].r;
+  }
+  /* the speed limit, from last step's arm */
+  float step = r->max_speed * ctx->dt;
+  for (int k = 0; k < r->count; k++) {
+    float ang = adapt_q_angle(r->last[k], solved[k]);
+    adapt_quat q = ang > step ? adapt_q_slerp(r->last[k], solved[k], step / ang) : solved[k];
+    r->last[k] = q;
+    pose[r->chain[k]].r = q;
+  }
+  refresh(s, pose, model, r, 0);
+  if (r->has_target && !r->letting_go) {
+    adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
+    float e = adapt_v3_length(adapt_v3_sub(adapt_xform_point(root, model[r->effector].t), r->target));
+    adapt_choreo_set_flag(ctx, "reach_error", e);
+    bool now = e <= r->tolerance;
+    adapt_choreo_set_flag(ctx, "reached", now ? 1.0f : 0.0f);
+    if (now && !r->reached) adapt_choreo_raise(ctx, "reached");
+    r->reached = r->reached || now;
+  }
+  for (int k = 0; k < ctx->shadow->covered_count; k++) out[k] = pose[ctx->shadow->joints[k]];
+}
+
+static bool reach_busy(const void *state) { return ((const reach *)state)->has_target; }
+
+const adapt_choreo_type adapt_reach_type = {
+  "reach", ADAPT_TRANSFORMER, sizeof(reach), reach_commands, NULL, NULL, reach_init, NULL, reach_message, reach_update, NULL, reach_busy,
+};

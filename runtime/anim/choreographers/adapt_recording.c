@@ -1,0 +1,153 @@
+/*
+** adapt_recording.c -- the "recording" node type; its contract is in adapt_recording.h.
+*/
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/adapt_bvh.h"
+#include "anim/choreographers/adapt_recording.h"
+
+typedef struct recording {
+  adapt_bvh *bvh;
+  int map[ADAPT_MAX_JOINTS];       /* target joint -> bvh joint, -1 */
+  adapt_quat align_inv[ADAPT_MAX_JOINTS]; /* C^-1 per target joint */
+  adapt_quat rest_model[ADAPT_MAX_JOINTS];
+  float scale, time, speed;
+  adapt_vec3 bvh_root_rest;
+  bool loop, in_place;
+} recording;
+
+static const char *const conventions[3][26][2] = {
+  { /* MotionBuilder-style (CMU 01_01) */
+   {"hips", "Hips"}, {"spine", "LowerBack"}, {"spine1", "Spine"}, {"chest", "Spine1"}, {"neck", "Neck"}, {"head", "Head"},
+   {"clavicle_l", "LeftShoulder"}, {"upper_arm_l", "LeftArm"}, {"forearm_l", "LeftForeArm"}, {"hand_l", "LeftHand"},
+   {"clavicle_r", "RightShoulder"}, {"upper_arm_r", "RightArm"}, {"forearm_r", "RightForeArm"}, {"hand_r", "RightHand"},
+   {"thigh_l", "LeftUpLeg"}, {"shin_l", "LeftLeg"}, {"foot_l", "LeftFoot"}, {"toes_l", "LeftToeBase"},
+   {"thigh_r", "RightUpLeg"}, {"shin_r", "RightLeg"}, {"foot_r", "RightFoot"}, {"toes_r", "RightToeBase"}, {NULL, NULL}},
+  { /* 3ds Max-style (CMU 131_xx) */
+   {"hips", "Hips"}, {"spine", "lowerback"}, {"spine1", "Chest"}, {"chest", "Chest2"}, {"neck", "Neck"}, {"head", "Head"},
+   {"clavicle_l", "LeftCollar"}, {"upper_arm_l", "LeftShoulder"}, {"forearm_l", "LeftElbow"}, {"hand_l", "LeftWrist"},
+   {"clavicle_r", "RightCollar"}, {"upper_arm_r", "RightShoulder"}, {"forearm_r", "RightElbow"}, {"hand_r", "RightWrist"},
+   {"thigh_l", "LeftHip"}, {"shin_l", "LeftKnee"}, {"foot_l", "LeftAnkle"}, {"toes_l", "LeftToe"},
+   {"thigh_r", "RightHip"}, {"shin_r", "RightKnee"}, {"foot_r", "RightAnkle"}, {"toes_r", "RightToe"}, {NULL, NULL}},
+  { /* Poser-style (pirouette) */
+   {"hips", "hip"}, {"spine", "abdomen"}, {"chest", "chest"}, {"neck", "neck"}, {"head", "head"},
+   {"clavicle_l", "lCollar"}, {"upper_arm_l", "lShldr"}, {"forearm_l", "lForeArm"}, {"hand_l", "lHand"},
+   {"clavicle_r", "rCollar"}, {"upper_arm_r", "rShldr"}, {"forearm_r", "rForeArm"}, {"hand_r", "rHand"},
+   {"thigh_l", "lThigh"}, {"shin_l", "lShin"}, {"foot_l", "lFoot"},
+   {"thigh_r", "rThigh"}, {"shin_r", "rShin"}, {"foot_r", "rFoot"}, {NULL, NULL}},
+};
+
+static void bvh_rest_positions(const adapt_bvh *b, adapt_vec3 *pos) {
+  for (int j = 0; j < b->joint_count; j++) pos[j] = b->parent[j] < 0 ? b->offset[j] : adapt_v3_add(pos[b->parent[j]], b->offset[j]);
+}
+
+static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
+  recording *r = state;
+  const adapt_skeleton *sk = s->skeleton;
+  const cJSON *file = cJSON_GetObjectItemCaseSensitive(s->params, "file");
+  if (!cJSON_IsString(file)) { adapt_error_set(err, ADAPT_ERR_INVALID, "recording '%s': params.file must name a BVH file", s->node); return false; }
+  r->bvh = adapt_bvh_load(file->valuestring, err);
+  if (!r->bvh) return false;
+  const cJSON *v;
+  r->loop = !((v = cJSON_GetObjectItemCaseSensitive(s->params, "loop")) && cJSON_IsFalse(v));
+  r->in_place = !((v = cJSON_GetObjectItemCaseSensitive(s->params, "in_place")) && cJSON_IsFalse(v));
+  r->speed = (v = cJSON_GetObjectItemCaseSensitive(s->params, "speed")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 1.0f;
+  for (int j = 0; j < sk->joint_count; j++) r->map[j] = -1;
+  const cJSON *mapping = cJSON_GetObjectItemCaseSensitive(s->params, "mapping");
+  int mapped = 0;
+  if (cJSON_IsObject(mapping)) {
+    const cJSON *e;
+    cJSON_ArrayForEach(e, mapping) {
+      int j = adapt_skeleton_find(sk, e->string), b = cJSON_IsString(e) ? adapt_bvh_find(r->bvh, e->valuestring) : -1;
+      if (j < 0 || b < 0) {
+        adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "recording '%s': mapping %s = %s names no %s joint", s->node, e->string,
+                        cJSON_IsString(e) ? e->valuestring : "?", j < 0 ? "target" : "recorded");
+        adapt_bvh_destroy(r->bvh);
+        return false;
+      }
+      r->map[j] = b;
+      mapped++;
+    }
+  } else { /* the convention whose names match best */
+    int best = -1, best_hits = 0;
+    for (int c = 0; c < 3; c++) {
+      int hits = 0;
+      for (int k = 0; conventions[c][k][0]; k++) hits += adapt_bvh_find(r->bvh, conventions[c][k][1]) >= 0 && adapt_skeleton_find(sk, conventions[c][k][0]) >= 0;
+      if (hits > best_hits) { best_hits = hits; best = c; }
+    }
+    for (int k = 0; best >= 0 && conventions[best][k][0]; k++) {
+      int j = adapt_skeleton_find(sk, conventions[best][k][0]), b = adapt_bvh_find(r->bvh, conventions[best][k][1]);
+      if (j >= 0 && b >= 0) { r->map[j] = b; mapped++; }
+    }
+  }
+  if (mapped == 0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "recording '%s': no joint of %s matches the skeleton; give params.mapping", s->node, file->valuestring);
+    adapt_bvh_destroy(r->bvh);
+    return false;
+  }
+  /* rest alignment */
+  adapt_vec3 bpos[ADAPT_BVH_MAX_JOINTS];
+  bvh_rest_positions(r->bvh, bpos);
+  adapt_xform model[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {sk, sk->rest, model, NULL};
+  adapt_l2m_run(&l2m);
+  for (int j = 0; j < sk->joint_count; j++) {
+    r->rest_model[j] = model[j].r;
+    r->align_inv[j] = adapt_q_identity();
+    if (r->map[j] < 0) continue;
+    /* the bone: toward the first mapped child */
+    for (int c = j + 1; c < sk->joint_count; c++) {
+      if (sk->parents[c] != j || r->map[c] < 0) continue;
+      adapt_vec3 bd = adapt_v3_sub(bpos[r->map[c]], bpos[r->map[j]]), td = adapt_v3_sub(model[c].t, model[j].t);
+      if (adapt_v3_length(bd) > 1e-6f && adapt_v3_length(td) > 1e-6f) r->align_inv[j] = adapt_q_conj(adapt_q_from_to(bd, td));
+      break;
+    }
+  }
+  /* hips height ratio */
+  int hips = -1;
+  for (int j = 0; j < sk->joint_count && hips < 0; j++) if (r->map[j] >= 0 && sk->parents[j] < 0) hips = j;
+  float lowest = 0;
+  for (int b = 0; b < r->bvh->joint_count; b++) lowest = fminf(lowest, bpos[b].y - bpos[0].y);
+  float target_h = hips >= 0 ? model[hips].t.y : 1;
+  r->scale = lowest < -1e-4f ? target_h / -lowest : 1.0f;
+  r->bvh_root_rest = r->bvh->offset[0];
+  return true;
+}
+
+static void rec_destroy(void *state) { adapt_bvh_destroy(((recording *)state)->bvh); }
+
+static void rec_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
+  (void)in;
+  recording *r = state;
+  const adapt_skeleton *s = ctx->skeleton;
+  r->time += ctx->dt * r->speed;
+  adapt_xform blocal[ADAPT_BVH_MAX_JOINTS];
+  adapt_quat bglobal[ADAPT_BVH_MAX_JOINTS];
+  adapt_bvh_sample(r->bvh, r->time, r->loop, blocal);
+  for (int b = 0; b < r->bvh->joint_count; b++)
+    bglobal[b] = r->bvh->parent[b] < 0 ? blocal[b].r : adapt_q_mul(bglobal[r->bvh->parent[b]], blocal[b].r);
+  /* target model rotations, then locals */
+  adapt_quat target[ADAPT_MAX_JOINTS];
+  adapt_xform *pose = ctx->scratch;
+  memcpy(pose, s->rest, sizeof(adapt_xform) * (size_t)s->joint_count);
+  for (int j = 0; j < s->joint_count; j++) {
+    int parent = s->parents[j];
+    adapt_quat parent_model = parent >= 0 ? target[parent] : adapt_q_identity();
+    if (r->map[j] >= 0) target[j] = adapt_q_normalize(adapt_q_mul(bglobal[r->map[j]], adapt_q_mul(r->align_inv[j], r->rest_model[j])));
+    else target[j] = adapt_q_mul(parent_model, s->rest[j].r);
+    pose[j].r = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_model), target[j]));
+    if (parent < 0 && r->map[j] >= 0) { /* the hips follow the recorded root */
+      adapt_vec3 d = adapt_v3_scale(adapt_v3_sub(blocal[r->map[j]].t, r->bvh_root_rest), r->scale);
+      if (r->in_place) { d.x = 0; d.z = 0; }
+      pose[j].t = adapt_v3_add(s->rest[j].t, d);
+    }
+  }
+  for (int k = 0; k < ctx->shadow->covered_count; k++) out[k] = pose[ctx->shadow->joints[k]];
+}
+
+const adapt_choreo_type adapt_recording_type = {
+  "recording", ADAPT_GENERATOR, sizeof(recording), NULL, NULL, NULL, rec_init, rec_destroy, NULL, rec_update, NULL, NULL,
+};

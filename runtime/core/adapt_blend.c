@@ -1,0 +1,145 @@
+/*
+** adapt_blend.c -- the blend kernel.
+**
+** Written as two passes per joint over a handful of inputs: find the
+** participants and their weight sum, then accumulate. Inputs are few (2..5
+** in practice), so the inner loops are short and branch-predictable.
+*/
+#include "core/adapt_blend.h"
+
+#include <math.h>
+#include <string.h>
+
+bool adapt_blend_validate(const adapt_blend_job *job) {
+  if (!job || job->joint_count < 0 || job->input_count < 1 || job->input_count > ADAPT_MAX_BLEND_INPUTS ||
+      !job->inputs || !job->out || !job->fallback)
+    return false;
+  for (int i = 0; i < job->input_count; i++)
+    if (!job->inputs[i].pose || !(job->inputs[i].weight >= 0)) return false;
+  return true;
+}
+
+/*
+** Fast path: every input covers every joint (covers == NULL) with a weight
+** above epsilon, so the normalized weights are the same for all joints. Each
+** joint's 7 floats are handled as two 4-wide vectors (t.xyz + q.x, and q),
+** loaded unaligned from the packed pose, with a branch-free hemisphere sign.
+** GCC/Clang vector extensions: SSE on x86-64, NEON on ARM, scalar elsewhere.
+*/
+typedef float v4 __attribute__((vector_size(16)));
+typedef int32_t v4i __attribute__((vector_size(16)));
+
+static inline v4 load4(const float *p) { v4 v; memcpy(&v, p, sizeof v); return v; }
+/* the sum of the lanes, in every lane */
+static inline v4 splat_sum(v4 v) {
+  v += __builtin_shuffle(v, (v4i){2, 3, 0, 1});
+  return v + __builtin_shuffle(v, (v4i){1, 0, 3, 2});
+}
+
+/* The kernel body; with N a compile-time constant the input loop unrolls. */
+static inline __attribute__((always_inline)) void blend_uniform_body(const adapt_blend_input *in, int N, const v4 *wv,
+                                                                     int joints, adapt_xform *out) {
+  const v4i sign_bit = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+  for (int j = 0; j < joints; j++) {
+    const float *p0 = &in[0].pose[j].t.x;
+    v4 q0 = load4(p0 + 3);
+    v4 t = load4(p0) * wv[0], q = q0 * wv[0];
+    for (int i = 1; i < N; i++) {
+      const float *p = &in[i].pose[j].t.x;
+      v4 qi = load4(p + 3);
+      /* the sign bit of dot(qi, q0) flips the weight: no branch */
+      v4 ws = (v4)((v4i)wv[i] ^ ((v4i)splat_sum(qi * q0) & sign_bit));
+      t += load4(p) * wv[i];
+      q += qi * ws;
+    }
+    v4 len2 = splat_sum(q * q);
+    float *o = &out[j].t.x;
+    if (len2[0] > 0.0f) q *= 1.0f / sqrtf(len2[0]);
+    else q = q0;
+    /* two overlapping 16-byte stores write the 7 floats: t.xyz (+ a lane
+       the second store overwrites), then the quaternion */
+    memcpy(o, &t, sizeof t);
+    memcpy(o + 3, &q, sizeof q);
+  }
+}
+
+static void blend_uniform(const adapt_blend_job *job, const float *w) {
+  const int n = job->input_count, joints = job->joint_count;
+  const adapt_blend_input *in = job->inputs;
+  if (joints <= 0) return;
+  v4 wv[ADAPT_MAX_BLEND_INPUTS] = {{0}};
+  for (int i = 0; i < n; i++) wv[i] = (v4){w[i], w[i], w[i], w[i]};
+  switch (n) { /* every load and store stays inside its joint's 28 bytes */
+    case 2: blend_uniform_body(in, 2, wv, joints, job->out); break;
+    case 3: blend_uniform_body(in, 3, wv, joints, job->out); break;
+    case 4: blend_uniform_body(in, 4, wv, joints, job->out); break;
+    case 5: blend_uniform_body(in, 5, wv, joints, job->out); break;
+    default: blend_uniform_body(in, n, wv, joints, job->out); break;
+  }
+  if (job->out_covers) memset(job->out_covers, 1, (size_t)joints);
+  if (job->out_weights)
+    for (int j = 0; j < joints; j++) memcpy(job->out_weights + (size_t)j * n, w, sizeof(float) * (size_t)n);
+}
+
+bool adapt_blend_run(const adapt_blend_job *job) {
+  if (!adapt_blend_validate(job)) return false;
+  const int n = job->input_count, joints = job->joint_count;
+  const adapt_blend_input *in = job->inputs;
+  bool uniform = true;
+  float wsum_all = 0.0f;
+  for (int i = 0; i < n && uniform; i++) {
+    uniform = !in[i].covers && in[i].weight > ADAPT_WEIGHT_EPSILON;
+    wsum_all += in[i].weight;
+  }
+  if (uniform && n > 1) {
+    float w[ADAPT_MAX_BLEND_INPUTS];
+    for (int i = 0; i < n; i++) w[i] = in[i].weight / wsum_all;
+    blend_uniform(job, w);
+    return true;
+  }
+  for (int j = 0; j < joints; j++) {
+    float wsum = 0.0f;
+    int first = -1, count = 0, any = -1;
+    for (int i = 0; i < n; i++) {
+      if (in[i].covers && !in[i].covers[j]) continue;
+      if (any < 0) any = i;
+      if (in[i].weight > ADAPT_WEIGHT_EPSILON) {
+        if (first < 0) first = i;
+        wsum += in[i].weight;
+        count++;
+      }
+    }
+    if (job->out_weights)
+      for (int i = 0; i < n; i++) job->out_weights[j * n + i] = 0.0f;
+    if (first < 0) { /* no weighted participant: first covering input, else rest */
+      job->out[j] = any >= 0 ? in[any].pose[j] : job->fallback[j];
+      if (job->out_covers) job->out_covers[j] = any >= 0;
+      if (job->out_weights && any >= 0) job->out_weights[j * n + any] = 1.0f;
+      continue;
+    }
+    if (job->out_covers) job->out_covers[j] = 1;
+    if (count == 1) {
+      job->out[j] = in[first].pose[j];
+      if (job->out_weights) job->out_weights[j * n + first] = 1.0f;
+      continue;
+    }
+    const float inv = 1.0f / wsum;
+    const adapt_quat ref = in[first].pose[j].r;
+    float px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, qw = 0;
+    for (int i = first; i < n; i++) {
+      if ((in[i].covers && !in[i].covers[j]) || !(in[i].weight > ADAPT_WEIGHT_EPSILON)) continue;
+      const adapt_xform *x = &in[i].pose[j];
+      float w = in[i].weight * inv;
+      if (job->out_weights) job->out_weights[j * n + i] = w;
+      px += w * x->t.x; py += w * x->t.y; pz += w * x->t.z;
+      float wq = (x->r.x * ref.x + x->r.y * ref.y + x->r.z * ref.z + x->r.w * ref.w) < 0.0f ? -w : w;
+      qx += wq * x->r.x; qy += wq * x->r.y; qz += wq * x->r.z; qw += wq * x->r.w;
+    }
+    float len2 = qx * qx + qy * qy + qz * qz + qw * qw, s = len2 > 0.0f ? 1.0f / sqrtf(len2) : 0.0f;
+    adapt_xform *o = &job->out[j];
+    o->t.x = px; o->t.y = py; o->t.z = pz;
+    if (s > 0.0f) { o->r.x = qx * s; o->r.y = qy * s; o->r.z = qz * s; o->r.w = qw * s; }
+    else o->r = ref; /* opposite rotations cancelled exactly: keep the first */
+  }
+  return true;
+}

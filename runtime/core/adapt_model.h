@@ -1,0 +1,62 @@
+/*
+** adapt_model.h -- a loaded asset: skeleton, clips, skins and triangle meshes.
+**
+** A model is immutable after loading and shared by every character made from
+** it. Static meshes (environments, props) are baked into the model's space;
+** skinned meshes keep bind-pose vertices whose joint indices refer to their
+** skin, and each skin maps its joints onto the model's skeleton.
+*/
+#ifndef ADAPT_MODEL_H
+#define ADAPT_MODEL_H
+
+#include <stdint.h>
+
+#include "core/adapt_analysis.h"
+#include "core/adapt_clip.h"
+#include "core/adapt_skeleton.h"
+
+typedef struct adapt_vertex {
+  float pos[3];
+  float normal[3];
+  float color[4];       /* linear RGBA */
+  uint16_t joints[4];   /* indices into the mesh's skin joints */
+  float weights[4];     /* sum to 1 for skinned meshes */
+} adapt_vertex;
+
+typedef struct adapt_mesh {
+  char name[ADAPT_NAME_MAX];
+  int vertex_count, index_count;   /* triangles: index_count / 3 */
+  adapt_vertex *vertices;
+  uint32_t *indices;
+  int skin;                        /* index into model skins, -1 for static */
+} adapt_mesh;
+
+typedef struct adapt_skin {
+  int joint_count;
+  int16_t *joints;                 /* skeleton joint index per skin joint */
+  float (*inverse_bind)[16];       /* per skin joint */
+} adapt_skin;
+
+typedef struct adapt_model {
+  char path[512];
+  adapt_skeleton *skeleton;        /* NULL for models without a skin */
+  int clip_count;
+  adapt_clip **clips;
+  adapt_clip_analysis *analysis; /* per clip, computed at load */
+  int skin_count;
+  adapt_skin *skins;
+  int mesh_count;
+  adapt_mesh *meshes;
+  adapt_vec3 bounds_min, bounds_max; /* of all vertices in bind pose / model space */
+} adapt_model;
+
+/* Made by a loader (io/adapt_gltf.h); frees everything the model owns. */
+void adapt_model_destroy(adapt_model *model);
+
+/* Clip by name, or NULL. */
+const adapt_clip *adapt_model_find_clip(const adapt_model *model, const char *name);
+int adapt_model_find_clip_index(const adapt_model *model, const char *name);
+/* Total triangles over all meshes. */
+int adapt_model_triangle_count(const adapt_model *model);
+
+#endif

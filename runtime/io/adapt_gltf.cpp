@@ -1,0 +1,490 @@
+/*
+** adapt_gltf.cpp -- the thin C++ shim over tinygltf behind adapt_model_load.
+**
+** Everything C++ stays in this file. Every exception is caught at the extern
+** "C" edge and turned into an adapt_error; no C++ exception or Lua error
+** crosses it. All accessor reads are bounds-checked against their buffers, so
+** a malformed file fails with a message instead of reading out of bounds.
+**
+** What becomes what:
+**   - the joints of every skin, plus the nodes between them, form the skeleton
+**     (depth-first from the top joint, children in file order);
+**   - the transform of the skeleton roots' parent node becomes root_matrix;
+**   - animations become clips (translation and rotation channels on skeleton
+**     joints; scale and morph-weight channels are ignored);
+**   - triangle primitives become meshes: skinned ones keep bind-pose vertices,
+**     static ones are baked into scene space with their node transforms;
+**   - vertex colour is COLOR_0 times the material's baseColorFactor
+**     (textures are not loaded).
+** Unnamed animations are called "animation<N>" (N its index in the file).
+** An animation whose extras say {"root_motion": false} is in place.
+*/
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include "core/adapt_model.h"
+#include "io/adapt_gltf.h"
+}
+#include "core/adapt_edge.hpp"
+
+namespace {
+
+struct load_error {
+  std::string msg;
+};
+
+[[noreturn]] void fail(const std::string &m) { throw load_error{m}; }
+
+/* Skips image decoding: the renderer uses flat colours. */
+bool no_images(tinygltf::Image *, const int, std::string *, std::string *, int, int, const unsigned char *, int, void *) {
+  return true;
+}
+
+/* Reads accessor `index` as floats, `want` components each (the accessor's
+** own component count must equal it), applying normalization for integer
+** types. Bounds-checked. */
+std::vector<float> read_floats(const tinygltf::Model &m, int index, int want, const char *what) {
+  if (index < 0 || index >= (int)m.accessors.size()) fail(std::string(what) + ": accessor index out of range");
+  const tinygltf::Accessor &a = m.accessors[index];
+  int comps = tinygltf::GetNumComponentsInType((uint32_t)a.type);
+  if (comps != want)
+    fail(std::string(what) + ": accessor " + std::to_string(index) + " has " + std::to_string(comps) +
+         " components, expected " + std::to_string(want));
+  if (a.sparse.isSparse) fail(std::string(what) + ": sparse accessors are not supported");
+  std::vector<float> out((size_t)a.count * (size_t)comps, 0.0f);
+  if (a.bufferView < 0) return out; /* all zeros, as the spec says */
+  if (a.bufferView >= (int)m.bufferViews.size()) fail(std::string(what) + ": bufferView index out of range");
+  const tinygltf::BufferView &v = m.bufferViews[a.bufferView];
+  if (v.buffer < 0 || v.buffer >= (int)m.buffers.size()) fail(std::string(what) + ": buffer index out of range");
+  const tinygltf::Buffer &b = m.buffers[v.buffer];
+  int csize = tinygltf::GetComponentSizeInBytes((uint32_t)a.componentType);
+  int stride = a.ByteStride(v);
+  if (csize <= 0 || stride <= 0) fail(std::string(what) + ": bad component type or stride");
+  size_t start = v.byteOffset + a.byteOffset;
+  if (a.count > 0) {
+    size_t end = start + (size_t)stride * (a.count - 1) + (size_t)csize * comps;
+    if (end > v.byteOffset + v.byteLength || end > b.data.size())
+      fail(std::string(what) + ": accessor " + std::to_string(index) + " reads past the end of its buffer");
+  }
+  const unsigned char *base = b.data.data() + start;
+  for (size_t i = 0; i < a.count; i++) {
+    const unsigned char *e = base + i * (size_t)stride;
+    for (int c = 0; c < comps; c++) {
+      const unsigned char *p = e + c * csize;
+      float f = 0;
+      switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&f, p, 4); break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: f = *p; if (a.normalized) f /= 255.0f; break;
+        case TINYGLTF_COMPONENT_TYPE_BYTE: f = (float)(int8_t)*p; if (a.normalized) f = std::max(f / 127.0f, -1.0f); break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); f = u; if (a.normalized) f /= 65535.0f; } break;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p, 2); f = s; if (a.normalized) f = std::max(f / 32767.0f, -1.0f); } break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); f = (float)u; } break;
+        default: fail(std::string(what) + ": unsupported component type " + std::to_string(a.componentType));
+      }
+      if (!std::isfinite(f)) fail(std::string(what) + ": accessor " + std::to_string(index) + " holds a non-finite value");
+      out[i * comps + c] = f;
+    }
+  }
+  return out;
+}
+
+std::vector<uint32_t> read_indices(const tinygltf::Model &m, int index, size_t vertex_count, const char *what) {
+  std::vector<float> f = read_floats(m, index, 1, what); /* u8/u16/u32 are exact in float up to 2^24 */
+  std::vector<uint32_t> out(f.size());
+  for (size_t i = 0; i < f.size(); i++) {
+    if (f[i] < 0 || (size_t)f[i] >= vertex_count) fail(std::string(what) + ": index " + std::to_string((long)f[i]) + " is past the vertex count");
+    out[i] = (uint32_t)f[i];
+  }
+  return out;
+}
+
+void node_local_matrix(const tinygltf::Node &n, float out[16]) {
+  if (n.matrix.size() == 16) {
+    for (int i = 0; i < 16; i++) out[i] = (float)n.matrix[i];
+    return;
+  }
+  adapt_vec3 t = {0, 0, 0}, s = {1, 1, 1};
+  adapt_quat r = {0, 0, 0, 1};
+  if (n.translation.size() == 3) t = adapt_v3((float)n.translation[0], (float)n.translation[1], (float)n.translation[2]);
+  if (n.rotation.size() == 4) r = adapt_q_normalize(adapt_q((float)n.rotation[0], (float)n.rotation[1], (float)n.rotation[2], (float)n.rotation[3]));
+  if (n.scale.size() == 3) s = adapt_v3((float)n.scale[0], (float)n.scale[1], (float)n.scale[2]);
+  adapt_m4_from_trs(out, t, r, s);
+}
+
+struct loader {
+  const tinygltf::Model &m;
+  std::string file;
+  std::vector<int> parent;            /* per node, -1 for none */
+  std::vector<std::vector<float>> global; /* per node global matrix */
+  std::vector<int> node_to_joint;     /* per node, skeleton index or -1 */
+  std::vector<int> joint_node;        /* per joint, node index */
+  adapt_model *out;
+
+  explicit loader(const tinygltf::Model &model, const char *path, adapt_model *o) : m(model), file(path), out(o) {}
+
+  std::string where(const std::string &s) const { return file + ": " + s; }
+
+  void build_hierarchy() {
+    size_t n = m.nodes.size();
+    parent.assign(n, -1);
+    for (size_t i = 0; i < n; i++)
+      for (int c : m.nodes[i].children) {
+        if (c < 0 || c >= (int)n) fail(where("node " + std::to_string(i) + " has child " + std::to_string(c) + ", out of range"));
+        if (parent[c] != -1 || c == (int)i) fail(where("node " + std::to_string(c) + " has more than one parent"));
+        parent[c] = (int)i;
+      }
+    /* a cycle would make every walk to the root endless */
+    for (size_t i = 0; i < n; i++) {
+      size_t steps = 0;
+      for (int p = (int)i; p >= 0; p = parent[p])
+        if (++steps > n) fail(where("the node hierarchy has a cycle through node " + std::to_string(i)));
+    }
+    global.assign(n, std::vector<float>(16));
+    std::vector<char> done(n, 0);
+    for (size_t i = 0; i < n; i++) compute_global((int)i, done);
+  }
+
+  void compute_global(int i, std::vector<char> &done) {
+    if (done[i]) return;
+    float local[16];
+    node_local_matrix(m.nodes[i], local);
+    if (parent[i] >= 0) {
+      compute_global(parent[i], done);
+      adapt_m4_mul(global[i].data(), global[parent[i]].data(), local);
+    } else {
+      std::memcpy(global[i].data(), local, sizeof local);
+    }
+    done[i] = 1;
+  }
+
+  void build_skeleton() {
+    size_t n = m.nodes.size();
+    std::vector<char> in(n, 0);
+    for (const tinygltf::Skin &s : m.skins)
+      for (int j : s.joints) {
+        if (j < 0 || j >= (int)n) fail(where("skin '" + s.name + "' names joint node " + std::to_string(j) + ", out of range"));
+        in[j] = 1;
+      }
+    /* include the nodes between two joints so the hierarchy is connected */
+    for (size_t i = 0; i < n; i++) {
+      if (!in[i]) continue;
+      std::vector<int> chain;
+      for (int p = parent[i]; p >= 0; p = parent[p]) {
+        if (in[p]) { for (int c : chain) in[c] = 1; break; }
+        chain.push_back(p);
+      }
+    }
+    /* depth-first from the included nodes whose parent is not included */
+    node_to_joint.assign(n, -1);
+    std::vector<int> roots;
+    for (size_t i = 0; i < n; i++)
+      if (in[i] && (parent[i] < 0 || !in[parent[i]])) roots.push_back((int)i);
+    std::vector<int> parents;
+    for (int r : roots) visit(r, -1, in, parents);
+    int count = (int)joint_node.size();
+    if (count > ADAPT_MAX_JOINTS) fail(where("the skeleton has " + std::to_string(count) + " joints, more than " + std::to_string(ADAPT_MAX_JOINTS)));
+
+    std::vector<std::string> names(count);
+    std::vector<const char *> cnames(count);
+    std::vector<adapt_xform> rest(count);
+    std::vector<adapt_vec3> scale(count);
+    for (int j = 0; j < count; j++) {
+      const tinygltf::Node &node = m.nodes[joint_node[j]];
+      std::string nm = node.name.empty() ? "joint" + std::to_string(joint_node[j]) : node.name;
+      if (nm.size() > ADAPT_NAME_MAX - 1) nm.resize(ADAPT_NAME_MAX - 1);
+      for (int k = 0; k < j; k++) /* unique names */
+        if (names[k] == nm) { nm = nm.substr(0, ADAPT_NAME_MAX - 8) + "_" + std::to_string(joint_node[j]); k = -1; }
+      names[j] = nm;
+      float lm[16];
+      node_local_matrix(node, lm);
+      adapt_m4_decompose(lm, &rest[j].t, &rest[j].r, &scale[j]);
+    }
+    for (int j = 0; j < count; j++) cnames[j] = names[j].c_str();
+    float root_matrix[16];
+    int top_parent = parent[joint_node[0]];
+    if (top_parent >= 0) std::memcpy(root_matrix, global[top_parent].data(), sizeof root_matrix);
+    else adapt_m4_identity(root_matrix);
+    adapt_skeleton_desc d = {};
+    d.joint_count = count;
+    d.parents = parents.data();
+    d.names = cnames.data();
+    d.rest = rest.data();
+    d.rest_scale = scale.data();
+    d.root_matrix = root_matrix;
+    adapt_error e;
+    out->skeleton = adapt_skeleton_make(&d, &e);
+    if (!out->skeleton) fail(where(e.message));
+  }
+
+  void visit(int node, int parent_joint, const std::vector<char> &in, std::vector<int> &parents) {
+    int j = (int)joint_node.size();
+    joint_node.push_back(node);
+    parents.push_back(parent_joint);
+    node_to_joint[node] = j;
+    for (int c : m.nodes[node].children)
+      if (in[c]) visit(c, j, in, parents);
+  }
+
+  void build_skins() {
+    out->skin_count = (int)m.skins.size();
+    out->skins = (adapt_skin *)calloc(m.skins.size() ? m.skins.size() : 1, sizeof(adapt_skin));
+    if (!out->skins) fail("out of memory");
+    for (size_t s = 0; s < m.skins.size(); s++) {
+      const tinygltf::Skin &skin = m.skins[s];
+      adapt_skin &o = out->skins[s];
+      o.joint_count = (int)skin.joints.size();
+      o.joints = (int16_t *)calloc(skin.joints.size() + 1, sizeof(int16_t));
+      o.inverse_bind = (float(*)[16])calloc(skin.joints.size() + 1, sizeof(float[16]));
+      if (!o.joints || !o.inverse_bind) fail("out of memory");
+      std::vector<float> ibm;
+      if (skin.inverseBindMatrices >= 0) {
+        ibm = read_floats(m, skin.inverseBindMatrices, 16, "skin inverseBindMatrices");
+        if (ibm.size() < skin.joints.size() * 16) fail(where("skin '" + skin.name + "' has fewer inverse bind matrices than joints"));
+      }
+      for (size_t k = 0; k < skin.joints.size(); k++) {
+        o.joints[k] = (int16_t)node_to_joint[skin.joints[k]];
+        if (ibm.empty()) adapt_m4_identity(o.inverse_bind[k]);
+        else std::memcpy(o.inverse_bind[k], &ibm[k * 16], sizeof(float[16]));
+      }
+    }
+  }
+
+  void build_clips() {
+    if (!out->skeleton) return;
+    out->clips = (adapt_clip **)calloc(m.animations.size() + 1, sizeof(adapt_clip *));
+    if (!out->clips) fail("out of memory");
+    for (size_t a = 0; a < m.animations.size(); a++) {
+      const tinygltf::Animation &anim = m.animations[a];
+      std::string name = anim.name.empty() ? "animation" + std::to_string(a) : anim.name;
+      std::vector<std::vector<float>> times, values;
+      std::vector<adapt_track_desc> tracks;
+      for (const tinygltf::AnimationChannel &ch : anim.channels) {
+        if (ch.target_node < 0 || ch.target_node >= (int)m.nodes.size())
+          fail(where("animation '" + name + "': channel targets node " + std::to_string(ch.target_node) + ", out of range"));
+        int joint = node_to_joint[ch.target_node];
+        bool tr = ch.target_path == "translation", rot = ch.target_path == "rotation";
+        if (joint < 0 || (!tr && !rot)) continue;
+        if (ch.sampler < 0 || ch.sampler >= (int)anim.samplers.size())
+          fail(where("animation '" + name + "': channel uses sampler " + std::to_string(ch.sampler) + ", out of range"));
+        const tinygltf::AnimationSampler &smp = anim.samplers[ch.sampler];
+        adapt_interp interp;
+        if (smp.interpolation.empty() || smp.interpolation == "LINEAR") interp = ADAPT_INTERP_LINEAR;
+        else if (smp.interpolation == "STEP") interp = ADAPT_INTERP_STEP;
+        else if (smp.interpolation == "CUBICSPLINE") interp = ADAPT_INTERP_CUBIC;
+        else fail(where("animation '" + name + "': unknown interpolation '" + smp.interpolation + "'"));
+        times.push_back(read_floats(m, smp.input, 1, "animation input"));
+        values.push_back(read_floats(m, smp.output, tr ? 3 : 4, "animation output"));
+        size_t keys = times.back().size(), per = (size_t)(interp == ADAPT_INTERP_CUBIC ? 3 : 1);
+        if (keys == 0) fail(where("animation '" + name + "': a sampler has no keys"));
+        if (values.back().size() != keys * per * (tr ? 3 : 4))
+          fail(where("animation '" + name + "': sampler output has " + std::to_string(values.back().size() / (tr ? 3 : 4)) +
+                     " values for " + std::to_string(keys) + " keys" + (interp == ADAPT_INTERP_CUBIC ? " (CUBICSPLINE needs 3 per key)" : "")));
+        adapt_track_desc t = {};
+        t.joint = joint;
+        t.channel = tr ? ADAPT_CHANNEL_TRANSLATION : ADAPT_CHANNEL_ROTATION;
+        t.interp = interp;
+        t.key_count = (int)keys;
+        tracks.push_back(t);
+      }
+      for (size_t i = 0; i < tracks.size(); i++) { tracks[i].times = times[i].data(); tracks[i].values = values[i].data(); }
+      adapt_clip_desc d = {};
+      d.name = name.c_str();
+      /* extras {"root_motion": false} marks a clip whose hips travel is pose (ADAPT's own assets) */
+      if (anim.extras.IsObject() && anim.extras.Has("root_motion") && anim.extras.Get("root_motion").IsBool())
+        d.in_place = !anim.extras.Get("root_motion").Get<bool>();
+      d.skeleton = out->skeleton;
+      d.track_count = (int)tracks.size();
+      d.tracks = tracks.data();
+      adapt_error e;
+      adapt_clip *clip = adapt_clip_make(&d, &e);
+      if (!clip) fail(where(e.message));
+      out->clips[out->clip_count++] = clip;
+    }
+    out->analysis = (adapt_clip_analysis *)calloc((size_t)out->clip_count + 1, sizeof(adapt_clip_analysis));
+    if (!out->analysis) fail("out of memory");
+    for (int i = 0; i < out->clip_count; i++) adapt_clip_analyze(out->clips[i], out->skeleton, 0, &out->analysis[i]);
+  }
+
+  void build_meshes() {
+    /* one mesh per triangle primitive per node that uses a mesh */
+    std::vector<adapt_mesh> meshes;
+    try {
+      for (size_t ni = 0; ni < m.nodes.size(); ni++) {
+        const tinygltf::Node &node = m.nodes[ni];
+        if (node.mesh < 0) continue;
+        if (node.mesh >= (int)m.meshes.size()) fail(where("node " + std::to_string(ni) + " uses mesh " + std::to_string(node.mesh) + ", out of range"));
+        if (node.skin >= (int)m.skins.size()) fail(where("node " + std::to_string(ni) + " uses skin " + std::to_string(node.skin) + ", out of range"));
+        const tinygltf::Mesh &mesh = m.meshes[node.mesh];
+        for (const tinygltf::Primitive &prim : mesh.primitives) {
+          if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
+          meshes.push_back(adapt_mesh{});
+          adapt_mesh &o = meshes.back();
+          std::snprintf(o.name, sizeof o.name, "%s", mesh.name.c_str());
+          o.skin = node.skin;
+          fill_primitive(prim, node, (int)ni, o);
+        }
+      }
+    } catch (...) {
+      for (adapt_mesh &x : meshes) { free(x.vertices); free(x.indices); }
+      throw;
+    }
+    out->mesh_count = (int)meshes.size();
+    out->meshes = (adapt_mesh *)calloc(meshes.size() + 1, sizeof(adapt_mesh));
+    if (!out->meshes) { for (adapt_mesh &x : meshes) { free(x.vertices); free(x.indices); } fail("out of memory"); }
+    std::copy(meshes.begin(), meshes.end(), out->meshes);
+  }
+
+  void fill_primitive(const tinygltf::Primitive &prim, const tinygltf::Node &node, int node_index, adapt_mesh &o) {
+    auto attr = [&](const char *name) { auto it = prim.attributes.find(name); return it == prim.attributes.end() ? -1 : it->second; };
+    int ipos = attr("POSITION");
+    if (ipos < 0) fail(where("mesh '" + std::string(o.name) + "' has a primitive without POSITION"));
+    std::vector<float> pos = read_floats(m, ipos, 3, "POSITION");
+    size_t nv = pos.size() / 3;
+    std::vector<float> nrm, col, jnt, wgt;
+    if (attr("NORMAL") >= 0) nrm = read_floats(m, attr("NORMAL"), 3, "NORMAL");
+    if (attr("COLOR_0") >= 0) {
+      int a = attr("COLOR_0");
+      int comps = tinygltf::GetNumComponentsInType((uint32_t)m.accessors[a].type);
+      col = read_floats(m, a, comps == 3 ? 3 : 4, "COLOR_0");
+      if (comps == 3) { /* widen to RGBA */
+        std::vector<float> c4(nv * 4, 1.0f);
+        for (size_t i = 0; i < nv && i * 3 + 2 < col.size(); i++) for (int k = 0; k < 3; k++) c4[i * 4 + k] = col[i * 3 + k];
+        col.swap(c4);
+      }
+    }
+    bool skinned = o.skin >= 0;
+    if (skinned) {
+      if (attr("JOINTS_0") < 0 || attr("WEIGHTS_0") < 0) { skinned = false; o.skin = -1; }
+      else {
+        jnt = read_floats(m, attr("JOINTS_0"), 4, "JOINTS_0");
+        wgt = read_floats(m, attr("WEIGHTS_0"), 4, "WEIGHTS_0");
+      }
+    }
+    if ((!nrm.empty() && nrm.size() != nv * 3) || (!col.empty() && col.size() != nv * 4) ||
+        (skinned && (jnt.size() != nv * 4 || wgt.size() != nv * 4)))
+      fail(where("mesh '" + std::string(o.name) + "': attribute counts differ from POSITION's"));
+    float base[4] = {0.8f, 0.8f, 0.8f, 1.0f};
+    if (prim.material >= 0 && prim.material < (int)m.materials.size()) {
+      const std::vector<double> &f = m.materials[prim.material].pbrMetallicRoughness.baseColorFactor;
+      if (f.size() == 4) for (int k = 0; k < 4; k++) base[k] = (float)f[k];
+    }
+    std::vector<uint32_t> idx;
+    if (prim.indices >= 0) idx = read_indices(m, prim.indices, nv, "indices");
+    else { idx.resize(nv); for (size_t i = 0; i < nv; i++) idx[i] = (uint32_t)i; }
+    idx.resize(idx.size() / 3 * 3);
+
+    const float *g = global[node_index].data();
+    float normal_m[16];
+    if (!adapt_m4_invert(normal_m, g)) adapt_m4_identity(normal_m);
+    o.vertex_count = (int)nv;
+    o.index_count = (int)idx.size();
+    o.vertices = (adapt_vertex *)calloc(nv + 1, sizeof(adapt_vertex));
+    o.indices = (uint32_t *)calloc(idx.size() + 1, sizeof(uint32_t));
+    if (!o.vertices || !o.indices) fail("out of memory");
+    std::copy(idx.begin(), idx.end(), o.indices);
+    int skin_joints = skinned ? (int)m.skins[o.skin].joints.size() : 0;
+    for (size_t i = 0; i < nv; i++) {
+      adapt_vertex &v = o.vertices[i];
+      adapt_vec3 p = adapt_v3(pos[i * 3], pos[i * 3 + 1], pos[i * 3 + 2]);
+      adapt_vec3 n = nrm.empty() ? adapt_v3(0, 1, 0) : adapt_v3(nrm[i * 3], nrm[i * 3 + 1], nrm[i * 3 + 2]);
+      if (!skinned) { /* bake the node transform; normals by the inverse transpose */
+        p = adapt_m4_point(g, p);
+        n = adapt_v3(normal_m[0] * n.x + normal_m[1] * n.y + normal_m[2] * n.z,
+                     normal_m[4] * n.x + normal_m[5] * n.y + normal_m[6] * n.z,
+                     normal_m[8] * n.x + normal_m[9] * n.y + normal_m[10] * n.z);
+      }
+      n = adapt_v3_normalize(n);
+      v.pos[0] = p.x; v.pos[1] = p.y; v.pos[2] = p.z;
+      v.normal[0] = n.x; v.normal[1] = n.y; v.normal[2] = n.z;
+      for (int k = 0; k < 4; k++) v.color[k] = base[k] * (col.empty() ? 1.0f : col[i * 4 + k]);
+      if (skinned) {
+        float sum = 0;
+        for (int k = 0; k < 4; k++) {
+          int jk = (int)jnt[i * 4 + k];
+          float wk = wgt[i * 4 + k];
+          if (jk < 0 || jk >= skin_joints) {
+            if (wk != 0) fail(where("mesh '" + std::string(o.name) + "': vertex " + std::to_string(i) + " uses joint " + std::to_string(jk) + ", past the skin's joints"));
+            jk = 0;
+          }
+          v.joints[k] = (uint16_t)jk;
+          v.weights[k] = wk;
+          sum += wk;
+        }
+        if (sum > 0) for (int k = 0; k < 4; k++) v.weights[k] /= sum;
+        else v.weights[0] = 1.0f;
+      }
+      out->bounds_min.x = std::min(out->bounds_min.x, p.x); out->bounds_max.x = std::max(out->bounds_max.x, p.x);
+      out->bounds_min.y = std::min(out->bounds_min.y, p.y); out->bounds_max.y = std::max(out->bounds_max.y, p.y);
+      out->bounds_min.z = std::min(out->bounds_min.z, p.z); out->bounds_max.z = std::max(out->bounds_max.z, p.z);
+    }
+    (void)node;
+  }
+};
+
+bool ends_with(const std::string &s, const char *suffix) {
+  size_t n = std::strlen(suffix);
+  if (s.size() < n) return false;
+  return std::equal(s.end() - (long)n, s.end(), suffix, [](char a, char b) { return std::tolower((unsigned char)a) == b; });
+}
+
+} // namespace
+
+extern "C" adapt_model *adapt_model_load(const char *path, adapt_error *err) {
+  adapt_model *out = nullptr;
+  ADAPT_EDGE_TRY
+  try {
+    if (!path || !*path) { adapt_error_set(err, ADAPT_ERR_INVALID, "model: no path given"); return nullptr; }
+    std::FILE *probe = std::fopen(path, "rb");
+    if (!probe) { adapt_error_set(err, ADAPT_ERR_IO, "%s: cannot open file", path); return nullptr; }
+    std::fclose(probe);
+    tinygltf::Model model;
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(no_images, nullptr);
+    std::string e, w;
+    std::string p(path);
+    bool ok;
+    if (ends_with(p, ".glb")) ok = gltf.LoadBinaryFromFile(&model, &e, &w, p);
+    else if (ends_with(p, ".gltf")) ok = gltf.LoadASCIIFromFile(&model, &e, &w, p);
+    else { adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "%s: not a .gltf or .glb file", path); return nullptr; }
+    if (!ok) {
+      while (!e.empty() && (e.back() == '\n' || e.back() == '\r')) e.pop_back();
+      for (char &c : e) if (c == '\n') c = ';';
+      adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: %s", path, e.empty() ? "tinygltf could not parse the file" : e.c_str());
+      return nullptr;
+    }
+    out = (adapt_model *)calloc(1, sizeof(adapt_model));
+    if (!out) { adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path); return nullptr; }
+    std::snprintf(out->path, sizeof out->path, "%s", path);
+    out->bounds_min = adapt_v3(1e30f, 1e30f, 1e30f);
+    out->bounds_max = adapt_v3(-1e30f, -1e30f, -1e30f);
+    loader l(model, path, out);
+    l.build_hierarchy();
+    if (!model.skins.empty()) {
+      l.build_skeleton();
+      l.build_skins();
+      l.build_clips();
+    }
+    l.build_meshes();
+    if (out->mesh_count == 0 && !out->skeleton) fail(l.where("the file has no triangle meshes and no skins"));
+    if (out->bounds_min.x > out->bounds_max.x) { out->bounds_min = adapt_v3(0, 0, 0); out->bounds_max = adapt_v3(0, 0, 0); }
+    return out;
+  } catch (const load_error &le) {
+    /* messages from the accessor readers do not know the file yet */
+    if (le.msg.compare(0, std::strlen(path), path) == 0) adapt_error_set(err, ADAPT_ERR_FORMAT, "%s", le.msg.c_str());
+    else adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: %s", path, le.msg.c_str());
+    adapt_model_destroy(out);
+    return nullptr;
+  } catch (...) {
+    adapt_model_destroy(out);
+    throw;
+  }
+  ADAPT_EDGE_CATCH(err, path, nullptr)
+}

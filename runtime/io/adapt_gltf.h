@@ -1,0 +1,19 @@
+/*
+** adapt_gltf.h -- the glTF 2.0 loader (a C++ shim over tinygltf; no
+** exception leaves it).
+**
+** Reads .gltf (with its buffers beside it) or .glb into an adapt_model: the
+** first skin's joints as the skeleton (depth-first), every animation as a
+** clip (LINEAR, STEP and CUBICSPLINE samplers), meshes with their skins, and
+** the clip analysis (core/adapt_analysis.h). Every accessor is bounds-checked
+** before it is read.
+*/
+#ifndef ADAPT_GLTF_H
+#define ADAPT_GLTF_H
+
+#include "core/adapt_model.h"
+
+/* NULL with err naming the file and what was wrong. */
+adapt_model *adapt_model_load(const char *path, adapt_error *err);
+
+#endif

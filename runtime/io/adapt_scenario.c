@@ -1,0 +1,266 @@
+/*
+** adapt_scenario.c -- scenario building and the SteerSuite loader (expat).
+*/
+#include "io/adapt_scenario.h"
+
+#include <errno.h>
+#include <expat.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, uint64_t seed) {
+  memset(out, 0, sizeof *out);
+  return (adapt_scenario_builder){out, 0, 0, seed * 2654435761u + 1, false};
+}
+
+double adapt_scenario_random(adapt_scenario_builder *b) {
+  b->rng = b->rng * 6364136223846793005ull + 1442695040888963407ull;
+  return (double)(b->rng >> 11) * 0x1.0p-53;
+}
+
+void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt_vec3 goal, float radius, float speed) {
+  if (b->s->agent_count == b->agent_cap) {
+    int cap = b->agent_cap ? b->agent_cap * 2 : 16;
+    adapt_steer_agent *na = realloc(b->s->agents, sizeof *na * (size_t)cap);
+    if (!na) { b->failed = true; return; }
+    b->s->agents = na;
+    b->agent_cap = cap;
+  }
+  adapt_steer_agent *a = &b->s->agents[b->s->agent_count++];
+  a->start = start;
+  a->goal = goal;
+  a->radius = radius > 0 ? radius : 0.3f;
+  a->speed = speed > 0 ? speed : 1.4f;
+}
+
+void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float height, float yaw) {
+  if (b->s->obstacle_count == b->obstacle_cap) {
+    int cap = b->obstacle_cap ? b->obstacle_cap * 2 : 16;
+    adapt_steer_obstacle *no = realloc(b->s->obstacles, sizeof *no * (size_t)cap);
+    if (!no) { b->failed = true; return; }
+    b->s->obstacles = no;
+    b->obstacle_cap = cap;
+  }
+  adapt_steer_obstacle *o = &b->s->obstacles[b->s->obstacle_count++];
+  memset(o, 0, sizeof *o);
+  o->center = adapt_v3((x0 + x1) / 2, 0, (z0 + z1) / 2);
+  o->half = adapt_v3(fabsf(x1 - x0) / 2, (height > 0 ? height : 1) / 2, fabsf(z1 - z0) / 2);
+  o->yaw = yaw;
+  o->height = height > 0 ? height : 1;
+}
+
+void adapt_scenario_add_circle(adapt_scenario_builder *b, adapt_vec3 c, float r, float h) {
+  adapt_scenario_add_box(b, c.x - r, c.x + r, c.z - r, c.z + r, h, 0);
+  if (b->failed) return;
+  adapt_steer_obstacle *o = &b->s->obstacles[b->s->obstacle_count - 1];
+  o->circle = true;
+  o->radius = r;
+}
+
+/* Signed distance from (x, z) to an obstacle's outline. */
+float adapt_scenario_obstacle_sdf(const adapt_steer_obstacle *o, float x, float z) {
+  float dx = x - o->center.x, dz = z - o->center.z;
+  if (o->circle) return sqrtf(dx * dx + dz * dz) - o->radius;
+  float c = cosf(o->yaw), s = sinf(o->yaw);
+  float lx = c * dx - s * dz, lz = s * dx + c * dz;
+  float qx = fabsf(lx) - o->half.x, qz = fabsf(lz) - o->half.z;
+  float ox = qx > 0 ? qx : 0, oz = qz > 0 ? qz : 0;
+  return sqrtf(ox * ox + oz * oz) + fminf(fmaxf(qx, qz), 0.0f);
+}
+
+/* A random point in [x0,x1]x[z0,z1] clear of obstacles and of earlier agents'
+** starts by `gap`. */
+adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float gap, bool starts) {
+  adapt_vec3 p = adapt_v3(0, 0, 0);
+  for (int tries = 0; tries < 200; tries++) {
+    p = adapt_v3(x0 + (float)adapt_scenario_random(b) * (x1 - x0), 0, z0 + (float)adapt_scenario_random(b) * (z1 - z0));
+    bool ok = true;
+    for (int i = 0; ok && i < b->s->obstacle_count; i++) ok = adapt_scenario_obstacle_sdf(&b->s->obstacles[i], p.x, p.z) > gap;
+    for (int i = 0; ok && starts && i < b->s->agent_count; i++) {
+      adapt_vec3 q = b->s->agents[i].start;
+      ok = (p.x - q.x) * (p.x - q.x) + (p.z - q.z) * (p.z - q.z) > 4 * gap * gap;
+    }
+    if (ok) break;
+  }
+  return p;
+}
+
+void adapt_scenario_set_bounds(adapt_steer_scenario *s, float x0, float x1, float z0, float z1) {
+  s->bounds_min = adapt_v3(x0, 0, z0);
+  s->bounds_max = adapt_v3(x1, 0, z1);
+}
+
+void adapt_steer_free(adapt_steer_scenario *s) {
+  if (!s) return;
+  free(s->agents);
+  free(s->obstacles);
+  memset(s, 0, sizeof *s);
+}
+
+/* ---- SteerSuite XML ------------------------------------------------------- */
+
+#define MAX_DEPTH 16
+
+typedef struct xml_state {
+  adapt_scenario_builder b;
+  char path[MAX_DEPTH][32];
+  int depth;
+  char text[128];
+  size_t text_len;
+  /* the element being read */
+  float v[3];                        /* x, y, z of the current vector */
+  float xmin, xmax, ymin, ymax, zmin, zmax;
+  float radius, speed, height, theta;
+  adapt_vec3 position, target, size;
+  bool random_target, have_target;
+  int num;
+  char error[256];
+} xml_state;
+
+static bool in(const xml_state *x, const char *name) {
+  for (int i = 0; i < x->depth; i++)
+    if (!strcmp(x->path[i], name)) return true;
+  return false;
+}
+
+static void reset_element(xml_state *x) {
+  x->xmin = x->xmax = x->ymin = x->ymax = x->zmin = x->zmax = 0;
+  x->radius = 0.5f; x->speed = 1.3f; x->height = 1; x->theta = 0;
+  x->position = x->target = x->size = adapt_v3(0, 0, 0);
+  x->random_target = x->have_target = false;
+  x->num = 0;
+}
+
+static void XMLCALL on_start(void *ud, const XML_Char *name, const XML_Char **attrs) {
+  (void)attrs;
+  xml_state *x = ud;
+  const char *local = strrchr(name, ' ') ? strrchr(name, ' ') + 1 : name; /* namespace-free */
+  if (x->depth < MAX_DEPTH) snprintf(x->path[x->depth], sizeof x->path[0], "%s", local);
+  x->depth++;
+  x->text_len = 0;
+  x->text[0] = '\0';
+  if (!strcmp(local, "agent") || !strcmp(local, "agentRegion") || !strcmp(local, "obstacle") || !strcmp(local, "circleObstacle") ||
+      !strcmp(local, "orientedBoxObstacle") || !strcmp(local, "obstacleRegion"))
+    reset_element(x);
+}
+
+static void XMLCALL on_text(void *ud, const XML_Char *s, int len) {
+  xml_state *x = ud;
+  for (int i = 0; i < len && x->text_len < sizeof x->text - 1; i++) x->text[x->text_len++] = s[i];
+  x->text[x->text_len] = '\0';
+}
+
+static void XMLCALL on_end(void *ud, const XML_Char *name) {
+  xml_state *x = ud;
+  const char *local = strrchr(name, ' ') ? strrchr(name, ' ') + 1 : name;
+  x->depth--;
+  float f = (float)atof(x->text);
+  bool region = in(x, "regionBounds") || in(x, "worldBounds") || in(x, "goalRegionBounds");
+  /* leaves */
+  if (!strcmp(local, "x")) x->v[0] = f;
+  else if (!strcmp(local, "y")) x->v[1] = f;
+  else if (!strcmp(local, "z")) x->v[2] = f;
+  else if (!strcmp(local, "xmin")) x->xmin = f;
+  else if (!strcmp(local, "xmax")) x->xmax = f;
+  else if (!strcmp(local, "ymin")) x->ymin = f;
+  else if (!strcmp(local, "ymax")) x->ymax = f;
+  else if (!strcmp(local, "zmin")) x->zmin = f;
+  else if (!strcmp(local, "zmax")) x->zmax = f;
+  else if (!strcmp(local, "radius")) x->radius = f;
+  else if (!strcmp(local, "desiredSpeed")) x->speed = f;
+  else if (!strcmp(local, "height")) x->height = f;
+  else if (!strcmp(local, "thetaY")) x->theta = f * ADAPT_PI / 180.0f;
+  else if (!strcmp(local, "numAgents") || !strcmp(local, "numObstacles")) x->num = atoi(x->text);
+  else if (!strcmp(local, "random") && in(x, "targetLocation")) x->random_target = !strcmp(x->text, "true");
+  else if (!strcmp(local, "position") && !in(x, "suggestedCameraView")) x->position = adapt_v3(x->v[0], x->v[1], x->v[2]);
+  else if (!strcmp(local, "size")) x->size = adapt_v3(x->v[0], x->v[1], x->v[2]);
+  else if (!strcmp(local, "targetLocation") && !x->have_target) { x->target = adapt_v3(x->v[0], x->v[1], x->v[2]); x->have_target = !x->random_target || true; }
+  else if (!strcmp(local, "goalRegionBounds") && !x->have_target) {
+    x->target = adapt_v3((x->xmin + x->xmax) / 2, 0, (x->zmin + x->zmax) / 2);
+    x->have_target = true;
+  }
+  else if (!strcmp(local, "worldBounds")) {
+    x->b.s->bounds_min = adapt_v3(x->xmin, 0, x->zmin);
+    x->b.s->bounds_max = adapt_v3(x->xmax, 0, x->zmax);
+  }
+  else if (!strcmp(local, "name") && in(x, "header") && x->depth == 2) snprintf(x->b.s->name, sizeof x->b.s->name, "%.63s", x->text);
+  /* whole elements */
+  else if (!strcmp(local, "obstacle") && !region) adapt_scenario_add_box(&x->b, x->xmin, x->xmax, x->zmin, x->zmax, x->ymax - x->ymin, 0);
+  else if (!strcmp(local, "circleObstacle")) adapt_scenario_add_circle(&x->b, x->position, x->radius, x->height);
+  else if (!strcmp(local, "orientedBoxObstacle"))
+    adapt_scenario_add_box(&x->b, x->position.x - x->size.x / 2, x->position.x + x->size.x / 2, x->position.z - x->size.z / 2, x->position.z + x->size.z / 2, x->size.y, x->theta);
+  else if (!strcmp(local, "obstacleRegion")) {
+    for (int i = 0; i < x->num; i++) {
+      adapt_vec3 p = adapt_scenario_free_point(&x->b, x->xmin, x->xmax, x->zmin, x->zmax, 0.1f, false);
+      adapt_scenario_add_box(&x->b, p.x - 0.5f, p.x + 0.5f, p.z - 0.5f, p.z + 0.5f, 1, 0);
+    }
+  }
+  else if (!strcmp(local, "agent")) {
+    const adapt_steer_scenario *s = x->b.s;
+    adapt_vec3 goal = x->random_target ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, false) : x->target;
+    adapt_scenario_add_agent(&x->b, x->position, goal, x->radius, x->speed);
+  }
+  else if (!strcmp(local, "agentRegion")) {
+    float rx0 = x->xmin, rx1 = x->xmax, rz0 = x->zmin, rz1 = x->zmax; /* the region's own bounds were read last */
+    adapt_vec3 target = x->target;
+    bool random = x->random_target;
+    const adapt_steer_scenario *s = x->b.s;
+    for (int i = 0; i < x->num; i++) {
+      adapt_vec3 p = adapt_scenario_free_point(&x->b, rx0, rx1, rz0, rz1, x->radius, true);
+      adapt_vec3 goal = random ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, false) : target;
+      adapt_scenario_add_agent(&x->b, p, goal, x->radius, x->speed);
+    }
+  }
+  else if (!strcmp(local, "agentEmitter") || !strcmp(local, "seekDynamicTarget") || !strcmp(local, "flowType")) x->b.s->ignored++;
+  x->text_len = 0;
+  x->text[0] = '\0';
+}
+
+bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_scenario *out, adapt_error *err) {
+  memset(out, 0, sizeof *out);
+  FILE *f = fopen(path, "rb");
+  if (!f) { adapt_error_set(err, ADAPT_ERR_IO, "%s: cannot open: %s", path, strerror(errno)); return false; }
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *text = n >= 0 ? malloc((size_t)n + 1) : NULL;
+  if (!text || fread(text, 1, (size_t)n, f) != (size_t)n) { free(text); fclose(f); adapt_error_set(err, ADAPT_ERR_IO, "%s: cannot read", path); return false; }
+  fclose(f);
+  text[n] = '\0';
+  /* tolerate an XML declaration that is not at the very start */
+  char *decl = strstr(text, "<?xml");
+  if (decl && decl != text) {
+    char *end = strstr(decl, "?>");
+    if (end) memset(decl, ' ', (size_t)(end + 2 - decl));
+  }
+  xml_state *x = calloc(1, sizeof *x);
+  if (!x) { free(text); adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path); return false; }
+  x->b.s = out;
+  x->b.rng = seed * 2654435761u + 1;
+  const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
+  snprintf(out->name, sizeof out->name, "%s", base);
+  out->bounds_min = adapt_v3(-100, 0, -100);
+  out->bounds_max = adapt_v3(100, 0, 100);
+  XML_Parser p = XML_ParserCreateNS(NULL, ' ');
+  XML_SetUserData(p, x);
+  XML_SetElementHandler(p, on_start, on_end);
+  XML_SetCharacterDataHandler(p, on_text);
+  bool ok = XML_Parse(p, text, (int)n, 1) == XML_STATUS_OK;
+  if (!ok)
+    adapt_error_set(err, ADAPT_ERR_FORMAT, "%s:%lu: %s", path, (unsigned long)XML_GetCurrentLineNumber(p), XML_ErrorString(XML_GetErrorCode(p)));
+  else if (x->b.failed) { ok = false; adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path); }
+  else if (out->agent_count == 0 && out->ignored) { ok = false; adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "%s: the test case only has agent emitters, which are not supported", path); }
+  else if (out->agent_count == 0) { ok = false; adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: the test case has no agents", path); }
+  XML_ParserFree(p);
+  free(x);
+  free(text);
+  out->time_limit = 120;
+  if (!ok) adapt_steer_free(out);
+  return ok;
+}
+
+/* ---- running ------------------------------------------------------------------ */
+
+/* Ground and obstacle prisms as triangles for the navmesh. */

@@ -1,0 +1,72 @@
+/*
+** adapt_scenario.h -- steering scenarios as data, and the SteerSuite
+** test-case loader (expat).
+**
+** A scenario is a flat world (its bounds), box and circle obstacles, and
+** agents with a start, a goal, a radius and a desired speed. They are read
+** from SteerSuite XML here, or made by the standard set in
+** tools/steer/adapt_steer.h, which also runs them and takes metrics. The
+** builder below grows a scenario (agents and obstacles reallocated as they
+** come; `failed` is set when memory runs out) and draws random points from
+** its own seeded generator, so a seed gives the same scenario.
+*/
+#ifndef ADAPT_SCENARIO_H
+#define ADAPT_SCENARIO_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "core/adapt_math.h"
+#include "core/adapt_status.h"
+
+typedef struct adapt_steer_agent {
+  adapt_vec3 start, goal;
+  float radius, speed;
+} adapt_steer_agent;
+
+typedef struct adapt_steer_obstacle {
+  bool circle;
+  adapt_vec3 center;        /* on the ground */
+  adapt_vec3 half;          /* boxes: half extents (y = half height) */
+  float yaw, radius, height;
+} adapt_steer_obstacle;
+
+typedef struct adapt_steer_scenario {
+  char name[64];
+  adapt_vec3 bounds_min, bounds_max;
+  int agent_count, obstacle_count;
+  adapt_steer_agent *agents;
+  adapt_steer_obstacle *obstacles;
+  float time_limit;         /* seconds */
+  int ignored;              /* elements of the source not supported (emitters, dynamic targets) */
+} adapt_steer_scenario;
+
+typedef struct adapt_scenario_builder {
+  adapt_steer_scenario *s;
+  int agent_cap, obstacle_cap;
+  uint64_t rng;
+  bool failed;
+} adapt_scenario_builder;
+
+/* A builder filling out (cleared first) with a generator seeded by seed. */
+adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, uint64_t seed);
+double adapt_scenario_random(adapt_scenario_builder *b);  /* [0, 1) */
+void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt_vec3 goal, float radius, float speed);
+/* A box over [x0,x1]x[z0,z1], height metres tall (<= 0: 1), turned yaw radians. */
+void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float height, float yaw);
+void adapt_scenario_add_circle(adapt_scenario_builder *b, adapt_vec3 center, float radius, float height);
+/* A random point in [x0,x1]x[z0,z1] clear of obstacles by gap (and, when
+** starts, of the agents' starts by twice gap); the last try after 200. */
+adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float gap, bool starts);
+void adapt_scenario_set_bounds(adapt_steer_scenario *s, float x0, float x1, float z0, float z1);
+/* Signed distance from (x, z) to an obstacle's outline (negative inside). */
+float adapt_scenario_obstacle_sdf(const adapt_steer_obstacle *o, float x, float z);
+
+/* Reads a SteerSuite test case. Agent regions and obstacle regions are
+** filled deterministically from seed. Tolerates an XML declaration placed
+** after a comment (as some upstream files do). */
+bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_scenario *out, adapt_error *err);
+void adapt_steer_free(adapt_steer_scenario *s);
+
+
+#endif

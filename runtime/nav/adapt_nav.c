@@ -1,0 +1,320 @@
+/*
+** adapt_nav.c -- the generic navigation layer over a backend: goal status,
+** moving targets, arrival and stuck detection.
+*/
+#include "nav/adapt_nav.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nav/adapt_nav_backend.h"
+
+#define STUCK_SECONDS 15.0f    /* no progress for this long fails the goal (crowds are slow, not stuck) */
+#define STUCK_DISTANCE 0.1f    /* ... progress means getting this much closer */
+#define FOLLOW_REPLAN 0.25f    /* seconds between re-targetings of a moving target */
+#define STALL_SECONDS 2.0f     /* this long under STALL_SPEED of its top speed: a standoff */
+#define STALL_SPEED 0.15f
+#define YIELD_SECONDS 1.5f     /* ... then one of the pair slows down this long */
+#define YIELD_SPEED 0.2f
+
+typedef struct nav_agent {
+  bool alive;
+  adapt_nav_status status;
+  const char *reason;
+  adapt_vec3 goal;
+  float arrival_radius;
+  int follow;                  /* target agent, -1 none */
+  float follow_distance, replan_timer;
+  float best_distance, stuck_timer;
+  float max_speed, radius, stall_timer, yield_timer; /* standoff breaking */
+  int yields;
+} nav_agent;
+
+struct adapt_nav {
+  const adapt_nav_backend_vt *vt;
+  void *self;
+  int cap, count;
+  int high;                    /* one past the highest slot ever used: loops stop there */
+  nav_agent *agents;
+};
+
+void *adapt_nav_backend_self(adapt_nav *nav, const adapt_nav_backend_vt *vt) {
+  return nav && nav->vt == vt ? nav->self : NULL;
+}
+
+adapt_nav *adapt_nav_wrap(const adapt_nav_backend_vt *vt, void *self, int max_agents, adapt_error *err) {
+  adapt_nav *n = calloc(1, sizeof *n);
+  if (n) n->agents = calloc((size_t)max_agents, sizeof(nav_agent));
+  if (!n || !n->agents) {
+    if (n) free(n);
+    vt->destroy(self);
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "navigation: out of memory");
+    return NULL;
+  }
+  n->vt = vt;
+  n->self = self;
+  n->cap = max_agents;
+  return n;
+}
+
+void adapt_nav_destroy(adapt_nav *n) {
+  if (!n) return;
+  n->vt->destroy(n->self);
+  free(n->agents);
+  free(n);
+}
+
+const char *adapt_nav_backend(const adapt_nav *n) { return n->vt->name; }
+
+static nav_agent *agent_of(const adapt_nav *n, int a) {
+  return a >= 0 && a < n->cap && n->agents[a].alive ? &n->agents[a] : NULL;
+}
+
+int adapt_nav_add_agent(adapt_nav *n, const adapt_nav_agent_desc *desc, adapt_error *err) {
+  int slot = -1;
+  for (int i = 0; i < n->cap && slot < 0; i++)
+    if (!n->agents[i].alive) slot = i;
+  if (slot < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: more than %d agents", n->cap); return -1; }
+  adapt_nav_agent_desc d = *desc;
+  if (d.radius <= 0) d.radius = 0.3f;
+  if (d.height <= 0) d.height = 1.8f;
+  if (d.max_speed <= 0) d.max_speed = 1.4f;
+  if (d.max_accel <= 0) d.max_accel = 8.0f;
+  if (d.arrival_radius <= 0) d.arrival_radius = 0.35f;
+  if (d.quality <= 0 || d.quality > 3) d.quality = 3;
+  if (!isfinite(d.position.x) || !isfinite(d.position.y) || !isfinite(d.position.z)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent position must be finite");
+    return -1;
+  }
+  if (!n->vt->add_agent(n->self, slot, &d, err)) return -1;
+  nav_agent *a = &n->agents[slot];
+  memset(a, 0, sizeof *a);
+  a->alive = true;
+  if (slot + 1 > n->high) n->high = slot + 1;
+  a->follow = -1;
+  a->arrival_radius = d.arrival_radius;
+  a->max_speed = d.max_speed;
+  a->radius = d.radius;
+  n->count++;
+  return slot;
+}
+
+void adapt_nav_remove_agent(adapt_nav *n, int agent) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a) return;
+  n->vt->remove_agent(n->self, agent);
+  a->alive = false;
+  n->count--;
+  for (int i = 0; i < n->cap; i++) /* nobody follows a removed agent */
+    if (n->agents[i].alive && n->agents[i].follow == agent) {
+      n->agents[i].follow = -1;
+      n->agents[i].status = ADAPT_NAV_FAILED;
+      n->agents[i].reason = "the followed agent was removed";
+      n->vt->stop(n->self, i);
+    }
+}
+
+static float flat_distance(adapt_vec3 a, adapt_vec3 b) {
+  float dx = a.x - b.x, dz = a.z - b.z;
+  return sqrtf(dx * dx + dz * dz);
+}
+
+static bool start_goal(adapt_nav *n, int agent, nav_agent *a, adapt_vec3 goal, bool snap, adapt_error *err) {
+  adapt_vec3 used = goal;
+  adapt_error e2;
+  if (!n->vt->set_goal(n->self, agent, goal, snap, &used, &e2)) {
+    a->status = ADAPT_NAV_FAILED;
+    a->reason = e2.status == ADAPT_ERR_NOT_FOUND ? "no path to the goal" : "the goal is not on the walkable area";
+    adapt_error_set(err, e2.status, "%s", e2.message);
+    n->vt->stop(n->self, agent);
+    return false;
+  }
+  a->goal = used;
+  a->status = ADAPT_NAV_MOVING;
+  a->reason = NULL;
+  a->best_distance = flat_distance(n->vt->position(n->self, agent), used);
+  a->stuck_timer = 0;
+  return true;
+}
+
+bool adapt_nav_set_goal(adapt_nav *n, int agent, adapt_vec3 goal, bool snap, adapt_error *err) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: no agent %d", agent); return false; }
+  if (!isfinite(goal.x) || !isfinite(goal.y) || !isfinite(goal.z)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the goal must be finite");
+    return false;
+  }
+  a->follow = -1;
+  return start_goal(n, agent, a, goal, snap, err);
+}
+
+bool adapt_nav_follow(adapt_nav *n, int agent, int target, float distance, adapt_error *err) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a || !agent_of(n, target) || agent == target) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: follow needs two different agents");
+    return false;
+  }
+  a->follow = target;
+  a->follow_distance = distance > 0 ? distance : 1.0f;
+  a->replan_timer = 0;
+  return start_goal(n, agent, a, n->vt->position(n->self, target), true, err);
+}
+
+void adapt_nav_stop(adapt_nav *n, int agent) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a) return;
+  a->follow = -1;
+  a->status = ADAPT_NAV_IDLE;
+  n->vt->stop(n->self, agent);
+}
+
+void adapt_nav_set_speed(adapt_nav *n, int agent, float speed) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a || !(speed > 0) || !isfinite(speed)) return;
+  a->max_speed = speed;
+  if (a->yield_timer <= 0) n->vt->set_speed(n->self, agent, speed);
+}
+
+void adapt_nav_teleport(adapt_nav *n, int agent, adapt_vec3 p) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a) return;
+  n->vt->teleport(n->self, agent, p);
+  a->status = ADAPT_NAV_IDLE;
+  a->follow = -1;
+}
+
+void adapt_nav_step(adapt_nav *n, float dt) {
+  /* moving targets: re-target every FOLLOW_REPLAN seconds */
+  for (int i = 0; i < n->high; i++) {
+    nav_agent *a = &n->agents[i];
+    if (!a->alive || a->follow < 0) continue;
+    a->replan_timer -= dt;
+    adapt_vec3 target = n->vt->position(n->self, a->follow), me = n->vt->position(n->self, i);
+    float d = flat_distance(me, target);
+    if (d <= a->follow_distance) {
+      if (a->status == ADAPT_NAV_MOVING) n->vt->stop(n->self, i);
+      a->status = ADAPT_NAV_ARRIVED;
+      a->best_distance = d;
+      a->stuck_timer = 0;
+      continue;
+    }
+    if (a->replan_timer <= 0 || a->status != ADAPT_NAV_MOVING) {
+      a->replan_timer = FOLLOW_REPLAN;
+      int follow = a->follow;
+      if (start_goal(n, i, a, target, true, NULL)) a->follow = follow;
+      else a->follow = -1;
+    }
+  }
+  n->vt->step(n->self, dt);
+  for (int i = 0; i < n->high; i++) {
+    nav_agent *a = &n->agents[i];
+    if (!a->alive || a->status != ADAPT_NAV_MOVING) continue;
+    adapt_vec3 p = n->vt->position(n->self, i);
+    float d = flat_distance(p, a->goal);
+    if (a->follow < 0 && d <= a->arrival_radius) {
+      a->status = ADAPT_NAV_ARRIVED;
+      n->vt->stop(n->self, i);
+      continue;
+    }
+    /* standoffs (two agents meeting in a door, each giving way to the other)
+       are broken by courtesy: a stalled agent whose turn it is slows down
+       for a moment; turns alternate by slot and by how often it yielded */
+    if (a->yield_timer > 0 && (a->yield_timer -= dt) <= 0) n->vt->set_speed(n->self, i, a->max_speed);
+    adapt_vec3 v = n->vt->velocity(n->self, i);
+    if (sqrtf(v.x * v.x + v.z * v.z) < STALL_SPEED * a->max_speed && a->yield_timer <= 0) a->stall_timer += dt;
+    else a->stall_timer = 0;
+    /* close to a goal that others stand on: as near as it gets is arrival */
+    if (a->follow < 0 && a->stall_timer > 1.0f && d <= a->arrival_radius + 2.0f * a->radius + 0.5f) {
+      a->status = ADAPT_NAV_ARRIVED;
+      n->vt->stop(n->self, i);
+      if (a->yield_timer > 0) { a->yield_timer = 0; n->vt->set_speed(n->self, i, a->max_speed); }
+      continue;
+    }
+    if (a->stall_timer > STALL_SECONDS) {
+      a->stall_timer = 0;
+      if ((i + a->yields) % 2 == 0) {
+        a->yield_timer = YIELD_SECONDS;
+        n->vt->set_speed(n->self, i, a->max_speed * YIELD_SPEED);
+      }
+      a->yields++;
+    }
+    if (d < a->best_distance - STUCK_DISTANCE) { a->best_distance = d; a->stuck_timer = 0; }
+    else if ((a->stuck_timer += dt) > STUCK_SECONDS) {
+      a->status = ADAPT_NAV_FAILED;
+      a->reason = "stuck: no progress toward the goal";
+      a->follow = -1;
+      n->vt->stop(n->self, i);
+    }
+  }
+}
+
+adapt_vec3 adapt_nav_position(const adapt_nav *n, int agent) {
+  return agent_of(n, agent) ? n->vt->position(n->self, agent) : adapt_v3(0, 0, 0);
+}
+adapt_vec3 adapt_nav_velocity(const adapt_nav *n, int agent) {
+  return agent_of(n, agent) ? n->vt->velocity(n->self, agent) : adapt_v3(0, 0, 0);
+}
+adapt_vec3 adapt_nav_goal(const adapt_nav *n, int agent) {
+  const nav_agent *a = agent_of(n, agent);
+  return a ? a->goal : adapt_v3(0, 0, 0);
+}
+
+adapt_nav_status adapt_nav_status_of(const adapt_nav *n, int agent, const char **reason) {
+  const nav_agent *a = agent_of(n, agent);
+  if (reason) *reason = a && a->status == ADAPT_NAV_FAILED ? a->reason : NULL;
+  return a ? a->status : ADAPT_NAV_IDLE;
+}
+
+const char *adapt_nav_status_name(adapt_nav_status s) {
+  switch (s) {
+    case ADAPT_NAV_IDLE: return "idle";
+    case ADAPT_NAV_MOVING: return "moving";
+    case ADAPT_NAV_ARRIVED: return "arrived";
+    case ADAPT_NAV_FAILED: return "failed";
+  }
+  return "?";
+}
+
+int adapt_nav_agent_count(const adapt_nav *n) { return n->count; }
+
+bool adapt_nav_find_path(adapt_nav *n, adapt_vec3 from, adapt_vec3 to, adapt_vec3 *points, int cap, int *count, adapt_error *err) {
+  *count = 0;
+  return n->vt->find_path(n->self, from, to, points, cap, count, err);
+}
+
+bool adapt_nav_reachable(adapt_nav *n, adapt_vec3 from, adapt_vec3 to) {
+  adapt_vec3 pts[256];
+  int count = 0;
+  adapt_error err;
+  bool ok = n->vt->find_path(n->self, from, to, pts, 256, &count, &err);
+  return ok || err.status == ADAPT_ERR_BUFFER;
+}
+
+bool adapt_nav_nearest(adapt_nav *n, adapt_vec3 p, adapt_vec3 *out) { return n->vt->nearest(n->self, p, out); }
+
+bool adapt_nav_random_point(adapt_nav *n, adapt_vec3 center, float radius, double (*u01)(void *), void *rng, adapt_vec3 *out) {
+  return n->vt->random_point(n->self, center, radius, u01, rng, out);
+}
+
+int adapt_nav_add_box(adapt_nav *n, adapt_vec3 c, adapt_vec3 half, float yaw, adapt_error *err) { return n->vt->add_box(n->self, c, half, yaw, err); }
+int adapt_nav_add_cylinder(adapt_nav *n, adapt_vec3 base, float r, float h, adapt_error *err) { return n->vt->add_cylinder(n->self, base, r, h, err); }
+bool adapt_nav_remove_obstacle(adapt_nav *n, int id) { return n->vt->remove_obstacle(n->self, id); }
+
+void adapt_nav_debug_draw(const adapt_nav *n, void (*line)(void *, adapt_vec3, adapt_vec3, adapt_vec3), void *ud) {
+  n->vt->debug_draw(n->self, line, ud);
+  for (int i = 0; i < n->cap; i++) {
+    const nav_agent *a = &n->agents[i];
+    if (!a->alive) continue;
+    adapt_vec3 p = n->vt->position(n->self, i), v = n->vt->velocity(n->self, i);
+    p.y += 0.05f;
+    line(ud, p, adapt_v3_add(p, v), adapt_v3(1, 0.9f, 0.1f));
+    if (a->status == ADAPT_NAV_MOVING) line(ud, p, adapt_v3_add(a->goal, adapt_v3(0, 0.05f, 0)), adapt_v3(0.2f, 0.8f, 1));
+    /* the agent's circle */
+    for (int k = 0; k < 12; k++) {
+      float t0 = (float)k * ADAPT_PI / 6, t1 = (float)(k + 1) * ADAPT_PI / 6, r = 0.3f;
+      line(ud, adapt_v3(p.x + r * cosf(t0), p.y, p.z + r * sinf(t0)), adapt_v3(p.x + r * cosf(t1), p.y, p.z + r * sinf(t1)),
+           a->status == ADAPT_NAV_FAILED ? adapt_v3(1, 0.2f, 0.2f) : adapt_v3(0.2f, 1, 0.3f));
+    }
+  }
+}

@@ -1,0 +1,129 @@
+/*
+** adapt_nav.h -- navigation: where characters can walk, paths, and crowd
+** steering with predictive avoidance (DESIGN section 6).
+**
+** One small interface with pluggable backends:
+**   - detour: Recast builds a tiled navigation mesh from the scene's
+**     triangles, Detour plans paths, DetourCrowd steers, DetourTileCache
+**     carves dynamic obstacles;
+**   - local: no mesh; ORCA-style predictive steering toward straight-line
+**     goals among circle and box obstacles (proof that users can bring their
+**     own solution through the same interface).
+**
+** This layer adds what every backend shares: goal status (moving, arrived,
+** failed with a reason), moving targets (follow another agent), arrival
+** radii, and stuck detection, so no agent stays "moving" forever. Agents are
+** small integers (slots, reused after removal); the world maps characters to
+** them. Units: metres, seconds; y is up and only x, z steer.
+*/
+#ifndef ADAPT_NAV_H
+#define ADAPT_NAV_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "core/adapt_math.h"
+#include "core/adapt_status.h"
+
+typedef struct adapt_nav adapt_nav;
+
+typedef struct adapt_nav_build_desc {
+  const float *vertices;   /* x, y, z per vertex, world space */
+  int vertex_count;
+  const int *triangles;    /* 3 indices per triangle, counter-clockwise seen from above */
+  int triangle_count;
+  float agent_radius;      /* 0: 0.3 m */
+  float agent_height;      /* 0: 1.8 m */
+  float agent_climb;       /* 0: 0.4 m (steps) */
+  float max_slope;         /* 0: 45 degrees */
+  float cell_size;         /* 0: agent_radius / 3 */
+  float cell_height;       /* 0: 0.1 m */
+  int tile_size;           /* cells per tile side; 0: 64 */
+  int max_obstacles;       /* 0: 256 */
+  int max_agents;          /* 0: 1024 */
+} adapt_nav_build_desc;
+
+typedef struct adapt_nav_build_report {
+  double seconds;          /* wall time of the build */
+  int polygons, tiles, layers;
+  adapt_vec3 bounds_min, bounds_max;
+} adapt_nav_build_report;
+
+/* The Detour backend: builds the navigation mesh now. */
+adapt_nav *adapt_nav_make_detour(const adapt_nav_build_desc *desc, adapt_nav_build_report *report, adapt_error *err);
+
+typedef struct adapt_nav_local_desc {
+  int max_agents;          /* 0: 1024 */
+  float time_horizon;      /* seconds of look-ahead for other agents; 0: 2.0 */
+  float obstacle_horizon;  /* for obstacles; 0: 1.0 */
+  float neighbour_distance;/* 0: 6 m */
+} adapt_nav_local_desc;
+
+/* The local-steering backend (no mesh). */
+adapt_nav *adapt_nav_make_local(const adapt_nav_local_desc *desc, adapt_error *err);
+
+void adapt_nav_destroy(adapt_nav *nav);
+const char *adapt_nav_backend(const adapt_nav *nav);  /* "detour" or "local" */
+
+typedef struct adapt_nav_agent_desc {
+  adapt_vec3 position;
+  float radius;            /* 0: 0.3 m */
+  float height;            /* 0: 1.8 m */
+  float max_speed;         /* 0: 1.4 m/s */
+  float max_accel;         /* 0: 8 m/s^2 */
+  float arrival_radius;    /* goal reached within this; 0: 0.35 m */
+  int quality;             /* avoidance preset 0 low .. 3 high; default (0 given) 3 */
+} adapt_nav_agent_desc;
+
+typedef enum adapt_nav_status {
+  ADAPT_NAV_IDLE = 0, ADAPT_NAV_MOVING, ADAPT_NAV_ARRIVED, ADAPT_NAV_FAILED
+} adapt_nav_status;
+
+/* Returns the agent (>= 0) or -1 with err. */
+int adapt_nav_add_agent(adapt_nav *nav, const adapt_nav_agent_desc *desc, adapt_error *err);
+void adapt_nav_remove_agent(adapt_nav *nav, int agent);
+
+/*
+** Sends the agent toward goal. A goal off the mesh snaps to the nearest
+** walkable point when snap, else fails; a goal with no path fails at once.
+** On failure the agent's status is FAILED (with the reason) and false is
+** returned with err.
+*/
+bool adapt_nav_set_goal(adapt_nav *nav, int agent, adapt_vec3 goal, bool snap, adapt_error *err);
+/* Moving target: keep re-targeting another agent, stopping within distance. */
+bool adapt_nav_follow(adapt_nav *nav, int agent, int target, float distance, adapt_error *err);
+void adapt_nav_stop(adapt_nav *nav, int agent);
+void adapt_nav_set_speed(adapt_nav *nav, int agent, float max_speed);
+void adapt_nav_teleport(adapt_nav *nav, int agent, adapt_vec3 position);
+
+void adapt_nav_step(adapt_nav *nav, float dt);
+
+adapt_vec3 adapt_nav_position(const adapt_nav *nav, int agent);
+adapt_vec3 adapt_nav_velocity(const adapt_nav *nav, int agent);
+adapt_vec3 adapt_nav_goal(const adapt_nav *nav, int agent);
+/* reason (may be NULL) receives why a FAILED agent failed. */
+adapt_nav_status adapt_nav_status_of(const adapt_nav *nav, int agent, const char **reason);
+const char *adapt_nav_status_name(adapt_nav_status status);
+int adapt_nav_agent_count(const adapt_nav *nav);
+
+/* Path as corner points from..to. ADAPT_ERR_BUFFER when cap is too small
+** (count says how many were written); ADAPT_ERR_NOT_FOUND when there is no
+** path (partial paths count as none). */
+bool adapt_nav_find_path(adapt_nav *nav, adapt_vec3 from, adapt_vec3 to, adapt_vec3 *points, int cap, int *count,
+                         adapt_error *err);
+bool adapt_nav_reachable(adapt_nav *nav, adapt_vec3 from, adapt_vec3 to);
+/* Nearest walkable point (within a few metres); false when none. */
+bool adapt_nav_nearest(adapt_nav *nav, adapt_vec3 p, adapt_vec3 *out);
+/* A random walkable point within radius of center; u01 draws from [0, 1). */
+bool adapt_nav_random_point(adapt_nav *nav, adapt_vec3 center, float radius, double (*u01)(void *), void *rng, adapt_vec3 *out);
+
+/* Dynamic obstacles: agents route around them. Returns an id >= 0 or -1. */
+int adapt_nav_add_box(adapt_nav *nav, adapt_vec3 center, adapt_vec3 half_extents, float yaw, adapt_error *err);
+int adapt_nav_add_cylinder(adapt_nav *nav, adapt_vec3 base, float radius, float height, adapt_error *err);
+bool adapt_nav_remove_obstacle(adapt_nav *nav, int obstacle);
+
+/* Debug drawing: calls line(a, b, rgb) for the mesh edges, each agent's path
+** ahead and velocity. */
+void adapt_nav_debug_draw(const adapt_nav *nav, void (*line)(void *ud, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb), void *ud);
+
+#endif

@@ -1,0 +1,648 @@
+/*
+** adapt_nav_detour.cpp -- the Recast/Detour backend of adapt_nav (the thin
+** C++ shim; everything C++ stays in this file).
+**
+** Build: the scene's triangles are rasterized tile by tile into heightfield
+** layers (Recast), stored uncompressed in a DetourTileCache, and turned into
+** a tiled dtNavMesh; the tile cache later carves dynamic obstacles and
+** rebuilds the tiles they touch. Steering is DetourCrowd with the RecastDemo
+** avoidance presets (0 low .. 3 high: adaptive divs/rings/depth 5/2/1,
+** 5/2/2, 7/2/3, 7/3/3, velocity bias 0.5).
+**
+** Every extern "C" entry point catches all exceptions (only allocation can
+** throw here) and turns them into errors; no exception crosses into C.
+*/
+#include <DetourCommon.h>
+#include <DetourCrowd.h>
+#include <DetourNavMesh.h>
+#include <DetourNavMeshBuilder.h>
+#include <DetourNavMeshQuery.h>
+#include <DetourTileCache.h>
+#include <DetourTileCacheBuilder.h>
+#include <Recast.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <vector>
+
+extern "C" {
+#include "nav/adapt_nav_backend.h"
+}
+#include "core/adapt_edge.hpp"
+#include "nav/adapt_nav_detour.hpp"
+
+namespace {
+
+const int MAX_LAYERS = 32;
+const int EXPECTED_LAYERS_PER_TILE = 4;
+const float HALF_EXTENTS[3] = {2.0f, 4.0f, 2.0f}; /* search box for nearest-poly queries */
+
+/* Tiles are kept uncompressed: memory is cheap at these sizes. */
+struct copy_compressor : public dtTileCacheCompressor {
+  int maxCompressedSize(const int size) override { return size; }
+  dtStatus compress(const unsigned char *in, const int n, unsigned char *out, const int cap, int *written) override {
+    if (n > cap) return DT_FAILURE | DT_BUFFER_TOO_SMALL;
+    std::memcpy(out, in, (size_t)n);
+    *written = n;
+    return DT_SUCCESS;
+  }
+  dtStatus decompress(const unsigned char *in, const int n, unsigned char *out, const int cap, int *written) override {
+    if (n > cap) return DT_FAILURE | DT_BUFFER_TOO_SMALL;
+    std::memcpy(out, in, (size_t)n);
+    *written = n;
+    return DT_SUCCESS;
+  }
+};
+
+struct mesh_process : public dtTileCacheMeshProcess {
+  void process(dtNavMeshCreateParams *params, unsigned char *areas, unsigned short *flags) override {
+    for (int i = 0; i < params->polyCount; i++) {
+      if (areas[i] == DT_TILECACHE_WALKABLE_AREA) areas[i] = 0;
+      flags[i] = 1;
+    }
+  }
+};
+
+struct detour {
+  copy_compressor comp;
+  mesh_process proc;
+  dtTileCacheAlloc alloc;
+  dtTileCache *cache = nullptr;
+  dtNavMesh *mesh = nullptr;
+  dtNavMeshQuery *query = nullptr;
+  dtCrowd *crowd = nullptr;
+  dtQueryFilter filter;
+  std::vector<int> agent_idx;          /* slot -> crowd index, -1 */
+  std::vector<dtObstacleRef> obstacles; /* id -> ref, 0 free */
+  float agent_radius = 0.3f;
+  ~detour() {
+    dtFreeCrowd(crowd);
+    dtFreeNavMeshQuery(query);
+    dtFreeNavMesh(mesh);
+    dtFreeTileCache(cache);
+  }
+};
+
+inline void set3(float *d, adapt_vec3 v) { d[0] = v.x; d[1] = v.y; d[2] = v.z; }
+inline adapt_vec3 get3(const float *s) { return adapt_v3(s[0], s[1], s[2]); }
+
+/* Rasterizes one tile into layers and adds them to the cache. */
+bool build_tile(detour &d, const rcConfig &cfg, const adapt_nav_build_desc &b, const std::vector<unsigned char> &areas, int tx,
+                int ty, int *layers, adapt_error *err) {
+  rcContext ctx(false);
+  rcConfig t = cfg;
+  const float tcs = cfg.tileSize * cfg.cs;
+  t.bmin[0] = cfg.bmin[0] + tx * tcs - cfg.borderSize * cfg.cs;
+  t.bmin[2] = cfg.bmin[2] + ty * tcs - cfg.borderSize * cfg.cs;
+  t.bmax[0] = cfg.bmin[0] + (tx + 1) * tcs + cfg.borderSize * cfg.cs;
+  t.bmax[2] = cfg.bmin[2] + (ty + 1) * tcs + cfg.borderSize * cfg.cs;
+  bool ok = false;
+  rcHeightfield *solid = rcAllocHeightfield();
+  rcCompactHeightfield *chf = nullptr;
+  rcHeightfieldLayerSet *lset = nullptr;
+  if (!solid || !rcCreateHeightfield(&ctx, *solid, t.width, t.height, t.bmin, t.bmax, t.cs, t.ch)) goto done;
+  if (!rcRasterizeTriangles(&ctx, b.vertices, b.vertex_count, b.triangles, areas.data(), b.triangle_count, *solid, t.walkableClimb))
+    goto done;
+  rcFilterLowHangingWalkableObstacles(&ctx, t.walkableClimb, *solid);
+  rcFilterLedgeSpans(&ctx, t.walkableHeight, t.walkableClimb, *solid);
+  rcFilterWalkableLowHeightSpans(&ctx, t.walkableHeight, *solid);
+  chf = rcAllocCompactHeightfield();
+  if (!chf || !rcBuildCompactHeightfield(&ctx, t.walkableHeight, t.walkableClimb, *solid, *chf)) goto done;
+  if (!rcErodeWalkableArea(&ctx, t.walkableRadius, *chf)) goto done;
+  lset = rcAllocHeightfieldLayerSet();
+  if (!lset || !rcBuildHeightfieldLayers(&ctx, *chf, t.borderSize, t.walkableHeight, *lset)) goto done;
+  for (int i = 0; i < rcMin(lset->nlayers, MAX_LAYERS); i++) {
+    const rcHeightfieldLayer *layer = &lset->layers[i];
+    dtTileCacheLayerHeader h;
+    std::memset(&h, 0, sizeof h);
+    h.magic = DT_TILECACHE_MAGIC;
+    h.version = DT_TILECACHE_VERSION;
+    h.tx = tx; h.ty = ty; h.tlayer = i;
+    dtVcopy(h.bmin, layer->bmin);
+    dtVcopy(h.bmax, layer->bmax);
+    h.width = (unsigned char)layer->width; h.height = (unsigned char)layer->height;
+    h.minx = (unsigned char)layer->minx; h.maxx = (unsigned char)layer->maxx;
+    h.miny = (unsigned char)layer->miny; h.maxy = (unsigned char)layer->maxy;
+    h.hmin = (unsigned short)layer->hmin; h.hmax = (unsigned short)layer->hmax;
+    unsigned char *data = nullptr;
+    int size = 0;
+    if (dtStatusFailed(dtBuildTileCacheLayer(&d.comp, &h, layer->heights, layer->areas, layer->cons, &data, &size))) goto done;
+    if (dtStatusFailed(d.cache->addTile(data, size, DT_COMPRESSEDTILE_FREE_DATA, 0))) { dtFree(data); goto done; }
+    (*layers)++;
+  }
+  ok = true;
+done:
+  rcFreeHeightfieldLayerSet(lset);
+  rcFreeCompactHeightfield(chf);
+  rcFreeHeightField(solid);
+  if (!ok) adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: building tile %d,%d failed (out of memory or bad input)", tx, ty);
+  return ok;
+}
+
+/* ---- the vtable ---------------------------------------------------------- */
+
+void vt_destroy(void *self) {
+  ADAPT_EDGE_TRY
+  delete static_cast<detour *>(self);
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+void agent_params(dtCrowdAgentParams &ap, const adapt_nav_agent_desc *a) {
+  std::memset(&ap, 0, sizeof ap);
+  ap.radius = a->radius;
+  ap.height = a->height;
+  ap.maxAcceleration = a->max_accel;
+  ap.maxSpeed = a->max_speed;
+  ap.collisionQueryRange = a->radius * 12.0f;
+  ap.pathOptimizationRange = a->radius * 30.0f;
+  ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_SEPARATION;
+  ap.obstacleAvoidanceType = (unsigned char)a->quality;
+  ap.separationWeight = 2.0f;
+}
+
+bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  if (a->radius > d.agent_radius * 2.0f + 1e-3f) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent radius %.2f m is larger than the navmesh allows (%.2f m)", (double)a->radius, (double)(d.agent_radius * 2));
+    return false;
+  }
+  float pos[3], nearest[3];
+  set3(pos, a->position);
+  dtPolyRef ref = 0;
+  d.query->findNearestPoly(pos, HALF_EXTENTS, &d.filter, &ref, nearest);
+  if (!ref) {
+    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "navigation: (%.2f, %.2f, %.2f) is not near the walkable area", (double)pos[0], (double)pos[1], (double)pos[2]);
+    return false;
+  }
+  dtCrowdAgentParams ap;
+  agent_params(ap, a);
+  int idx = d.crowd->addAgent(nearest, &ap);
+  if (idx < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the crowd is full"); return false; }
+  if ((int)d.agent_idx.size() <= slot) d.agent_idx.resize((size_t)slot + 1, -1);
+  d.agent_idx[(size_t)slot] = idx;
+  return true;
+  ADAPT_EDGE_CATCH(err, "navigation", false)
+}
+
+void vt_remove_agent(void *self, int slot) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  d.crowd->removeAgent(d.agent_idx[(size_t)slot]);
+  d.agent_idx[(size_t)slot] = -1;
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+/* Nearest poly and point to p; false when none within the search box. */
+bool nearest_poly(detour &d, const float *p, dtPolyRef *ref, float *out) {
+  *ref = 0;
+  d.query->findNearestPoly(p, HALF_EXTENTS, &d.filter, ref, out);
+  return *ref != 0;
+}
+
+/* A complete path from a to b? (partial paths are failures) */
+bool complete_path(detour &d, dtPolyRef a, const float *pa, dtPolyRef b, const float *pb, std::vector<dtPolyRef> &path) {
+  path.resize(4096);
+  int n = 0;
+  dtStatus st = d.query->findPath(a, b, pa, pb, &d.filter, path.data(), &n, (int)path.size());
+  path.resize((size_t)n);
+  return dtStatusSucceed(st) && !(st & DT_PARTIAL_RESULT) && n > 0 && path[(size_t)n - 1] == b;
+}
+
+bool vt_set_goal(void *self, int slot, adapt_vec3 goal, bool snap, adapt_vec3 *used, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  int idx = d.agent_idx[(size_t)slot];
+  const dtCrowdAgent *ag = d.crowd->getAgent(idx);
+  float g[3], gn[3];
+  set3(g, goal);
+  dtPolyRef gref;
+  if (!nearest_poly(d, g, &gref, gn)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the goal (%.2f, %.2f, %.2f) is not near the walkable area", (double)g[0], (double)g[1], (double)g[2]);
+    return false;
+  }
+  float dx = gn[0] - g[0], dz = gn[2] - g[2];
+  if (!snap && std::sqrt(dx * dx + dz * dz) > 0.1f) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the goal is off the walkable area (nearest walkable point %.2f m away)", (double)std::sqrt(dx * dx + dz * dz));
+    return false;
+  }
+  std::vector<dtPolyRef> path;
+  if (!complete_path(d, ag->corridor.getFirstPoly(), ag->npos, gref, gn, path)) {
+    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "navigation: no path to (%.2f, %.2f, %.2f)", (double)gn[0], (double)gn[1], (double)gn[2]);
+    return false;
+  }
+  if (!d.crowd->requestMoveTarget(idx, gref, gn)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the crowd refused the move request");
+    return false;
+  }
+  *used = get3(gn);
+  return true;
+  ADAPT_EDGE_CATCH(err, "navigation", false)
+}
+
+void vt_stop(void *self, int slot) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  d.crowd->resetMoveTarget(d.agent_idx[(size_t)slot]);
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+void vt_set_speed(void *self, int slot, float speed) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  int idx = d.agent_idx[(size_t)slot];
+  dtCrowdAgentParams ap = d.crowd->getAgent(idx)->params;
+  ap.maxSpeed = speed;
+  d.crowd->updateAgentParameters(idx, &ap);
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+void vt_teleport(void *self, int slot, adapt_vec3 p) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  int idx = d.agent_idx[(size_t)slot];
+  dtCrowdAgentParams ap = d.crowd->getAgent(idx)->params;
+  float pos[3], near[3];
+  set3(pos, p);
+  dtPolyRef ref;
+  if (!nearest_poly(d, pos, &ref, near)) return;
+  d.crowd->removeAgent(idx);
+  d.agent_idx[(size_t)slot] = d.crowd->addAgent(near, &ap);
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+/*
+** DetourCrowd resolves collisions softly and sees at most 6 neighbours, so
+** dense crowds (an antipodal circle meeting in its centre) end up with agents
+** inside each other. After its update, a few Gauss-Seidel passes push
+** overlapping agents apart (half each when both walk),
+** moving each along the navmesh surface through its path corridor, as the
+** crowd itself does.
+*/
+void separate(detour &d) {
+  /* the crowd's own proximity grid (filled this update, before the agents
+     moved) finds the candidates: query a little wider than the contact range */
+  const dtProximityGrid *grid = d.crowd->getGrid();
+  const int n = d.crowd->getAgentCount();
+  const float margin = 0.25f;
+  unsigned short ids[32];
+  for (int iter = 0; iter < 4; iter++) {
+    bool any = false;
+    for (int i = 0; i < n; i++) {
+      dtCrowdAgent *a = d.crowd->getEditableAgent(i);
+      if (!a->active || a->state != DT_CROWDAGENT_STATE_WALKING) continue;
+      float range = a->params.radius * 2.0f + margin;
+      int found = grid->queryItems(a->npos[0] - range, a->npos[2] - range, a->npos[0] + range, a->npos[2] + range, ids, 32);
+      float px = 0, pz = 0;
+      for (int k = 0; k < found; k++) {
+        int j = ids[k];
+        if (j == i) continue;
+        const dtCrowdAgent *b = d.crowd->getAgent(j);
+        if (!b->active) continue;
+        float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2];
+        float r = a->params.radius + b->params.radius, d2 = dx * dx + dz * dz;
+        if (d2 >= r * r) continue;
+        float dist = std::sqrt(d2);
+        if (dist < 1e-4f) { /* exactly on top: split along a direction fixed by the indices */
+          int lo = i < j ? i : j;
+          float ang = (float)lo * 2.399963f, sgn = i == lo ? 1.0f : -1.0f;
+          dx = sgn * std::cos(ang); dz = sgn * std::sin(ang); dist = 0;
+        } else { dx /= dist; dz /= dist; }
+        float share = (b->state == DT_CROWDAGENT_STATE_WALKING ? 0.5f : 1.0f) * (r - dist);
+        px += dx * share;
+        pz += dz * share;
+      }
+      if (px == 0 && pz == 0) continue;
+      any = true;
+      float target[3] = {a->npos[0] + px, a->npos[1], a->npos[2] + pz};
+      a->corridor.movePosition(target, d.query, &d.filter);
+      dtVcopy(a->npos, a->corridor.getPos());
+    }
+    if (!any) break;
+  }
+}
+
+void vt_step(void *self, float dt) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  d.cache->update(dt, d.mesh);
+  d.crowd->update(dt, nullptr);
+  separate(d);
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+adapt_vec3 vt_position(const void *self, int slot) {
+  ADAPT_EDGE_TRY
+  const detour &d = *static_cast<const detour *>(self);
+  return get3(d.crowd->getAgent(d.agent_idx[(size_t)slot])->npos);
+  ADAPT_EDGE_CATCH(nullptr, "navigation", adapt_v3(0, 0, 0))
+}
+
+adapt_vec3 vt_velocity(const void *self, int slot) {
+  ADAPT_EDGE_TRY
+  const detour &d = *static_cast<const detour *>(self);
+  return get3(d.crowd->getAgent(d.agent_idx[(size_t)slot])->vel);
+  ADAPT_EDGE_CATCH(nullptr, "navigation", adapt_v3(0, 0, 0))
+}
+
+bool vt_find_path(void *self, adapt_vec3 from, adapt_vec3 to, adapt_vec3 *pts, int cap, int *count, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  float a[3], b[3], an[3], bn[3];
+  set3(a, from);
+  set3(b, to);
+  dtPolyRef ar, br;
+  if (!nearest_poly(d, a, &ar, an) || !nearest_poly(d, b, &br, bn)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: an end of the path is not near the walkable area");
+    return false;
+  }
+  std::vector<dtPolyRef> path;
+  if (!complete_path(d, ar, an, br, bn, path)) {
+    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "navigation: no path from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f)", (double)a[0], (double)a[1], (double)a[2], (double)b[0], (double)b[1], (double)b[2]);
+    return false;
+  }
+  /* one spare slot: Detour reports "too small" when the path exactly fills the buffer */
+  std::vector<float> straight((size_t)cap * 3 + 6);
+  int n = 0;
+  dtStatus st = d.query->findStraightPath(an, bn, path.data(), (int)path.size(), straight.data(), nullptr, nullptr, &n, cap + 1);
+  for (int i = 0; i < n && i < cap; i++) pts[i] = get3(&straight[(size_t)i * 3]);
+  *count = n < cap ? n : cap;
+  if (n > cap || (st & DT_BUFFER_TOO_SMALL)) {
+    adapt_error_set(err, ADAPT_ERR_BUFFER, "navigation: the path has more than %d corners", cap);
+    return false;
+  }
+  return dtStatusSucceed(st);
+  ADAPT_EDGE_CATCH(err, "navigation", false)
+}
+
+bool vt_nearest(void *self, adapt_vec3 p, adapt_vec3 *out) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  float a[3], n[3];
+  set3(a, p);
+  dtPolyRef r;
+  if (!nearest_poly(d, a, &r, n)) return false;
+  *out = get3(n);
+  return true;
+  ADAPT_EDGE_CATCH(nullptr, "navigation", false)
+}
+
+/* Detour's random queries take a bare float(*)(): the caller's generator is
+** passed through this thread-local for the duration of one call. */
+thread_local double (*tl_u01)(void *) = nullptr;
+thread_local void *tl_rng = nullptr;
+float tl_frand() { return (float)tl_u01(tl_rng); }
+
+bool vt_random_point(void *self, adapt_vec3 center, float radius, double (*u01)(void *), void *rng, adapt_vec3 *out) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  float c[3], cn[3], pt[3];
+  set3(c, center);
+  dtPolyRef cref, ref = 0;
+  if (!nearest_poly(d, c, &cref, cn)) return false;
+  /* Detour picks a polygon within the circle and a point on it, which can
+     lie outside the circle on large polygons: draw again until inside */
+  tl_u01 = u01;
+  tl_rng = rng;
+  for (int tries = 0; tries < 32; tries++) {
+    dtStatus st = d.query->findRandomPointAroundCircle(cref, cn, radius, &d.filter, tl_frand, &ref, pt);
+    if (dtStatusFailed(st) || !ref) break;
+    float dx = pt[0] - cn[0], dz = pt[2] - cn[2];
+    if (dx * dx + dz * dz <= radius * radius) { tl_u01 = nullptr; *out = get3(pt); return true; }
+  }
+  tl_u01 = nullptr;
+  return false;
+  ADAPT_EDGE_CATCH(nullptr, "navigation", false)
+}
+
+int store_obstacle(detour &d, dtObstacleRef ref) {
+  for (size_t i = 0; i < d.obstacles.size(); i++)
+    if (!d.obstacles[i]) { d.obstacles[i] = ref; return (int)i; }
+  d.obstacles.push_back(ref);
+  return (int)d.obstacles.size() - 1;
+}
+
+int vt_add_box(void *self, adapt_vec3 c, adapt_vec3 half, float yaw, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  float cc[3], hh[3];
+  set3(cc, c);
+  set3(hh, half);
+  dtObstacleRef ref = 0;
+  dtStatus st = d.cache->addBoxObstacle(cc, hh, yaw, &ref);
+  if (dtStatusFailed(st)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: cannot add the obstacle (%s)", (st & DT_BUFFER_TOO_SMALL) ? "too many pending changes: step first" : "the obstacle table is full");
+    return -1;
+  }
+  return store_obstacle(d, ref);
+  ADAPT_EDGE_CATCH(err, "navigation", -1)
+}
+
+int vt_add_cylinder(void *self, adapt_vec3 base, float radius, float height, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  float p[3];
+  set3(p, base);
+  dtObstacleRef ref = 0;
+  dtStatus st = d.cache->addObstacle(p, radius, height, &ref);
+  if (dtStatusFailed(st)) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: cannot add the obstacle"); return -1; }
+  return store_obstacle(d, ref);
+  ADAPT_EDGE_CATCH(err, "navigation", -1)
+}
+
+bool vt_remove_obstacle(void *self, int id) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  if (id < 0 || id >= (int)d.obstacles.size() || !d.obstacles[(size_t)id]) return false;
+  bool ok = dtStatusSucceed(d.cache->removeObstacle(d.obstacles[(size_t)id]));
+  if (ok) d.obstacles[(size_t)id] = 0;
+  return ok;
+  ADAPT_EDGE_CATCH(nullptr, "navigation", false)
+}
+
+void vt_debug_draw(const void *self, void (*line)(void *, adapt_vec3, adapt_vec3, adapt_vec3), void *ud) {
+  ADAPT_EDGE_TRY
+  const detour &d = *static_cast<const detour *>(self);
+  const dtNavMesh *m = d.mesh;
+  for (int t = 0; t < m->getMaxTiles(); t++) {
+    const dtMeshTile *tile = m->getTile(t);
+    if (!tile || !tile->header) continue;
+    for (int p = 0; p < tile->header->polyCount; p++) {
+      const dtPoly &poly = tile->polys[p];
+      for (int k = 0; k < poly.vertCount; k++) {
+        const float *a = &tile->verts[poly.verts[k] * 3], *b = &tile->verts[poly.verts[(k + 1) % poly.vertCount] * 3];
+        bool border = poly.neis[k] == 0;
+        adapt_vec3 pa = get3(a), pb = get3(b);
+        pa.y += 0.03f;
+        pb.y += 0.03f;
+        line(ud, pa, pb, border ? adapt_v3(0.05f, 0.35f, 0.55f) : adapt_v3(0.35f, 0.6f, 0.75f));
+      }
+    }
+  }
+  ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
+}
+
+const adapt_nav_backend_vt detour_vt = {
+  "detour", vt_destroy, vt_add_agent, vt_remove_agent, vt_set_goal, vt_stop, vt_set_speed, vt_teleport, vt_step,
+  vt_position, vt_velocity, vt_find_path, vt_nearest, vt_random_point, vt_add_box, vt_add_cylinder, vt_remove_obstacle,
+  vt_debug_draw,
+};
+
+detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
+  auto t0 = std::chrono::steady_clock::now();
+  if (!in || !in->vertices || !in->triangles || in->vertex_count < 3 || in->triangle_count < 1) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: no triangles to build from");
+    return nullptr;
+  }
+  for (int i = 0; i < in->triangle_count * 3; i++)
+    if (in->triangles[i] < 0 || in->triangles[i] >= in->vertex_count) {
+      adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: triangle %d uses vertex %d of %d", i / 3, in->triangles[i], in->vertex_count);
+      return nullptr;
+    }
+  for (int i = 0; i < in->vertex_count * 3; i++)
+    if (!std::isfinite(in->vertices[i])) { adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: vertex %d is not finite", i / 3); return nullptr; }
+  adapt_nav_build_desc b = *in;
+  if (b.agent_radius <= 0) b.agent_radius = 0.3f;
+  if (b.agent_height <= 0) b.agent_height = 1.8f;
+  if (b.agent_climb <= 0) b.agent_climb = 0.4f;
+  if (b.max_slope <= 0) b.max_slope = 45.0f;
+  if (b.cell_size <= 0) b.cell_size = b.agent_radius / 3.0f;
+  if (b.cell_height <= 0) b.cell_height = 0.1f;
+  if (b.tile_size <= 0) b.tile_size = 64;
+  if (b.max_obstacles <= 0) b.max_obstacles = 256;
+  if (b.max_agents <= 0) b.max_agents = 1024;
+  detour *d = new detour();
+  d->agent_radius = b.agent_radius;
+  rcConfig cfg;
+  std::memset(&cfg, 0, sizeof cfg);
+  cfg.cs = b.cell_size;
+  cfg.ch = b.cell_height;
+  cfg.walkableSlopeAngle = b.max_slope;
+  cfg.walkableHeight = (int)std::ceil(b.agent_height / cfg.ch);
+  cfg.walkableClimb = (int)std::floor(b.agent_climb / cfg.ch);
+  cfg.walkableRadius = (int)std::ceil(b.agent_radius / cfg.cs);
+  cfg.maxEdgeLen = (int)(12.0f / cfg.cs);
+  cfg.maxSimplificationError = 1.3f;
+  cfg.minRegionArea = 8 * 8;
+  cfg.mergeRegionArea = 20 * 20;
+  cfg.maxVertsPerPoly = DT_VERTS_PER_POLYGON;
+  cfg.tileSize = b.tile_size;
+  cfg.borderSize = cfg.walkableRadius + 3;
+  cfg.width = cfg.tileSize + cfg.borderSize * 2;
+  cfg.height = cfg.tileSize + cfg.borderSize * 2;
+  if (cfg.width > 255) { delete d; adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: tile_size %d is too large (at most %d)", b.tile_size, 255 - cfg.borderSize * 2); return nullptr; }
+  rcCalcBounds(b.vertices, b.vertex_count, cfg.bmin, cfg.bmax);
+  int gw = 0, gh = 0;
+  rcCalcGridSize(cfg.bmin, cfg.bmax, cfg.cs, &gw, &gh);
+  const int tw = (gw + cfg.tileSize - 1) / cfg.tileSize, th = (gh + cfg.tileSize - 1) / cfg.tileSize;
+  if ((long)tw * th > 65536) { delete d; adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: %d x %d tiles is too many; raise cell_size or tile_size", tw, th); return nullptr; }
+
+  dtTileCacheParams tcp;
+  std::memset(&tcp, 0, sizeof tcp);
+  rcVcopy(tcp.orig, cfg.bmin);
+  tcp.cs = cfg.cs;
+  tcp.ch = cfg.ch;
+  tcp.width = cfg.tileSize;
+  tcp.height = cfg.tileSize;
+  tcp.walkableHeight = b.agent_height;
+  tcp.walkableRadius = b.agent_radius;
+  tcp.walkableClimb = b.agent_climb;
+  tcp.maxSimplificationError = cfg.maxSimplificationError;
+  tcp.maxTiles = tw * th * EXPECTED_LAYERS_PER_TILE;
+  tcp.maxObstacles = b.max_obstacles;
+  d->cache = dtAllocTileCache();
+  if (!d->cache || dtStatusFailed(d->cache->init(&tcp, &d->alloc, &d->comp, &d->proc))) {
+    delete d;
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "navmesh: cannot create the tile cache");
+    return nullptr;
+  }
+  int tile_bits = rcMin((int)dtIlog2(dtNextPow2((unsigned)(tw * th * EXPECTED_LAYERS_PER_TILE))), 14);
+  int poly_bits = 22 - tile_bits;
+  dtNavMeshParams np;
+  std::memset(&np, 0, sizeof np);
+  rcVcopy(np.orig, cfg.bmin);
+  np.tileWidth = cfg.tileSize * cfg.cs;
+  np.tileHeight = cfg.tileSize * cfg.cs;
+  np.maxTiles = 1 << tile_bits;
+  np.maxPolys = 1 << poly_bits;
+  d->mesh = dtAllocNavMesh();
+  d->query = dtAllocNavMeshQuery();
+  if (!d->mesh || dtStatusFailed(d->mesh->init(&np)) || !d->query || dtStatusFailed(d->query->init(d->mesh, 4096))) {
+    delete d;
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "navmesh: cannot create the navigation mesh");
+    return nullptr;
+  }
+  std::vector<unsigned char> areas((size_t)b.triangle_count, 0);
+  {
+    rcContext ctx(false);
+    rcMarkWalkableTriangles(&ctx, cfg.walkableSlopeAngle, b.vertices, b.vertex_count, b.triangles, b.triangle_count, areas.data());
+  }
+  int layers = 0;
+  for (int y = 0; y < th; y++)
+    for (int x = 0; x < tw; x++)
+      if (!build_tile(*d, cfg, b, areas, x, y, &layers, err)) { delete d; return nullptr; }
+  for (int y = 0; y < th; y++)
+    for (int x = 0; x < tw; x++) d->cache->buildNavMeshTilesAt(x, y, d->mesh);
+  int polys = 0, tiles = 0;
+  const dtNavMesh *cm = d->mesh;
+  for (int t = 0; t < cm->getMaxTiles(); t++) {
+    const dtMeshTile *tile = cm->getTile(t);
+    if (tile && tile->header) { polys += tile->header->polyCount; tiles++; }
+  }
+  if (polys == 0) { delete d; adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: nothing is walkable (check the agent size, slope and climb)"); return nullptr; }
+  d->crowd = dtAllocCrowd();
+  if (!d->crowd || !d->crowd->init(b.max_agents, b.agent_radius * 2.0f, d->mesh)) {
+    delete d;
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "navmesh: cannot create the crowd");
+    return nullptr;
+  }
+  static const unsigned char presets[4][3] = {{5, 2, 1}, {5, 2, 2}, {7, 2, 3}, {7, 3, 3}};
+  for (int q = 0; q < 4; q++) {
+    dtObstacleAvoidanceParams p = *d->crowd->getObstacleAvoidanceParams(0);
+    p.velBias = 0.5f;
+    p.adaptiveDivs = presets[q][0];
+    p.adaptiveRings = presets[q][1];
+    p.adaptiveDepth = presets[q][2];
+    d->crowd->setObstacleAvoidanceParams(q, &p);
+  }
+  if (report) {
+    report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report->polygons = polys;
+    report->tiles = tiles;
+    report->layers = layers;
+    report->bounds_min = get3(cfg.bmin);
+    report->bounds_max = get3(cfg.bmax);
+  }
+  return d;
+}
+
+adapt_nav *make(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
+  detour *d = build(in, report, err);
+  if (!d) return nullptr;
+  return adapt_nav_wrap(&detour_vt, d, in->max_agents > 0 ? in->max_agents : 1024, err);
+}
+
+} // namespace
+
+extern "C" adapt_nav *adapt_nav_make_detour(const adapt_nav_build_desc *desc, adapt_nav_build_report *report, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  return make(desc, report, err);
+  ADAPT_EDGE_CATCH(err, "navmesh", nullptr)
+}
+
+bool adapt_nav_detour_native(adapt_nav *nav, adapt_detour_native *out) {
+  detour *d = static_cast<detour *>(adapt_nav_backend_self(nav, &detour_vt));
+  if (!d) return false;
+  out->crowd = d->crowd;
+  out->query = d->query;
+  out->filter = &d->filter;
+  out->half_extents = HALF_EXTENTS;
+  return true;
+}
+
+void adapt_nav_detour_agent_params(dtCrowdAgentParams *ap, const adapt_nav_agent_desc *desc) { agent_params(*ap, desc); }

@@ -1,0 +1,206 @@
+/*
+** adapt_body.c -- the Body layer: commands as messages to the character's
+** pose graph and calls on its navigation agent (see adapt_body.h).
+*/
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "world/adapt_body.h"
+#include "anim/adapt_coord.h"
+#include "core/adapt_skeleton.h"
+
+static adapt_character *body_of(adapt_world *w, adapt_character_id id, const char *what, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) adapt_error_set(err, ADAPT_ERR_INVALID, "%s: no such character (despawned?)", what);
+  return c;
+}
+
+static bool send(adapt_character *c, const char *node, const char *command, int argc, const adapt_value *argv, adapt_error *err) {
+  adapt_message m = {command, argc, argv};
+  if (adapt_graph_find_node(adapt_coord_graph(c->coord), node) < 0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "%s: '%s' has no '%s' node in its graph", command, c->name, node);
+    return false;
+  }
+  return adapt_coord_send(c->coord, node, &m, err) > 0;
+}
+
+static bool target_value(adapt_world *w, adapt_target t, adapt_value *v, const char *what, adapt_error *err) {
+  if (t.kind == ADAPT_TARGET_POINT) {
+    if (!isfinite(t.point.x + t.point.y + t.point.z)) { adapt_error_set(err, ADAPT_ERR_INVALID, "%s: the point must be finite", what); return false; }
+    *v = (adapt_value){ADAPT_VALUE_VEC3, {.vec3 = t.point}};
+  } else {
+    if (!adapt_world_character(w, t.character)) { adapt_error_set(err, ADAPT_ERR_INVALID, "%s: the target character is gone", what); return false; }
+    *v = (adapt_value){ADAPT_VALUE_CHARACTER, {.character = t.character}};
+  }
+  return true;
+}
+
+bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "reach_for", err);
+  if (!c) return false;
+  if (t.kind == ADAPT_TARGET_NONE) return send(c, "reach", "set_target", 0, NULL, err);
+  if (t.kind == ADAPT_TARGET_CHARACTER) { /* the reach solver takes points: the other's head, now */
+    const adapt_character *o = adapt_world_character(w, t.character);
+    if (!o) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach_for: the target character is gone"); return false; }
+    int head = adapt_skeleton_find(o->model->skeleton, "head");
+    if (head < 0 || !adapt_character_joint_world(w, t.character, head, &t.point)) t.point = adapt_v3(o->position.x, o->position.y + 1.2f, o->position.z);
+  }
+  adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = t.point}};
+  if (!isfinite(t.point.x + t.point.y + t.point.z)) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach_for: the point must be finite"); return false; }
+  return send(c, "reach", "set_target", 1, &v, err);
+}
+
+bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "gaze_at", err);
+  if (!c) return false;
+  if (t.kind == ADAPT_TARGET_NONE) return send(c, "gaze", "set_target", 0, NULL, err);
+  adapt_value v;
+  return target_value(w, t, &v, "gaze_at", err) && send(c, "gaze", "set_target", 1, &v, err);
+}
+
+static bool seated(const adapt_character *c) { return adapt_coord_flag(c->coord, "is_sitting") > 0.5f; }
+
+bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target t, float distance, bool snap, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "go_to", err);
+  if (!c) return false;
+  if (t.kind == ADAPT_TARGET_NONE) { adapt_character_stop_moving(w, id); return true; }
+  if (seated(c)) { adapt_error_set(err, ADAPT_ERR_INVALID, "sitting; stand up first"); return false; }
+  if (t.kind == ADAPT_TARGET_CHARACTER) return adapt_character_follow(w, id, t.character, distance, err);
+  return adapt_character_go_to(w, id, t.point, snap, err);
+}
+
+bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "face", err);
+  if (!c) return false;
+  if (t.kind == ADAPT_TARGET_NONE) adapt_character_face(w, id, ADAPT_FACE_MOVEMENT, adapt_v3(0, 0, 0), 0, 0);
+  else if (t.kind == ADAPT_TARGET_POINT) adapt_character_face(w, id, ADAPT_FACE_POINT, t.point, 0, 0);
+  else {
+    if (!adapt_world_character(w, t.character)) { adapt_error_set(err, ADAPT_ERR_INVALID, "face: the target character is gone"); return false; }
+    adapt_character_face(w, id, ADAPT_FACE_CHARACTER, adapt_v3(0, 0, 0), t.character, 0);
+  }
+  return true;
+}
+
+bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "gesture", err);
+  if (!c) return false;
+  if (!name) return send(c, "gesture", "stop", 0, NULL, err);
+  adapt_value v[2] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = false}}};
+  return send(c, "gesture", "play", 2, v, err);
+}
+
+bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "sit_down", err);
+  if (!c) return false;
+  if (adapt_character_nav_status(w, id, NULL) == ADAPT_NAV_MOVING) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "sit_down: '%s' is walking; stop moving first", c->name);
+    return false;
+  }
+  return send(c, "sitting", "sit_down", 0, NULL, err);
+}
+
+bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "stand_up", err);
+  return c && send(c, "sitting", "stand_up", 0, NULL, err);
+}
+
+static float weight_of(const adapt_character *c, const char *name) {
+  float now = 0;
+  return adapt_coord_weight(c->coord, name, &now, NULL) ? now : 0;
+}
+
+bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_state *s) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  memset(s, 0, sizeof *s);
+  if (!c) return false;
+  adapt_nav_status n = adapt_character_nav_status(w, id, NULL);
+  s->moving = n == ADAPT_NAV_MOVING;
+  s->has_arrived = n == ADAPT_NAV_ARRIVED;
+  s->nav_failed = n == ADAPT_NAV_FAILED;
+  s->is_sitting = seated(c);
+  s->is_gesturing = adapt_coord_flag(c->coord, "is_gesturing") > 0.5f;
+  s->reach_weight = weight_of(c, "reach");
+  s->gaze_weight = weight_of(c, "gaze");
+  s->gesture_weight = weight_of(c, "gesture");
+  s->sitting_weight = weight_of(c, "sitting");
+  s->reaching = s->reach_weight > 0;
+  s->gazing = s->gaze_weight > 0;
+  s->reached = s->reaching && adapt_coord_flag(c->coord, "reached") > 0.5f;
+  s->reach_error = s->reaching ? adapt_coord_flag(c->coord, "reach_error") : 0;
+  s->gaze_error = s->gazing ? adapt_coord_flag(c->coord, "gaze_error") : 0;
+  return true;
+}
+
+bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec3 point) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) return false;
+  const adapt_skeleton *s = c->model->skeleton;
+  static const char *const sides[2][3] = {{"upper_arm_l", "forearm_l", "hand_l"}, {"upper_arm_r", "forearm_r", "hand_r"}};
+  for (int k = 0; k < 2; k++) {
+    int j[3];
+    for (int i = 0; i < 3; i++) j[i] = adapt_skeleton_find(s, sides[k][i]);
+    if (j[0] < 0 || j[1] < 0 || j[2] < 0) continue;
+    float span = s->bone_length[j[1]] + s->bone_length[j[2]];
+    for (int m = j[2] + 1; m < s->joint_count; m++)
+      if (s->parents[m] == j[2]) { span += s->bone_length[m]; break; } /* the palm */
+    adapt_vec3 shoulder;
+    if (adapt_character_joint_world(w, id, j[0], &shoulder) && adapt_v3_length(adapt_v3_sub(point, shoulder)) <= span) return true;
+  }
+  return false;
+}
+
+int adapt_body_held(const adapt_world *w, adapt_character_id id) {
+  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
+    const adapt_prop *p = adapt_world_prop(w, i);
+    if (p && p->holder == id) return i;
+  }
+  return -1;
+}
+
+bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const char *joint, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "attach", err);
+  if (!c) return false;
+  adapt_prop *p = adapt_world_prop_mut(w, prop);
+  if (!p) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: no prop %d", prop); return false; }
+  int j = adapt_skeleton_find(c->model->skeleton, joint ? joint : "hand_r");
+  if (j < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' has no joint '%s'", c->name, joint ? joint : "hand_r"); return false; }
+  int held = adapt_body_held(w, id);
+  if (held >= 0 && held != prop) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' already holds prop %d; drop it first", c->name, held);
+    return false;
+  }
+  p->holder = id;
+  p->joint = j;
+  p->life = INFINITY;
+  adapt_character_joint_world(w, id, j, &p->position);
+  p->velocity = adapt_v3(0, 0, 0);
+  return true;
+}
+
+bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_id other, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "hand_to", err);
+  if (!c) return false;
+  adapt_character *o = adapt_world_character(w, other);
+  if (!o) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: the other character is gone"); return false; }
+  int prop = adapt_body_held(w, id);
+  if (prop < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' holds nothing", c->name); return false; }
+  const adapt_prop *p = adapt_world_prop(w, prop);
+  const char *joint = c->model->skeleton->names[p->joint];
+  if (adapt_body_held(w, other) >= 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' already holds something", o->name); return false; }
+  char name[ADAPT_NAME_MAX];
+  snprintf(name, sizeof name, "%s", joint);
+  if (adapt_skeleton_find(o->model->skeleton, name) < 0) snprintf(name, sizeof name, "hand_r");
+  return adapt_body_attach(w, other, prop, name, err);
+}
+
+bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "drop", err);
+  if (!c) return false;
+  int prop = adapt_body_held(w, id);
+  if (prop < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "drop: '%s' holds nothing", c->name); return false; }
+  adapt_prop *p = adapt_world_prop_mut(w, prop);
+  p->holder = 0;
+  p->velocity = adapt_v3(0, 0, 0);
+  return true;
+}

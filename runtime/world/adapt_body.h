@@ -1,0 +1,60 @@
+/*
+** adapt_body.h -- the Body layer (DESIGN section 4): a character's
+** capabilities as commands that return at once, and the queries that report
+** their progress.
+**
+** Commands act through the character's pose graph (the nodes named gaze,
+** reach, gesture and sitting, as in the humanoid's graph) and its navigation
+** agent. A target of kind ADAPT_TARGET_NONE ends that task. Sitting and
+** navigating exclude each other, and both refuse rather than guess: go_to on
+** a seated character fails ("stand up first"), sit_down while it is moving
+** fails ("stop moving first"). Everything else runs together.
+*/
+#ifndef ADAPT_BODY_H
+#define ADAPT_BODY_H
+
+#include "world/adapt_world.h"
+
+typedef enum adapt_target_kind { ADAPT_TARGET_NONE = 0, ADAPT_TARGET_POINT, ADAPT_TARGET_CHARACTER } adapt_target_kind;
+
+typedef struct adapt_target {
+  adapt_target_kind kind;
+  adapt_vec3 point;              /* world, metres */
+  adapt_character_id character;  /* its head for gaze and reach; its root for go_to and face */
+} adapt_target;
+
+bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
+bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
+/* A point: navigate there (snap: to the nearest walkable point); a character:
+** follow it, stopping `distance` metres short. */
+bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target, float distance, bool snap, adapt_error *err);
+bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
+/* An upper-body clip for its duration; NULL stops the current one. */
+bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err);
+bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err);
+bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err);
+
+/* Props (adapt_world.h): attach one to a joint (by name, e.g. "hand_r"; it
+** follows the joint), hand what this character holds to another (into the
+** same-named joint of the other), drop it (it falls from where it is). A prop
+** has one holder at a time; attaching a held prop takes it over. */
+bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const char *joint, adapt_error *err);
+bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_id other, adapt_error *err);
+bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err);
+/* The prop a character holds, or -1. */
+int adapt_body_held(const adapt_world *w, adapt_character_id id);
+
+typedef struct adapt_body_state {
+  bool moving, has_arrived, nav_failed; /* navigation */
+  bool is_sitting, is_gesturing;
+  bool reaching, reached;               /* a reach target is set / the hand is within tolerance */
+  bool gazing;
+  float reach_error, gaze_error;        /* metres, radians (0 without a target) */
+  float reach_weight, gaze_weight, gesture_weight, sitting_weight;
+} adapt_body_state;
+
+bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_state *out);
+/* Whether a point is within the arm's span of either shoulder (world). */
+bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec3 point);
+
+#endif

@@ -1,0 +1,242 @@
+/*
+** adapt_steer.c -- the standard scenarios and the metric-taking runner.
+*/
+#include "adapt_steer.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "nav/adapt_nav.h"
+
+const char *const adapt_steer_builtin_names[] = {
+  "oncoming", "crossing", "overtaking", "doorway", "doorway_two_way", "bottleneck", "hallway", "circle", "random", NULL,
+};
+
+bool adapt_steer_builtin(const char *name, int n, uint64_t seed, adapt_steer_scenario *out, adapt_error *err) {
+  memset(out, 0, sizeof *out);
+  adapt_scenario_builder b = adapt_scenario_builder_make(out, seed);
+  snprintf(out->name, sizeof out->name, "%s", name ? name : "");
+  out->time_limit = 60;
+  const float r = 0.3f;
+  if (!name) name = "";
+  if (!strcmp(name, "oncoming")) {
+    adapt_scenario_set_bounds(out, -12, 12, -4, 4);
+    adapt_scenario_add_agent(&b, adapt_v3(-8, 0, 0), adapt_v3(8, 0, 0), r, 1.4f);
+    adapt_scenario_add_agent(&b, adapt_v3(8, 0, 0.1f), adapt_v3(-8, 0, 0.1f), r, 1.4f);
+  } else if (!strcmp(name, "crossing")) {
+    adapt_scenario_set_bounds(out, -12, 12, -12, 12);
+    adapt_scenario_add_agent(&b, adapt_v3(-8, 0, 0), adapt_v3(8, 0, 0), r, 1.4f);
+    adapt_scenario_add_agent(&b, adapt_v3(0, 0, -8), adapt_v3(0, 0, 8), r, 1.4f);
+  } else if (!strcmp(name, "overtaking")) {
+    adapt_scenario_set_bounds(out, -12, 12, -3, 3);
+    adapt_scenario_add_agent(&b, adapt_v3(-9, 0, 0), adapt_v3(9, 0, 0), r, 1.8f);
+    adapt_scenario_add_agent(&b, adapt_v3(-6, 0, 0.05f), adapt_v3(9, 0, 1.2f), r, 0.7f);
+  } else if (!strcmp(name, "doorway") || !strcmp(name, "doorway_two_way")) {
+    adapt_scenario_set_bounds(out, -10, 10, -8, 8);
+    adapt_scenario_add_box(&b, -0.2f, 0.2f, -8, -0.6f, 2, 0); /* a wall with a 1.2 m door */
+    adapt_scenario_add_box(&b, -0.2f, 0.2f, 0.6f, 8, 2, 0);
+    adapt_scenario_add_agent(&b, adapt_v3(-6, 0, 1.5f), adapt_v3(6, 0, 1.5f), r, 1.4f);
+    adapt_scenario_add_agent(&b, adapt_v3(-6, 0, -1.5f), adapt_v3(6, 0, -1.5f), r, 1.4f);
+    if (!strcmp(name, "doorway_two_way")) {
+      adapt_scenario_add_agent(&b, adapt_v3(6, 0, 0.5f), adapt_v3(-6, 0, 0.5f), r, 1.4f);
+      adapt_scenario_add_agent(&b, adapt_v3(6, 0, -0.5f), adapt_v3(-6, 0, -0.5f), r, 1.4f);
+    }
+  } else if (!strcmp(name, "bottleneck")) {
+    if (n <= 0) n = 20;
+    adapt_scenario_set_bounds(out, -12, 12, -8, 8);
+    adapt_scenario_add_box(&b, -0.2f, 0.2f, -8, -0.6f, 2, 0);
+    adapt_scenario_add_box(&b, -0.2f, 0.2f, 0.6f, 8, 2, 0);
+    for (int i = 0; i < n; i++) adapt_scenario_add_agent(&b, adapt_scenario_free_point(&b, -10, -2, -6, 6, r + 0.1f, true), adapt_v3(8, 0, 0), r, 1.4f);
+    /* all to one exit point would crowd the goal: spread the goals */
+    for (int i = 0; i < out->agent_count; i++) out->agents[i].goal = adapt_v3(6 + (float)(i % 4), 0, -3 + 2 * (float)(i / 4 % 4));
+    out->time_limit = 120;
+  } else if (!strcmp(name, "hallway")) {
+    if (n <= 0) n = 10;
+    adapt_scenario_set_bounds(out, -16, 16, -4, 4);
+    adapt_scenario_add_box(&b, -15, 15, 2, 2.4f, 2, 0);
+    adapt_scenario_add_box(&b, -15, 15, -2.4f, -2, 2, 0);
+    for (int i = 0; i < n; i++) {
+      bool east = i % 2 == 0;
+      float z = -1.4f + 2.8f * (float)((i / 2) % 5) / 4.0f;
+      adapt_scenario_add_agent(&b, adapt_v3(east ? -13.0f - (float)(i / 10) : 13.0f + (float)(i / 10), 0, z), adapt_v3(east ? 13.0f : -13.0f, 0, -z), r, 1.4f);
+    }
+  } else if (!strcmp(name, "circle")) {
+    if (n <= 0) n = 20;
+    float radius = fmaxf(8.0f, (float)n * 0.9f / (2 * ADAPT_PI));
+    adapt_scenario_set_bounds(out, -radius - 3, radius + 3, -radius - 3, radius + 3);
+    for (int i = 0; i < n; i++) {
+      float a = (float)i / (float)n * 2 * ADAPT_PI;
+      adapt_scenario_add_agent(&b, adapt_v3(radius * cosf(a), 0, radius * sinf(a)), adapt_v3(-radius * cosf(a), 0, -radius * sinf(a)), r, 1.4f);
+    }
+    out->time_limit = 60 + radius * 2;
+  } else if (!strcmp(name, "random")) {
+    if (n <= 0) n = 50;
+    adapt_scenario_set_bounds(out, -16, 16, -16, 16);
+    for (int k = 0; k < 4; k++) adapt_scenario_add_circle(&b, adapt_v3(k & 1 ? 6.0f : -6.0f, 0, k & 2 ? 6.0f : -6.0f), 1.0f, 2);
+    for (int i = 0; i < n; i++) {
+      adapt_vec3 s0 = adapt_scenario_free_point(&b, -14, 14, -14, 14, r + 0.15f, true);
+      adapt_scenario_add_agent(&b, s0, adapt_scenario_free_point(&b, -14, 14, -14, 14, r + 0.15f, false), r, 1.4f);
+    }
+    out->time_limit = 90;
+  } else {
+    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "steer: no standard scenario named '%s' (oncoming, crossing, overtaking, doorway, doorway_two_way, bottleneck, hallway, circle, random)", name);
+    return false;
+  }
+  if (b.failed) { adapt_steer_free(out); adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory"); return false; }
+  return true;
+}
+
+static bool scenario_triangles(const adapt_steer_scenario *s, float **verts, int *nv, int **tris, int *nt) {
+  int maxv = 4 + s->obstacle_count * 24, maxt = 2 + s->obstacle_count * 32; /* 10-sided circles: 20 side + 8 top triangles */
+  *verts = malloc(sizeof(float) * 3 * (size_t)maxv);
+  *tris = malloc(sizeof(int) * 3 * (size_t)maxt);
+  if (!*verts || !*tris) { free(*verts); free(*tris); return false; }
+  int v = 0, t = 0;
+#define V(X, Y, Z) ((*verts)[v * 3] = (X), (*verts)[v * 3 + 1] = (Y), (*verts)[v * 3 + 2] = (Z), v++)
+#define T(A, B, C) ((*tris)[t * 3] = (A), (*tris)[t * 3 + 1] = (B), (*tris)[t * 3 + 2] = (C), t++)
+  float x0 = s->bounds_min.x - 2, x1 = s->bounds_max.x + 2, z0 = s->bounds_min.z - 2, z1 = s->bounds_max.z + 2;
+  V(x0, 0, z0); V(x0, 0, z1); V(x1, 0, z1); V(x1, 0, z0);
+  T(0, 1, 2); T(0, 2, 3);
+  for (int i = 0; i < s->obstacle_count; i++) {
+    const adapt_steer_obstacle *o = &s->obstacles[i];
+    int sides = o->circle ? 10 : 4, base = v;
+    float h = fmaxf(o->height, 1.0f);
+    for (int k = 0; k < sides; k++) {
+      float px, pz;
+      if (o->circle) { float a = (float)k / (float)sides * 2 * ADAPT_PI; px = o->center.x + o->radius * cosf(a); pz = o->center.z + o->radius * sinf(a); }
+      else {
+        static const float cx[4] = {-1, -1, 1, 1}, cz[4] = {-1, 1, 1, -1};
+        float lx = cx[k] * o->half.x, lz = cz[k] * o->half.z, c = cosf(o->yaw), sn = sinf(o->yaw);
+        px = o->center.x + c * lx + sn * lz;
+        pz = o->center.z - sn * lx + c * lz;
+      }
+      V(px, 0, pz);
+      V(px, h, pz);
+    }
+    for (int k = 0; k < sides; k++) { /* sides and a fan on top */
+      int a = base + k * 2, b = base + ((k + 1) % sides) * 2;
+      T(a, a + 1, b + 1); T(a, b + 1, b);
+      if (k >= 1 && k + 1 < sides) T(base + 1, base + k * 2 + 1, base + (k + 1) * 2 + 1);
+    }
+  }
+#undef V
+#undef T
+  *nv = v;
+  *nt = t;
+  return true;
+}
+
+bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float dt, adapt_steer_metrics *m, adapt_error *err) {
+  memset(m, 0, sizeof *m);
+  if (dt <= 0) dt = 1.0f / 60.0f;
+  float max_r = 0.1f;
+  for (int i = 0; i < s->agent_count; i++) max_r = fmaxf(max_r, s->agents[i].radius);
+  adapt_nav *nav;
+  if (!backend || !strcmp(backend, "detour")) {
+    float *verts;
+    int *tris, nv, nt;
+    if (!scenario_triangles(s, &verts, &nv, &tris, &nt)) { adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory"); return false; }
+    adapt_nav_build_desc d = {0};
+    d.vertices = verts; d.vertex_count = nv; d.triangles = tris; d.triangle_count = nt;
+    d.agent_radius = max_r;
+    d.cell_size = fminf(max_r / 3.0f, 0.2f);
+    d.max_agents = s->agent_count + 8;
+    /* large worlds: keep the tile count sensible */
+    float extent = fmaxf(s->bounds_max.x - s->bounds_min.x, s->bounds_max.z - s->bounds_min.z);
+    if (extent / d.cell_size > 3000) d.cell_size = extent / 3000;
+    nav = adapt_nav_make_detour(&d, NULL, err);
+    free(verts);
+    free(tris);
+  } else if (!strcmp(backend, "local")) {
+    adapt_nav_local_desc d = {0};
+    d.max_agents = s->agent_count + 8;
+    nav = adapt_nav_make_local(&d, err);
+    for (int i = 0; nav && i < s->obstacle_count; i++) {
+      const adapt_steer_obstacle *o = &s->obstacles[i];
+      if (o->circle) adapt_nav_add_cylinder(nav, o->center, o->radius, o->height, NULL);
+      else adapt_nav_add_box(nav, o->center, o->half, o->yaw, NULL);
+    }
+  } else {
+    adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "steer: unknown backend '%s' (detour, local)", backend);
+    return false;
+  }
+  if (!nav) return false;
+  int n = s->agent_count;
+  int *id = malloc(sizeof(int) * (size_t)n);
+  float *arrive = malloc(sizeof(float) * (size_t)n), *len = calloc((size_t)n, sizeof(float)), *energy = calloc((size_t)n, sizeof(float));
+  int *hits = calloc((size_t)n, sizeof(int));
+  bool *touching = calloc((size_t)n, sizeof(bool));
+  adapt_vec3 *last = malloc(sizeof(adapt_vec3) * (size_t)n);
+  if (!id || !arrive || !len || !energy || !hits || !touching || !last) {
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory");
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last);
+    adapt_nav_destroy(nav);
+    return false;
+  }
+  struct timespec w0, w1;
+  clock_gettime(CLOCK_MONOTONIC, &w0);
+  for (int i = 0; i < n; i++) {
+    adapt_nav_agent_desc a = {0};
+    a.position = s->agents[i].start;
+    a.radius = s->agents[i].radius;
+    a.max_speed = s->agents[i].speed;
+    id[i] = adapt_nav_add_agent(nav, &a, NULL);
+    arrive[i] = -1;
+    if (id[i] >= 0 && !adapt_nav_set_goal(nav, id[i], s->agents[i].goal, true, NULL)) { /* counted as not arrived */ }
+    last[i] = id[i] >= 0 ? adapt_nav_position(nav, id[i]) : s->agents[i].start;
+  }
+  float t = 0;
+  int arrived = 0;
+  for (; t < s->time_limit && arrived < n; t += dt) {
+    adapt_nav_step(nav, dt);
+    for (int i = 0; i < n; i++) {
+      if (id[i] < 0) continue;
+      adapt_vec3 p = adapt_nav_position(nav, id[i]), v = adapt_nav_velocity(nav, id[i]);
+      if (arrive[i] < 0) {
+        len[i] += sqrtf((p.x - last[i].x) * (p.x - last[i].x) + (p.z - last[i].z) * (p.z - last[i].z));
+        energy[i] += (v.x * v.x + v.z * v.z) * dt;
+        if (adapt_nav_status_of(nav, id[i], NULL) == ADAPT_NAV_ARRIVED) { arrive[i] = t + dt; arrived++; }
+      }
+      last[i] = p;
+    }
+    /* contacts (quadratic; scenarios here are at most a few hundred agents) */
+    for (int i = 0; i < n; i++) {
+      if (id[i] < 0) continue;
+      bool now = false;
+      for (int j = 0; j < n && !now; j++) {
+        if (j == i || id[j] < 0) continue;
+        float dx = last[i].x - last[j].x, dz = last[i].z - last[j].z, r = s->agents[i].radius + s->agents[j].radius - 0.01f;
+        now = dx * dx + dz * dz < r * r;
+      }
+      for (int o = 0; o < s->obstacle_count && !now; o++) now = adapt_scenario_obstacle_sdf(&s->obstacles[o], last[i].x, last[i].z) < s->agents[i].radius - 0.01f;
+      if (now && !touching[i]) hits[i]++;
+      if (now) m->collision_time += dt;
+      touching[i] = now;
+    }
+  }
+  clock_gettime(CLOCK_MONOTONIC, &w1);
+  if (getenv("ADAPT_STEER_DEBUG"))
+    for (int i = 0; i < n; i++) {
+      const char *why = NULL;
+      adapt_nav_status st = id[i] >= 0 ? adapt_nav_status_of(nav, id[i], &why) : ADAPT_NAV_FAILED;
+      fprintf(stderr, "agent %d: %s %s at (%.2f, %.2f) goal (%.2f, %.2f)\n", i, adapt_nav_status_name(st), why ? why : "", last[i].x, last[i].z, s->agents[i].goal.x, s->agents[i].goal.z);
+    }
+  m->agents = n;
+  m->arrived = arrived;
+  m->completion_time = t;
+  double score = 0;
+  for (int i = 0; i < n; i++) {
+    m->collisions += hits[i];
+    m->path_length += len[i];
+    m->energy += energy[i];
+    score += 50.0 * hits[i] + (arrive[i] >= 0 ? arrive[i] : t) + energy[i];
+  }
+  m->composite = n ? (float)(score / n) : 0;
+  m->wall_seconds = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
+  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last);
+  adapt_nav_destroy(nav);
+  return true;
+}
