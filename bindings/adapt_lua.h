@@ -5,7 +5,11 @@
 ** Lua sees worlds and characters as userdata: a World owns its adapt_world; a
 ** Character is a handle (adapt_character_id with a generation counter) plus a
 ** reference to its World, so no raw pointer crosses the boundary and a handle
-** to a removed character is rejected with a clear error.
+** to a removed character is rejected with a clear error. Props and obstacles
+** are integer handles with generation counters.
+**
+** One error rule (lua_common.h, README "Errors"): misuse raises; an expected
+** failure returns nil, message.
 */
 #ifndef ADAPT_LUA_H
 #define ADAPT_LUA_H
@@ -18,8 +22,9 @@
 
 int luaopen_adapt_core(lua_State *L);
 
-/* Registry field set to true when a Lua error was raised for a missing or
-** malformed asset (so the CLI can exit with status 2 rather than 1). */
+/* Registry field set to true when a call returned nil, message for a missing
+** or malformed asset (so the CLI can exit with status 2 rather than 1 when
+** the script then stops on that failure). */
 #define ADAPT_LUA_ASSET_ERROR_KEY "adapt.asset_error"
 
 /* State the binding keeps per World that a host may read. */

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "lua_json.h"
+#include "lua_api.h"
 
 static bool is_array(lua_State *L, int idx, int *n) {
   lua_Integer count = 0, max = 0;
@@ -127,3 +128,18 @@ void adapt_lua_push_json(lua_State *L, const cJSON *v) {
   } else if (cJSON_IsBool(v)) lua_pushboolean(L, cJSON_IsTrue(v));
   else lua_pushnil(L);
 }
+
+/* core.json(value [, pretty]) -> the value as JSON text (keys in order) */
+int l_json_encode(lua_State *L) {
+  luaL_checkany(L, 1);
+  char err[256];
+  cJSON *v = adapt_lua_to_json(L, 1, err, sizeof err);
+  if (!v) return luaL_error(L, "json: %s", err);
+  char *text = lua_toboolean(L, 2) ? cJSON_Print(v) : cJSON_PrintUnformatted(v);
+  cJSON_Delete(v);
+  if (!text) return luaL_error(L, "json: out of memory");
+  lua_pushstring(L, text);
+  free(text);
+  return 1;
+}
+

@@ -2,7 +2,8 @@
 # adapt/core.so that stock lua5.4 (and busted) can require. They link the
 # core only: no GL library is loaded by `require "adapt"`.
 asset_dirs = assets_build_dir + ':' + assets_source_dir
-binding_sources = files('lua_world.c', 'lua_character.c', 'lua_json.c', 'lua_filters.c', 'lua_nav.c', 'lua_body.c')
+binding_sources = files('lua_adapt.c', 'lua_common.c', 'lua_world.c', 'lua_assets.c', 'lua_character.c', 'lua_coord.c',
+  'lua_body.c', 'lua_nav.c', 'lua_props.c', 'lua_graph.c', 'lua_choreo.c', 'lua_json.c', 'lua_watch.c')
 binding_args = ['-DADAPT_ASSET_DIRS="' + asset_dirs + '"', '-DADAPT_VERSION="' + meson.project_version() + '"']
 bindings_inc = include_directories('.')
 

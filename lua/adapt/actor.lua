@@ -76,7 +76,8 @@ function Actor:face(target)
     name = "face",
     run = function()
       local t = target_of(target)
-      c:face(t)
+      local ok, why = c:face(t)
+      if not ok then return failed(self, why) end
       local started = now(c)
       while true do
         local x, _, z = c:position()
@@ -108,7 +109,8 @@ function Actor:gaze_at(target)
   return bt.leaf {
     name = "gaze_at",
     run = function()
-      c:gaze_at(target_of(target))
+      local ok, why = c:gaze_at(target_of(target))
+      if not ok then return failed(self, why) end
       while true do bt.yield() end
     end,
     stop = fading(c, "gaze", function() c:gaze_at(nil) end),
@@ -122,7 +124,8 @@ function Actor:reach_for(target, seconds)
   return bt.leaf {
     name = "reach_for",
     run = function()
-      c:reach_for(target_of(target))
+      local ok, why = c:reach_for(target_of(target))
+      if not ok then return failed(self, why) end
       local started = now(c)
       while true do
         bt.yield()
@@ -142,7 +145,7 @@ function Actor:gesture(name)
   return bt.leaf {
     name = "gesture " .. tostring(name),
     run = function()
-      local ok, why = pcall(c.gesture, c, name)
+      local ok, why = c:gesture(name)
       if not ok then return failed(self, why) end
       local started, length = now(c), c:clip_duration(name) or 5
       local seen = false
@@ -166,7 +169,7 @@ function Actor:sit_down()
   return bt.leaf {
     name = "sit_down",
     run = function()
-      local ok, why = pcall(c.sit_down, c)
+      local ok, why = c:sit_down()
       if not ok then return failed(self, why) end
       while c:flag("is_seated") < 0.5 do bt.yield() end
       return true
@@ -184,7 +187,8 @@ function Actor:stand_up()
   return bt.leaf {
     name = "stand_up",
     run = function()
-      c:stand_up()
+      local ok, why = c:stand_up()
+      if not ok then return failed(self, why) end
       while c:flag("is_sitting") > 0.5 do bt.yield() end
       return true
     end,

@@ -11,9 +11,10 @@ adapt.version = core.version
 --- Creates a world.
 -- @param desc table: `dt` (seconds per step, default 1/60), `seed` (integer),
 --   `scene` (environment asset name or path), `assets` (extra asset folders)
--- @return World
+-- @return World, or nil and a message (a missing or malformed scene)
 function adapt.world(desc)
-  local world = core.world(desc or {})
+  local world, why = core.world(desc or {})
+  if not world then return nil, why end
   world:on_step(function() reload.poll() end) -- changed modules reload between steps
   return world
 end

@@ -31,12 +31,20 @@ typedef struct nav_agent {
   int yields;
 } nav_agent;
 
+typedef struct nav_obstacle {
+  uint16_t generation;
+  bool alive;
+  int backend;                 /* the backend's id */
+} nav_obstacle;
+
 struct adapt_nav {
   const adapt_nav_backend_vt *vt;
   void *self;
   int cap, count;
   int high;                    /* one past the highest slot ever used: loops stop there */
   nav_agent *agents;
+  nav_obstacle *obstacles;     /* handle slots -> backend ids */
+  int obstacle_count, obstacle_cap;
 };
 
 void *adapt_nav_backend_self(adapt_nav *nav, const adapt_nav_backend_vt *vt) {
@@ -62,6 +70,7 @@ void adapt_nav_destroy(adapt_nav *n) {
   if (!n) return;
   n->vt->destroy(n->self);
   free(n->agents);
+  free(n->obstacles);
   free(n);
 }
 
@@ -297,9 +306,54 @@ bool adapt_nav_random_point(adapt_nav *n, adapt_vec3 center, float radius, doubl
   return n->vt->random_point(n->self, center, radius, u01, rng, out);
 }
 
-int adapt_nav_add_box(adapt_nav *n, adapt_vec3 c, adapt_vec3 half, float yaw, adapt_error *err) { return n->vt->add_box(n->self, c, half, yaw, err); }
-int adapt_nav_add_cylinder(adapt_nav *n, adapt_vec3 base, float r, float h, adapt_error *err) { return n->vt->add_cylinder(n->self, base, r, h, err); }
-bool adapt_nav_remove_obstacle(adapt_nav *n, int id) { return n->vt->remove_obstacle(n->self, id); }
+/* Wraps a backend obstacle id (or -1: its failure) in a handle. */
+static adapt_obstacle_id obstacle_handle(adapt_nav *n, int backend, adapt_error *err) {
+  if (backend < 0) return 0;
+  int i = 0;
+  while (i < n->obstacle_count && n->obstacles[i].alive) i++;
+  if (i == n->obstacle_count) {
+    if (n->obstacle_count == ADAPT_HANDLE_MAX_INDEX) goto full;
+    if (n->obstacle_count == n->obstacle_cap) {
+      int cap = n->obstacle_cap ? n->obstacle_cap * 2 : 16;
+      nav_obstacle *no = realloc(n->obstacles, sizeof *no * (size_t)cap);
+      if (!no) goto full;
+      n->obstacles = no;
+      n->obstacle_cap = cap;
+    }
+    n->obstacles[n->obstacle_count++] = (nav_obstacle){0, false, -1};
+  }
+  nav_obstacle *o = &n->obstacles[i];
+  o->generation = adapt_handle_next_generation(o->generation);
+  o->alive = true;
+  o->backend = backend;
+  return adapt_handle_make(i, o->generation);
+full:
+  n->vt->remove_obstacle(n->self, backend);
+  adapt_error_set(err, ADAPT_ERR_NOMEM, "navigation: out of memory for obstacles");
+  return 0;
+}
+
+static nav_obstacle *obstacle_of(const adapt_nav *n, adapt_obstacle_id id) {
+  int i = adapt_handle_index(id);
+  if (i < 0 || i >= n->obstacle_count) return NULL;
+  nav_obstacle *o = &n->obstacles[i];
+  return o->alive && o->generation == adapt_handle_generation(id) ? o : NULL;
+}
+
+adapt_obstacle_id adapt_nav_add_box(adapt_nav *n, adapt_vec3 c, adapt_vec3 half, float yaw, adapt_error *err) {
+  return obstacle_handle(n, n->vt->add_box(n->self, c, half, yaw, err), err);
+}
+
+adapt_obstacle_id adapt_nav_add_cylinder(adapt_nav *n, adapt_vec3 base, float r, float h, adapt_error *err) {
+  return obstacle_handle(n, n->vt->add_cylinder(n->self, base, r, h, err), err);
+}
+
+bool adapt_nav_remove_obstacle(adapt_nav *n, adapt_obstacle_id id) {
+  nav_obstacle *o = obstacle_of(n, id);
+  if (!o) return false;
+  o->alive = false;
+  return n->vt->remove_obstacle(n->self, o->backend);
+}
 
 void adapt_nav_debug_draw(const adapt_nav *n, void (*line)(void *, adapt_vec3, adapt_vec3, adapt_vec3), void *ud) {
   n->vt->debug_draw(n->self, line, ud);

@@ -22,6 +22,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "core/adapt_handle.h"
 #include "core/adapt_math.h"
 #include "core/adapt_status.h"
 
@@ -117,10 +118,13 @@ bool adapt_nav_nearest(adapt_nav *nav, adapt_vec3 p, adapt_vec3 *out);
 /* A random walkable point within radius of center; u01 draws from [0, 1). */
 bool adapt_nav_random_point(adapt_nav *nav, adapt_vec3 center, float radius, double (*u01)(void *), void *rng, adapt_vec3 *out);
 
-/* Dynamic obstacles: agents route around them. Returns an id >= 0 or -1. */
-int adapt_nav_add_box(adapt_nav *nav, adapt_vec3 center, adapt_vec3 half_extents, float yaw, adapt_error *err);
-int adapt_nav_add_cylinder(adapt_nav *nav, adapt_vec3 base, float radius, float height, adapt_error *err);
-bool adapt_nav_remove_obstacle(adapt_nav *nav, int obstacle);
+/* Dynamic obstacles: agents route around them. Returns a handle with a
+** generation counter (core/adapt_handle.h), or 0 with err; removing a stale
+** or unknown handle returns false and changes nothing. */
+typedef adapt_handle adapt_obstacle_id;
+adapt_obstacle_id adapt_nav_add_box(adapt_nav *nav, adapt_vec3 center, adapt_vec3 half_extents, float yaw, adapt_error *err);
+adapt_obstacle_id adapt_nav_add_cylinder(adapt_nav *nav, adapt_vec3 base, float radius, float height, adapt_error *err);
+bool adapt_nav_remove_obstacle(adapt_nav *nav, adapt_obstacle_id obstacle);
 
 /* Debug drawing: calls line(a, b, rgb) for the mesh edges, each agent's path
 ** ahead and velocity. */

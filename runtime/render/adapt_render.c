@@ -474,9 +474,10 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
   if (o.navigation && adapt_world_nav_const(w_)) adapt_nav_debug_draw(adapt_world_nav_const(w_), nav_line, r);
   const adapt_marker_line *marks;
   for (int i = 0, n = adapt_world_lines(w_, &marks); i < n; i++) adapt_renderer_line(r, marks[i].a, marks[i].b, marks[i].rgb);
-  for (int i = 0; i < ADAPT_MAX_PROPS; i++) { /* thrown props: a ring of lines around each */
-    const adapt_prop *p = adapt_world_prop(w_, i);
-    if (!p) continue;
+  adapt_prop_id props[ADAPT_MAX_PROPS];
+  int prop_count = adapt_world_props(w_, props, ADAPT_MAX_PROPS);
+  for (int i = 0; i < prop_count && i < ADAPT_MAX_PROPS; i++) { /* props: a ring of lines around each */
+    const adapt_prop *p = adapt_world_prop(w_, props[i]);
     for (int k = 0; k < 12; k++) {
       float a0 = (float)k * ADAPT_PI / 6, a1 = (float)(k + 1) * ADAPT_PI / 6;
       for (int plane = 0; plane < 2; plane++) {

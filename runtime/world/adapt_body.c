@@ -82,6 +82,13 @@ bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target t, adap
   return true;
 }
 
+bool adapt_body_face_heading(adapt_world *w, adapt_character_id id, float heading, adapt_error *err) {
+  if (!body_of(w, id, "face", err)) return false;
+  if (!isfinite(heading)) { adapt_error_set(err, ADAPT_ERR_INVALID, "face: the heading must be finite"); return false; }
+  adapt_character_face(w, id, ADAPT_FACE_FIXED, adapt_v3(0, 0, 0), 0, heading);
+  return true;
+}
+
 bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err) {
   adapt_character *c = body_of(w, id, "gesture", err);
   if (!c) return false;
@@ -103,6 +110,19 @@ bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err
 bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err) {
   adapt_character *c = body_of(w, id, "stand_up", err);
   return c && send(c, "sitting", "stand_up", 0, NULL, err);
+}
+
+bool adapt_body_play(adapt_world *w, adapt_character_id id, const char *name, bool loop, float speed, adapt_error *err) {
+  adapt_character *c = body_of(w, id, name ? "play" : "stop", err);
+  if (!c) return false;
+  adapt_value args[3] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = loop}},
+                         {ADAPT_VALUE_NUMBER, {.number = speed}}};
+  adapt_error e2;
+  if (!send(c, "locomotion", name ? "play" : "stop", name ? 3 : 0, args, &e2)) {
+    adapt_error_set(err, e2.status, "%s: '%s': %s", name ? "play" : "stop", c->name, e2.message);
+    return false;
+  }
+  return true;
 }
 
 static float weight_of(const adapt_character *c, const char *name) {
@@ -150,32 +170,21 @@ bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec
   return false;
 }
 
-int adapt_body_held(const adapt_world *w, adapt_character_id id) {
-  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
-    const adapt_prop *p = adapt_world_prop(w, i);
-    if (p && p->holder == id) return i;
-  }
-  return -1;
-}
+adapt_prop_id adapt_body_held(const adapt_world *w, adapt_character_id id) { return adapt_world_prop_held_by(w, id); }
 
-bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const char *joint, adapt_error *err) {
+bool adapt_body_attach(adapt_world *w, adapt_character_id id, adapt_prop_id prop, const char *joint, adapt_error *err) {
   adapt_character *c = body_of(w, id, "attach", err);
   if (!c) return false;
-  adapt_prop *p = adapt_world_prop_mut(w, prop);
-  if (!p) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: no prop %d", prop); return false; }
-  int j = adapt_skeleton_find(c->model->skeleton, joint ? joint : "hand_r");
-  if (j < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' has no joint '%s'", c->name, joint ? joint : "hand_r"); return false; }
-  int held = adapt_body_held(w, id);
-  if (held >= 0 && held != prop) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' already holds prop %d; drop it first", c->name, held);
+  if (!adapt_world_prop(w, prop)) { adapt_error_set(err, ADAPT_ERR_INVALID, "attach: that prop no longer exists"); return false; }
+  const char *name = joint ? joint : "hand_r";
+  int j = adapt_skeleton_find(c->model->skeleton, name);
+  if (j < 0) { adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "attach: '%s' has no joint '%s'", c->name, name); return false; }
+  adapt_prop_id held = adapt_body_held(w, id);
+  if (held && held != prop) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "attach: '%s' already holds a prop; drop it first", c->name);
     return false;
   }
-  p->holder = id;
-  p->joint = j;
-  p->life = INFINITY;
-  adapt_character_joint_world(w, id, j, &p->position);
-  p->velocity = adapt_v3(0, 0, 0);
-  return true;
+  return adapt_world_prop_attach(w, prop, id, j);
 }
 
 bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_id other, adapt_error *err) {
@@ -183,11 +192,10 @@ bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_i
   if (!c) return false;
   adapt_character *o = adapt_world_character(w, other);
   if (!o) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: the other character is gone"); return false; }
-  int prop = adapt_body_held(w, id);
-  if (prop < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' holds nothing", c->name); return false; }
-  const adapt_prop *p = adapt_world_prop(w, prop);
-  const char *joint = c->model->skeleton->names[p->joint];
-  if (adapt_body_held(w, other) >= 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' already holds something", o->name); return false; }
+  adapt_prop_id prop = adapt_body_held(w, id);
+  if (!prop) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' holds nothing", c->name); return false; }
+  if (adapt_body_held(w, other)) { adapt_error_set(err, ADAPT_ERR_INVALID, "hand_to: '%s' already holds something", o->name); return false; }
+  const char *joint = c->model->skeleton->names[adapt_world_prop(w, prop)->joint];
   char name[ADAPT_NAME_MAX];
   snprintf(name, sizeof name, "%s", joint);
   if (adapt_skeleton_find(o->model->skeleton, name) < 0) snprintf(name, sizeof name, "hand_r");
@@ -197,10 +205,7 @@ bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_i
 bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err) {
   adapt_character *c = body_of(w, id, "drop", err);
   if (!c) return false;
-  int prop = adapt_body_held(w, id);
-  if (prop < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "drop: '%s' holds nothing", c->name); return false; }
-  adapt_prop *p = adapt_world_prop_mut(w, prop);
-  p->holder = 0;
-  p->velocity = adapt_v3(0, 0, 0);
-  return true;
+  adapt_prop_id prop = adapt_body_held(w, id);
+  if (!prop) { adapt_error_set(err, ADAPT_ERR_INVALID, "drop: '%s' holds nothing", c->name); return false; }
+  return adapt_world_prop_release(w, prop);
 }

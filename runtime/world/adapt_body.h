@@ -3,9 +3,11 @@
 ** capabilities as commands that return at once, and the queries that report
 ** their progress.
 **
-** Commands act through the character's pose graph (the nodes named gaze,
-** reach, gesture and sitting, as in the humanoid's graph) and its navigation
-** agent. A target of kind ADAPT_TARGET_NONE ends that task. Sitting and
+** Commands act through the character's pose graph and its navigation
+** agent. This layer is the one place below Lua that knows node names: the
+** commands address the nodes named locomotion (play), gaze, reach, gesture
+** and sitting, as in the humanoid's graph; a graph without the node a
+** command needs fails that command with a message naming it. A target of kind ADAPT_TARGET_NONE ends that task. Sitting and
 ** navigating exclude each other, and both refuse rather than guess: go_to on
 ** a seated character fails ("stand up first"), sit_down while it is moving
 ** fails ("stop moving first"). Everything else runs together.
@@ -28,21 +30,29 @@ bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target targ
 /* A point: navigate there (snap: to the nearest walkable point); a character:
 ** follow it, stopping `distance` metres short. */
 bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target, float distance, bool snap, adapt_error *err);
+/* Turns toward a point or a character (and keeps turning toward it); NONE:
+** back to facing the direction of movement. face_heading: a fixed heading. */
 bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
+bool adapt_body_face_heading(adapt_world *w, adapt_character_id id, float heading, adapt_error *err);
 /* An upper-body clip for its duration; NULL stops the current one. */
 bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err);
 bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err);
 bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err);
 
-/* Props (adapt_world.h): attach one to a joint (by name, e.g. "hand_r"; it
+/* Plays clip `name` on the node "locomotion" from time 0 (NULL: stop, and
+** return to velocity-driven blending); speed scales playback (negative
+** plays backwards). Fails for an unknown clip, listing the model's clips. */
+bool adapt_body_play(adapt_world *w, adapt_character_id id, const char *name, bool loop, float speed, adapt_error *err);
+
+/* Props (adapt_props.h): attach one to a joint (by name, e.g. "hand_r"; it
 ** follows the joint), hand what this character holds to another (into the
 ** same-named joint of the other), drop it (it falls from where it is). A prop
 ** has one holder at a time; attaching a held prop takes it over. */
-bool adapt_body_attach(adapt_world *w, adapt_character_id id, int prop, const char *joint, adapt_error *err);
+bool adapt_body_attach(adapt_world *w, adapt_character_id id, adapt_prop_id prop, const char *joint, adapt_error *err);
 bool adapt_body_hand_to(adapt_world *w, adapt_character_id id, adapt_character_id other, adapt_error *err);
 bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err);
-/* The prop a character holds, or -1. */
-int adapt_body_held(const adapt_world *w, adapt_character_id id);
+/* The prop a character holds, or 0. */
+adapt_prop_id adapt_body_held(const adapt_world *w, adapt_character_id id);
 
 typedef struct adapt_body_state {
   bool moving, has_arrived, nav_failed; /* navigation */

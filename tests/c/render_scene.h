@@ -6,6 +6,7 @@
 #define ADAPT_RENDER_SCENE_H
 
 #include "render/adapt_render.h"
+#include "world/adapt_body.h"
 #include "world/adapt_world.h"
 
 #define SCENE_W 320
@@ -19,7 +20,7 @@ static adapt_world *scene_make(bool with_character) {
   if (with_character) {
     adapt_character_desc c = {.name = "subject", .model = "humanoid", .position = {0, 0, 0}, .heading = 0.4f};
     adapt_character_id id = adapt_world_spawn(w, &c, NULL);
-    adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+    adapt_body_play(w, id, "walk", true, 1.0f, NULL);
     for (int i = 0; i < 20; i++) adapt_world_step(w);
   }
   return w;

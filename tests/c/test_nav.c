@@ -206,8 +206,8 @@ static void dropped_obstacle_is_routed_around(void **state) {
     adapt_error err;
     assert_true(adapt_nav_set_goal(n, a, adapt_v3(9, 0, 0), true, &err));
     for (int i = 0; i < 30; i++) adapt_nav_step(n, DT);
-    int ob = adapt_nav_add_box(n, adapt_v3(0, 0.5f, 0), adapt_v3(1, 1, 1.5f), 0, &err);
-    assert_true(ob >= 0);
+    adapt_obstacle_id ob = adapt_nav_add_box(n, adapt_v3(0, 0.5f, 0), adapt_v3(1, 1, 1.5f), 0, &err);
+    assert_true(ob != 0);
     bool inside = false;
     float t = 0;
     for (; t < 30 && adapt_nav_status_of(n, a, NULL) == ADAPT_NAV_MOVING; t += DT) {
@@ -220,6 +220,11 @@ static void dropped_obstacle_is_routed_around(void **state) {
     assert_int_equal(adapt_nav_status_of(n, a, NULL), ADAPT_NAV_ARRIVED);
     assert_true(adapt_nav_remove_obstacle(n, ob));
     assert_false(adapt_nav_remove_obstacle(n, ob));
+    /* a new obstacle may reuse the slot, but the old handle stays dead */
+    adapt_obstacle_id again = adapt_nav_add_box(n, adapt_v3(5, 0.5f, 5), adapt_v3(0.5f, 0.5f, 0.5f), 0, &err);
+    assert_true(again != 0 && again != ob);
+    assert_false(adapt_nav_remove_obstacle(n, ob));
+    assert_true(adapt_nav_remove_obstacle(n, again));
     adapt_nav_destroy(n);
   }
 }

@@ -345,7 +345,8 @@ static void thrown_ball_hits(void **state) {
   adapt_world *w = world_with(&id);
   adapt_error err;
   /* from 4 m in front, at chest height, toward the character */
-  assert_true(adapt_world_throw(w, adapt_v3(0, 1.5f, 4), adapt_v3(0, 1.0f, -9), 0.11f, 0.45f, &err) >= 0);
+  adapt_prop_id ball = adapt_world_throw(w, adapt_v3(0, 1.5f, 4), adapt_v3(0, 1.0f, -9), 0.11f, 0.45f, &err);
+  assert_true(ball != 0);
   bool hit = false;
   float moved = 0;
   int head = adapt_skeleton_find(adapt_world_character(w, id)->model->skeleton, "head");
@@ -362,7 +363,15 @@ static void thrown_ball_hits(void **state) {
   print_message("thrown ball: %s, head moved up to %.1f cm\n", hit ? "hit" : "missed", (double)moved * 100);
   assert_true(hit);
   assert_true(moved > 0.02f);
-  assert_int_equal(adapt_world_throw(w, adapt_v3(NAN, 0, 0), adapt_v3(0, 0, 0), 0.1f, 1, &err), -1);
+  assert_int_equal(adapt_world_throw(w, adapt_v3(NAN, 0, 0), adapt_v3(0, 0, 0), 0.1f, 1, &err), 0);
+  /* a removed prop's handle stays dead when its slot is reused */
+  adapt_prop_id a = adapt_world_place(w, adapt_v3(3, 0.1f, 3), 0.1f, 0.5f, &err);
+  assert_true(a != 0 && adapt_world_remove_prop(w, a));
+  adapt_prop_id b = adapt_world_place(w, adapt_v3(3, 0.1f, 3), 0.1f, 0.5f, &err);
+  assert_true(b != 0 && b != a);
+  assert_null(adapt_world_prop(w, a));
+  assert_false(adapt_world_remove_prop(w, a));
+  assert_non_null(adapt_world_prop(w, b));
   adapt_world_destroy(w);
 }
 

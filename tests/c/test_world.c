@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "world/adapt_trace.h"
+#include "world/adapt_body.h"
 #include "world/adapt_world.h"
 #include "test_util.h"
 
@@ -78,7 +79,7 @@ static void walk_root_motion_follows_heading(void **state) {
   /* heading +90 degrees: forward is +X */
   adapt_character_id id = spawn(w, "walker", 1, 2, ADAPT_PI / 2);
   adapt_error err;
-  assert_true(adapt_character_play(w, id, "walk", true, 1.0f, &err));
+  assert_true(adapt_body_play(w, id, "walk", true, 1.0f, &err));
   for (int i = 0; i < 120; i++) adapt_world_step(w); /* 2 s */
   const adapt_character *c = adapt_world_character(w, id);
   assert_near(adapt_world_time(w), 2.0, 1e-9);
@@ -89,7 +90,7 @@ static void walk_root_motion_follows_heading(void **state) {
   assert_true(adapt_character_joint_world(w, id, 0, &hips));
   assert_near(hips.x, c->position.x, 0.05);
   assert_near(hips.y, 0.87, 0.05); /* the walk rides 8.5 cm low */
-  assert_false(adapt_character_play(w, id, "moonwalk", true, 1.0f, &err));
+  assert_false(adapt_body_play(w, id, "moonwalk", true, 1.0f, &err));
   assert_non_null(strstr(err.message, "moonwalk"));
   assert_non_null(strstr(err.message, "walk")); /* lists the clips that exist */
   adapt_world_destroy(w);
@@ -115,7 +116,7 @@ static void trace_lines_are_deterministic(void **state) {
   for (int run = 0; run < 2; run++) {
     adapt_world *w = make(7);
     adapt_character_id id = spawn(w, "t", 0, 0, 0.3f);
-    adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+    adapt_body_play(w, id, "walk", true, 1.0f, NULL);
     for (int i = 0; i < 30; i++) adapt_world_step(w);
     lines[run] = adapt_trace_format(w, true);
     adapt_world_destroy(w);

@@ -49,8 +49,10 @@ describe("the Body layer", function()
     assert.is_false(ada:body().is_sitting)
     assert.is_true(ada:go_to{ 3, 0, 3 })
     world:step()
-    assert.has_error(function() ada:sit_down() end, "sit_down: 'ada' is walking; stop moving first")
-    assert.has_error(function() ada:gesture "tango" end)
+    assert.are.same({ nil, "sit_down: 'ada' is walking; stop moving first" }, { ada:sit_down() })
+    local ok, why = ada:gesture "tango"
+    assert.is_nil(ok)
+    assert.matches("no clip named 'tango'", why)
   end)
 end)
 
@@ -78,9 +80,12 @@ describe("props in hand", function()
     x, y, z, holder = world:prop(cup)
     assert.is_nil(holder)
     assert.is_true(math.abs(y - 0.1) < 0.02, "resting at " .. y) -- on the ground (radius 0.1), still there
-    assert.has_error(function() bo:drop() end, "drop: 'bo' holds nothing")
-    assert.has_error(function() ada:attach(cup, "tail") end, "attach: 'ada' has no joint 'tail'")
-    assert.has_error(function() ada:attach(99) end, "attach: no prop 99")
+    assert.are.same({ nil, "drop: 'bo' holds nothing" }, { bo:drop() })
+    assert.are.same({ nil, "attach: 'ada' has no joint 'tail'" }, { ada:attach(cup, "tail") })
+    assert.are.same({ nil, "attach: that prop no longer exists" }, { ada:attach(99) })
+    assert.is_true(world:remove_prop(cup))
+    assert.are.same({ nil, "attach: that prop no longer exists" }, { ada:attach(cup) }) -- a removed prop's handle stays dead
+    assert.has_error(function() ada:attach("cup") end) -- misuse: a prop is an integer handle
   end)
 end)
 

@@ -129,6 +129,10 @@ describe("the mesh-free backend", function()
   it("is needed before go_to", function()
     local world = adapt.world{}
     local c = world:spawn{ name = "c" }
-    assert.has_error(function() c:go_to{ 1, 0, 1 } end)
+    local ok, why = c:go_to{ 1, 0, 1 }
+    assert.is_nil(ok)
+    assert.matches("no navigation", why)
+    -- misuse still raises: a goal that is not a point or a character
+    assert.has_error(function() c:go_to("north") end, "go_to: the goal must be a table {x, y, z}")
   end)
 end)

@@ -34,8 +34,8 @@ describe("adapt.world", function()
     local ok, err = world:load_environment("no_such_scene")
     assert.is_nil(ok)
     assert.matches("no_such_scene", err)
-    local created, msg = pcall(adapt.world, { scene = "no_such_scene" })
-    assert.is_false(created)
+    local created, msg = adapt.world{ scene = "no_such_scene" }
+    assert.is_nil(created)
     assert.matches("not found", msg)
   end)
 
@@ -103,25 +103,27 @@ describe("characters", function()
     assert.is_true(math.abs(select(2, carl:joint_position("head")) - y0) < 0.05)
   end)
 
-  it("raise clear errors for unknown clips and joints", function()
+  it("answer nil and a clear message for unknown clips and joints", function()
     local d = world:spawn{ name = "d" }
-    assert.has_error(function() d:play("moonwalk") end)
-    local ok, err = pcall(d.play, d, "moonwalk")
-    assert.is_false(ok)
+    local ok, err = d:play("moonwalk")
+    assert.is_nil(ok)
     assert.matches("no clip named 'moonwalk'", err)
     assert.matches("walk", err)
-    ok, err = pcall(d.joint_position, d, "tail")
+    ok, err = d:joint_position("tail")
+    assert.is_nil(ok)
     assert.matches("no joint named 'tail'", err)
+    assert.has_error(function() d:play({}) end) -- misuse: a clip name is a string
   end)
 
   it("refuse duplicate names and missing models", function()
     world:spawn{ name = "e" }
-    local ok, err = pcall(world.spawn, world, { name = "e" })
-    assert.is_false(ok)
+    local ok, err = world:spawn{ name = "e" }
+    assert.is_nil(ok)
     assert.matches("already exists", err)
-    ok, err = pcall(world.spawn, world, { name = "f", model = "no_such_model" })
-    assert.is_false(ok)
+    ok, err = world:spawn{ name = "f", model = "no_such_model" }
+    assert.is_nil(ok)
     assert.matches("no_such_model", err)
+    assert.has_error(function() world:spawn{ model = "humanoid" } end, "spawn: 'name' is required")
   end)
 
   it("become invalid handles once despawned", function()

@@ -15,6 +15,7 @@
 #include "core/adapt_blend.h"
 #include "io/adapt_gltf.h"
 #include "core/adapt_clip.h"
+#include "world/adapt_body.h"
 #include "world/adapt_world.h"
 #include "anim/adapt_coord.h"
 #include "anim/adapt_graph.h"
@@ -141,13 +142,13 @@ static int bench_blend(int argc, char **argv) {
       adapt_character_id id = adapt_world_spawn(w, &cd, &err);
       if (!id) { fprintf(stderr, "bench blend: %s\n", err.message); adapt_world_destroy(w); return 1; }
       adapt_character *ch = adapt_world_character(w, id);
-      adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+      adapt_body_play(w, id, "walk", true, 1.0f, NULL);
       adapt_value v[2] = {{ADAPT_VALUE_STRING, {.string = "idle_look"}}, {ADAPT_VALUE_BOOL, {.boolean = true}}};
       adapt_message m = {"play", 2, v};
       adapt_coord_send(ch->coord, "gesture", &m, NULL);
       adapt_coord_set_weight_now(ch->coord, "gesture", 0.5f, NULL);
       adapt_coord_set_weight_now(ch->coord, "gaze", 1.0f, NULL);
-      ch->root_motion = false; /* keep them in place */
+      adapt_character_set_root_motion(w, id, false); /* keep them in place */
       bytes = adapt_coord_bytes(ch->coord);
       shadow_joints = adapt_coord_graph(ch->coord)->shadow_joints;
     }
@@ -209,7 +210,7 @@ static double solve_cost(const char *node, int solves) {
   adapt_world *w = bench_world(NULL);
   adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
   adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
-  adapt_character_play(w, id, "walk", true, 1.0f, NULL);
+  adapt_body_play(w, id, "walk", true, 1.0f, NULL);
   for (int k = 0; k < 30; k++) adapt_world_step(w);
   adapt_character *c = adapt_world_character(w, id);
   const adapt_graph *g = adapt_coord_graph(c->coord);

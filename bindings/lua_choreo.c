@@ -1,5 +1,6 @@
 /*
-** lua_filters.c -- filter node types written in Lua, and event delivery.
+** lua_choreo.c -- node types written in Lua (anim/adapt_choreo.h):
+** filters and choreographers registered per World.
 **
 **   world:register_filter("lean", function(pose, joints, node) ... end)
 **
@@ -15,7 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lua_common.h"
+#include "lua_api.h"
 
 typedef struct lua_filter {
   adapt_lua_world *world;
@@ -160,7 +161,7 @@ static int register_lua_type(lua_State *L, const char *name, adapt_choreo_kind k
   luaL_argcheck(L, strlen(name) > 0 && strlen(name) < ADAPT_NAME_MAX, 2, "a name of 1 to 63 bytes");
   const adapt_choreo_type *existing = adapt_registry_find(adapt_world_registry(w->world), name);
   if (existing && existing->update != lua_filter_update && existing->update != lua_choreo_update)
-    return luaL_error(L, "'%s' is a built-in type", name);
+    return adapt_lua_failf(L, "'%s' is a built-in type", name);
   lua_getiuservalue(L, 1, ADAPT_WORLD_UV_FILTERS);
   lua_filter *f = lua_newuserdatauv(L, sizeof *f, 0);
   memset(f, 0, sizeof *f);
@@ -176,11 +177,11 @@ static int register_lua_type(lua_State *L, const char *name, adapt_choreo_kind k
   t.update = update;
   t.user = f;
   adapt_error err;
-  if (!adapt_registry_add(adapt_world_registry(w->world), &t, &err)) return luaL_error(L, "%s", err.message);
-  return 0;
+  if (!adapt_registry_add(adapt_world_registry(w->world), &t, &err)) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
 }
 
-int adapt_lua_register_choreographer(lua_State *L) {
+int l_choreo_register_choreographer(lua_State *L) {
   const char *name = luaL_checkstring(L, 2);
   luaL_checktype(L, 3, LUA_TTABLE);
   luaL_checktype(L, 4, LUA_TFUNCTION);
@@ -194,60 +195,8 @@ int adapt_lua_register_choreographer(lua_State *L) {
   return register_lua_type(L, name, k, 4, lua_choreo_update);
 }
 
-int adapt_lua_register_filter(lua_State *L) {
-  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
-  const char *name = luaL_checkstring(L, 2);
+int l_choreo_register_filter(lua_State *L) {
+  luaL_checkstring(L, 2);
   luaL_checktype(L, 3, LUA_TFUNCTION);
-  luaL_argcheck(L, strlen(name) > 0 && strlen(name) < ADAPT_NAME_MAX, 2, "a name of 1 to 63 bytes");
-  const adapt_choreo_type *existing = adapt_registry_find(adapt_world_registry(w->world), name);
-  if (existing && existing->update != lua_filter_update) return luaL_error(L, "register_filter: '%s' is a built-in type", name);
-  /* the type's user data lives in the world's filter table */
-  lua_getiuservalue(L, 1, ADAPT_WORLD_UV_FILTERS);
-  lua_filter *f = lua_newuserdatauv(L, sizeof *f, 0);
-  memset(f, 0, sizeof *f);
-  f->world = w;
-  snprintf(f->name, sizeof f->name, "%s", name);
-  lua_pushvalue(L, 3);
-  f->fn_ref = luaL_ref(L, LUA_REGISTRYINDEX);
-  lua_setfield(L, -2, name); /* replacing an older one lets it be collected */
-  adapt_choreo_type t;
-  memset(&t, 0, sizeof t);
-  t.name = f->name;
-  t.kind = ADAPT_FILTER;
-  t.update = lua_filter_update;
-  t.user = f;
-  adapt_error err;
-  if (!adapt_registry_add(adapt_world_registry(w->world), &t, &err)) return luaL_error(L, "register_filter: %s", err.message);
-  return 0;
-}
-
-void adapt_lua_dispatch_events(lua_State *L, int wi) {
-  adapt_lua_world *w = adapt_lua_checkworld(L, wi);
-  lua_getiuservalue(L, wi, ADAPT_WORLD_UV_HANDLERS);
-  int handlers = lua_gettop(L);
-  lua_pushnil(L);
-  while (lua_next(L, handlers)) {
-    adapt_character_id id = (adapt_character_id)lua_tointeger(L, -2);
-    adapt_character *c = adapt_world_character(w->world, id);
-    adapt_coord_event e;
-    while (c && adapt_coord_pop_event(c->coord, &e)) {
-      const char *keys[2] = {e.name, "*"};
-      for (int k = 0; k < 2; k++) {
-        if (lua_getfield(L, -1, keys[k]) == LUA_TTABLE) {
-          int n = (int)luaL_len(L, -1);
-          for (int i = 1; i <= n; i++) {
-            lua_rawgeti(L, -1, i);
-            adapt_lua_pushcharacter(L, wi, id);
-            lua_pushstring(L, e.name);
-            lua_pushstring(L, e.node);
-            lua_call(L, 3, 0);
-          }
-        }
-        lua_pop(L, 1);
-      }
-      c = adapt_world_character(w->world, id); /* a handler may despawn it */
-    }
-    lua_pop(L, 1);
-  }
-  lua_pop(L, 1);
+  return register_lua_type(L, lua_tostring(L, 2), ADAPT_FILTER, 3, lua_filter_update);
 }

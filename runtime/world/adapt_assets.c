@@ -1,0 +1,119 @@
+/*
+** adapt_assets.c -- asset lookup and the model and graph caches of a world
+** (see adapt_assets.h).
+*/
+#include "world/world_state.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "io/adapt_gltf.h"
+
+void world_assets_init(adapt_world *w, const adapt_world_desc *d) {
+  world_assets *a = &w->assets;
+  adapt_registry_init(&a->registry);
+  for (int i = 0; i < ADAPT_MAX_ASSET_PATHS; i++)
+    if (d->asset_paths[i] && d->asset_paths[i][0])
+      snprintf(a->paths[a->path_count++], sizeof a->paths[0], "%s", d->asset_paths[i]);
+}
+
+void world_assets_free(adapt_world *w) {
+  world_assets *a = &w->assets;
+  for (int i = 0; i < a->graph_count; i++) adapt_graph_destroy(a->graphs[i].graph);
+  for (int i = 0; i < a->model_count; i++) adapt_model_destroy(a->models[i].model);
+  a->graph_count = a->model_count = 0;
+}
+
+static bool readable(const char *path) { return access(path, R_OK) == 0; }
+
+static bool has_model_ext(const char *name) {
+  size_t n = strlen(name);
+  return (n > 4 && strcmp(name + n - 4, ".glb") == 0) || (n > 5 && strcmp(name + n - 5, ".gltf") == 0);
+}
+
+bool adapt_world_resolve_asset(const adapt_world *w, const char *name, char *out, size_t cap, adapt_error *err) {
+  const world_assets *a = &w->assets;
+  if (!name || !*name) { adapt_error_set(err, ADAPT_ERR_INVALID, "asset: empty name"); return false; }
+  if ((strchr(name, '/') || has_model_ext(name)) && readable(name)) {
+    snprintf(out, cap, "%s", name);
+    return true;
+  }
+  if (name[0] != '/') {
+    static const char *const ext[] = {"", ".glb", ".gltf"};
+    for (int i = 0; i < a->path_count; i++)
+      for (int e = 0; e < 3; e++) {
+        if (e > 0 && has_model_ext(name)) break;
+        snprintf(out, cap, "%s/%s%s", a->paths[i], name, ext[e]);
+        if (readable(out)) return true;
+      }
+  }
+  char tried[ADAPT_ERROR_MAX - 96] = "";
+  size_t len = 0;
+  for (int i = 0; i < a->path_count && len < sizeof tried - 2; i++)
+    len += (size_t)snprintf(tried + len, sizeof tried - len, "%s%s", i ? ", " : "", a->paths[i]);
+  adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "asset '%s' not found (looked in: %s)", name,
+                  a->path_count ? tried : "the working directory only");
+  return false;
+}
+
+const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adapt_error *err) {
+  world_assets *a = &w->assets;
+  char path[512];
+  if (!adapt_world_resolve_asset(w, name, path, sizeof path, err)) return NULL;
+  for (int i = 0; i < a->model_count; i++)
+    if (strcmp(a->models[i].path, path) == 0) return a->models[i].model;
+  if (a->model_count == WORLD_MAX_MODELS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
+    return NULL;
+  }
+  adapt_model *m = adapt_model_load(path, err);
+  if (!m) return NULL;
+  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", path);
+  a->models[a->model_count++].model = m;
+  return m;
+}
+
+adapt_registry *adapt_world_registry(adapt_world *w) { return &w->assets.registry; }
+
+adapt_graph *adapt_world_load_graph(adapt_world *w, const adapt_model *m, const char *graph, const cJSON *doc,
+                                    const char *source, const char *doc_key, adapt_error *err) {
+  world_assets *a = &w->assets;
+  char key[600], path[512];
+  if (doc) snprintf(key, sizeof key, "doc:%s", doc_key ? doc_key : source ? source : "?");
+  else if (graph) {
+    if (!adapt_world_resolve_asset(w, graph, path, sizeof path, err)) return NULL;
+    snprintf(key, sizeof key, "file:%s", path);
+  } else snprintf(key, sizeof key, "default");
+  for (int i = 0; i < a->graph_count; i++)
+    if (a->graphs[i].model == m && strcmp(a->graphs[i].key, key) == 0) return a->graphs[i].graph;
+  if (a->graph_count == WORLD_MAX_GRAPHS) { adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d graphs", WORLD_MAX_GRAPHS); return NULL; }
+  adapt_graph *g = doc ? adapt_graph_build(doc, source, m, &a->registry, err)
+                 : graph ? adapt_graph_load(path, m, &a->registry, err)
+                 : adapt_graph_default(m, &a->registry, err);
+  if (!g) return NULL;
+  snprintf(a->graphs[a->graph_count].key, sizeof a->graphs[0].key, "%s", key);
+  a->graphs[a->graph_count].model = m;
+  a->graphs[a->graph_count++].graph = g;
+  return g;
+}
+
+bool adapt_world_model_graph_file(const adapt_world *w, const char *model_name, char *out, size_t cap) {
+  char base[512];
+  snprintf(base, sizeof base, "%s", model_name);
+  size_t n = strlen(base);
+  if (n > 4 && strcmp(base + n - 4, ".glb") == 0) base[n - 4] = '\0';
+  else if (n > 5 && strcmp(base + n - 5, ".gltf") == 0) base[n - 5] = '\0';
+  char name[560];
+  snprintf(name, sizeof name, "%s.graph.json", base);
+  return adapt_world_resolve_asset(w, name, out, cap, NULL);
+}
+
+adapt_graph *adapt_world_graph_of(adapt_world *w, adapt_character_id id) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return NULL;
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  for (int i = 0; i < w->assets.graph_count; i++)
+    if (w->assets.graphs[i].graph == g) return w->assets.graphs[i].graph;
+  return NULL;
+}

@@ -1,0 +1,204 @@
+/*
+** adapt_character.c -- a character's movement and orientation, and its step
+** (see adapt_character.h). The only writer of the fields that header gives
+** to "the step" and to "the functions below".
+*/
+#include "world/world_state.h"
+
+#include <math.h>
+#include <stdio.h>
+
+void world_character_init(adapt_character *c) {
+  c->root_motion = true;
+  c->agent = -1;
+  c->facing = ADAPT_FACE_MOVEMENT;
+  c->turn_rate = 120.0f * ADAPT_PI / 180.0f;
+}
+
+adapt_xform adapt_character_root(const adapt_character *c) {
+  adapt_xform x;
+  x.t = c->position;
+  x.r = adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading);
+  return x;
+}
+
+bool adapt_character_joint_world(const adapt_world *w, adapt_character_id id, int joint, adapt_vec3 *out) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c || joint < 0 || joint >= c->model->skeleton->joint_count) return false;
+  *out = adapt_xform_point(adapt_character_root(c), c->model_pose[joint].t);
+  return true;
+}
+
+bool adapt_character_place(adapt_world *w, adapt_character_id id, adapt_vec3 p) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c || !isfinite(p.x + p.y + p.z)) return false;
+  c->position = p;
+  if (c->agent >= 0 && w->nav) adapt_nav_teleport(w->nav, c->agent, p);
+  return true;
+}
+
+bool adapt_character_set_heading(adapt_world *w, adapt_character_id id, float heading) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c || !isfinite(heading)) return false;
+  c->heading = heading;
+  return true;
+}
+
+void adapt_character_set_root_motion(adapt_world *w, adapt_character_id id, bool on) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (c) c->root_motion = on;
+}
+
+/* ---- the step ---------------------------------------------------------------- */
+
+static bool ground_query(const void *ud, float x, float z, float y, float *h) {
+  return adapt_world_ground_height(ud, x, z, y, h);
+}
+
+/* Another character's joint by name; NULL: its head (the last joint tagged
+** head), or its root when it has none. */
+static bool character_point(const void *ud, uint32_t id, const char *joint, adapt_vec3 *out) {
+  const adapt_world *w = ud;
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) return false;
+  int j = joint ? adapt_skeleton_find(c->model->skeleton, joint) : -1;
+  if (j < 0 && !joint)
+    for (int k = 0; k < c->model->skeleton->joint_count; k++)
+      if (c->model->skeleton->parts[k] == ADAPT_PART_HEAD) j = k;
+  if (j < 0) { *out = c->position; return joint == NULL; }
+  return adapt_character_joint_world(w, id, j, out);
+}
+
+void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta) {
+  adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, ground_query, w, character_point};
+  adapt_coord_update(c->coord, &frame, w->scratch, c->local, root_delta);
+  adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
+  adapt_l2m_run(&l2m);
+}
+
+static float wrap_angle(float a) {
+  while (a > ADAPT_PI) a -= 2 * ADAPT_PI;
+  while (a < -ADAPT_PI) a += 2 * ADAPT_PI;
+  return a;
+}
+
+/* The orientation rule: turn toward the wanted heading at a bounded rate. */
+static void orient(adapt_world *w, adapt_character *c, float dt) {
+  float want = c->heading;
+  switch (c->facing) {
+    case ADAPT_FACE_MOVEMENT: {
+      float sp = sqrtf(c->velocity.x * c->velocity.x + c->velocity.z * c->velocity.z);
+      if (sp <= 0.1f) return;
+      want = atan2f(c->velocity.x, c->velocity.z);
+      break;
+    }
+    case ADAPT_FACE_POINT: want = atan2f(c->face_point.x - c->position.x, c->face_point.z - c->position.z); break;
+    case ADAPT_FACE_CHARACTER: {
+      const adapt_character *t = adapt_world_character_const(w, c->face_character);
+      if (!t) return;
+      want = atan2f(t->position.x - c->position.x, t->position.z - c->position.z);
+      break;
+    }
+    case ADAPT_FACE_FIXED: want = c->face_heading; break;
+  }
+  float d = wrap_angle(want - c->heading), step = c->turn_rate * dt;
+  c->heading = wrap_angle(fabsf(d) <= step ? want : c->heading + (d > 0 ? step : -step));
+}
+
+void world_character_step(adapt_world *w, adapt_character *c, float dt) {
+  adapt_vec3 before = c->position, d;
+  bool driven = c->agent >= 0 && w->nav;
+  if (driven) { /* the agent moved the root already */
+    c->position = adapt_nav_position(w->nav, c->agent);
+    c->velocity = adapt_nav_velocity(w->nav, c->agent);
+  } else if (c->driven) {
+    c->position = adapt_v3_add(c->position, adapt_v3_scale(c->drive_velocity, dt));
+    c->velocity = c->drive_velocity;
+    driven = true;
+  }
+  if (c->agent < 0) { /* off the navmesh the root keeps to the ground */
+    float g;
+    if (adapt_world_ground_height(w, c->position.x, c->position.z, c->position.y, &g)) c->position.y = g;
+  }
+  orient(w, c, dt);
+  world_character_pose(w, c, dt, &d);
+  if (driven) return;
+  if (c->root_motion && (d.x != 0 || d.z != 0)) {
+    /* the travel is in the skeleton's root space: into model space (the
+       root matrix's rotation and scale), then the character's heading */
+    d = adapt_skeleton_root_to_model(c->model->skeleton, d);
+    d.y = 0.0f;
+    d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
+    c->position = adapt_v3_add(c->position, d);
+  }
+  c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, before), 1.0f / dt);
+}
+
+/* ---- navigation ---------------------------------------------------------------- */
+
+static bool ensure_agent(adapt_world *w, adapt_character *c, adapt_error *err) {
+  if (!w->nav) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the world has no navigation (build_navmesh or use_local_navigation first)"); return false; }
+  if (c->agent >= 0) return true;
+  adapt_nav_agent_desc d = {0};
+  d.position = c->position;
+  c->agent = adapt_nav_add_agent(w->nav, &d, err);
+  if (c->agent < 0) {
+    char msg[ADAPT_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err ? err->message : "");
+    adapt_error_set(err, ADAPT_ERR_INVALID, "'%s': %s", c->name, msg);
+    return false;
+  }
+  return true;
+}
+
+bool adapt_character_go_to(adapt_world *w, adapt_character_id id, adapt_vec3 goal, bool snap, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "go_to: the character no longer exists"); return false; }
+  if (!ensure_agent(w, c, err)) return false;
+  return adapt_nav_set_goal(w->nav, c->agent, goal, snap, err);
+}
+
+bool adapt_character_follow(adapt_world *w, adapt_character_id id, adapt_character_id target, float distance, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id), *t = adapt_world_character(w, target);
+  if (!c || !t || c == t) { adapt_error_set(err, ADAPT_ERR_INVALID, "follow: needs two different, existing characters"); return false; }
+  if (!ensure_agent(w, c, err) || !ensure_agent(w, t, err)) return false;
+  return adapt_nav_follow(w->nav, c->agent, t->agent, distance, err);
+}
+
+void adapt_character_stop_moving(adapt_world *w, adapt_character_id id) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (c && c->agent >= 0 && w->nav) adapt_nav_stop(w->nav, c->agent);
+}
+
+bool adapt_character_set_speed(adapt_world *w, adapt_character_id id, float speed, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_speed: the character no longer exists"); return false; }
+  if (!(speed > 0) || !isfinite(speed)) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_speed: speed must be a positive number (m/s)"); return false; }
+  if (!ensure_agent(w, c, err)) return false;
+  adapt_nav_set_speed(w->nav, c->agent, speed);
+  return true;
+}
+
+adapt_nav_status adapt_character_nav_status(const adapt_world *w, adapt_character_id id, const char **reason) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (reason) *reason = NULL;
+  if (!c || c->agent < 0 || !w->nav) return ADAPT_NAV_IDLE;
+  return adapt_nav_status_of(w->nav, c->agent, reason);
+}
+
+void adapt_character_drive(adapt_world *w, adapt_character_id id, const adapt_vec3 *velocity) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return;
+  c->driven = velocity != NULL;
+  c->drive_velocity = velocity ? *velocity : adapt_v3(0, 0, 0);
+  if (!velocity) c->velocity = adapt_v3(0, 0, 0);
+}
+
+void adapt_character_face(adapt_world *w, adapt_character_id id, adapt_facing mode, adapt_vec3 point, adapt_character_id target, float heading) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return;
+  c->facing = mode;
+  c->face_point = point;
+  c->face_character = target;
+  c->face_heading = heading;
+}

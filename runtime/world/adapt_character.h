@@ -1,0 +1,98 @@
+/*
+** adapt_character.h -- one character of a world: its root (position,
+** heading, velocity), its pose graph instance, how it moves (navigation
+** agent, root motion, a script's direct drive) and how it turns (the
+** orientation rule of DESIGN section 6).
+**
+** Characters are addressed by adapt_character_id handles (core/adapt_handle.h)
+** and looked up with adapt_world_character; the struct is readable by
+** anyone, and each field says who may write it. Everything else goes
+** through the functions below, which take effect at the next step.
+**
+** Each step, per character (adapt_world_step): a navigation agent, when it
+** has one, sets the root; else a drive velocity moves it; off the navmesh the
+** root keeps to the ground; the orientation rule turns the heading (at most
+** turn_rate per second); the coordinator evaluates the graph; the graph's
+** own root travel moves a character that nothing else drives.
+*/
+#ifndef ADAPT_CHARACTER_H
+#define ADAPT_CHARACTER_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "anim/adapt_coord.h"
+#include "core/adapt_handle.h"
+#include "core/adapt_model.h"
+#include "nav/adapt_nav.h"
+
+typedef struct adapt_world adapt_world;
+typedef adapt_handle adapt_character_id; /* 0 is never a valid id */
+
+/* How a character's heading is chosen each step, turning at most turn_rate
+** radians per second. */
+typedef enum adapt_facing {
+  ADAPT_FACE_MOVEMENT = 0,  /* the direction of its velocity (default) */
+  ADAPT_FACE_POINT,         /* a fixed point */
+  ADAPT_FACE_CHARACTER,     /* another character */
+  ADAPT_FACE_FIXED          /* a fixed heading */
+} adapt_facing;
+
+typedef struct adapt_character {
+  /* Set at spawn; never written after. */
+  char name[ADAPT_NAME_MAX];
+  const adapt_model *model;
+  adapt_coord *coord;       /* its graph instance: commands and weights go through
+                               adapt_coord_* (the Body layer, bindings); the step
+                               evaluates it */
+  /* Written by the step only (adapt_character.c); between steps,
+  ** adapt_character_place and adapt_character_set_heading move it. */
+  adapt_vec3 position;      /* root on the ground, world, metres */
+  float heading;            /* radians about +Y; 0 faces +Z */
+  adapt_vec3 velocity;      /* root velocity over the last step, world, m/s */
+  adapt_xform *local;       /* joint_count: this frame's pose, local to parents */
+  adapt_xform *model_pose;  /* joint_count: the same in model space */
+  /* Written by the functions below only. */
+  bool root_motion;         /* apply the graph's root travel (default true) */
+  int agent;                /* navigation agent, -1 none (created on the first go_to/follow) */
+  bool driven;              /* moved at drive_velocity every step */
+  adapt_vec3 drive_velocity;
+  adapt_facing facing;
+  adapt_vec3 face_point;
+  adapt_character_id face_character;
+  float face_heading;       /* radians */
+  float turn_rate;          /* radians per second (default 120 degrees) */
+} adapt_character;
+
+/* NULL for a stale or invalid id. */
+adapt_character *adapt_world_character(adapt_world *world, adapt_character_id id);
+const adapt_character *adapt_world_character_const(const adapt_world *world, adapt_character_id id);
+
+/* The root as a transform (position, heading about +Y). */
+adapt_xform adapt_character_root(const adapt_character *c);
+/* World position of a joint in the current frame. */
+bool adapt_character_joint_world(const adapt_world *world, adapt_character_id id, int joint, adapt_vec3 *out);
+
+/* Moves the root (and its agent) to position at once; false when id is stale
+** or position is not finite. */
+bool adapt_character_place(adapt_world *world, adapt_character_id id, adapt_vec3 position);
+bool adapt_character_set_heading(adapt_world *world, adapt_character_id id, float heading);
+/* Whether the graph's root travel moves the character (default true). */
+void adapt_character_set_root_motion(adapt_world *world, adapt_character_id id, bool on);
+
+/* Navigation (the world's backend, adapt_world_build_navmesh): go to a point
+** (snap: to the nearest walkable point), follow another character stopping
+** distance metres short, stop, change speed, ask how it is going. */
+bool adapt_character_go_to(adapt_world *world, adapt_character_id id, adapt_vec3 goal, bool snap, adapt_error *err);
+bool adapt_character_follow(adapt_world *world, adapt_character_id id, adapt_character_id target, float distance, adapt_error *err);
+void adapt_character_stop_moving(adapt_world *world, adapt_character_id id);
+bool adapt_character_set_speed(adapt_world *world, adapt_character_id id, float speed, adapt_error *err);
+adapt_nav_status adapt_character_nav_status(const adapt_world *world, adapt_character_id id, const char **reason);
+/* Moves the character at velocity (m/s, world) every step from now on, or
+** stops that when velocity is NULL; locomotion follows from the velocity. */
+void adapt_character_drive(adapt_world *world, adapt_character_id id, const adapt_vec3 *velocity);
+/* The orientation rule; point, target or heading is used by the matching mode. */
+void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facing mode, adapt_vec3 point,
+                          adapt_character_id target, float heading);
+
+#endif

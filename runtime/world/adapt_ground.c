@@ -1,0 +1,110 @@
+/*
+** adapt_ground.c -- the environment and the ground under it (see
+** adapt_ground.h).
+*/
+#include "world/world_state.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+bool adapt_world_add_environment(adapt_world *w, const char *name, adapt_xform at, adapt_error *err) {
+  world_ground *g = &w->ground;
+  if (g->count == ADAPT_MAX_ENVIRONMENT) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d environment pieces", ADAPT_MAX_ENVIRONMENT);
+    return false;
+  }
+  const adapt_model *m = adapt_world_load_model(w, name, err);
+  if (!m) return false;
+  g->items[g->count].model = m;
+  g->items[g->count++].transform = at;
+  return true;
+}
+
+int adapt_world_environment_count(const adapt_world *w) { return w->ground.count; }
+const adapt_environment_item *adapt_world_environment(const adapt_world *w, int i) {
+  return i >= 0 && i < w->ground.count ? &w->ground.items[i] : NULL;
+}
+
+void world_ground_free(adapt_world *w) {
+  free(w->ground.tris);
+  w->ground.tris = NULL;
+  w->ground.tri_count = 0;
+}
+
+bool adapt_world_environment_triangles(const adapt_world *w, float **verts, int *nv, int **tris, int *nt, adapt_error *err) {
+  const world_ground *g = &w->ground;
+  int vc = 0, tc = 0;
+  for (int i = 0; i < g->count; i++) {
+    const adapt_model *m = g->items[i].model;
+    for (int k = 0; k < m->mesh_count; k++)
+      if (m->meshes[k].skin < 0) { vc += m->meshes[k].vertex_count; tc += m->meshes[k].index_count / 3; }
+  }
+  if (tc == 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "ground: the world has no environment triangles"); return false; }
+  *verts = malloc(sizeof(float) * 3 * (size_t)vc);
+  *tris = malloc(sizeof(int) * 3 * (size_t)tc);
+  if (!*verts || !*tris) { free(*verts); free(*tris); adapt_error_set(err, ADAPT_ERR_NOMEM, "ground: out of memory"); return false; }
+  int v = 0, t = 0;
+  for (int i = 0; i < g->count; i++) {
+    const adapt_model *m = g->items[i].model;
+    adapt_xform x = g->items[i].transform;
+    for (int k = 0; k < m->mesh_count; k++) {
+      const adapt_mesh *mesh = &m->meshes[k];
+      if (mesh->skin >= 0) continue;
+      int base = v;
+      for (int q = 0; q < mesh->vertex_count; q++, v++) {
+        adapt_vec3 p = adapt_xform_point(x, adapt_v3(mesh->vertices[q].pos[0], mesh->vertices[q].pos[1], mesh->vertices[q].pos[2]));
+        (*verts)[v * 3] = p.x; (*verts)[v * 3 + 1] = p.y; (*verts)[v * 3 + 2] = p.z;
+      }
+      for (int q = 0; q + 2 < mesh->index_count; q += 3, t++) {
+        (*tris)[t * 3] = base + (int)mesh->indices[q];
+        (*tris)[t * 3 + 1] = base + (int)mesh->indices[q + 1];
+        (*tris)[t * 3 + 2] = base + (int)mesh->indices[q + 2];
+      }
+    }
+  }
+  *nv = v;
+  *nt = t;
+  return true;
+}
+
+/* Gathers the triangles again after the environment changed. */
+static void build_cache(adapt_world *w) {
+  world_ground *g = &w->ground;
+  world_ground_free(w);
+  g->built_from = g->count;
+  float *verts;
+  int *tris, nv, nt;
+  if (!adapt_world_environment_triangles(w, &verts, &nv, &tris, &nt, NULL)) return;
+  g->tris = malloc(sizeof(float) * 9 * (size_t)nt);
+  if (g->tris) {
+    for (int t = 0; t < nt; t++)
+      for (int k = 0; k < 3; k++) memcpy(&g->tris[t * 9 + k * 3], &verts[tris[t * 3 + k] * 3], sizeof(float) * 3);
+    g->tri_count = nt;
+  }
+  free(verts);
+  free(tris);
+}
+
+bool adapt_world_ground_height(const adapt_world *cw, float x, float z, float y, float *height) {
+  adapt_world *w = (adapt_world *)cw; /* the cache is not part of the world's observable state */
+  world_ground *g = &w->ground;
+  if (!g->count) return false;
+  if (g->built_from != g->count || !g->tris) build_cache(w);
+  bool found = false;
+  float best = -INFINITY, top = y + 0.5f;
+  for (int t = 0; t < g->tri_count; t++) {
+    const float *a = &g->tris[t * 9], *b = a + 3, *c = a + 6;
+    /* barycentric in the xz plane */
+    float d = (b[2] - c[2]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[2] - c[2]);
+    if (fabsf(d) < 1e-9f) continue;
+    float l1 = ((b[2] - c[2]) * (x - c[0]) + (c[0] - b[0]) * (z - c[2])) / d;
+    float l2 = ((c[2] - a[2]) * (x - c[0]) + (a[0] - c[0]) * (z - c[2])) / d;
+    float l3 = 1 - l1 - l2;
+    if (l1 < -1e-5f || l2 < -1e-5f || l3 < -1e-5f) continue;
+    float h = l1 * a[1] + l2 * b[1] + l3 * c[1];
+    if (h <= top && h > best) { best = h; found = true; }
+  }
+  if (found) *height = best;
+  return found;
+}

@@ -1,0 +1,36 @@
+/*
+** adapt_ground.h -- a world's environment (static models placed in it) and
+** the ground under the characters.
+**
+** The ground is every triangle of the environment's unskinned meshes, in
+** world space, gathered once after the environment changes. Ray casts go
+** straight down.
+*/
+#ifndef ADAPT_GROUND_H
+#define ADAPT_GROUND_H
+
+#include "world/adapt_character.h"
+
+#define ADAPT_MAX_ENVIRONMENT 64
+
+typedef struct adapt_environment_item {
+  const adapt_model *model;
+  adapt_xform transform;
+} adapt_environment_item;
+
+/* Loads a model (adapt_world_load_model) and places it. */
+bool adapt_world_add_environment(adapt_world *world, const char *name, adapt_xform at, adapt_error *err);
+int adapt_world_environment_count(const adapt_world *world);
+const adapt_environment_item *adapt_world_environment(const adapt_world *world, int index); /* NULL past the end */
+
+/* Height of the environment under (x, z): the highest surface at or below
+** y + 0.5 m. False where there is none (or no environment). */
+bool adapt_world_ground_height(const adapt_world *world, float x, float z, float y, float *height);
+
+/* Every environment triangle in world space: *verts (3 floats a vertex) and
+** *tris (3 indices a triangle), malloc'd for the caller to free. False with
+** err when there are none. */
+bool adapt_world_environment_triangles(const adapt_world *world, float **verts, int *vertex_count, int **tris, int *triangle_count,
+                                       adapt_error *err);
+
+#endif

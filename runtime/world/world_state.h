@@ -1,0 +1,84 @@
+/*
+** world_state.h -- the state of a world, private to world/ (as lstate.h is
+** to Lua). Each module owns one part and is the only file that writes it:
+**
+**   adapt_world.c      slots, time, rng, nav, stats, notes, lines
+**   adapt_assets.c     assets (paths, models, graphs, registry)
+**   adapt_ground.c     ground (environment, triangle cache)
+**   adapt_props.c      props
+**   adapt_character.c  the characters' movement fields (adapt_character.h)
+*/
+#ifndef ADAPT_WORLD_STATE_H
+#define ADAPT_WORLD_STATE_H
+
+#include "world/adapt_world.h"
+
+#define WORLD_MAX_MODELS 64
+#define WORLD_MAX_GRAPHS 64
+
+typedef struct world_slot {
+  uint16_t generation;
+  bool alive;
+  uint32_t order;               /* spawn counter, for stable iteration */
+  adapt_character c;
+} world_slot;
+
+typedef struct world_assets {
+  char paths[ADAPT_MAX_ASSET_PATHS][512];
+  int path_count;
+  struct { char path[512]; adapt_model *model; } models[WORLD_MAX_MODELS];
+  int model_count;
+  struct { char key[600]; const adapt_model *model; adapt_graph *graph; } graphs[WORLD_MAX_GRAPHS];
+  int graph_count;
+  adapt_registry registry;
+} world_assets;
+
+typedef struct world_ground {
+  adapt_environment_item items[ADAPT_MAX_ENVIRONMENT];
+  int count;
+  float *tris;                  /* cached triangles, world space, 9 floats each */
+  int tri_count, built_from;    /* triangles, and the item count they were made from */
+} world_ground;
+
+typedef struct world_prop {
+  uint16_t generation;
+  bool alive;
+  adapt_prop p;
+} world_prop;
+
+struct adapt_world {
+  double dt, time;
+  int64_t frame;
+  uint64_t rng[4];
+  world_slot *slots;
+  int slot_count, slot_cap;
+  uint32_t spawn_counter;
+  adapt_coord_scratch *scratch;  /* evaluation scratch every coordinator shares */
+  bool track_contributions;
+  adapt_coord_stats stats;
+  adapt_nav *nav;
+  cJSON *trace_notes;            /* this frame's notes for the trace (an array), or NULL */
+  adapt_marker_line *lines;      /* ADAPT_MAX_MARKER_LINES once allocated */
+  int line_count;
+  world_assets assets;
+  world_ground ground;
+  world_prop props[ADAPT_MAX_PROPS];
+};
+
+/* Between modules. */
+world_slot *world_slot_of(const adapt_world *w, adapt_character_id id);
+adapt_character_id world_id_of(const adapt_world *w, const world_slot *s);
+void world_assets_init(adapt_world *w, const adapt_world_desc *desc);
+void world_assets_free(adapt_world *w);
+void world_ground_free(adapt_world *w);
+/* The character module: a new character's movement fields; one step of it;
+** its pose evaluated (dt 0 at spawn). */
+void world_character_init(adapt_character *c);
+void world_character_step(adapt_world *w, adapt_character *c, float dt);
+void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta);
+/* The props module's two passes of a step: flight and hits before the
+** characters move; held props following their joints after. */
+void world_props_fly(adapt_world *w);
+void world_props_follow(adapt_world *w);
+
+#endif
