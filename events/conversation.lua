@@ -2,8 +2,9 @@
 -- Two actors meet at a place. Both walk there; then, while each looks at the
 -- other, they take turns at random gestures, six times.
 local bt = require "adapt.bt"
+local event = require "adapt.event"
 
-return bt.event {
+return event {
   name = "conversation", roles = { "a1", "a2" }, priority = 0.5,
   tree = function(a1, a2, meeting_point)
     return bt.sequence {

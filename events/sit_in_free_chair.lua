@@ -2,8 +2,9 @@
 -- sit in it. A chair someone else has reserved or taken is skipped; with no
 -- free chair left the event fails, and says so.
 local bt = require "adapt.bt"
+local event = require "adapt.event"
 
-return bt.event {
+return event {
   name = "sit in a free chair", roles = { "who" }, priority = 0.4,
   tree = function(who, chairs)
     local x, _, z = who.character:position()

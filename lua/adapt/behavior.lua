@@ -20,29 +20,15 @@
 -- @module adapt.behavior
 local bt = require "adapt.bt"
 local actor = require "adapt.actor"
+local event = require "adapt.event"
 local reload = require "adapt.reload"
 
 local behavior = {}
 
-local Event = {}
-Event.__index = Event
+local Event = event.metatable
 
---- Defines an event: name, roles (a list of role names), priority (> 0),
--- tree (a function of one actor per role, then the event's parameters).
-function behavior.event(def)
-  if type(def) ~= "table" then error("adapt.event: give a table { name, roles, priority, tree }", 2) end
-  if type(def.name) ~= "string" or def.name == "" then error("adapt.event: a name is needed", 2) end
-  if type(def.roles) ~= "table" or #def.roles == 0 then error("adapt.event '" .. def.name .. "': roles must list at least one role", 2) end
-  local priority = def.priority or 1
-  if type(priority) ~= "number" or priority <= 0 then
-    error("adapt.event '" .. def.name .. "': the priority must be a number above 0 (personal trees have 0)", 2)
-  end
-  if type(def.tree) ~= "function" then error("adapt.event '" .. def.name .. "': tree must be a function of the roles", 2) end
-  if def.on_reload ~= nil and def.on_reload ~= "restart" and def.on_reload ~= "finish" then
-    error("adapt.event '" .. def.name .. "': on_reload is \"restart\" (the default) or \"finish\"", 2)
-  end
-  return setmetatable({ name = def.name, roles = def.roles, priority = priority, tree = def.tree, on_reload = def.on_reload }, Event)
-end
+--- Defines an event (adapt.event): name, roles, priority, tree.
+behavior.event = event
 
 local Scheduler = {}
 Scheduler.__index = Scheduler

@@ -491,9 +491,6 @@ function bt.dot(snapshots)
   return table.concat(lines, "\n") .. "\n"
 end
 
---- An event definition (see adapt.behavior): bt.event{ name, roles, priority, tree }.
-function bt.event(def) return require("adapt.behavior").event(def) end
-
 -- ---- runners ------------------------------------------------------------------
 
 local Runner = {}

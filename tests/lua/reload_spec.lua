@@ -26,7 +26,8 @@ end
 local function event_version(v, on_reload)
   return ([[
 local bt = require "adapt.bt"
-return bt.event {
+local event = require "adapt.event"
+return event {
   name = "beat", roles = { "who" }, priority = 0.5, %s
   tree = function(who, label)
     return bt.loop(bt.leaf(function() BEATS[#BEATS + 1] = label .. " v%d" end))
