@@ -54,6 +54,8 @@ else
 endif
 
 lua54 = find_program('lua5.4')
+# the layering rules of ARCHITECTURE.md, on the source tree
+test('architecture', lua54, args : [src_root / 'tests' / 'arch' / 'layers.lua', src_root], suite : 'arch')
 busted = find_program('busted')
 test('lua-specs', lua54,
   args : [busted.full_path(), '--lpath=' + src_root / 'lua' / '?.lua;' + src_root / 'lua' / '?/init.lua',
