@@ -78,8 +78,10 @@ static void weights_at_canonical_velocities(void **state) {
   assert_near(weight_of("walk_backward", 0.7f, 0.7f), 0, 1e-3);
 }
 
-/* Drives a humanoid at (vx, vz) and measures how far a foot drifts while down. */
-static float drive_and_measure_slide(float vx, float vz, float *running_flag) {
+/* Drives a humanoid at (vx, vz) and measures how far the left foot drifts
+** while down (the worst contact); *contacts says how many contacts of over
+** 0.1 s were found in the 6 s measured. */
+static float drive_and_measure_slide(float vx, float vz, float *running_flag, int *contacts) {
   adapt_world_desc d = {0};
   d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
   d.asset_paths[1] = ADAPT_SOURCE_ASSETS;
@@ -91,7 +93,7 @@ static float drive_and_measure_slide(float vx, float vz, float *running_flag) {
   adapt_character_drive(w, id, &v);
   adapt_character *c = adapt_world_character(w, id);
   adapt_character_face(w, id, ADAPT_FACE_FIXED, adapt_v3(0, 0, 0), 0, atan2f(vx, vz));
-  c->heading = atan2f(vx, vz);
+  adapt_character_set_heading(w, id, atan2f(vx, vz));
   int foot = adapt_skeleton_find(c->model->skeleton, "foot_l");
   for (int i = 0; i < 120; i++) adapt_world_step(w); /* weights settle */
   enum { N = 360 };
@@ -103,6 +105,7 @@ static float drive_and_measure_slide(float vx, float vz, float *running_flag) {
     low = fminf(low, p[i].y);
   }
   float worst = 0;
+  *contacts = 0;
   const float dt = 1.0f / 60.0f, slow = 0.2f * sqrtf(vx * vx + vz * vz) + 0.1f; /* as the clip analysis defines contact */
   for (int i = 1; i < N;) { /* each contact: low and slow */
     int start = i;
@@ -110,6 +113,7 @@ static float drive_and_measure_slide(float vx, float vz, float *running_flag) {
            sqrtf((p[i].x - p[i - 1].x) * (p[i].x - p[i - 1].x) + (p[i].z - p[i - 1].z) * (p[i].z - p[i - 1].z)) / dt < slow)
       i++;
     if (i - start > 6) {
+      (*contacts)++;
       for (int k = start; k < i; k++) {
         float dx = p[k].x - p[start].x, dz = p[k].z - p[start].z;
         worst = fmaxf(worst, sqrtf(dx * dx + dz * dz));
@@ -125,15 +129,20 @@ static float drive_and_measure_slide(float vx, float vz, float *running_flag) {
 static void feet_stay_planted(void **state) {
   (void)state;
   float running;
-  float walk = drive_and_measure_slide(0, 1.4f, &running);
-  print_message("foot slide while walking at 1.4 m/s: %.1f mm per stride\n", (double)walk * 1000);
+  int contacts;
+  float walk = drive_and_measure_slide(0, 1.4f, &running, &contacts);
+  print_message("foot slide while walking at 1.4 m/s: %.1f mm per stride over %d contacts\n", (double)walk * 1000, contacts);
+  assert_true(contacts >= 4); /* about one stride a second: the measure saw the feet down */
   assert_true(walk <= 0.02f);
   assert_near(running, 0, 0);
-  float between = drive_and_measure_slide(0, 1.95f, NULL);
-  print_message("foot slide between walk and jog (1.95 m/s): %.1f mm per stride\n", (double)between * 1000);
+  float between = drive_and_measure_slide(0, 1.95f, NULL, &contacts);
+  print_message("foot slide between walk and jog (1.95 m/s): %.1f mm per stride over %d contacts\n", (double)between * 1000, contacts);
+  assert_true(contacts >= 4);
   assert_true(between <= 0.05f); /* phases synchronized: the blend keeps its feet */
-  float run = drive_and_measure_slide(0, 4.0f, &running);
-  print_message("foot slide running at 4 m/s: %.1f mm per stride\n", (double)run * 1000);
+  float run = drive_and_measure_slide(0, 4.0f, &running, &contacts);
+  print_message("foot slide running at 4 m/s: %.1f mm per stride over %d contacts\n", (double)run * 1000, contacts);
+  assert_true(contacts >= 4);
+  assert_true(run <= 0.03f);
   assert_near(running, 1, 0);
 }
 

@@ -63,30 +63,45 @@ static void gaze_within_limits(void **state) {
   adapt_world_destroy(w);
 }
 
-static void gaze_narrows_while_running(void **state) {
-  (void)state;
+/* The torso's turn from the hips (degrees, mean over the last half second)
+** while driven forward at speed and gazing at a point 90 degrees to the right. */
+static float torso_turn_at(float speed, float *running) {
   adapt_character_id id;
   adapt_world *w = world_with(&id);
-  adapt_vec3 v = adapt_v3(0, 0, 4.5f);
+  adapt_vec3 v = adapt_v3(0, 0, speed);
   adapt_character_drive(w, id, &v);
   adapt_character_face(w, id, ADAPT_FACE_FIXED, adapt_v3(0, 0, 0), 0, 0);
   for (int i = 0; i < 60; i++) adapt_world_step(w);
-  assert_near(flag(w, id, "is_running"), 1, 0);
-  float calm = 0, run = 0;
+  *running = flag(w, id, "is_running");
+  float sum = 0;
+  int n = 0;
   for (int i = 0; i < 120; i++) {
     const adapt_character *c = adapt_world_character(w, id);
     send_point(w, id, "gaze", adapt_v3(c->position.x - 5, 1.6f, c->position.z)); /* 90 degrees to the right */
     adapt_world_step(w);
+    if (i < 90) continue;
+    const adapt_skeleton *s = c->model->skeleton;
+    int chest = adapt_skeleton_find(s, "chest"), hips = adapt_skeleton_find(s, "hips");
+    adapt_vec3 fc = adapt_q_rotate(c->model_pose[chest].r, adapt_v3(0, 0, 1)), fh = adapt_q_rotate(c->model_pose[hips].r, adapt_v3(0, 0, 1));
+    sum += fabsf(atan2f(fc.x, fc.z) - atan2f(fh.x, fh.z)) * 180 / ADAPT_PI;
+    n++;
   }
-  const adapt_character *c = adapt_world_character(w, id);
-  const adapt_skeleton *s = c->model->skeleton;
-  int chest = adapt_skeleton_find(s, "chest"), hips = adapt_skeleton_find(s, "hips");
-  adapt_vec3 fc = adapt_q_rotate(c->model_pose[chest].r, adapt_v3(0, 0, 1)), fh = adapt_q_rotate(c->model_pose[hips].r, adapt_v3(0, 0, 1));
-  run = fabsf(atan2f(fc.x, fc.z) - atan2f(fh.x, fh.z)) * 180 / ADAPT_PI;
-  (void)calm;
-  print_message("running: torso turned %.1f degrees toward a target at 90 (limit 30 while running)\n", (double)run);
-  assert_true(run <= 30.0f + 8.0f); /* the narrowed limit, plus the run cycle's own counter-rotation */
   adapt_world_destroy(w);
+  return sum / (float)n;
+}
+
+static void gaze_narrows_while_running(void **state) {
+  (void)state;
+  float was_running, is_running;
+  float calm = torso_turn_at(1.2f, &was_running), run = torso_turn_at(4.5f, &is_running);
+  print_message("torso turned %.1f degrees walking, %.1f running, toward a target at 90 (spine limit 90, a third while running)\n",
+                (double)calm, (double)run);
+  assert_near(was_running, 0, 0);
+  assert_near(is_running, 1, 0);
+  /* walking: (90 - 30 threshold) * 0.75 = 45 degrees; running: narrowed to 30 */
+  assert_true(calm > 40.0f);
+  assert_true(run <= 30.0f + 5.0f);
+  assert_true(calm - run > 8.0f);
 }
 
 static int reach_frames(adapt_world *w, adapt_character_id id, adapt_vec3 (*target)(adapt_world *, adapt_character_id), int max) {

@@ -154,13 +154,27 @@ describe("graphs authored in Lua", function()
   end)
 
   it("keep running when a Lua filter fails, passing the pose through", function()
-    world:register_filter("broken", function() error("boom") end)
+    local calls = 0
+    world:register_filter("broken", function() calls = calls + 1; error("boom") end)
+    local walk = { name = "locomotion", choreographer = "clip_player", params = { clip = "walk" } }
     local c = world:spawn{ name = "c", graph = { output = "f", nodes = {
-      { name = "locomotion", choreographer = "clip_player" },
-      { name = "f", filter = "broken", input = "locomotion" } } } }
-    world:run{ frames = 3 }
-    local _, y = c:joint_position("head")
-    assert.is_true(y > 1.5)
+      walk, { name = "f", filter = "broken", input = "locomotion" } } } }
+    local ref = world:spawn{ name = "ref", graph = { output = "locomotion", nodes = { walk } } }
+    local hand_early
+    for frame = 1, 30 do
+      world:step()
+      -- the failing filter hands its input on untouched: the same pose as without it
+      for _, joint in ipairs { "head", "hand_l", "foot_r" } do
+        local x, y, z = c:joint_position(joint)
+        local rx, ry, rz = ref:joint_position(joint)
+        assert.is_true(math.abs(x - rx) + math.abs(y - ry) + math.abs(z - rz) < 1e-5, joint .. " differs at frame " .. frame)
+      end
+      if frame == 5 then hand_early = { select(1, ref:joint_position("hand_l")) } end
+    end
+    assert.are.equal(1, calls) -- it failed once and was not called again
+    -- and the pose compared is a walking one, not the rest pose both would share
+    local hx = ref:joint_position("hand_l")
+    assert.is_true(math.abs(hx - hand_early[1]) > 1e-3 or select(3, ref:position()) > 0.3)
   end)
 
   it("derive the chain of blends from specificity (the paper's Figure 5)", function()

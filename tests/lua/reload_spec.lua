@@ -50,16 +50,19 @@ describe("hot reload", function()
     assert.are.equal(1, _G.SEEN.ada)
     local x0 = ada:position()
     write("events.walker_a", personal_version(2))
-    local t0 = adapt.wall_clock()
+    local reload = require "adapt.reload"
+    local interval = reload.interval
+    reload.interval = 0 -- without inotify, poll every step: the test counts steps, not milliseconds
     local steps = 0
-    repeat -- the scene runs on; the watcher looks every 50 ms of wall time
+    repeat -- the scene runs on
       world:step()
       steps = steps + 1
-    until _G.SEEN.ada == 2 or adapt.wall_clock() - t0 > 2
-    local latency = adapt.wall_clock() - t0
-    print(("reload: the new tree ran after %d steps, %.0f ms"):format(steps, latency * 1000))
+    until _G.SEEN.ada == 2 or steps == 120
+    reload.interval = interval
+    print(("reload (%s): the new tree ran after %d steps"):format(reload.method(), steps))
     assert.are.equal(2, _G.SEEN.ada)
-    assert.is_true(latency < 0.2)
+    -- noticed between the next two steps, started at the next behavior tick (30 Hz: every other step)
+    assert.is_true(steps <= 6, steps .. " steps")
     assert.is_true(ada:position() > x0) -- the world went on: same character, still walking
     assert.are.equal(1, adapt.reload_status().reloads > 0 and 1 or 0)
   end)
