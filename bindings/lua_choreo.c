@@ -182,6 +182,7 @@ static int register_lua_type(lua_State *L, const char *name, adapt_choreo_kind k
 }
 
 int l_choreo_register_choreographer(lua_State *L) {
+  adapt_lua_checkworld(L, 1);
   const char *name = luaL_checkstring(L, 2);
   luaL_checktype(L, 3, LUA_TTABLE);
   luaL_checktype(L, 4, LUA_TFUNCTION);
@@ -196,6 +197,7 @@ int l_choreo_register_choreographer(lua_State *L) {
 }
 
 int l_choreo_register_filter(lua_State *L) {
+  adapt_lua_checkworld(L, 1);
   luaL_checkstring(L, 2);
   luaL_checktype(L, 3, LUA_TFUNCTION);
   return register_lua_type(L, lua_tostring(L, 2), ADAPT_FILTER, 3, lua_filter_update);
