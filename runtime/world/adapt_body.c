@@ -22,7 +22,10 @@ static bool send(adapt_character *c, const char *node, const char *command, int 
     adapt_error_set(err, ADAPT_ERR_INVALID, "%s: '%s' has no '%s' node in its graph", command, c->name, node);
     return false;
   }
-  return adapt_coord_send(c->coord, node, &m, err) > 0;
+  adapt_error e2;
+  if (adapt_coord_send(c->coord, node, &m, &e2) > 0) return true;
+  adapt_error_set(err, e2.status, "'%s': %s", c->name, e2.message);
+  return false;
 }
 
 static bool target_value(adapt_world *w, adapt_target t, adapt_value *v, const char *what, adapt_error *err) {
@@ -117,12 +120,7 @@ bool adapt_body_play(adapt_world *w, adapt_character_id id, const char *name, bo
   if (!c) return false;
   adapt_value args[3] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = loop}},
                          {ADAPT_VALUE_NUMBER, {.number = speed}}};
-  adapt_error e2;
-  if (!send(c, "locomotion", name ? "play" : "stop", name ? 3 : 0, args, &e2)) {
-    adapt_error_set(err, e2.status, "%s: '%s': %s", name ? "play" : "stop", c->name, e2.message);
-    return false;
-  }
-  return true;
+  return send(c, "locomotion", name ? "play" : "stop", name ? 3 : 0, args, err);
 }
 
 static float weight_of(const adapt_character *c, const char *name) {
