@@ -20,6 +20,17 @@
 
 #include "lua_api.h"
 
+/* An options table at idx {flag = boolean, number = finite} (absent or nil:
+** the values stay); anything but a table or nil raises. */
+static void options(lua_State *L, int idx, const char *flag, bool *b, const char *number, float *n) {
+  if (lua_isnoneornil(L, idx)) return;
+  if (!lua_istable(L, idx)) luaL_argerror(L, idx, lua_pushfstring(L, "expected a table {%s=, %s=}", flag, number));
+  lua_getfield(L, idx, flag);
+  if (!lua_isnil(L, -1)) *b = lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  *n = adapt_lua_field_number(L, idx, number, *n);
+}
+
 typedef bool (*target_command)(adapt_world *, adapt_character_id, adapt_target, adapt_error *);
 
 static int run_target(lua_State *L, target_command fn, const char *what) {
@@ -53,14 +64,7 @@ int l_body_go_to(lua_State *L) {
   adapt_character *c = adapt_lua_checkcharacter(L, 1, &w, &id);
   bool snap = true;
   float distance = 1.0f;
-  if (lua_istable(L, 3)) {
-    lua_getfield(L, 3, "snap");
-    if (!lua_isnil(L, -1)) snap = lua_toboolean(L, -1);
-    lua_pop(L, 1);
-    distance = adapt_lua_field_number(L, 3, "distance", 1.0f);
-  } else if (!lua_isnoneornil(L, 3)) {
-    return luaL_argerror(L, 3, "expected a table {snap=, distance=}");
-  }
+  options(L, 3, "snap", &snap, "distance", &distance);
   if (lua_isnoneornil(L, 2)) return luaL_argerror(L, 2, "a point {x, y, z} or a character");
   adapt_target target = adapt_lua_checktarget(L, 2, "go_to: the goal");
   adapt_error err;
@@ -85,14 +89,7 @@ int l_body_play(lua_State *L) {
   const char *clip = luaL_checkstring(L, 2);
   bool loop = true;
   float speed = 1.0f;
-  if (lua_istable(L, 3)) {
-    lua_getfield(L, 3, "loop");
-    if (!lua_isnil(L, -1)) loop = lua_toboolean(L, -1);
-    lua_pop(L, 1);
-    speed = adapt_lua_field_number(L, 3, "speed", 1.0f);
-  } else if (!lua_isnoneornil(L, 3)) {
-    return luaL_argerror(L, 3, "expected a table {loop=, speed=}");
-  }
+  options(L, 3, "loop", &loop, "speed", &speed);
   adapt_error err;
   if (!adapt_body_play(w->world, id, clip, loop, speed, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);

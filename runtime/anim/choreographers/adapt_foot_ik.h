@@ -1,5 +1,5 @@
 /*
-** adapt_footik.h -- the "foot_ik" filter: feet on uneven ground.
+** adapt_foot_ik.h -- the "foot_ik" filter: feet on uneven ground.
 **
 ** For each foot (the first joints tagged foot.l and foot.r, with their parent
 ** and grandparent as the leg), the ground is cast for under the ankle; the
