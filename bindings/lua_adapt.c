@@ -48,7 +48,8 @@ static const luaL_Reg world_methods[] = {
 **   set_velocity({x,y,z} | nil)   joint_position(name) -> x, y, z | nil, message
 **   joints()  clips()  clip_duration(name) -> s | nil, message   exists()   clock()
 **   Body layer: reach_for, gaze_at, go_to, face, gesture, play, stop, sit_down, stand_up
-**               -> true | nil, message;  body() -> state;  can_reach(point) -> boolean
+**               -> true | nil, message (go_to(nil) stops);  body() -> state;  can_reach(point) -> boolean
+**               seat_offset() -> back, height | nil, message
 **   props: attach(prop [, joint]), hand_to(other), drop() -> true | nil, message;  held() -> prop | nil
 **   navigation: stop_moving()  set_speed(m/s) -> true | nil, message  nav_status() -> status, reason  has_arrived()
 **   coordinator: send([node,] command, ...) -> n | nil, message   set_weight(name, target [, rate]),
@@ -64,6 +65,7 @@ static const luaL_Reg character_methods[] = {
   {"reach_for", l_body_reach_for}, {"gaze_at", l_body_gaze_at}, {"go_to", l_body_go_to}, {"face", l_body_face},
   {"gesture", l_body_gesture}, {"play", l_body_play}, {"stop", l_body_stop},
   {"sit_down", l_body_sit_down}, {"stand_up", l_body_stand_up}, {"body", l_body_state}, {"can_reach", l_body_can_reach},
+  {"seat_offset", l_body_seat_offset},
   {"attach", l_body_attach}, {"hand_to", l_body_hand_to}, {"drop", l_body_drop}, {"held", l_body_held},
   {"stop_moving", l_nav_stop_moving}, {"set_speed", l_nav_set_speed}, {"nav_status", l_nav_status},
   {"has_arrived", l_nav_has_arrived},

@@ -5,14 +5,14 @@
 ** a walking one told to sit, no path, nothing held), and the queries.
 **
 **   c:reach_for(target | nil)  c:gaze_at(target | nil)  c:face(target | heading | nil)
-**   c:go_to(point | character [, {snap = true, distance = 1}])
+**   c:go_to(point | character | nil [, {snap = true, distance = 1}])   nil: stop
 **       (a character is a moving target: c follows it, stopping `distance` away)
 **   c:gesture(name | nil)  c:play(clip [, {loop = true, speed = 1}])  c:stop()
 **   c:sit_down()  c:stand_up()
 **   c:body() -> { moving, has_arrived, nav_failed, is_sitting, is_gesturing,
 **                 reaching, reached, gazing, reach_error, gaze_error,
 **                 weights = { reach, gaze, gesture, sitting } }
-**   c:can_reach(point) -> boolean
+**   c:can_reach(point) -> boolean   c:seat_offset() -> back, height
 **   c:attach(prop [, joint = "hand_r"])  c:hand_to(other)  c:drop()  c:held() -> prop | nil
 ** A target is a point {x, y, z} or a Character; nil ends that task.
 */
@@ -65,7 +65,6 @@ int l_body_go_to(lua_State *L) {
   bool snap = true;
   float distance = 1.0f;
   options(L, 3, "snap", &snap, "distance", &distance);
-  if (lua_isnoneornil(L, 2)) return luaL_argerror(L, 2, "a point {x, y, z} or a character");
   adapt_target target = adapt_lua_checktarget(L, 2, "go_to: the goal");
   adapt_error err;
   if (!adapt_body_go_to(w->world, id, target, distance, snap, &err)) return adapt_lua_failf(L, "'%s': %s", c->name, err.message);
@@ -142,6 +141,19 @@ int l_body_state(lua_State *L) {
   set_num(L, "sitting", s.sitting_weight);
   lua_setfield(L, -2, "weights");
   return 1;
+}
+
+/* c:seat_offset() -> back, height: where its hips land when it sits, relative
+** to where it stood (metres behind, metres up) | nil, message */
+int l_body_seat_offset(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, &w, &id);
+  float back, height;
+  if (!adapt_body_seat_offset(w->world, id, &back, &height)) return adapt_lua_failf(L, "seat_offset: '%s' has no sitting clip", c->name);
+  lua_pushnumber(L, back);
+  lua_pushnumber(L, height);
+  return 2;
 }
 
 int l_body_can_reach(lua_State *L) {

@@ -28,4 +28,4 @@ world:on_step(function()
   end
 end)
 
-world:run{ seconds = 15 }
+world:run{ seconds = 25 }

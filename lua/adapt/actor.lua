@@ -56,6 +56,8 @@ function Actor:go_to(target)
   return bt.leaf {
     name = "go_to",
     run = function()
+      c:set_velocity(nil) -- let go of a step_to hold
+      c:face(nil)         -- and face the way it walks
       local ok, why = c:go_to(target_of(target))
       if not ok then return failed(self, why) end
       while true do
@@ -69,7 +71,12 @@ function Actor:go_to(target)
   }
 end
 
---- Turns toward a point or an actor; success when facing it within 10 degrees.
+-- The smallest angle between two headings (radians).
+local function angle_between(a, b) return math.abs((a - b + math.pi) % (2 * math.pi) - math.pi) end
+
+--- Turns toward a point, an actor, or a heading (a number, radians); success
+-- when facing it within 10 degrees. It keeps facing it afterwards, until
+-- something else sets the facing (a go_to faces the way it walks again).
 function Actor:face(target)
   local c = self.character
   return bt.leaf {
@@ -80,16 +87,66 @@ function Actor:face(target)
       if not ok then return failed(self, why) end
       local started = now(c)
       while true do
-        local x, _, z = c:position()
-        local tx, tz
-        if type(t) == "userdata" then tx, _, tz = t:position() else tx, tz = t[1], t[3] end
-        local want = math.atan(tx - x, tz - z)
-        local diff = math.abs((c:heading() - want + math.pi) % (2 * math.pi) - math.pi)
-        if diff < math.rad(10) or (tx - x) ^ 2 + (tz - z) ^ 2 < 1e-4 then return true end
+        local want
+        if type(t) == "number" then want = t
+        else
+          local x, _, z = c:position()
+          local tx, tz
+          if type(t) == "userdata" then tx, _, tz = t:position() else tx, tz = t[1], t[3] end
+          if (tx - x) ^ 2 + (tz - z) ^ 2 < 1e-4 then return true end
+          want = math.atan(tx - x, tz - z)
+        end
+        if angle_between(c:heading(), want) < math.rad(10) then return true end
         if now(c) - started > 5 then return failed(self, "face: still turning after 5 s") end
         bt.yield()
       end
     end,
+  }
+end
+
+--- Steps straight to a point nearby (the last half metre to a seat, say),
+-- keeping the way it faces, whatever the direction: forwards, sideways or
+-- backwards, at up to `speed` m/s (default 0.6), past navigation (no
+-- avoidance: keep it short). `heading` (radians) turns it to that heading
+-- on the way instead. Success on the point, to the centimetre. With
+-- `hold` (default false) the character is then held there (its navigation
+-- agent waits) until a later step_to or go_to.
+function Actor:step_to(target, options)
+  local c = self.character
+  options = options or {}
+  local speed, hold = options.speed or 0.6, options.hold
+  return bt.leaf {
+    name = "step_to",
+    run = function()
+      local t = target_of(target)
+      c:stop_moving()
+      c:face(options.heading or c:heading())
+      local started, last = now(c), now(c)
+      while true do
+        local x, y, z = c:position()
+        local px, pz
+        if type(t) == "userdata" then px, _, pz = t:position() else px, pz = t[1], t[3] end
+        local dx, dz = px - x, pz - z
+        local d = math.sqrt(dx * dx + dz * dz)
+        if d < 0.01 then
+          c:set_position{ px, y, pz }
+          c:set_velocity(hold and { 0, 0, 0 } or nil)
+          if not hold then c:face(nil) end
+          return true
+        end
+        -- slow down so the next tick does not overshoot (ticks are 1/30 s apart)
+        local tick = math.max(now(c) - last, 1 / 30)
+        local v = math.min(speed, d / tick)
+        c:set_velocity{ dx / d * v, 0, dz / d * v }
+        last = now(c)
+        if now(c) - started > 10 then
+          c:set_velocity(nil)
+          return failed(self, ("step_to: still %.2f m away after 10 s"):format(d))
+        end
+        bt.yield()
+      end
+    end,
+    stop = function() c:set_velocity(nil); c:face(nil); return true end,
   }
 end
 

@@ -101,31 +101,52 @@ function Object:draw(world)
   world:draw_line({ x, y + 0.01, z - 0.2 }, { x, y + 0.01, z + 0.2 }, { 0.9, 0.6, 0.1 })
 end
 
--- A chair's outline: seat, legs and back (the back behind the sitter).
+-- A chair's outline: the seat centred on `at`, legs, and the back behind
+-- the sitter.
 local function chair_shape(self, world)
   local s, c = math.sin(self.heading), math.cos(self.heading)
   local function at(dx, dy, dz) -- dx right, dz forward, from the seat's centre on the floor
     return { self.at[1] + dx * c + dz * s, self.at[2] + dy, self.at[3] - dx * s + dz * c }
   end
-  local colour, h, r = { 0.55, 0.35, 0.2 }, 0.45, 0.22
+  local colour, h, r = { 0.55, 0.35, 0.2 }, self.seat_height, self.half_size
   local corners = { { -r, -r }, { r, -r }, { r, r }, { -r, r } }
   for i, p in ipairs(corners) do
     local q = corners[i % 4 + 1]
-    world:draw_line(at(p[1], h, p[2] - 0.15), at(q[1], h, q[2] - 0.15), colour)  -- the seat
-    world:draw_line(at(p[1], 0, p[2] - 0.15), at(p[1], h, p[2] - 0.15), colour)  -- a leg
+    world:draw_line(at(p[1], h, p[2]), at(q[1], h, q[2]), colour)  -- the seat
+    world:draw_line(at(p[1], 0, p[2]), at(p[1], h, p[2]), colour)  -- a leg
   end
-  world:draw_line(at(-r, h, -r - 0.15), at(-r, 0.95, -r - 0.15), colour)         -- the back
-  world:draw_line(at(r, h, -r - 0.15), at(r, 0.95, -r - 0.15), colour)
-  world:draw_line(at(-r, 0.95, -r - 0.15), at(r, 0.95, -r - 0.15), colour)
-  world:draw_line(at(-r, 0.75, -r - 0.15), at(r, 0.75, -r - 0.15), colour)
+  world:draw_line(at(-r, h, -r), at(-r, h + 0.5, -r), colour)         -- the back
+  world:draw_line(at(r, h, -r), at(r, h + 0.5, -r), colour)
+  world:draw_line(at(-r, h + 0.5, -r), at(r, h + 0.5, -r), colour)
+  world:draw_line(at(-r, h + 0.3, -r), at(r, h + 0.3, -r), colour)
 end
 
 -- ---- chairs and theaters --------------------------------------------------
 
---- A chair with the paper's "sit" affordance (Figure 8: reserve it, go to
--- the sit point, face away from the back, sit down; the reservation is
--- given back on failure) and "stand". def: name, at, heading, world (to
--- draw it in).
+-- How far behind its feet a character's hips land when it sits (from its
+-- sitting clip; 0.32 m for the built-in humanoid).
+local function seat_back(who)
+  local back = who.character:seat_offset()
+  return back or 0.32
+end
+
+--- The point in front of a chair where `who` stands so that, sitting, its
+-- hips land on the seat's centre.
+function Object:sit_point(who) return self:front(seat_back(who)) end
+--- Where `who` walks to first: clear in front of the chair, facing it.
+function Object:approach_point(who) return self:front(seat_back(who) + self.clearance) end
+
+--- A chair with the paper's "sit" affordance (Figure 8) and "stand". def:
+-- name, at (the centre of the seat, on the floor), heading (radians: the
+-- way a sitter faces), seat_height (0.45 m), size (0.44 m square),
+-- world (to draw it in; when the world has navigation, the chair becomes an
+-- obstacle there, its approach point left walkable).
+--
+-- sit: reserve it; walk to the approach point in front (navigation goes
+-- round the chair from whichever side one comes); turn to face the way the
+-- chair faces; step back onto the sit point; sit down (the hips land on the
+-- seat); the reservation is given back on failure. stand: stand up and step
+-- forward to the approach point.
 function objects.chair(def)
   def = def or {}
   local chair
@@ -140,25 +161,41 @@ function objects.chair(def)
               if not ok then who.why = why end
               return ok
             end),
-            who:go_to(self:front(0)),
-            who:face(self:front(2)),
+            who:go_to(function() return self:approach_point(who) end),
+            who:face(self.heading),
+            who:step_to(function() return self:sit_point(who) end, { hold = true, speed = 0.5, heading = self.heading }),
             who:sit_down(),
             bt.leaf(function() self.occupant, self.reserved_by = who, nil end),
           },
-          bt.fail(bt.leaf(function() if self.occupant ~= who then self:release(who) end end)),
+          bt.fail(bt.leaf(function()
+            if self.occupant ~= who then
+              self:release(who)
+              who.character:set_velocity(nil) -- a hold from the last step lets go
+            end
+          end)),
         }
       end,
       stand = function(self, who)
         return bt.sequence {
           bt.condition(function() return self.occupant == who end),
           who:stand_up(),
+          who:step_to(function() return self:approach_point(who) end, { speed = 0.5 }),
           bt.leaf(function() self:release(who) end),
         }
       end,
     },
   }
   chair.shape = chair_shape
-  if def.world then chair:draw(def.world) end
+  chair.seat_height = def.seat_height or 0.45
+  chair.half_size = (def.size or 0.44) / 2
+  chair.clearance = def.clearance or 0.45
+  if def.world then
+    chair:draw(def.world)
+    if def.world:navigation() then
+      local r = chair.half_size
+      chair.obstacle = assert(def.world:add_obstacle{ box = { { chair.at[1], chair.at[2] + 0.5, chair.at[3] }, { r, 0.5, r }, chair.heading } })
+    end
+  end
   return chair
 end
 

@@ -8,6 +8,7 @@
 
 #include "world/adapt_body.h"
 #include "anim/adapt_coord.h"
+#include "core/adapt_clip.h"
 #include "core/adapt_skeleton.h"
 
 static adapt_character *body_of(adapt_world *w, adapt_character_id id, const char *what, adapt_error *err) {
@@ -147,6 +148,30 @@ bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_st
   s->reached = s->reaching && adapt_coord_flag(c->coord, "reached") > 0.5f;
   s->reach_error = s->reaching ? adapt_coord_flag(c->coord, "reach_error") : 0;
   s->gaze_error = s->gazing ? adapt_coord_flag(c->coord, "gaze_error") : 0;
+  return true;
+}
+
+bool adapt_body_seat_offset(const adapt_world *w, adapt_character_id id, float *back, float *height) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) return false;
+  const adapt_graph *g = adapt_coord_graph(c->coord);
+  int node = adapt_graph_find_node(g, "sitting");
+  const char *idle = node >= 0 ? adapt_param_string(g->nodes[node].params, "idle") : NULL;
+  const adapt_clip *clip = adapt_model_find_clip(c->model, idle ? idle : "sit_idle");
+  const adapt_skeleton *s = c->model->skeleton;
+  if (!clip) return false;
+  int hips = clip->root_joint;
+  for (int j = 0; hips < 0 && j < s->joint_count; j++)
+    if (s->parts[j] == ADAPT_PART_ROOT) hips = j;
+  if (hips < 0) hips = 0;
+  adapt_xform local[ADAPT_MAX_JOINTS], model[ADAPT_MAX_JOINTS];
+  adapt_sample_job job = {clip, s, 0.0f, true, false, local};
+  adapt_sample_run(&job);
+  adapt_l2m_job l2m = {s, local, model, NULL};
+  adapt_l2m_run(&l2m);
+  /* model space: +Z forward, +Y up (the skeleton's root matrix is in the model pose) */
+  *back = -model[hips].t.z;
+  *height = model[hips].t.y;
   return true;
 }
 

@@ -64,6 +64,12 @@ typedef struct adapt_body_state {
 } adapt_body_state;
 
 bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_state *out);
+/* Where the hips end up when this character sits, relative to where its
+** root stood: *back metres behind it (along its heading) and *height metres
+** above the floor. Read from the last frame of the sitting node's idle clip
+** (params.idle, default "sit_idle"); false when there is none. A chair's
+** sit point is its seat centre moved forward by back. */
+bool adapt_body_seat_offset(const adapt_world *w, adapt_character_id id, float *back, float *height);
 /* Whether a point is within the arm's span of either shoulder (world). */
 bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec3 point);
 

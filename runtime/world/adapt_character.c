@@ -107,14 +107,14 @@ static void orient(adapt_world *w, adapt_character *c, float dt) {
 
 void world_character_step(adapt_world *w, adapt_character *c, float dt) {
   adapt_vec3 before = c->position, d;
-  bool driven = c->agent >= 0 && w->nav;
-  if (driven) { /* the agent moved the root already */
-    c->position = adapt_nav_position(w->nav, c->agent);
-    c->velocity = adapt_nav_velocity(w->nav, c->agent);
-  } else if (c->driven) {
+  bool driven = c->driven || (c->agent >= 0 && w->nav);
+  if (c->driven) { /* a script's direct control wins over the agent, which is carried along */
     c->position = adapt_v3_add(c->position, adapt_v3_scale(c->drive_velocity, dt));
     c->velocity = c->drive_velocity;
-    driven = true;
+    if (c->agent >= 0 && w->nav && adapt_v3_length(c->drive_velocity) > 0) adapt_nav_teleport(w->nav, c->agent, c->position);
+  } else if (driven) { /* the agent moved the root already */
+    c->position = adapt_nav_position(w->nav, c->agent);
+    c->velocity = adapt_nav_velocity(w->nav, c->agent);
   }
   if (c->agent < 0) { /* off the navmesh the root keeps to the ground */
     float g;
@@ -189,9 +189,12 @@ adapt_nav_status adapt_character_nav_status(const adapt_world *w, adapt_characte
 void adapt_character_drive(adapt_world *w, adapt_character_id id, const adapt_vec3 *velocity) {
   adapt_character *c = adapt_world_character(w, id);
   if (!c) return;
+  bool was = c->driven;
   c->driven = velocity != NULL;
   c->drive_velocity = velocity ? *velocity : adapt_v3(0, 0, 0);
   if (!velocity) c->velocity = adapt_v3(0, 0, 0);
+  /* the agent stops where the drive takes over, and resumes from where it ends */
+  if (c->agent >= 0 && w->nav && (was != c->driven)) adapt_nav_teleport(w->nav, c->agent, c->position);
 }
 
 void adapt_character_face(adapt_world *w, adapt_character_id id, adapt_facing mode, adapt_vec3 point, adapt_character_id target, float heading) {

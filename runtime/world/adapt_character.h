@@ -9,8 +9,8 @@
 ** anyone, and each field says who may write it. Everything else goes
 ** through the functions below, which take effect at the next step.
 **
-** Each step, per character (adapt_world_step): a navigation agent, when it
-** has one, sets the root; else a drive velocity moves it; off the navmesh the
+** Each step, per character (adapt_world_step): a drive velocity, when set,
+** moves the root; else a navigation agent, when it has one, sets it; off the navmesh the
 ** root keeps to the ground; the orientation rule turns the heading (at most
 ** turn_rate per second); the coordinator evaluates the graph; the graph's
 ** own root travel moves a character that nothing else drives.
@@ -89,7 +89,10 @@ void adapt_character_stop_moving(adapt_world *world, adapt_character_id id);
 bool adapt_character_set_speed(adapt_world *world, adapt_character_id id, float speed, adapt_error *err);
 adapt_nav_status adapt_character_nav_status(const adapt_world *world, adapt_character_id id, const char **reason);
 /* Moves the character at velocity (m/s, world) every step from now on, or
-** stops that when velocity is NULL; locomotion follows from the velocity. */
+** stops that when velocity is NULL; locomotion follows from the velocity.
+** A drive wins over navigation: the agent is carried along (and stops its
+** goal), so a zero velocity holds the character where it is (seated, say);
+** when the drive ends the agent resumes from there. */
 void adapt_character_drive(adapt_world *world, adapt_character_id id, const adapt_vec3 *velocity);
 /* The orientation rule; point, target or heading is used by the matching mode. */
 void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facing mode, adapt_vec3 point,

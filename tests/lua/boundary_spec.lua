@@ -59,6 +59,9 @@ local expected = {
     swap_nodes = function(c) return c:swap_nodes("gaze", "ghost") end,
     contributions = function(c) return c:contributions() end,
     face = false, -- a live target is always faced; a dead one is misuse
+    seat_offset = function(c) -- a rig without a sitting clip
+      return assert(c.world:spawn{ name = "fox", model = "../shared/thirdparty/gltf-khronos/Fox.glb" }):seat_offset()
+    end,
   },
 }
 
@@ -160,6 +163,7 @@ describe("the Lua boundary", function()
       function() world:trace_note(print) end,
       function() c:play({}) end,
       function() c:go_to("north") end,
+      function() c:go_to({ 1, 0, 1 }, "fast") end,
       function() c:reach_for("head") end,
       function() c:set_speed(-1) end,
       function() c:set_heading(math.huge) end,
