@@ -107,8 +107,8 @@ end
 --- Steps straight to a point nearby (the last half metre to a seat, say),
 -- keeping the way it faces, whatever the direction: forwards, sideways or
 -- backwards, at up to `speed` m/s (default 0.6), past navigation (no
--- avoidance: keep it short). `heading` (radians) turns it to that heading
--- on the way instead. Success on the point, to the centimetre. With
+-- avoidance: keep it short). `heading` (radians, or a function giving them)
+-- turns it to that heading on the way instead. Success on the point, to the centimetre. With
 -- `hold` (default false) the character is then held there (its navigation
 -- agent waits) until a later step_to or go_to.
 function Actor:step_to(target, options)
@@ -120,7 +120,9 @@ function Actor:step_to(target, options)
     run = function()
       local t = target_of(target)
       c:stop_moving()
-      c:face(options.heading or c:heading())
+      local heading = options.heading
+      if type(heading) == "function" then heading = heading() end
+      c:face(heading or c:heading())
       local started, last = now(c), now(c)
       while true do
         local x, y, z = c:position()
@@ -250,6 +252,77 @@ function Actor:stand_up()
       return true
     end,
   }
+end
+
+-- ---- formations --------------------------------------------------------------
+
+local function point_of(t)
+  t = target_of(t)
+  if type(t) == "userdata" then local x, y, z = t:position(); return { x, y, z } end
+  return t
+end
+
+--- Where each of `actors` stands to talk around `centre`: two stand
+-- `spacing` apart (default 1.2 m) on either side of it; three or more on a
+-- circle whose neighbours are `spacing` apart (an F-formation). Each keeps
+-- the side it comes from (slots in the order of their angles round the
+-- centre, turned to move everyone least). Returns { {x, y, z, heading}, ... }
+-- in the actors' order, each heading facing the centre.
+function actor.formation_slots(actors, centre, spacing)
+  local n, c = #actors, point_of(centre)
+  spacing = spacing or 1.2
+  local r = n == 2 and spacing / 2 or spacing / (2 * math.sin(math.pi / n))
+  local order = {}
+  for i, a in ipairs(actors) do
+    local x, _, z = a.character:position()
+    order[i] = { i = i, angle = math.atan(x - c[1], z - c[3]) }
+  end
+  table.sort(order, function(p, q) return p.angle < q.angle end)
+  local sx, sy = 0, 0 -- circular mean of each one's offset from its evenly spaced slot
+  for k, o in ipairs(order) do
+    local d = o.angle - (k - 1) * 2 * math.pi / n
+    sx, sy = sx + math.cos(d), sy + math.sin(d)
+  end
+  local start = math.atan(sy, sx)
+  local slots = {}
+  for k, o in ipairs(order) do
+    local a = start + (k - 1) * 2 * math.pi / n
+    local x, z = c[1] + r * math.sin(a), c[3] + r * math.cos(a)
+    slots[o.i] = { x, c[2] or 0, z, heading = math.atan(c[1] - x, c[3] - z) }
+  end
+  return slots
+end
+
+--- A node that puts `actors` in a formation for talk around `centre` (a
+-- point, an actor, or a function giving one; see formation_slots) and turns
+-- each to face the centre: two face each other. Success when all are there.
+function actor.formation(actors, centre, options)
+  options = options or {}
+  local slots
+  local function slot(i) return function() return slots[i] end end
+  local places = {}
+  for i, a in ipairs(actors) do
+    places[i] = bt.sequence {
+      a:go_to(slot(i)),
+      a:step_to(slot(i), { heading = function() return slots[i].heading end, hold = true }),
+      a:face(function() return slots[i].heading end),
+    }
+  end
+  return bt.sequence {
+    bt.leaf(function() slots = actor.formation_slots(actors, centre, options.spacing); return true end),
+    bt.parallel(places),
+  }
+end
+
+--- Two actors face each other `spacing` apart (default 1.2 m), around the
+-- point between them (or `centre`).
+function Actor:face_each_other(other, centre, options)
+  local me = self
+  return actor.formation({ me, other }, centre or function()
+    local x, y, z = me.character:position()
+    local ox, _, oz = other.character:position()
+    return { (x + ox) / 2, y, (z + oz) / 2 }
+  end, options)
 end
 
 return actor

@@ -70,6 +70,7 @@ bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target t, flo
   if (!c) return false;
   if (t.kind == ADAPT_TARGET_NONE) { adapt_character_stop_moving(w, id); return true; }
   if (seated(c)) { adapt_error_set(err, ADAPT_ERR_INVALID, "sitting; stand up first"); return false; }
+  if (c->driven) adapt_character_drive(w, id, NULL); /* walking ends a script's drive (or a hold) */
   if (t.kind == ADAPT_TARGET_CHARACTER) return adapt_character_follow(w, id, t.character, distance, err);
   return adapt_character_go_to(w, id, t.point, snap, err);
 }

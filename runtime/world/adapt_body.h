@@ -28,7 +28,8 @@ typedef struct adapt_target {
 bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 /* A point: navigate there (snap: to the nearest walkable point); a character:
-** follow it, stopping `distance` metres short. */
+** follow it, stopping `distance` metres short. Either ends a drive or hold
+** (adapt_character_drive). */
 bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target, float distance, bool snap, adapt_error *err);
 /* Turns toward a point or a character (and keeps turning toward it); NONE:
 ** back to facing the direction of movement. face_heading: a fixed heading. */

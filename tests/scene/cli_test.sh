@@ -96,7 +96,7 @@ trees)
     fail "exit status $?"
   grep -q '"title":	"conversation (alice, bob): running"' "$tmp/trees.json" || fail "no running conversation in trees.json: $(head -c 300 "$tmp/trees.json")"
   grep -q '"title":	"carl: personal tree, running"' "$tmp/trees.json" || fail "no personal tree in trees.json"
-  grep -q '"path":	"conversation/sequence/1:parallel/1:go_to"' "$tmp/trees.json" || fail "no node paths in trees.json"
+  grep -q '"path":	"conversation/sequence/1:sequence/2:parallel/1:sequence/1:go_to"' "$tmp/trees.json" || fail "no node paths in trees.json"
   head -n 1 "$tmp/trees.dot" | grep -q '^digraph trees {' || fail "trees.dot is not DOT"
   ;;
 trace_graph)
