@@ -4,15 +4,15 @@
 ** a graph without the node a command needs, a seated character told to walk,
 ** a walking one told to sit, no path, nothing held), and the queries.
 **
-**   c:reach_for(target | nil)  c:gaze_at(target | nil)  c:face(target | heading | nil)
+**   c:reach_for(target | nil [, "right" | "left" | "either"])  c:gaze_at(target | nil)  c:face(target | heading | nil)
 **   c:go_to(point | character | nil [, {snap = true, distance = 1}])   nil: stop
 **       (a character is a moving target: c follows it, stopping `distance` away)
 **   c:gesture(name | nil)  c:play(clip [, {loop = true, speed = 1}])  c:stop()
 **   c:sit_down()  c:stand_up()
 **   c:body() -> { moving, has_arrived, nav_failed, is_sitting, is_gesturing,
 **                 reaching, reached, gazing, reach_error, gaze_error,
-**                 weights = { reach, gaze, gesture, sitting } }
-**   c:can_reach(point) -> boolean   c:seat_offset() -> back, height
+**                 reach_hand, weights = { reach, reach_l, gaze, gesture, sitting } }
+**   c:can_reach(point) -> now, step (metres to step closer), hand   c:seat_offset() -> back, height
 **   c:attach(prop [, joint = "hand_r"])  c:hand_to(other)  c:drop()  c:held() -> prop | nil
 ** A target is a point {x, y, z} or a Character; nil ends that task.
 */
@@ -43,7 +43,19 @@ static int run_target(lua_State *L, target_command fn, const char *what) {
   return adapt_lua_ok(L);
 }
 
-int l_body_reach_for(lua_State *L) { return run_target(L, adapt_body_reach_for, "reach_for: the target"); }
+static const char *const HAND_NAMES[] = {"either", "right", "left", NULL};
+
+/* c:reach_for(target | nil [, "right" | "left" | "either"]) */
+int l_body_reach_for(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_target t = adapt_lua_checktarget(L, 2, "reach_for: the target");
+  adapt_hand hand = (adapt_hand)luaL_checkoption(L, 3, "either", HAND_NAMES);
+  adapt_error err;
+  if (!adapt_body_reach_with(w->world, id, t, hand, &err)) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
+}
 int l_body_gaze_at(lua_State *L) { return run_target(L, adapt_body_gaze_at, "gaze_at: the target"); }
 
 int l_body_face(lua_State *L) {
@@ -133,9 +145,11 @@ int l_body_state(lua_State *L) {
   set_bool(L, "reached", s.reached);
   set_bool(L, "gazing", s.gazing);
   set_num(L, "reach_error", s.reach_error);
+  if (s.reaching) { lua_pushstring(L, HAND_NAMES[s.reach_hand]); lua_setfield(L, -2, "reach_hand"); }
   set_num(L, "gaze_error", s.gaze_error);
   lua_createtable(L, 0, 4);
   set_num(L, "reach", s.reach_weight);
+  set_num(L, "reach_l", s.reach_l_weight);
   set_num(L, "gaze", s.gaze_weight);
   set_num(L, "gesture", s.gesture_weight);
   set_num(L, "sitting", s.sitting_weight);
@@ -156,12 +170,18 @@ int l_body_seat_offset(lua_State *L) {
   return 2;
 }
 
+/* c:can_reach(point) -> now, step, hand: within reach now; how far (m) it
+** would have to step closer (0 when it need not); with which hand */
 int l_body_can_reach(lua_State *L) {
   adapt_lua_world *w;
   adapt_character_id id;
   adapt_lua_checkcharacter(L, 1, &w, &id);
-  lua_pushboolean(L, adapt_body_can_reach(w->world, id, adapt_lua_checkvec3(L, 2, "can_reach: the point")));
-  return 1;
+  adapt_hand hand;
+  float gap = adapt_body_reach_gap(w->world, id, adapt_lua_checkvec3(L, 2, "can_reach: the point"), &hand);
+  lua_pushboolean(L, gap <= 0);
+  lua_pushnumber(L, gap > 0 ? gap : 0);
+  if (hand == ADAPT_HAND_AUTO) lua_pushnil(L); else lua_pushstring(L, HAND_NAMES[hand]);
+  return 3;
 }
 
 int l_body_attach(lua_State *L) {

@@ -104,6 +104,23 @@ function Actor:face(target)
   }
 end
 
+-- Drives c straight toward (px, pz) at up to speed, keeping its facing, one
+-- behavior tick at a time, until it is within 1 cm (true) or 10 s passed.
+local function step_towards(c, px, pz, speed)
+  local started, last = now(c), now(c)
+  while true do
+    local x, y, z = c:position()
+    local dx, dz = px - x, pz - z
+    local d = math.sqrt(dx * dx + dz * dz)
+    if d < 0.01 then c:set_position{ px, y, pz }; return true end
+    if now(c) - started > 10 then return false, d end
+    local v = math.min(speed, d / math.max(now(c) - last, 1 / 30)) -- the next tick does not overshoot
+    c:set_velocity{ dx / d * v, 0, dz / d * v }
+    last = now(c)
+    bt.yield()
+  end
+end
+
 --- Steps straight to a point nearby (the last half metre to a seat, say),
 -- keeping the way it faces, whatever the direction: forwards, sideways or
 -- backwards, at up to `speed` m/s (default 0.6), past navigation (no
@@ -123,30 +140,13 @@ function Actor:step_to(target, options)
       local heading = options.heading
       if type(heading) == "function" then heading = heading() end
       c:face(heading or c:heading())
-      local started, last = now(c), now(c)
-      while true do
-        local x, y, z = c:position()
-        local px, pz
-        if type(t) == "userdata" then px, _, pz = t:position() else px, pz = t[1], t[3] end
-        local dx, dz = px - x, pz - z
-        local d = math.sqrt(dx * dx + dz * dz)
-        if d < 0.01 then
-          c:set_position{ px, y, pz }
-          c:set_velocity(hold and { 0, 0, 0 } or nil)
-          if not hold then c:face(nil) end
-          return true
-        end
-        -- slow down so the next tick does not overshoot (ticks are 1/30 s apart)
-        local tick = math.max(now(c) - last, 1 / 30)
-        local v = math.min(speed, d / tick)
-        c:set_velocity{ dx / d * v, 0, dz / d * v }
-        last = now(c)
-        if now(c) - started > 10 then
-          c:set_velocity(nil)
-          return failed(self, ("step_to: still %.2f m away after 10 s"):format(d))
-        end
-        bt.yield()
-      end
+      local px, pz
+      if type(t) == "userdata" then px, _, pz = t:position() else px, pz = t[1], t[3] end
+      local ok, left = step_towards(c, px, pz, speed)
+      c:set_velocity(hold and ok and { 0, 0, 0 } or nil)
+      if not (hold and ok) then c:face(nil) end
+      if not ok then return failed(self, ("step_to: still %.2f m away after 10 s"):format(left)) end
+      return true
     end,
     stop = function() c:set_velocity(nil); c:face(nil); return true end,
   }
@@ -176,25 +176,88 @@ function Actor:gaze_at(target)
   }
 end
 
---- Reaches for a point or an actor's head; success when the hand is there,
--- failure after `seconds` (default 3) without getting there.
-function Actor:reach_for(target, seconds)
+-- The point a reach aims at: a point, or a character's head.
+local function reach_point(t)
+  if type(t) == "userdata" then
+    local x, y, z = t:joint_position("head")
+    if not x then x, y, z = t:position(); y = y + 1.2 end
+    return { x, y, z }
+  end
+  return t
+end
+
+
+-- When p is a little (up to 0.7 m) beyond the arm, steps closer, keeping its
+-- facing; returns the hand that reaches it best.
+local function step_within_reach(c, p)
+  local reachable, gap = c:can_reach(p)
+  if not reachable and gap <= 0.7 then
+    local x, _, z = c:position()
+    local dx, dz = p[1] - x, p[3] - z
+    local d = math.sqrt(dx * dx + dz * dz)
+    local go = math.min(gap + 0.05, d - 0.2)
+    if go > 0 then
+      c:stop_moving()
+      c:face(c:heading())
+      step_towards(c, x + dx / d * go, z + dz / d * go, 0.6)
+      c:set_velocity(nil)
+      c:face(nil)
+    end
+  end
+  return select(3, c:can_reach(p))
+end
+
+--- Reaches for a point or an actor's head. options (or a number: seconds):
+-- hand ("right", "left", default "either": the one on the target's side),
+-- seconds (3: give up after), step (true: when the target is up to 0.7 m
+-- beyond the arm, step closer first), hold (false: once there, wait
+-- `duration` seconds (0), let go and succeed when the arm is back; true:
+-- succeed with the hand left there, until a later reach_for or release).
+function Actor:reach_for(target, options)
   local c = self.character
+  if type(options) == "number" then options = { seconds = options } end
+  options = options or {}
+  local seconds, hand = options.seconds or 3, options.hand or "either"
+  local used = hand
   return bt.leaf {
     name = "reach_for",
     run = function()
-      local ok, why = c:reach_for(target_of(target))
+      local t = target_of(target)
+      local p = reach_point(t)
+      local best = options.step ~= false and step_within_reach(c, p) or select(3, c:can_reach(p))
+      if hand == "either" then used = best or "either" end
+      local ok, why = c:reach_for(t, used)
       if not ok then return failed(self, why) end
       local started = now(c)
-      while true do
+      while not c:body().reached do
         bt.yield()
-        if c:body().reached then return true end
-        if now(c) - started > (seconds or 3) then
-          return failed(self, ("reach_for: %.2f m short after %g s"):format(c:body().reach_error, seconds or 3))
+        if now(c) - started > seconds then
+          return failed(self, ("reach_for: %.2f m short after %g s"):format(c:body().reach_error, seconds))
         end
       end
+      if options.hold then return true end
+      local until_ = now(c) + (options.duration or 0)
+      while now(c) < until_ do bt.yield() end
+      c:reach_for(nil, used)
+      while c:weight(used == "left" and "reach_l" or "reach") > 0.01 do bt.yield() end
+      return true
     end,
-    stop = fading(c, "reach", function() c:reach_for(nil) end),
+    stop = fading(c, used == "left" and "reach_l" or "reach", function() c:reach_for(nil, used) end),
+  }
+end
+
+--- Lets go of a reach (a hand left out by reach_for{ hold = true }): hand
+-- "right", "left" or "either" (both); success when the arm is back.
+function Actor:release(hand)
+  local c = self.character
+  hand = hand or "either"
+  return bt.leaf {
+    name = "release",
+    run = function()
+      c:reach_for(nil, hand)
+      while (hand ~= "left" and c:weight("reach") > 0.01) or (hand ~= "right" and (c:weight("reach_l") or 0) > 0.01) do bt.yield() end
+      return true
+    end,
   }
 end
 
@@ -253,6 +316,135 @@ function Actor:stand_up()
     end,
   }
 end
+
+-- ---- props in hand --------------------------------------------------------------
+
+local JOINT = { right = "hand_r", left = "hand_l" }
+local NODE = { right = "reach", left = "reach_l" }
+
+-- Reaches (held) for the point p() with `hand`, until there; fails after 3 s.
+local function reach_and_wait(self, p, hand, what)
+  local c = self.character
+  local ok, why = c:reach_for(p(), hand)
+  if not ok then return failed(self, why) end
+  local started = now(c)
+  while not c:body().reached do
+    bt.yield()
+    c:reach_for(p(), hand) -- the point may move (the other one's hand)
+    if now(c) - started > 3 then return failed(self, ("%s: %.2f m short after 3 s"):format(what, c:body().reach_error)) end
+  end
+  return true
+end
+
+local function let_go(c, hand)
+  c:reach_for(nil, hand)
+  while c:weight(NODE[hand]) > 0.01 do bt.yield() end
+end
+
+--- Picks a prop up from where it is: reaches for it (stepping closer when
+-- it is a little too far), puts it in the hand at contact, brings the arm back.
+function Actor:pick_up(prop, hand)
+  local c = self.character
+  return bt.leaf {
+    name = "pick_up",
+    run = function()
+      local x, y, z = c.world:prop(target_of(prop))
+      if not x then return failed(self, "pick_up: that prop no longer exists") end
+      local h = hand or step_within_reach(c, { x, y, z }) or "right"
+      if not reach_and_wait(self, function() return { x, y, z } end, h, "pick_up") then return false end
+      local ok, why = c:attach(target_of(prop), JOINT[h])
+      if not ok then let_go(c, h); return failed(self, why) end
+      let_go(c, h)
+      return true
+    end,
+    stop = function() c:reach_for(nil); return true end,
+  }
+end
+
+--- Puts what it holds down at a point (on a table, say): reaches there, lets
+-- go of the prop at contact, brings the arm back.
+function Actor:put_down(point)
+  local c = self.character
+  return bt.leaf {
+    name = "put_down",
+    run = function()
+      local prop = c:held()
+      if not prop then return failed(self, ("put_down: '%s' holds nothing"):format(c.name)) end
+      local p = target_of(point)
+      local h = step_within_reach(c, p) or "right"
+      if not reach_and_wait(self, function() return p end, h, "put_down") then return false end
+      c:drop()
+      let_go(c, h)
+      return true
+    end,
+    stop = function() c:reach_for(nil); return true end,
+  }
+end
+
+--- Gives what it holds to another actor, hand to hand: both reach for a
+-- point between them (the giver with the hand holding it, the taker with
+-- the hand on that side), the prop changes hands when both are there, and
+-- both bring their arms back. A two-actor leaf for events; `other:take(prop,
+-- from)` is the same node seen from the taker.
+function Actor:give(prop, other)
+  local giver, taker = self, other
+  local g, t = giver.character, taker.character
+  local gh, th
+  local function meet(side)
+    local gx, _, gz = g:position()
+    local tx, _, tz = t:position()
+    local dx, dz = tx - gx, tz - gz
+    local d = math.max(math.sqrt(dx * dx + dz * dz), 1e-3)
+    local o = 0.01 * side -- the hands 2 cm apart, one either side of the middle
+    return { (gx + tx) / 2 + dx / d * o, 1.1, (gz + tz) / 2 + dz / d * o }
+  end
+  return bt.leaf {
+    name = "give",
+    run = function()
+      local p = target_of(prop) or g:held()
+      if not p or g:held() ~= p then return failed(giver, ("give: '%s' does not hold that"):format(g.name)) end
+      gh = "right" -- the hand it is in
+      for side, joint in pairs(JOINT) do
+        local x, y, z = g:joint_position(joint)
+        local px, py, pz = g.world:prop(p)
+        if x and (x - px) ^ 2 + (y - py) ^ 2 + (z - pz) ^ 2 < 1e-4 then gh = side end
+      end
+      local _, _, best = t:can_reach(meet(1))
+      th = best or "right"
+      local ok1, why1 = g:reach_for(meet(-1), gh)
+      local ok2, why2 = t:reach_for(meet(1), th)
+      if not (ok1 and ok2) then return failed(giver, why1 or why2) end
+      -- contact: both arms fully out and the two hands (2 cm apart by aim)
+      -- within 5 cm of each other, whatever each one's own tolerance
+      local function contact()
+        local gb, tb = g:body(), t:body()
+        return g:weight(NODE[gh]) >= 0.99 and t:weight(NODE[th]) >= 0.99 and gb.reach_error + tb.reach_error <= 0.03
+      end
+      local started = now(g)
+      while not contact() do
+        bt.yield()
+        g:reach_for(meet(-1), gh)
+        t:reach_for(meet(1), th)
+        if now(g) - started > 4 then
+          g:reach_for(nil); t:reach_for(nil)
+          return failed(giver, "give: the hands did not meet in 4 s")
+        end
+      end
+      local ok, why = t:attach(p, JOINT[th]) -- at contact: from one hand into the other
+      if not ok then return failed(giver, why) end
+      giver.handed_over = { at = now(g), giver_hand = JOINT[gh], taker_hand = JOINT[th] }
+      g:reach_for(nil, gh)
+      t:reach_for(nil, th)
+      while g:weight(NODE[gh]) > 0.01 or t:weight(NODE[th]) > 0.01 do bt.yield() end
+      return true
+    end,
+    stop = function() g:reach_for(nil); t:reach_for(nil); return true end,
+  }
+end
+
+--- Takes a prop from another actor, hand to hand (the same node as
+-- `from:give(prop, me)`).
+function Actor:take(prop, from) return from:give(prop, self) end
 
 -- ---- formations --------------------------------------------------------------
 

@@ -40,10 +40,33 @@ static bool target_value(adapt_world *w, adapt_target t, adapt_value *v, const c
   return true;
 }
 
+/* The reach nodes: the right hand's "reach", the left hand's "reach_l". */
+static const char *const REACH_NODE[2] = {"reach", "reach_l"};
+
+static bool has_node(const adapt_character *c, const char *node) { return adapt_graph_find_node(adapt_coord_graph(c->coord), node) >= 0; }
+
+/* The hand for a point: the side it is on, when the graph has both arms. */
+static int hand_for(const adapt_character *c, adapt_vec3 p, adapt_hand hand) {
+  if (hand == ADAPT_HAND_RIGHT) return 0;
+  if (hand == ADAPT_HAND_LEFT) return 1;
+  if (!has_node(c, REACH_NODE[1])) return 0;
+  adapt_vec3 left = adapt_v3(cosf(c->heading), 0, -sinf(c->heading)); /* +X when facing +Z */
+  return adapt_v3_dot(adapt_v3_sub(p, c->position), left) > 0 ? 1 : 0;
+}
+
 bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
+  return adapt_body_reach_with(w, id, t, ADAPT_HAND_AUTO, err);
+}
+
+bool adapt_body_reach_with(adapt_world *w, adapt_character_id id, adapt_target t, adapt_hand hand, adapt_error *err) {
   adapt_character *c = body_of(w, id, "reach_for", err);
   if (!c) return false;
-  if (t.kind == ADAPT_TARGET_NONE) return send(c, "reach", "set_target", 0, NULL, err);
+  if (t.kind == ADAPT_TARGET_NONE) { /* let go: the named hand, or both */
+    bool ok = true;
+    for (int k = 0; k < 2; k++)
+      if ((hand == ADAPT_HAND_AUTO && has_node(c, REACH_NODE[k])) || (int)hand == k + 1) ok = send(c, REACH_NODE[k], "set_target", 0, NULL, err) && ok;
+    return ok;
+  }
   if (t.kind == ADAPT_TARGET_CHARACTER) { /* the reach solver takes points: the other's head, now */
     const adapt_character *o = adapt_world_character(w, t.character);
     if (!o) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach_for: the target character is gone"); return false; }
@@ -52,7 +75,7 @@ bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target t,
   }
   adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = t.point}};
   if (!isfinite(t.point.x + t.point.y + t.point.z)) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach_for: the point must be finite"); return false; }
-  return send(c, "reach", "set_target", 1, &v, err);
+  return send(c, REACH_NODE[hand_for(c, t.point, hand)], "set_target", 1, &v, err);
 }
 
 bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target t, adapt_error *err) {
@@ -141,13 +164,19 @@ bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_st
   s->is_sitting = seated(c);
   s->is_gesturing = adapt_coord_flag(c->coord, "is_gesturing") > 0.5f;
   s->reach_weight = weight_of(c, "reach");
+  s->reach_l_weight = weight_of(c, "reach_l");
   s->gaze_weight = weight_of(c, "gaze");
   s->gesture_weight = weight_of(c, "gesture");
   s->sitting_weight = weight_of(c, "sitting");
-  s->reaching = s->reach_weight > 0;
+  s->reaching = s->reach_weight > 0 || s->reach_l_weight > 0;
   s->gazing = s->gaze_weight > 0;
-  s->reached = s->reaching && adapt_coord_flag(c->coord, "reached") > 0.5f;
-  s->reach_error = s->reaching ? adapt_coord_flag(c->coord, "reach_error") : 0;
+  bool left = s->reach_l_weight > s->reach_weight; /* the hand reaching most */
+  s->reach_hand = s->reaching ? (left ? ADAPT_HAND_LEFT : ADAPT_HAND_RIGHT) : ADAPT_HAND_AUTO;
+  /* reached: the solver is there and its arm is fully faded in, so the hand
+     one sees is there too (at a partial weight the blend holds it short) */
+  float w_hand = left ? s->reach_l_weight : s->reach_weight;
+  s->reached = s->reaching && w_hand >= 0.99f && adapt_coord_flag(c->coord, left ? "reached_l" : "reached") > 0.5f;
+  s->reach_error = s->reaching ? adapt_coord_flag(c->coord, left ? "reach_error_l" : "reach_error") : 0;
   s->gaze_error = s->gazing ? adapt_coord_flag(c->coord, "gaze_error") : 0;
   return true;
 }
@@ -177,8 +206,14 @@ bool adapt_body_seat_offset(const adapt_world *w, adapt_character_id id, float *
 }
 
 bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec3 point) {
+  return adapt_body_reach_gap(w, id, point, NULL) <= 0;
+}
+
+float adapt_body_reach_gap(const adapt_world *w, adapt_character_id id, adapt_vec3 point, adapt_hand *best_hand) {
   const adapt_character *c = adapt_world_character_const(w, id);
-  if (!c) return false;
+  float best = INFINITY;
+  if (best_hand) *best_hand = ADAPT_HAND_AUTO;
+  if (!c) return best;
   const adapt_skeleton *s = c->model->skeleton;
   static const char *const sides[2][3] = {{"upper_arm_l", "forearm_l", "hand_l"}, {"upper_arm_r", "forearm_r", "hand_r"}};
   for (int k = 0; k < 2; k++) {
@@ -189,9 +224,14 @@ bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec
     for (int m = j[2] + 1; m < s->joint_count; m++)
       if (s->parents[m] == j[2]) { span += s->bone_length[m]; break; } /* the palm */
     adapt_vec3 shoulder;
-    if (adapt_character_joint_world(w, id, j[0], &shoulder) && adapt_v3_length(adapt_v3_sub(point, shoulder)) <= span) return true;
+    if (!adapt_character_joint_world(w, id, j[0], &shoulder)) continue;
+    float gap = adapt_v3_length(adapt_v3_sub(point, shoulder)) - span;
+    if (gap < best) {
+      best = gap;
+      if (best_hand) *best_hand = k == 0 ? ADAPT_HAND_LEFT : ADAPT_HAND_RIGHT;
+    }
   }
-  return false;
+  return best;
 }
 
 adapt_prop_id adapt_body_held(const adapt_world *w, adapt_character_id id) { return adapt_world_prop_held_by(w, id); }

@@ -25,7 +25,13 @@ typedef struct adapt_target {
   adapt_character_id character;  /* its head for gaze and reach; its root for go_to and face */
 } adapt_target;
 
+/* Which hand reaches: AUTO takes the hand on the target's side when the
+** graph has both arms' nodes ("reach" for the right, "reach_l" for the
+** left), else the right. A NONE target lets go with the named hand, or
+** (AUTO) with both. reach_for is reach_with(AUTO). */
+typedef enum adapt_hand { ADAPT_HAND_AUTO = 0, ADAPT_HAND_RIGHT, ADAPT_HAND_LEFT } adapt_hand;
 bool adapt_body_reach_for(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
+bool adapt_body_reach_with(adapt_world *w, adapt_character_id id, adapt_target target, adapt_hand hand, adapt_error *err);
 bool adapt_body_gaze_at(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 /* A point: navigate there (snap: to the nearest walkable point); a character:
 ** follow it, stopping `distance` metres short. Either ends a drive or hold
@@ -58,10 +64,11 @@ adapt_prop_id adapt_body_held(const adapt_world *w, adapt_character_id id);
 typedef struct adapt_body_state {
   bool moving, has_arrived, nav_failed; /* navigation */
   bool is_sitting, is_gesturing;
-  bool reaching, reached;               /* a reach target is set / the hand is within tolerance */
+  bool reaching, reached;               /* a reach target is set / the hand, fully faded in, is within tolerance */
+  adapt_hand reach_hand;                /* the hand reaching most (AUTO: none) */
   bool gazing;
   float reach_error, gaze_error;        /* metres, radians (0 without a target) */
-  float reach_weight, gaze_weight, gesture_weight, sitting_weight;
+  float reach_weight, reach_l_weight, gaze_weight, gesture_weight, sitting_weight;
 } adapt_body_state;
 
 bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_state *out);
@@ -73,5 +80,9 @@ bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_st
 bool adapt_body_seat_offset(const adapt_world *w, adapt_character_id id, float *back, float *height);
 /* Whether a point is within the arm's span of either shoulder (world). */
 bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec3 point);
+/* How far the point is beyond the nearer arm's span (metres; <= 0: within
+** reach now), and which hand that is; INFINITY for a character with no
+** arms it knows (upper_arm/forearm/hand _l and _r). */
+float adapt_body_reach_gap(const adapt_world *w, adapt_character_id id, adapt_vec3 point, adapt_hand *hand);
 
 #endif

@@ -19,6 +19,7 @@ typedef struct reach {
   int iterations;
   float tolerance, relax, max_speed;
   char weight[ADAPT_NAME_MAX];
+  char error_flag[ADAPT_NAME_MAX], reached_flag[ADAPT_NAME_MAX]; /* "reach_error", "reached" + params.suffix */
 } reach;
 
 static const char *const reach_commands[] = {"set_target", "set", NULL};
@@ -64,6 +65,9 @@ static bool reach_init(void *state, const adapt_choreo_setup *s, adapt_error *er
   r->max_speed = (v = cJSON_GetObjectItemCaseSensitive(s->params, "max_speed")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 6.0f;
   const cJSON *w = cJSON_GetObjectItemCaseSensitive(s->params, "weight");
   snprintf(r->weight, sizeof r->weight, "%s", cJSON_IsString(w) ? w->valuestring : "reach");
+  const char *suffix = adapt_param_string(s->params, "suffix");
+  snprintf(r->error_flag, sizeof r->error_flag, "reach_error%s", suffix ? suffix : "");
+  snprintf(r->reached_flag, sizeof r->reached_flag, "reached%s", suffix ? suffix : "");
   return true;
 }
 
@@ -174,9 +178,9 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
   if (r->has_target && !r->letting_go) {
     adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
     float e = adapt_v3_length(adapt_v3_sub(adapt_xform_point(root, model[r->effector].t), r->target));
-    adapt_choreo_set_flag(ctx, "reach_error", e);
+    adapt_choreo_set_flag(ctx, r->error_flag, e);
     bool now = e <= r->tolerance;
-    adapt_choreo_set_flag(ctx, "reached", now ? 1.0f : 0.0f);
+    adapt_choreo_set_flag(ctx, r->reached_flag, now ? 1.0f : 0.0f);
     if (now && !r->reached) adapt_choreo_raise(ctx, "reached");
     r->reached = r->reached || now;
   }

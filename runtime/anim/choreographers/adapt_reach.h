@@ -19,7 +19,8 @@
 ** set(parameter, value) changes iterations, tolerance, relax or max_speed for
 ** this character. set_target(point) (world) starts, set_target() lets go (the weight,
 ** params.weight default "reach", fades). Publishes reach_error (metres) and
-** reached (0/1), and raises the event reached when the hand first gets there.
+** reached (0/1), each followed by params.suffix (default none: a second arm's
+** node says "_l"), and raises the event reached when the hand first gets there.
 */
 #ifndef ADAPT_REACH_H
 #define ADAPT_REACH_H
