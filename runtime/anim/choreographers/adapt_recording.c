@@ -16,6 +16,8 @@ typedef struct recording {
   adapt_quat rest_model[ADAPT_MAX_JOINTS];
   float scale, time, speed;
   adapt_vec3 bvh_root_rest;
+  float ground_y;                  /* the recording's floor: its lowest joint in the first frame, file units */
+  float height_fix;                /* metres added to the hips: our first frame's lowest joint on our floor */
   bool loop, in_place;
 } recording;
 
@@ -43,6 +45,25 @@ static const char *const conventions[3][26][2] = {
 static void bvh_rest_positions(const adapt_bvh *b, adapt_vec3 *pos) {
   for (int j = 0; j < b->joint_count; j++) pos[j] = b->parent[j] < 0 ? b->offset[j] : adapt_v3_add(pos[b->parent[j]], b->offset[j]);
 }
+
+/* The lowest joint of frame 0, in file units: the performer's floor (as the
+** lowest joint, a toe, stands over it). */
+static float first_frame_floor(const adapt_bvh *b) {
+  adapt_xform local[ADAPT_BVH_MAX_JOINTS];
+  adapt_vec3 pos[ADAPT_BVH_MAX_JOINTS];
+  adapt_quat rot[ADAPT_BVH_MAX_JOINTS];
+  adapt_bvh_sample(b, 0.0f, false, local);
+  float low = INFINITY;
+  for (int j = 0; j < b->joint_count; j++) {
+    int p = b->parent[j];
+    rot[j] = p < 0 ? local[j].r : adapt_q_mul(rot[p], local[j].r);
+    pos[j] = p < 0 ? local[j].t : adapt_v3_add(pos[p], adapt_q_rotate(rot[p], local[j].t));
+    low = fminf(low, pos[j].y);
+  }
+  return low;
+}
+
+static void retarget(const struct recording *r, const adapt_skeleton *s, float t, adapt_xform *pose);
 
 static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
   recording *r = state;
@@ -111,27 +132,42 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
   for (int j = 0; j < sk->joint_count && hips < 0; j++) if (r->map[j] >= 0 && sk->parents[j] < 0) hips = j;
   float lowest = 0;
   for (int b = 0; b < r->bvh->joint_count; b++) lowest = fminf(lowest, bpos[b].y - bpos[0].y);
-  float target_h = hips >= 0 ? model[hips].t.y : 1;
+  /* hips over the lowest joint, ours and the recording's, at rest */
+  float target_low = INFINITY;
+  for (int j = 0; j < sk->joint_count; j++) target_low = fminf(target_low, model[j].t.y);
+  float target_h = hips >= 0 ? model[hips].t.y - target_low : 1;
   r->scale = lowest < -1e-4f ? target_h / -lowest : 1.0f;
   r->bvh_root_rest = r->bvh->offset[0];
+  r->ground_y = first_frame_floor(r->bvh);
+  /* the first frame on our skeleton: its lowest joint goes where ours is at rest */
+  adapt_xform first[ADAPT_MAX_JOINTS], first_model[ADAPT_MAX_JOINTS];
+  r->height_fix = 0;
+  retarget(r, sk, 0.0f, first);
+  adapt_l2m_job l2m0 = {sk, first, first_model, NULL};
+  adapt_l2m_run(&l2m0);
+  /* how far the feet (joints tagged foot.l/r) sink below (or float over)
+     their height at rest; without foot tags, the lowest joint over ours */
+  float sink = INFINITY, low0 = INFINITY;
+  for (int j = 0; j < sk->joint_count; j++) {
+    low0 = fminf(low0, first_model[j].t.y);
+    if (sk->parts[j] == ADAPT_PART_FOOT_L || sk->parts[j] == ADAPT_PART_FOOT_R) sink = fminf(sink, first_model[j].t.y - model[j].t.y);
+  }
+  if (!isfinite(sink)) sink = low0 - target_low;
+  r->height_fix = hips >= 0 ? -sink : 0;
   return true;
 }
 
 static void rec_destroy(void *state) { adapt_bvh_destroy(((recording *)state)->bvh); }
 
-static void rec_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
-  (void)in;
-  recording *r = state;
-  const adapt_skeleton *s = ctx->skeleton;
-  r->time += ctx->dt * r->speed;
+/* The retargeted local pose at time t (seconds into the recording). */
+static void retarget(const recording *r, const adapt_skeleton *s, float t, adapt_xform *pose) {
   adapt_xform blocal[ADAPT_BVH_MAX_JOINTS];
   adapt_quat bglobal[ADAPT_BVH_MAX_JOINTS];
-  adapt_bvh_sample(r->bvh, r->time, r->loop, blocal);
+  adapt_bvh_sample(r->bvh, t, r->loop, blocal);
   for (int b = 0; b < r->bvh->joint_count; b++)
     bglobal[b] = r->bvh->parent[b] < 0 ? blocal[b].r : adapt_q_mul(bglobal[r->bvh->parent[b]], blocal[b].r);
   /* target model rotations, then locals */
   adapt_quat target[ADAPT_MAX_JOINTS];
-  adapt_xform *pose = ctx->scratch;
   memcpy(pose, s->rest, sizeof(adapt_xform) * (size_t)s->joint_count);
   for (int j = 0; j < s->joint_count; j++) {
     int parent = s->parents[j];
@@ -143,9 +179,19 @@ static void rec_update(void *state, adapt_choreo_context *ctx, const adapt_xform
       adapt_vec3 d = adapt_v3_scale(adapt_v3_sub(blocal[r->map[j]].t, r->bvh_root_rest), r->scale);
       if (r->in_place) { d.x = 0; d.z = 0; }
       pose[j].t = adapt_v3_add(s->rest[j].t, d);
+      /* height: above the recording's floor, scaled, less what our first
+         frame's lowest joint would sink or float (our feet are not its) */
+      pose[j].t.y = (blocal[r->map[j]].t.y - r->ground_y) * r->scale + r->height_fix;
     }
   }
-  for (int k = 0; k < ctx->shadow->covered_count; k++) out[k] = pose[ctx->shadow->joints[k]];
+}
+
+static void rec_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
+  (void)in;
+  recording *r = state;
+  r->time += ctx->dt * r->speed;
+  retarget(r, ctx->skeleton, r->time, ctx->scratch);
+  for (int k = 0; k < ctx->shadow->covered_count; k++) out[k] = ctx->scratch[ctx->shadow->joints[k]];
 }
 
 const adapt_choreo_type adapt_recording_type = {

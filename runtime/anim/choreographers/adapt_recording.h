@@ -16,7 +16,10 @@
 ** the target joint's model rotation is then D(t) * C^-1 * its rest rotation:
 ** its bone points where the recorded bone points and twists with it, while
 ** the target's own bone lengths stay (only rotations are copied). The hips
-** move by the recorded root motion scaled by the ratio of hip heights.
+** move by the recorded root motion scaled by the ratio of hip heights; their
+** height is the recorded root's height above the recording's floor (its
+** lowest point in the first frame), scaled the same way, so a full-body
+** recording stands on the ground, not a hip height above it.
 */
 #ifndef ADAPT_RECORDING_H
 #define ADAPT_RECORDING_H
