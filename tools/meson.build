@@ -2,4 +2,5 @@
 # scenarios and their metrics (a library the benchmarks and tests share), and
 # the `adapt` command: host, console, benchmarks.
 subdir('steer')
+subdir('measure')
 subdir('adapt')

@@ -134,6 +134,12 @@ static void upper_body_layers_over_legs(void **state) {
   assert_true(adapt_coord_set_weight_now(c, "gesture", 1, &err));
   adapt_xform out[ADAPT_MAX_JOINTS], walk[ADAPT_MAX_JOINTS], look[ADAPT_MAX_JOINTS];
   step(c, 20, out);
+  /* the legs: what they are without the gesture (the foot_ik filter holds planted feet) */
+  adapt_coord *legs_only = make(figure3);
+  send(legs_only, "locomotion", "play", "walk", true);
+  adapt_xform plain[ADAPT_MAX_JOINTS];
+  step(legs_only, 20, plain);
+  adapt_coord_destroy(legs_only);
   const adapt_skeleton *s = humanoid->skeleton;
   adapt_sample_job jw = {adapt_model_find_clip(humanoid, "walk"), s, 20.0f / 60.0f, true, true, walk};
   adapt_sample_job jl = {adapt_model_find_clip(humanoid, "idle_look"), s, 20.0f / 60.0f, true, true, look};
@@ -142,7 +148,9 @@ static void upper_body_layers_over_legs(void **state) {
   int head = adapt_skeleton_find(s, "head"), shin = adapt_skeleton_find(s, "shin_l"), spine1 = adapt_skeleton_find(s, "spine1");
   assert_quat_near(out[head].r, look[head].r, 1e-4);
   assert_quat_near(out[spine1].r, look[spine1].r, 1e-4);
-  assert_quat_near(out[shin].r, walk[shin].r, 1e-4);
+  assert_quat_near(out[shin].r, plain[shin].r, 1e-4);
+  assert_true(adapt_q_angle(out[spine1].r, plain[spine1].r) > 1e-3); /* and the gesture did change the upper body */
+  (void)walk;
   adapt_coord_destroy(c);
 }
 

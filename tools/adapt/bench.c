@@ -5,6 +5,7 @@
 **            humanoid graph (us per character at 1, 150, 500, 1000 characters)
 */
 #include "bench.h"
+#include "adapt_transitions.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -256,6 +257,35 @@ static int bench_solvers(const char *which) {
 static int bench_reach(int argc, char **argv) { (void)argc; (void)argv; return bench_solvers("reach"); }
 static int bench_gaze(int argc, char **argv) { (void)argc; (void)argv; return bench_solvers("gaze"); }
 
+/* Foot slide: the clips' own (from the analysis at load), then planted
+** feet through starts, stops and turns (tools/measure/adapt_transitions.h). */
+static int bench_foot_slide(int argc, char **argv) {
+  (void)argc; (void)argv;
+  /* the clips' own foot slide, from the analysis at load */
+  adapt_error err;
+  adapt_model *m = adapt_model_load(ADAPT_ASSETS_BUILD_DIR "/humanoid.glb", &err);
+  if (!m) { fprintf(stderr, "bench locomotion: %s\n", err.message); return 1; }
+  const char *names[] = {"walk", "jog", "run"};
+  for (int i = 0; i < 3; i++) {
+    const adapt_clip_analysis *a = &m->analysis[adapt_model_find_clip_index(m, names[i])];
+    float cm = 100 * fmaxf(a->foot_slide[0], a->foot_slide[1]);
+    printf("bench foot_slide clip=%s cm_per_stride=%.2f\n", names[i], cm);
+  }
+  /* planted feet through transitions, with the humanoid's own graph */
+  adapt_world_desc wd = {0};
+  wd.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+  wd.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
+  for (int t = 0; t < ADAPT_TRANSITION_COUNT; t++) {
+    adapt_transition_slide r;
+    adapt_error err;
+    if (!adapt_transition_measure(&wd, NULL, (adapt_transition)t, &r, &err)) { fprintf(stderr, "bench foot_slide: %s\n", err.message); return 1; }
+    printf("bench foot_slide transition=%s cm_per_transition=%.2f max_foot_speed=%.3f planted=%d\n", adapt_transition_names[t],
+           100 * r.slide, r.max_speed, r.planted);
+  }
+  adapt_model_destroy(m);
+  return 0;
+}
+
 /* Locomotion: characters driven diagonally (walk, strafe and jog share the
 ** blend) through the default humanoid graph; the whole world step per
 ** character, and how many clips the locomotion node sampled. Then the foot
@@ -291,19 +321,9 @@ static int bench_locomotion(int argc, char **argv) {
     printf("bench locomotion agents=%d us_per_character=%.4f\n", counts[c], us);
     adapt_world_destroy(w);
   }
-  /* the clips' own foot slide, from the analysis at load */
-  adapt_error err;
-  adapt_model *m = adapt_model_load(ADAPT_ASSETS_BUILD_DIR "/humanoid.glb", &err);
-  if (!m) { fprintf(stderr, "bench locomotion: %s\n", err.message); return 1; }
-  const char *names[] = {"walk", "jog", "run"};
-  for (int i = 0; i < 3; i++) {
-    const adapt_clip_analysis *a = &m->analysis[adapt_model_find_clip_index(m, names[i])];
-    float cm = 100 * fmaxf(a->foot_slide[0], a->foot_slide[1]);
-    printf("bench foot_slide clip=%s cm_per_stride=%.2f\n", names[i], cm);
-  }
-  adapt_model_destroy(m);
-  return 0;
+  return bench_foot_slide(0, NULL);
 }
+
 int bench_steer(int argc, char **argv);
 int bench_behavior(int argc, char **argv);
 
@@ -311,6 +331,7 @@ static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
   {"blend", "blend kernel (2, 5 inputs) and the default graph at 1..1000 characters", bench_blend},
   {"locomotion", "velocity-driven locomotion at 1..1000 characters; clip foot slide", bench_locomotion},
+  {"foot_slide", "foot slide of the clips, and of planted feet through start, stop, turn90, turn180", bench_foot_slide},
   {"nav", "navigation layer vs raw DetourCrowd, circle and random crowds, 10..1000 agents", bench_nav},
   {"reach", "CCD reach toward a moving target: us per solve", bench_reach},
   {"gaze", "gaze toward a moving target: us per solve", bench_gaze},

@@ -6,65 +6,162 @@
 #include "anim/choreographers/adapt_foot_ik.h"
 #include "core/adapt_ik.h"
 
+#define LOCK_HEIGHT 0.025f  /* an ankle this close to its standing height is down */
+#define LOCK_REACH 0.30f    /* the animation this far from a lock: the foot steps after it */
+#define MAX_DROP 0.12f      /* the most the pelvis sinks so the legs reach their locks */
+#define LOCK_RELEASE 0.25f  /* seconds to blend a released foot back to the animation */
+#define STEP_TIME 0.30f     /* a foot the animation drags along the floor steps instead, over this long */
+#define STEP_LIFT 0.07f     /* and this high */
+
+typedef struct foot_lock {
+  bool locked;
+  adapt_vec3 at;      /* world: where the foot came down */
+  float ground;       /* the floor's height there */
+  float release;      /* 1 right after letting go, falling to 0 over LOCK_RELEASE (or STEP_TIME) */
+  bool step;          /* let go while still down: it steps (lifts on the way) */
+  float duration;     /* seconds the release takes */
+  adapt_vec3 from;    /* world: where it was let go from */
+} foot_lock;
+
 typedef struct foot_ik {
   int foot[2], knee[2], hip[2], pelvis;
-  float offset;      /* smoothed pelvis offset */
-  bool started;
+  float standing[2];  /* each ankle's height above the floor at rest */
+  float offset;       /* smoothed pelvis offset */
+  float drop;         /* smoothed pelvis drop for locked feet */
+  float leg[2];       /* thigh + shin, metres */
+  bool started, lock;
+  foot_lock locks[2];
 } foot_ik;
 
 static bool fik_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
   foot_ik *f = state;
+  const adapt_skeleton *sk = s->skeleton;
   f->foot[0] = f->foot[1] = -1;
-  for (int j = 0; j < s->skeleton->joint_count; j++) {
-    if (s->skeleton->parts[j] == ADAPT_PART_FOOT_L && f->foot[0] < 0) f->foot[0] = j;
-    if (s->skeleton->parts[j] == ADAPT_PART_FOOT_R && f->foot[1] < 0) f->foot[1] = j;
+  for (int j = 0; j < sk->joint_count; j++) {
+    if (sk->parts[j] == ADAPT_PART_FOOT_L && f->foot[0] < 0) f->foot[0] = j;
+    if (sk->parts[j] == ADAPT_PART_FOOT_R && f->foot[1] < 0) f->foot[1] = j;
   }
   for (int k = 0; k < 2; k++) {
-    if (f->foot[k] < 0 || (f->knee[k] = s->skeleton->parents[f->foot[k]]) < 0 || (f->hip[k] = s->skeleton->parents[f->knee[k]]) < 0) {
+    if (f->foot[k] < 0 || (f->knee[k] = sk->parents[f->foot[k]]) < 0 || (f->hip[k] = sk->parents[f->knee[k]]) < 0) {
       adapt_error_set(err, ADAPT_ERR_INVALID, "foot_ik '%s': the skeleton needs joints tagged foot.l and foot.r, each two joints below a hip", s->node);
       return false;
     }
   }
+  adapt_xform rest[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {sk, sk->rest, rest, NULL};
+  adapt_l2m_run(&l2m);
+  for (int k = 0; k < 2; k++) {
+    f->standing[k] = adapt_skeleton_root_to_model(sk, rest[f->foot[k]].t).y;
+    f->leg[k] = sk->bone_length[f->knee[k]] + sk->bone_length[f->foot[k]];
+  }
+  const cJSON *lock = cJSON_GetObjectItemCaseSensitive(s->params, "lock");
+  f->lock = !cJSON_IsFalse(lock);
   f->pelvis = 0;
   return true;
+}
+
+/* Where foot k should be (world), from where the animation puts it (anim) and
+** the floor under it: locked where it came down while it stays down, blended
+** back to the animation after it lifts (or strays too far from the lock). */
+static adapt_vec3 locked_target(foot_ik *f, int k, adapt_vec3 anim, float floor_y, const adapt_choreo_context *ctx) {
+  float dt = ctx->dt;
+  foot_lock *l = &f->locks[k];
+  bool down = anim.y <= floor_y + f->standing[k] + LOCK_HEIGHT;
+  float dx = anim.x - l->at.x, dz = anim.z - l->at.z;
+  if (l->locked && (!down || dx * dx + dz * dz > LOCK_REACH * LOCK_REACH)) {
+    l->locked = false;
+    l->release = 1.0f;
+    l->step = down; /* dragged, not lifted, by the animation: take a step */
+    l->from = adapt_v3(l->at.x, l->ground + (anim.y - floor_y), l->at.z);
+    /* no faster than a swing foot moves (about 2 m/s) */
+    float far = sqrtf(dx * dx + dz * dz) / 2.0f, least = l->step ? STEP_TIME : LOCK_RELEASE;
+    l->duration = far > least ? (far < 0.4f ? far : 0.4f) : least;
+  }
+  adapt_vec3 p = anim;
+  if (l->locked) p = adapt_v3(l->at.x, l->ground + (anim.y - floor_y), l->at.z); /* held, at the animation's height over the floor there */
+  else if (l->release > 0) {
+    float u = l->release * l->release * (3 - 2 * l->release); /* smooth */
+    float lift = l->step ? STEP_LIFT * sinf(ADAPT_PI * l->release) : 0;
+    l->release -= dt / l->duration;
+    p = adapt_v3(anim.x + (l->from.x - anim.x) * u, anim.y + (l->from.y - anim.y) * u + lift, anim.z + (l->from.z - anim.z) * u);
+  }
+  /* down again: held where it is now (a step runs its course first) */
+  if (!l->locked && down && !(l->release > 0 && l->step)) {
+    l->locked = true;
+    l->release = 0;
+    l->at = p;
+    l->ground = floor_y;
+    float g;
+    if (ctx->ground && (p.x != anim.x || p.z != anim.z) && ctx->ground(ctx->ground_ud, p.x, p.z, anim.y, &g)) l->ground = g;
+    p.y = l->ground + (anim.y - floor_y);
+  }
+  return p;
 }
 
 static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   (void)in;
   foot_ik *f = state;
-  float probe;
-  if (!ctx->ground || !ctx->ground(ctx->ground_ud, ctx->root_position.x, ctx->root_position.z, ctx->root_position.y, &probe)) return; /* no environment */
   const adapt_skeleton *s = ctx->skeleton;
+  adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
+  bool terrain = ctx->ground != NULL;
+  float floor_y = root.t.y;
+  if (terrain && !ctx->ground(ctx->ground_ud, root.t.x, root.t.z, root.t.y, &floor_y)) { terrain = false; floor_y = root.t.y; }
+  if (!terrain && !f->lock) return; /* nothing to do: flat, and no locking */
   adapt_xform *model = ctx->scratch;
   adapt_l2m_job l2m = {s, out, model, NULL};
   adapt_l2m_run(&l2m);
-  adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
-  float floor_y;
-  if (!ctx->ground(ctx->ground_ud, root.t.x, root.t.z, root.t.y, &floor_y)) floor_y = root.t.y;
   float delta[2] = {0, 0};
-  bool ok = true;
-  for (int k = 0; k < 2; k++) {
+  bool ok = terrain;
+  for (int k = 0; terrain && k < 2; k++) {
     adapt_vec3 w = adapt_xform_point(root, model[f->foot[k]].t);
     float g;
     if (!ctx->ground(ctx->ground_ud, w.x, w.z, w.y, &g)) { ok = false; continue; }
     delta[k] = g - root.t.y; /* the animation assumed the floor at the root's height */
   }
-  float want = fminf(delta[0], delta[1]);
-  float k = f->started ? 1.0f - expf(-ctx->dt / 0.03f) : 1.0f; /* smooth the pelvis a little (30 ms) */
-  f->offset += (want - f->offset) * k;
-  f->started = true;
-  /* pelvis down (or up) by the lower foot's offset, then each leg to its ground */
   adapt_quat inv_root = adapt_q_conj(root.r);
-  out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0))));
-  adapt_l2m_run(&l2m);
+  if (terrain) {
+    float want = fminf(delta[0], delta[1]);
+    float k = f->started ? 1.0f - expf(-ctx->dt / 0.03f) : 1.0f; /* smooth the pelvis a little (30 ms) */
+    f->offset += (want - f->offset) * k;
+    /* pelvis down (or up) by the lower foot's offset, then each leg to its ground */
+    out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0))));
+    adapt_l2m_run(&l2m);
+  }
+  f->started = true;
+  adapt_vec3 target[2];
   for (int q = 0; q < 2; q++) {
-    adapt_vec3 target = adapt_v3_add(model[f->foot[q]].t, adapt_q_rotate(inv_root, adapt_v3(0, delta[q] - f->offset, 0)));
-    adapt_two_bone_job job = {s, out, model, f->hip[q], f->knee[q], f->foot[q], target, 0};
+    target[q] = adapt_v3_add(model[f->foot[q]].t, adapt_q_rotate(inv_root, adapt_v3(0, delta[q] - f->offset, 0)));
+    if (f->lock) {
+      adapt_vec3 w = adapt_xform_point(root, target[q]);
+      adapt_vec3 held = locked_target(f, q, w, root.t.y + delta[q], ctx);
+      target[q] = adapt_q_rotate(inv_root, adapt_v3_sub(held, root.t));
+    }
+  }
+  if (f->lock) { /* a leg that cannot reach its held foot: the pelvis sinks a little */
+    float need = 0;
+    for (int q = 0; q < 2; q++) {
+      adapt_vec3 d = adapt_v3_sub(target[q], model[f->hip[q]].t);
+      float h2 = d.x * d.x + d.z * d.z, L = f->leg[q] * 0.995f;
+      if (h2 >= L * L) { need = MAX_DROP; continue; }
+      float v = -d.y, reach = sqrtf(L * L - h2);
+      if (v > reach) need = fmaxf(need, v - reach);
+    }
+    need = fminf(need, MAX_DROP);
+    float k = 1.0f - expf(-ctx->dt / (need > f->drop ? 0.05f : 0.15f)); /* down quickly, up gently */
+    f->drop += (need - f->drop) * k;
+    if (f->drop > 1e-4f) {
+      out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, -f->drop, 0))));
+      adapt_l2m_run(&l2m);
+    }
+  }
+  for (int q = 0; q < 2; q++) {
+    adapt_two_bone_job job = {s, out, model, f->hip[q], f->knee[q], f->foot[q], target[q], 0};
     adapt_two_bone_run(&job);
   }
-  adapt_choreo_set_flag(ctx, "feet_grounded", ok ? 1.0f : 0.0f);
+  if (terrain) adapt_choreo_set_flag(ctx, "feet_grounded", ok ? 1.0f : 0.0f);
 }
 
+/* A node that was bypassed (or a character placed anew) starts afresh. */
 const adapt_choreo_type adapt_foot_ik_type = {
   "foot_ik", ADAPT_FILTER, sizeof(foot_ik), NULL, NULL, NULL, fik_init, NULL, NULL, fik_update, NULL, NULL,
 };

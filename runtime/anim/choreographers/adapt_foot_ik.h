@@ -6,8 +6,19 @@
 ** leg is solved (two-bone IK) so the ankle keeps the height above the ground
 ** the animation gave it above the root's floor, and the pelvis moves by the
 ** lower foot's offset so the other leg can reach. The effect vanishes on flat
-** ground under the root. Without an environment it does nothing. The node
-** publishes feet_grounded (1 while both feet were placed).
+** ground under the root. The node publishes feet_grounded (1 while both feet
+** were placed) when there is an environment.
+**
+** Foot locking (params.lock, default true; with or without an environment):
+** a foot whose ankle comes within 2.5 cm of its standing height above the
+** floor is held where it came down, at the animation's height over the floor
+** there, while the animation keeps it down -- through starts, stops, turns on
+** the spot and blends, where the animation alone drags planted feet along.
+** When the animation lifts it, it is blended back over 0.25 s (longer for a
+** long way, no faster than 2 m/s); when the animation drags it more than
+** 0.30 m from the lock while still down, it takes a step there instead
+** (0.3 s, lifted 7 cm). A leg that cannot reach its held foot lowers the
+** pelvis, by up to 12 cm.
 */
 #ifndef ADAPT_FOOT_IK_H
 #define ADAPT_FOOT_IK_H
