@@ -5,7 +5,9 @@
 **
 ** usage: gen_assets OUTDIR
 **
-** The body is a set of tapered boxes, each rigidly skinned to one joint. Clips
+** The body is a set of tapered boxes, one per bone, whose ends meet at the
+** joints and are skinned half to either side of them (blend_ends), so it
+** bends as one surface. Clips
 ** come from clips.c, sampled at 30 frames per second with LINEAR keys; a
 ** looping clip's last key repeats its first pose (plus hips travel), so it
 ** loops seamlessly. Vertex colours with alpha 0.5 mark the shirt, which the
@@ -164,6 +166,35 @@ static adapt_vec3 rest_global(int j) {
 
 static adapt_vec3 arr3(const float *f) { return adapt_v3(f[0], f[1], f[2]); }
 
+/* Sets vertex i's weights to half joint a, half joint b. */
+static void share(mesh_buf *m, int i, int a, int b) {
+  m->jnt[i * 4] = (uint16_t)a; m->jnt[i * 4 + 1] = (uint16_t)b;
+  m->wgt[i * 4] = 0.5f; m->wgt[i * 4 + 1] = 0.5f;
+}
+
+/* One continuous surface where segments meet: a segment end that lies at a
+** joint (its own, where it starts; a child's, where it ends) is skinned half
+** to either side of that joint, so the rings of two neighbouring segments,
+** which coincide at rest, move together however the joint turns: the torso
+** twists, the elbows and knees bend, without the blocks parting. Ends away
+** from any joint (hair, nose, the foot's heel) stay rigid. */
+static void blend_ends(mesh_buf *m, int first, const segment *seg) {
+  const int j = seg->joint, parent = humanoid_joints[j].parent;
+  adapt_vec3 from = arr3(seg->from), to = arr3(seg->to);
+  int child = -1; /* the child joint the segment ends at */
+  for (int c = 0; c < JOINT_COUNT; c++)
+    if (humanoid_joints[c].parent == j && adapt_v3_length(adapt_v3_sub(arr3(humanoid_joints[c].offset), to)) < 0.03f) child = c;
+  const bool at_start = parent >= 0 && adapt_v3_length(from) < 0.03f;
+  adapt_vec3 o = rest_global(j), axis = adapt_v3_sub(to, from);
+  float len2 = adapt_v3_dot(axis, axis);
+  for (int i = first; i < m->nv; i++) {
+    adapt_vec3 p = adapt_v3_sub(adapt_v3(m->pos[i * 3], m->pos[i * 3 + 1], m->pos[i * 3 + 2]), o);
+    float t = len2 > 0 ? adapt_v3_dot(adapt_v3_sub(p, from), axis) / len2 : 0;
+    if (t < 0.5f && at_start) share(m, i, j, parent);
+    else if (t >= 0.5f && child >= 0) share(m, i, j, child);
+  }
+}
+
 static void write_clip(glb_writer *w, const clip_def *c, int first_joint_node) {
   int keys = (int)lroundf(c->duration * CLIP_FPS) + 1;
   float *times = grow(NULL, sizeof(float) * keys);
@@ -229,8 +260,10 @@ static void write_humanoid(const char *path) {
   mesh_buf m = {0};
   for (size_t s = 0; s < sizeof body / sizeof body[0]; s++) {
     adapt_vec3 o = rest_global(body[s].joint);
+    int first = m.nv;
     add_box(&m, adapt_v3_add(o, arr3(body[s].from)), adapt_v3_add(o, arr3(body[s].to)), body[s].w0, body[s].d0, body[s].w1,
             body[s].d1, body[s].color, body[s].joint);
+    blend_ends(&m, first, &body[s]);
   }
   int material = glb_add_material(&w, "vertex_colour", 1, 1, 1);
   int mesh = write_mesh(&w, &m, 1, material, "humanoid_body");

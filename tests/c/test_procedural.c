@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "world/adapt_body.h"
 #include "world/adapt_world.h"
 #include "test_util.h"
 
@@ -390,10 +391,70 @@ static void thrown_ball_hits(void **state) {
   adapt_world_destroy(w);
 }
 
+/* The widest that vertices sharing a rest position (the seams where one
+** bone's box meets the next) come apart in the character's current pose,
+** skinned on the CPU as the renderer does on the GPU. */
+static float widest_seam(const adapt_character *c) {
+  const adapt_model *m = c->model;
+  float worst = 0;
+  for (int k = 0; k < m->mesh_count; k++) {
+    const adapt_mesh *mesh = &m->meshes[k];
+    if (mesh->skin < 0) continue;
+    const adapt_skin *skin = &m->skins[mesh->skin];
+    float joint_m[64][16];
+    for (int i = 0; i < skin->joint_count && i < 64; i++) {
+      float pm[16];
+      adapt_xform x = c->model_pose[skin->joints[i]];
+      adapt_m4_from_trs(pm, x.t, x.r, adapt_v3(1, 1, 1));
+      adapt_m4_mul(joint_m[i], pm, skin->inverse_bind[i]);
+    }
+    adapt_vec3 *skinned = malloc(sizeof(adapt_vec3) * (size_t)mesh->vertex_count);
+    for (int v = 0; v < mesh->vertex_count; v++) {
+      const adapt_vertex *vx = &mesh->vertices[v];
+      adapt_vec3 p = adapt_v3(vx->pos[0], vx->pos[1], vx->pos[2]), sum = adapt_v3(0, 0, 0);
+      for (int q = 0; q < 4; q++)
+        if (vx->weights[q] > 0) sum = adapt_v3_add(sum, adapt_v3_scale(adapt_m4_point(joint_m[vx->joints[q]], p), vx->weights[q]));
+      skinned[v] = sum;
+    }
+    for (int a = 0; a < mesh->vertex_count; a++)
+      for (int b = a + 1; b < mesh->vertex_count; b++) {
+        const float *pa = mesh->vertices[a].pos, *pb = mesh->vertices[b].pos;
+        float d2 = (pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) + (pa[2] - pb[2]) * (pa[2] - pb[2]);
+        if (d2 < 1e-10f) worst = fmaxf(worst, adapt_v3_length(adapt_v3_sub(skinned[a], skinned[b])));
+      }
+    free(skinned);
+  }
+  return worst;
+}
+
+/* The built-in humanoid bends as one surface: twisted hard by a gaze to the
+** side, bent by sitting and by a reach, no seam opens by more than a millimetre. */
+static void humanoid_bends_in_one_piece(void **state) {
+  (void)state;
+  adapt_character_id id;
+  adapt_world *w = world_with(&id);
+  float rest = widest_seam(adapt_world_character(w, id));
+  send_point(w, id, "gaze", adapt_v3(3, 1.6f, -1.5f)); /* behind, over the left shoulder */
+  send_point(w, id, "reach", adapt_v3(-0.5f, 1.5f, 0.3f));
+  for (int i = 0; i < 120; i++) adapt_world_step(w);
+  float twisted = widest_seam(adapt_world_character(w, id));
+  adapt_error err;
+  assert_true(adapt_body_sit_down(w, id, &err));
+  for (int i = 0; i < 120; i++) adapt_world_step(w);
+  float seated = widest_seam(adapt_world_character(w, id));
+  print_message("widest seam: %.2f mm at rest, %.2f mm twisted and reaching, %.2f mm seated\n", (double)rest * 1000,
+                (double)twisted * 1000, (double)seated * 1000);
+  assert_true(rest < 1e-4f);
+  assert_true(twisted < 0.001f);
+  assert_true(seated < 0.001f);
+  adapt_world_destroy(w);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(gaze_within_limits),
     cmocka_unit_test(gaze_narrows_while_running),
+    cmocka_unit_test(humanoid_bends_in_one_piece),
     cmocka_unit_test(reach_targets),
     cmocka_unit_test(out_of_range_stretches_toward),
     cmocka_unit_test(reach_over_any_torso),
