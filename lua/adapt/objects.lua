@@ -15,7 +15,9 @@ local Object = {}
 Object.__index = Object
 
 --- A smart object: name, at (a point), heading (radians: the way a user
--- faces), affordances ({ name = function(object, actor) -> node }).
+-- faces), affordances ({ name = function(object, actor) -> node }), and
+-- optionally obstacle (a size { width, height, depth }, or true) with world:
+-- navigation then goes round it (see Object:block).
 function objects.smart_object(def)
   if type(def) ~= "table" or type(def.name) ~= "string" then error("adapt.smart_object: give a table with a name", 2) end
   if type(def.affordances) ~= "table" then error("adapt.smart_object '" .. def.name .. "': affordances must be a table of functions", 2) end
@@ -23,8 +25,23 @@ function objects.smart_object(def)
     if type(f) ~= "function" then error(("adapt.smart_object '%s': affordance '%s' is not a function"):format(def.name, tostring(k)), 2) end
   end
   local at = def.at or { 0, 0, 0 }
-  return setmetatable({ name = def.name, at = { at[1], at[2] or 0, at[3] }, heading = def.heading or 0,
-                        affordances = def.affordances, occupant = nil, reserved_by = nil }, Object)
+  local object = setmetatable({ name = def.name, at = { at[1], at[2] or 0, at[3] }, heading = def.heading or 0,
+                                affordances = def.affordances, occupant = nil, reserved_by = nil }, Object)
+  if def.obstacle then object:block(def.world, def.obstacle) end
+  return object
+end
+
+--- Makes the object an obstacle for navigation in `world` (when it has
+-- navigation): a box of `size` = { width, height, depth } metres (default
+-- 0.5 cube) centred on `at`, turned by its heading. Returns the obstacle, or
+-- nil and why.
+function Object:block(world, size)
+  if not world or not world:navigation() then return nil, "the world has no navigation (yet)" end
+  size = type(size) == "table" and size or { 0.5, 0.5, 0.5 }
+  local w, h, d = size[1] or 0.5, size[2] or 0.5, size[3] or 0.5
+  local id, why = world:add_obstacle{ box = { { self.at[1], self.at[2] + h / 2, self.at[3] }, { w / 2, h / 2, d / 2 }, self.heading } }
+  self.obstacle = id
+  return id, why
 end
 
 function Object:__tostring()
@@ -191,10 +208,7 @@ function objects.chair(def)
   chair.clearance = def.clearance or 0.45
   if def.world then
     chair:draw(def.world)
-    if def.world:navigation() then
-      local r = chair.half_size
-      chair.obstacle = assert(def.world:add_obstacle{ box = { { chair.at[1], chair.at[2] + 0.5, chair.at[3] }, { r, 0.5, r }, chair.heading } })
-    end
+    chair:block(def.world, { 2 * chair.half_size, 1.0, 2 * chair.half_size })
   end
   return chair
 end

@@ -12,10 +12,11 @@ bool adapt_two_bone_validate(const adapt_two_bone_job *j) {
          j->top >= 0;
 }
 
-/* Recomputes model space for joint and its descendants. */
+/* Recomputes model space for joint and its descendants: in depth-first order
+** they follow it, up to the first joint whose parent comes before it. */
 static void refresh_below(const adapt_skeleton *s, adapt_xform *local, adapt_xform *model, int joint) {
-  for (int i = joint; i < s->joint_count; i++)
-    if (i == joint || adapt_skeleton_is_below(s, i, joint)) model[i] = adapt_xform_mul(model[s->parents[i]], local[i]);
+  model[joint] = adapt_xform_mul(model[s->parents[joint]], local[joint]);
+  for (int i = joint + 1; i < s->joint_count && s->parents[i] >= joint; i++) model[i] = adapt_xform_mul(model[s->parents[i]], local[i]);
 }
 
 static float angle_between(adapt_vec3 u, adapt_vec3 v) {

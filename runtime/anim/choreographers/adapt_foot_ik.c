@@ -31,7 +31,21 @@ typedef struct foot_ik {
   float leg[2];       /* thigh + shin, metres */
   bool started, lock;
   foot_lock locks[2];
+  int legs_count;     /* the joints whose model transform the filter needs (the feet's */
+  uint8_t legs[ADAPT_MAX_JOINTS]; /* ancestors and the legs below the hips), in order */
 } foot_ik;
+
+/* Model space of the legs and what they hang from (f->legs) only: the rest
+** of the body is not the filter's business, and it runs for every
+** character every step. Skeletons with scale take the full job. */
+static void legs_to_model(const foot_ik *f, const adapt_skeleton *s, const adapt_xform *local, adapt_xform *model) {
+  if (s->has_scale) {
+    adapt_l2m_job l2m = {s, local, model, NULL};
+    adapt_l2m_run(&l2m);
+  } else {
+    adapt_l2m_partial(s, local, model, f->legs, f->legs_count);
+  }
+}
 
 static bool fik_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
   foot_ik *f = state;
@@ -54,6 +68,14 @@ static bool fik_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
     f->standing[k] = adapt_skeleton_root_to_model(sk, rest[f->foot[k]].t).y;
     f->leg[k] = sk->bone_length[f->knee[k]] + sk->bone_length[f->foot[k]];
   }
+  uint8_t need[ADAPT_MAX_JOINTS] = {0};
+  for (int k = 0; k < 2; k++) {
+    for (int j = f->foot[k]; j >= 0; j = sk->parents[j]) need[j] = 1;                /* the foot and what it hangs from */
+    for (int j = f->hip[k] + 1; j < sk->joint_count && sk->parents[j] >= f->hip[k]; j++) need[j] = 1; /* the leg below the hip */
+  }
+  f->legs_count = 0;
+  for (int j = 0; j < sk->joint_count; j++)
+    if (need[j]) f->legs[f->legs_count++] = (uint8_t)j;
   const cJSON *lock = cJSON_GetObjectItemCaseSensitive(s->params, "lock");
   f->lock = !cJSON_IsFalse(lock);
   f->pelvis = 0;
@@ -108,8 +130,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   if (terrain && !ctx->ground(ctx->ground_ud, root.t.x, root.t.z, root.t.y, &floor_y)) { terrain = false; floor_y = root.t.y; }
   if (!terrain && !f->lock) return; /* nothing to do: flat, and no locking */
   adapt_xform *model = ctx->scratch;
-  adapt_l2m_job l2m = {s, out, model, NULL};
-  adapt_l2m_run(&l2m);
+  legs_to_model(f, s, out, model);
   float delta[2] = {0, 0};
   bool ok = terrain;
   for (int k = 0; terrain && k < 2; k++) {
@@ -125,7 +146,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
     f->offset += (want - f->offset) * k;
     /* pelvis down (or up) by the lower foot's offset, then each leg to its ground */
     out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0))));
-    adapt_l2m_run(&l2m);
+    legs_to_model(f, s, out, model);
   }
   f->started = true;
   adapt_vec3 target[2];
@@ -151,10 +172,12 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
     f->drop += (need - f->drop) * k;
     if (f->drop > 1e-4f) {
       out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, -f->drop, 0))));
-      adapt_l2m_run(&l2m);
+      legs_to_model(f, s, out, model);
     }
   }
   for (int q = 0; q < 2; q++) {
+    adapt_vec3 miss = adapt_v3_sub(target[q], model[f->foot[q]].t);
+    if (adapt_v3_dot(miss, miss) < 1e-8f) continue; /* already there (a swinging foot, flat ground): no IK */
     adapt_two_bone_job job = {s, out, model, f->hip[q], f->knee[q], f->foot[q], target[q], 0};
     adapt_two_bone_run(&job);
   }
