@@ -177,9 +177,10 @@ int bench_nav(int argc, char **argv);
 
 /* Step k's target for a reach (in front of the right shoulder, circling) or
 ** a gaze (swinging side to side at head height). */
-static adapt_value moving_target(const char *node, int k) {
+static adapt_value moving_target(const char *node, int k, bool far) {
   float a = (float)k * 0.05f;
-  adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), 0.4f)}};
+  /* far: 2.5 m ahead, out of the arm's reach (an agent that walked away) */
+  adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = adapt_v3(-0.3f + 0.1f * sinf(a), 1.2f + 0.1f * cosf(a), far ? 2.5f : 0.4f)}};
   if (node && !strcmp(node, "gaze")) v.as.vec3 = adapt_v3(2 * sinf(a), 1.6f, 2);
   return v;
 }
@@ -193,7 +194,7 @@ static double step_cost(const char *node, int steps) {
   adapt_character *c = adapt_world_character(w, id);
   double t = 0;
   for (int k = 0; k < steps + 60; k++) {
-    adapt_value v = moving_target(node, k);
+    adapt_value v = moving_target(node, k, false);
     adapt_message m = {"set_target", 1, &v};
     if (node) adapt_coord_send(c->coord, node, &m, NULL);
     double t0 = bench_now();
@@ -207,7 +208,7 @@ static double step_cost(const char *node, int steps) {
 /* Seconds per solve of the humanoid's `node` alone: its type's update
 ** called directly on the walking pose, in the character's real context (its
 ** coordinator for flags), the target moving every call. */
-static double solve_cost(const char *node, int solves) {
+static double solve_cost(const char *node, int solves, bool far) {
   adapt_world *w = bench_world(NULL);
   adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
   adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
@@ -227,7 +228,7 @@ static double solve_cost(const char *node, int solves) {
   double t0 = 0;
   for (int k = 0; k < solves + 60; k++) {
     if (k == 60) t0 = bench_now();
-    adapt_value v = moving_target(node, k);
+    adapt_value v = moving_target(node, k, far);
     adapt_message m = {"set_target", 1, &v};
     n->type->message(state, &ctx, &m, NULL);
     n->type->update(state, &ctx, c->local, out);
@@ -242,16 +243,23 @@ static double solve_cost(const char *node, int solves) {
 /* reach and gaze: microseconds per solve, the solver alone and as the extra
 ** cost of a world step (with its blend node, messages and coordinator) */
 static int bench_solvers(const char *which) {
-  double base[7], with[7], alone[7];
+  double base[7], with[7], alone[7], away[7];
+  bool reach = !strcmp(which, "reach");
   for (int r = 0; r < 7; r++) {
     base[r] = step_cost(NULL, 3000);
     with[r] = step_cost(which, 3000);
-    alone[r] = solve_cost(which, 20000);
+    alone[r] = solve_cost(which, 20000, false);
+    away[r] = reach ? solve_cost(which, 20000, true) : 0;
   }
-  double b = bench_median(base, 7), x = bench_median(with, 7), a = bench_median(alone, 7);
+  double b = bench_median(base, 7), x = bench_median(with, 7), a = bench_median(alone, 7), f = bench_median(away, 7);
   printf("%-8s step without %.3f us, with %.3f us: %.3f us more per step; the solve alone %.3f us\n", which, b * 1e6, x * 1e6,
          (x - b) * 1e6, a * 1e6);
-  printf("bench %s us_per_solve=%.4f us_per_step_extra=%.4f\n", which, a * 1e6, (x - b) * 1e6);
+  if (reach) {
+    printf("%-8s a target out of reach: %.3f us per solve\n", which, f * 1e6);
+    printf("bench %s us_per_solve=%.4f us_per_solve_unreachable=%.4f us_per_step_extra=%.4f\n", which, a * 1e6, f * 1e6, (x - b) * 1e6);
+  } else {
+    printf("bench %s us_per_solve=%.4f us_per_step_extra=%.4f\n", which, a * 1e6, (x - b) * 1e6);
+  }
   return 0;
 }
 static int bench_reach(int argc, char **argv) { (void)argc; (void)argv; return bench_solvers("reach"); }

@@ -143,8 +143,15 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
     adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), r->target);
     for (int k = 0; k < r->count; k++) pose[r->chain[k]].r = r->last[k]; /* start from last step's arm */
     refresh(s, pose, model, r, 0);
+    float previous = INFINITY;
     for (int it = 0; it < r->iterations; it++) {
-      if (adapt_v3_length(adapt_v3_sub(model[r->effector].t, t)) < r->tolerance * 0.5f) break;
+      float e = adapt_v3_length(adapt_v3_sub(model[r->effector].t, t));
+      if (e < r->tolerance * 0.5f) break;
+      /* passes that no longer get closer (a target out of reach: the arm is
+         as straight toward it as its limits allow) stop; the next step
+         carries on from here */
+      if (previous - e < 1e-4f) break;
+      previous = e;
       for (int k = r->count - 1; k >= 0; k--) {
         int j = r->chain[k];
         /* relax toward the animated posture */

@@ -7,7 +7,9 @@
 ** hands in (walking, sitting, gazing: it re-solves from whatever torso it is
 ** given), starting from last step's arm:
 **   - up to params.iterations (100) CCD passes, stopping once the effector is
-**     within params.tolerance (0.01 m) of the target;
+**     within params.tolerance (0.01 m) of the target, or once a pass gets it
+**     less than 0.1 mm closer (a target out of reach: the arm is as straight
+**     toward it as it goes; the next step carries on from there);
 **   - each pass first relaxes every joint toward the animation's posture by
 **     params.relax (0.05), so the arm stays human rather than naive CCD;
 **   - per-joint limits: no joint turns more than its limit from rest
