@@ -12,7 +12,7 @@
 **   spawn{ name=, model=, at={x,y,z}, heading=, graph= } -> Character | nil, message
 **   find(name) -> Character | nil     characters() -> {Character...}   despawn(c)
 **   step([n]) -> running    run{ seconds= | frames= } -> running    on_step(fn(world, t))
-**   time()  frame()  dt()  random([m [, n]])  stats() -> updated, skipped
+**   time()  frame()  dt()  random([m [, n]])  stats() -> updated, skipped  profile([on]) -> seconds per part
 **   trace_note(value)  draw_line(a, b [, rgb]) -> true | nil, message  clear_lines()
 **   camera{ eye=, target=, fov= }  show{ skeletons=, navigation=, contributions= }
 **   load_environment(name [, {at=, heading=}]) -> true | nil, message
@@ -31,6 +31,7 @@ static const luaL_Reg world_methods[] = {
   {"spawn", l_world_spawn}, {"find", l_world_find}, {"characters", l_world_characters}, {"despawn", l_world_despawn},
   {"step", l_world_step}, {"run", l_world_run}, {"on_step", l_world_on_step},
   {"time", l_world_time}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random}, {"stats", l_world_stats},
+  {"profile", l_world_profile},
   {"trace_note", l_world_trace_note}, {"draw_line", l_world_draw_line}, {"clear_lines", l_world_clear_lines},
   {"camera", l_world_camera}, {"show", l_world_show},
   {"load_environment", l_assets_load_environment},

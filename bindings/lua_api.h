@@ -29,6 +29,7 @@ int l_world_clear_lines(lua_State *L);
 int l_world_camera(lua_State *L);
 int l_world_show(lua_State *L);
 int l_world_stats(lua_State *L);
+int l_world_profile(lua_State *L);
 void adapt_lua_init_worlds(lua_State *L);
 
 /* lua_assets.c -- world/adapt_assets.h, world/adapt_ground.h */

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "lua_api.h"
 #include "lua_json.h"
@@ -254,6 +255,31 @@ int l_world_random(lua_State *L) {
   if (!lua_isnoneornil(L, 3)) { lo = hi; hi = luaL_checkinteger(L, 3); }
   luaL_argcheck(L, lo <= hi, 2, "interval is empty");
   lua_pushinteger(L, lo + (lua_Integer)(r * (double)(hi - lo + 1)));
+  return 1;
+}
+
+static double monotonic(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* world:profile(true) starts timing the parts of each step (from zero),
+** world:profile(false) stops; world:profile() -> { props, navigation,
+** animation = seconds, steps } since it started. For benchmarks. */
+int l_world_profile(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  if (!lua_isnoneornil(L, 2)) {
+    luaL_checktype(L, 2, LUA_TBOOLEAN);
+    adapt_world_set_profiler(w->world, lua_toboolean(L, 2) ? monotonic : NULL);
+    return 0;
+  }
+  adapt_world_profile p = adapt_world_profile_totals(w->world);
+  lua_createtable(L, 0, 4);
+  lua_pushnumber(L, p.props); lua_setfield(L, -2, "props");
+  lua_pushnumber(L, p.navigation); lua_setfield(L, -2, "navigation");
+  lua_pushnumber(L, p.animation); lua_setfield(L, -2, "animation");
+  lua_pushinteger(L, (lua_Integer)p.steps); lua_setfield(L, -2, "steps");
   return 1;
 }
 

@@ -190,12 +190,22 @@ adapt_coord_stats adapt_world_last_stats(const adapt_world *w) { return w->stats
 
 /* ---- the step -------------------------------------------------------------- */
 
+void adapt_world_set_profiler(adapt_world *w, double (*clock)(void)) {
+  w->clock = clock;
+  memset(&w->profile, 0, sizeof w->profile);
+}
+
+adapt_world_profile adapt_world_profile_totals(const adapt_world *w) { return w->profile; }
+
 void adapt_world_step(adapt_world *w) {
+  double t0 = w->clock ? w->clock() : 0, t1 = 0, t2 = 0;
   w->stats.updated = w->stats.skipped = 0;
   cJSON_Delete(w->trace_notes); /* notes belong to the frame they were made in */
   w->trace_notes = NULL;
   world_props_fly(w);
+  if (w->clock) t1 = w->clock();
   if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
+  if (w->clock) t2 = w->clock();
   for (int i = 0; i < w->slot_count; i++) {
     if (!w->slots[i].alive) continue;
     world_character_step(w, &w->slots[i].c, (float)w->dt);
@@ -204,6 +214,13 @@ void adapt_world_step(adapt_world *w) {
     w->stats.skipped += st.skipped;
   }
   world_props_follow(w);
+  if (w->clock) {
+    double t3 = w->clock();
+    w->profile.props += t1 - t0;
+    w->profile.navigation += t2 - t1;
+    w->profile.animation += t3 - t2;
+    w->profile.steps++;
+  }
   w->frame++;
   w->time = (double)w->frame * w->dt;
 }

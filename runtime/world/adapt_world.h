@@ -95,6 +95,16 @@ bool adapt_world_add_line(adapt_world *world, adapt_vec3 a, adapt_vec3 b, adapt_
 void adapt_world_clear_lines(adapt_world *world);
 int adapt_world_lines(const adapt_world *world, const adapt_marker_line **lines);
 
+/* Where a step's time goes, for benchmarks: seconds spent in each part since
+** profiling started. The world reads no clock itself; the caller hands it
+** one (monotonic seconds), or NULL to stop. Starting resets the totals. */
+typedef struct adapt_world_profile {
+  double props, navigation, animation; /* seconds */
+  int64_t steps;
+} adapt_world_profile;
+void adapt_world_set_profiler(adapt_world *world, double (*clock)(void));
+adapt_world_profile adapt_world_profile_totals(const adapt_world *world);
+
 /* Advances one fixed step: props, navigation, every character (in spawn
 ** slots' order), held props. */
 void adapt_world_step(adapt_world *world);

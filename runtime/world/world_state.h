@@ -63,6 +63,8 @@ struct adapt_world {
   world_assets assets;
   world_ground ground;
   world_prop props[ADAPT_MAX_PROPS];
+  double (*clock)(void);         /* the profiler's, or NULL */
+  adapt_world_profile profile;
 };
 
 /* Between modules. */

@@ -68,7 +68,7 @@ local expected = {
 -- Methods that cannot fail (queries, settings): nil from a query means "none".
 local never = {
   World = { "find", "characters", "despawn", "step", "run", "on_step", "time", "frame", "dt", "random", "stats",
-            "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "close" },
+            "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "profile", "close" },
   Character = { "position", "set_position", "heading", "set_heading", "velocity", "set_velocity", "joints", "clips",
                 "exists", "clock", "body", "can_reach", "held", "stop_moving", "nav_status", "has_arrived",
                 "flag", "events", "on", "stats", "graph", "graph_state" },

@@ -334,6 +334,7 @@ static int bench_locomotion(int argc, char **argv) {
 
 int bench_steer(int argc, char **argv);
 int bench_behavior(int argc, char **argv);
+int bench_fidelity(int argc, char **argv);
 
 static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
@@ -345,6 +346,7 @@ static const bench_entry benches[] = {
   {"gaze", "gaze toward a moving target: us per solve", bench_gaze},
   {"steer", "SteerBench metrics over the standard scenarios [--backend local] [SteerSuite.xml ...]", bench_steer},
   {"behavior", "behavior ticks of the wander personal tree at 100 and 1000 agents: us per agent tick", bench_behavior},
+  {"fidelity", "the full-fidelity sweep (Figure 10): update rate against agents [--agents N,N,...] [--seconds S]", bench_fidelity},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
 
