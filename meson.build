@@ -2,7 +2,7 @@ project('adapt', ['c', 'cpp'],
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>= 0.63',
-  default_options : ['c_std=c11', 'cpp_std=c++17', 'warning_level=2', 'buildtype=debugoptimized', 'b_ndebug=if-release'])
+  default_options : ['c_std=c11', 'cpp_std=c++17', 'warning_level=2', 'buildtype=release', 'b_ndebug=if-release'])
 
 cc = meson.get_compiler('c')
 cxx = meson.get_compiler('cpp')
