@@ -9,6 +9,7 @@ cxx = meson.get_compiler('cpp')
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE', language : 'c')
 
 m_dep = cc.find_library('m')
+threads_dep = dependency('threads')
 dl_dep = cc.find_library('dl', required : false)
 lua_dep = dependency('lua5.4')
 cjson_dep = dependency('libcjson')

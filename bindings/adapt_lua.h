@@ -47,6 +47,7 @@ typedef struct adapt_lua_host {
   bool (*after_step)(void *ud, lua_State *L, adapt_lua_world *world);
   void *ud;
   long long seed_override;
+  int threads_override;      /* > 0: the thread count of new worlds */
   bool stopped;              /* set by the host: later runs return at once */
 } adapt_lua_host;
 

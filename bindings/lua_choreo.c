@@ -176,6 +176,7 @@ static int register_lua_type(lua_State *L, const char *name, adapt_choreo_kind k
   t.kind = kind;
   t.update = update;
   t.user = f;
+  t.main_thread = true; /* it calls into Lua */
   adapt_error err;
   if (!adapt_registry_add(adapt_world_registry(w->world), &t, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);

@@ -11,6 +11,7 @@
 
 #include "lua_api.h"
 #include "lua_json.h"
+#include "core/adapt_pool.h"
 
 static const char *const WORLDS_KEY = "adapt.worlds";
 
@@ -38,7 +39,7 @@ adapt_lua_world *adapt_lua_push_current_world(lua_State *L) {
   return NULL;
 }
 
-/* adapt.world{ dt=, seed=, scene=, assets={folders...} } -> World | nil, message */
+/* adapt.world{ dt=, seed=, threads=, scene=, assets={folders...} } -> World | nil, message */
 int l_world_new(lua_State *L) {
   lua_settop(L, 1);
   if (lua_isnil(L, 1)) { lua_newtable(L); lua_replace(L, 1); }
@@ -52,7 +53,15 @@ int l_world_new(lua_State *L) {
   lua_pop(L, 2);
   luaL_argcheck(L, d.dt >= 0 && d.dt <= 1 && isfinite(d.dt), 1, "dt must be in (0, 1] seconds");
   adapt_lua_host *host = adapt_lua_get_host(L);
+  lua_getfield(L, 1, "threads");
+  if (!lua_isnil(L, -1)) {
+    lua_Integer t = luaL_checkinteger(L, -1);
+    luaL_argcheck(L, t >= 1 && t <= ADAPT_MAX_THREADS, 1, "threads must be 1..16");
+    d.threads = (int)t;
+  }
+  lua_pop(L, 1);
   if (host && host->seed_override >= 0) d.seed = (uint64_t)host->seed_override;
+  if (host && host->threads_override > 0) d.threads = host->threads_override;
   char dirs[ADAPT_MAX_ASSET_PATHS][512];
   adapt_lua_asset_dirs(L, 1, &d, dirs);
   const char *scene = NULL;

@@ -135,6 +135,10 @@ typedef struct adapt_choreo_type {
   ** playing). The coordinator keeps updating a busy node even when its weight
   ** is zero, so it can fade itself out and raise its events. */
   bool (*busy)(const void *state);
+  /* true: update must run on the thread stepping the world (it calls into
+  ** Lua, say); characters whose graph has such a node are not animated on
+  ** worker threads. */
+  bool main_thread;
 } adapt_choreo_type;
 
 #define ADAPT_MAX_TYPES 64

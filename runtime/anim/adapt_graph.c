@@ -219,10 +219,12 @@ static bool finish(adapt_graph *g, const adapt_registry *reg, adapt_error *err) 
   g->slot_count = 0;
   g->state_bytes = 0;
   g->shadow_joints = 0;
+  g->main_thread = false;
   for (int i = 0; i < g->node_count; i++) {
     adapt_graph_node *n = &g->nodes[i];
     n->slot = -1;
     if (n->kind == ADAPT_NODE_BLEND) continue;
+    g->main_thread = g->main_thread || n->type->main_thread;
     n->slot = g->slot_count;
     g->slot_node[g->slot_count++] = i;
     n->state_offset = g->state_bytes;

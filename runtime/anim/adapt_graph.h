@@ -77,6 +77,7 @@ typedef struct adapt_graph {
   char weight_names[ADAPT_MAX_WEIGHTS][ADAPT_NAME_MAX];
   float weight_initial[ADAPT_MAX_WEIGHTS];
   int slot_count;                  /* nodes with instance state */
+  bool main_thread;                /* some node's type must run on the stepping thread */
   int slot_node[ADAPT_MAX_NODES];  /* node of each slot */
   size_t state_bytes;              /* per character */
   size_t shadow_joints;            /* covered joints over all shadows, per character */

@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 void world_character_init(adapt_character *c) {
   c->root_motion = true;
@@ -55,32 +56,38 @@ static bool ground_query(const void *ud, float x, float z, float y, float *h) {
   return adapt_world_ground_height(ud, x, z, y, h);
 }
 
-/* Another character's joint by name; NULL: its head (the last joint tagged
-** head), or its root when it has none. */
+/* Another character's joint by name (NULL: its head, the last joint tagged
+** head, or its root when it has none), as the others see it during a step:
+** from the pose and root it had when the step began. */
 static bool character_point(const void *ud, uint32_t id, const char *joint, adapt_vec3 *out) {
   const adapt_world *w = ud;
   const adapt_character *c = adapt_world_character_const(w, id);
   if (!c) return false;
-  int j = joint ? adapt_skeleton_find(c->model->skeleton, joint) : -1;
+  const adapt_skeleton *s = c->model->skeleton;
+  int j = joint ? adapt_skeleton_find(s, joint) : -1;
   if (j < 0 && !joint)
-    for (int k = 0; k < c->model->skeleton->joint_count; k++)
-      if (c->model->skeleton->parts[k] == ADAPT_PART_HEAD) j = k;
-  if (j < 0) { *out = c->position; return joint == NULL; }
-  return adapt_character_joint_world(w, id, j, out);
+    for (int k = 0; k < s->joint_count; k++)
+      if (s->parts[k] == ADAPT_PART_HEAD) j = k;
+  if (j < 0) { *out = c->seen_position; return joint == NULL; }
+  adapt_xform root = {c->seen_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), c->seen_heading)};
+  *out = adapt_xform_point(root, c->seen_pose[j].t);
+  return true;
 }
 
-void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta) {
+void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_vec3 *root_delta) {
   adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, ground_query, w, character_point};
-  adapt_coord_update(c->coord, &frame, w->scratch, c->local, root_delta);
+  adapt_coord_update(c->coord, &frame, scratch, c->local, root_delta);
   adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
   adapt_l2m_run(&l2m);
 }
 
-static float wrap_angle(float a) {
-  while (a > ADAPT_PI) a -= 2 * ADAPT_PI;
-  while (a < -ADAPT_PI) a += 2 * ADAPT_PI;
-  return a;
+void world_character_seen(adapt_character *c) {
+  memcpy(c->seen_pose, c->model_pose, sizeof(adapt_xform) * (size_t)c->model->skeleton->joint_count);
+  c->seen_position = c->position;
+  c->seen_heading = c->heading;
 }
+
+static float wrap_angle(float a) { return remainderf(a, 2 * ADAPT_PI); } /* [-pi, pi], for any finite a */
 
 /* The orientation rule: turn toward the wanted heading at a bounded rate. */
 static void orient(adapt_world *w, adapt_character *c, float dt) {
@@ -96,7 +103,7 @@ static void orient(adapt_world *w, adapt_character *c, float dt) {
     case ADAPT_FACE_CHARACTER: {
       const adapt_character *t = adapt_world_character_const(w, c->face_character);
       if (!t) return;
-      want = atan2f(t->position.x - c->position.x, t->position.z - c->position.z);
+      want = atan2f(t->seen_position.x - c->position.x, t->seen_position.z - c->position.z);
       break;
     }
     case ADAPT_FACE_FIXED: want = c->face_heading; break;
@@ -105,14 +112,15 @@ static void orient(adapt_world *w, adapt_character *c, float dt) {
   c->heading = wrap_angle(fabsf(d) <= step ? want : c->heading + (d > 0 ? step : -step));
 }
 
-void world_character_step(adapt_world *w, adapt_character *c, float dt) {
-  adapt_vec3 before = c->position, d;
-  bool driven = c->driven || (c->agent >= 0 && w->nav);
+/* Whether something other than the graph's root travel moves it. */
+static bool moved_from_outside(const adapt_world *w, const adapt_character *c) { return c->driven || (c->agent >= 0 && w->nav); }
+
+void world_character_move(adapt_world *w, adapt_character *c, float dt) {
   if (c->driven) { /* a script's direct control wins over the agent, which is carried along */
     c->position = adapt_v3_add(c->position, adapt_v3_scale(c->drive_velocity, dt));
     c->velocity = c->drive_velocity;
     if (c->agent >= 0 && w->nav && adapt_v3_length(c->drive_velocity) > 0) adapt_nav_teleport(w->nav, c->agent, c->position);
-  } else if (driven) { /* the agent moved the root already */
+  } else if (moved_from_outside(w, c)) { /* the agent moved the root already */
     c->position = adapt_nav_position(w->nav, c->agent);
     c->velocity = adapt_nav_velocity(w->nav, c->agent);
   }
@@ -121,8 +129,12 @@ void world_character_step(adapt_world *w, adapt_character *c, float dt) {
     if (adapt_world_ground_height(w, c->position.x, c->position.z, c->position.y, &g)) c->position.y = g;
   }
   orient(w, c, dt);
-  world_character_pose(w, c, dt, &d);
-  if (driven) return;
+}
+
+void world_character_animate(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch) {
+  adapt_vec3 d;
+  world_character_pose(w, c, dt, scratch, &d);
+  if (moved_from_outside(w, c)) return;
   if (c->root_motion && (d.x != 0 || d.z != 0)) {
     /* the travel is in the skeleton's root space: into model space (the
        root matrix's rotation and scale), then the character's heading */
@@ -131,7 +143,7 @@ void world_character_step(adapt_world *w, adapt_character *c, float dt) {
     d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
     c->position = adapt_v3_add(c->position, d);
   }
-  c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, before), 1.0f / dt);
+  c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, c->seen_position), 1.0f / dt);
 }
 
 /* ---- navigation ---------------------------------------------------------------- */

@@ -52,6 +52,14 @@ typedef struct adapt_character {
   adapt_vec3 velocity;      /* root velocity over the last step, world, m/s */
   adapt_xform *local;       /* joint_count: this frame's pose, local to parents */
   adapt_xform *model_pose;  /* joint_count: the same in model space */
+  /* What the others see of it during a step (the world writes them before
+  ** animating anyone): its root and model pose as the step began. Gaze at a
+  ** character, facing one, reading its joints from a choreographer all use
+  ** these, so characters can be animated in any order, on any thread, with
+  ** the same result. */
+  adapt_xform *seen_pose;   /* joint_count */
+  adapt_vec3 seen_position;
+  float seen_heading;
   /* Written by the functions below only. */
   bool root_motion;         /* apply the graph's root travel (default true) */
   int agent;                /* navigation agent, -1 none (created on the first go_to/follow) */

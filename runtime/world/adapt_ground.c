@@ -86,11 +86,16 @@ static void build_cache(adapt_world *w) {
   free(tris);
 }
 
+void world_ground_prepare(adapt_world *w) {
+  world_ground *g = &w->ground;
+  if (g->count && (g->built_from != g->count || !g->tris)) build_cache(w);
+}
+
 bool adapt_world_ground_height(const adapt_world *cw, float x, float z, float y, float *height) {
   adapt_world *w = (adapt_world *)cw; /* the cache is not part of the world's observable state */
   world_ground *g = &w->ground;
   if (!g->count) return false;
-  if (g->built_from != g->count || !g->tris) build_cache(w);
+  if (g->built_from != g->count) build_cache(w); /* an environment without triangles stays empty: no rebuild */
   bool found = false;
   float best = -INFINITY, top = y + 0.5f;
   for (int t = 0; t < g->tri_count; t++) {

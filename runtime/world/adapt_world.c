@@ -25,9 +25,25 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "world: dt %g is outside (0, 1] seconds", d.dt);
     return NULL;
   }
+  if (d.threads < 0 || d.threads > ADAPT_MAX_THREADS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: threads %d is outside 0..%d", d.threads, ADAPT_MAX_THREADS);
+    return NULL;
+  }
+  int threads = d.threads > 0 ? d.threads : 1;
   adapt_world *w = calloc(1, sizeof *w);
-  if (w) w->scratch = adapt_coord_scratch_make();
-  if (!w || !w->scratch) { free(w); adapt_error_set(err, ADAPT_ERR_NOMEM, "world: out of memory"); return NULL; }
+  bool ok = w != NULL;
+  for (int t = 0; ok && t < threads; t++) ok = (w->scratch[t] = adapt_coord_scratch_make()) != NULL;
+  if (!ok) {
+    for (int t = 0; w && t < threads; t++) adapt_coord_scratch_destroy(w->scratch[t]);
+    free(w);
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "world: out of memory");
+    return NULL;
+  }
+  if (threads > 1 && !(w->pool = adapt_pool_make(threads, err))) {
+    for (int t = 0; t < threads; t++) adapt_coord_scratch_destroy(w->scratch[t]);
+    free(w);
+    return NULL;
+  }
   w->dt = d.dt > 0 ? d.dt : 1.0 / 60.0;
   uint64_t s = d.seed;
   for (int i = 0; i < 4; i++) w->rng[i] = splitmix64(&s);
@@ -40,7 +56,8 @@ static void free_slot(adapt_world *w, world_slot *s) {
   if (s->c.agent >= 0 && w->nav) adapt_nav_remove_agent(w->nav, s->c.agent);
   free(s->c.local);
   free(s->c.model_pose);
-  s->c.local = s->c.model_pose = NULL;
+  free(s->c.seen_pose);
+  s->c.local = s->c.model_pose = s->c.seen_pose = NULL;
   s->c.coord = NULL;
   s->alive = false;
 }
@@ -54,7 +71,9 @@ void adapt_world_destroy(adapt_world *w) {
   free(w->lines);
   adapt_nav_destroy(w->nav);
   world_ground_free(w);
-  adapt_coord_scratch_destroy(w->scratch);
+  adapt_pool_destroy(w->pool);
+  for (int t = 0; t < ADAPT_MAX_THREADS; t++) adapt_coord_scratch_destroy(w->scratch[t]);
+  free(w->animate);
   world_assets_free(w);
   free(w);
 }
@@ -138,8 +157,9 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
   memset(c, 0, sizeof *c);
   c->local = calloc((size_t)n, sizeof(adapt_xform));
   c->model_pose = calloc((size_t)n, sizeof(adapt_xform));
-  if (!c->local || !c->model_pose) {
-    free(c->local); free(c->model_pose);
+  c->seen_pose = calloc((size_t)n, sizeof(adapt_xform));
+  if (!c->local || !c->model_pose || !c->seen_pose) {
+    free(c->local); free(c->model_pose); free(c->seen_pose);
     adapt_coord_destroy(coord);
     adapt_error_set(err, ADAPT_ERR_NOMEM, "spawn: out of memory");
     return 0;
@@ -153,7 +173,8 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
   s->generation = adapt_handle_next_generation(s->generation);
   s->alive = true;
   s->order = w->spawn_counter++;
-  world_character_pose(w, c, 0.0f, NULL);
+  world_character_pose(w, c, 0.0f, w->scratch[0], NULL);
+  world_character_seen(c);
   return world_id_of(w, s);
 }
 
@@ -197,6 +218,48 @@ void adapt_world_set_profiler(adapt_world *w, double (*clock)(void)) {
 
 adapt_world_profile adapt_world_profile_totals(const adapt_world *w) { return w->profile; }
 
+static void animate_one(void *ud, int index, int thread) {
+  adapt_world *w = ud;
+  world_character_animate(w, &w->slots[w->animate[index]].c, (float)w->dt, w->scratch[thread]);
+}
+
+/*
+** The characters, in three passes: what each looks like as the step begins
+** (what the others see of it all step); each root moved (navigation, drives,
+** the ground, turning: this thread, it may touch navigation); then each one
+** animated -- on the pool's threads when there is one, except characters
+** whose graph must run on this thread (Lua nodes). Animating reads only the
+** character itself, the snapshots and the ground, so the order and the
+** thread count change nothing.
+*/
+static void step_characters(adapt_world *w) {
+  const float dt = (float)w->dt;
+  int n = 0;
+  for (int i = 0; i < w->slot_count; i++)
+    if (w->slots[i].alive) { world_character_seen(&w->slots[i].c); n++; }
+  for (int i = 0; i < w->slot_count; i++)
+    if (w->slots[i].alive) world_character_move(w, &w->slots[i].c, dt);
+  world_ground_prepare(w);
+  if (n > w->animate_cap) {
+    int *a = realloc(w->animate, sizeof(int) * (size_t)n);
+    if (a) { w->animate = a; w->animate_cap = n; }
+  }
+  int parallel = 0;
+  for (int i = 0; i < w->slot_count; i++) {
+    if (!w->slots[i].alive) continue;
+    bool here = !w->pool || parallel >= w->animate_cap || adapt_coord_graph(w->slots[i].c.coord)->main_thread;
+    if (here) world_character_animate(w, &w->slots[i].c, dt, w->scratch[0]);
+    else w->animate[parallel++] = i;
+  }
+  adapt_pool_run(w->pool, parallel, animate_one, w);
+  for (int i = 0; i < w->slot_count; i++) {
+    if (!w->slots[i].alive) continue;
+    adapt_coord_stats st = adapt_coord_last_stats(w->slots[i].c.coord);
+    w->stats.updated += st.updated;
+    w->stats.skipped += st.skipped;
+  }
+}
+
 void adapt_world_step(adapt_world *w) {
   double t0 = w->clock ? w->clock() : 0, t1 = 0, t2 = 0;
   w->stats.updated = w->stats.skipped = 0;
@@ -206,13 +269,7 @@ void adapt_world_step(adapt_world *w) {
   if (w->clock) t1 = w->clock();
   if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
   if (w->clock) t2 = w->clock();
-  for (int i = 0; i < w->slot_count; i++) {
-    if (!w->slots[i].alive) continue;
-    world_character_step(w, &w->slots[i].c, (float)w->dt);
-    adapt_coord_stats st = adapt_coord_last_stats(w->slots[i].c.coord);
-    w->stats.updated += st.updated;
-    w->stats.skipped += st.skipped;
-  }
+  step_characters(w);
   world_props_follow(w);
   if (w->clock) {
     double t3 = w->clock();

@@ -34,6 +34,7 @@ typedef struct adapt_world_desc {
   double dt;                /* seconds per step; 0: 1/60 */
   uint64_t seed;            /* RNG seed; 0 is a valid seed */
   const char *asset_paths[ADAPT_MAX_ASSET_PATHS]; /* folders searched for named assets, in order */
+  int threads;              /* threads animating characters (1..16); 0: 1. Results are the same for any count */
 } adapt_world_desc;
 
 typedef struct adapt_character_desc {

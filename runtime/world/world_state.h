@@ -11,6 +11,7 @@
 #ifndef ADAPT_WORLD_STATE_H
 #define ADAPT_WORLD_STATE_H
 
+#include "core/adapt_pool.h"
 #include "world/adapt_world.h"
 
 #define WORLD_MAX_MODELS 64
@@ -53,7 +54,9 @@ struct adapt_world {
   world_slot *slots;
   int slot_count, slot_cap;
   uint32_t spawn_counter;
-  adapt_coord_scratch *scratch;  /* evaluation scratch every coordinator shares */
+  adapt_coord_scratch *scratch[ADAPT_MAX_THREADS]; /* evaluation scratch, one per animating thread */
+  adapt_pool *pool;              /* NULL: one thread */
+  int *animate, animate_cap;     /* this step's slots animated on the pool */
   bool track_contributions;
   adapt_coord_stats stats;
   adapt_nav *nav;
@@ -73,11 +76,19 @@ adapt_character_id world_id_of(const adapt_world *w, const world_slot *s);
 void world_assets_init(adapt_world *w, const adapt_world_desc *desc);
 void world_assets_free(adapt_world *w);
 void world_ground_free(adapt_world *w);
-/* The character module: a new character's movement fields; one step of it;
-** its pose evaluated (dt 0 at spawn). */
+/* The character module: a new character's movement fields; what the others
+** see of it (before anyone is animated); the step in two parts, moving the
+** root (on the stepping thread: it may touch navigation) and animating
+** (any thread: it reads only itself, snapshots, the ground); its pose
+** evaluated (dt 0 at spawn). */
 void world_character_init(adapt_character *c);
-void world_character_step(adapt_world *w, adapt_character *c, float dt);
-void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_vec3 *root_delta);
+void world_character_seen(adapt_character *c);
+void world_character_move(adapt_world *w, adapt_character *c, float dt);
+void world_character_animate(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch);
+void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_vec3 *root_delta);
+/* Builds the ground's triangle cache now if the environment changed, so
+** that animating threads only read it. */
+void world_ground_prepare(adapt_world *w);
 /* The props module's two passes of a step: flight and hits before the
 ** characters move; held props following their joints after. */
 void world_props_fly(adapt_world *w);

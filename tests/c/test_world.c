@@ -128,8 +128,53 @@ static void trace_lines_are_deterministic(void **state) {
   free(lines[0]); free(lines[1]);
 }
 
+/* A crowd animated on 1, 2 and 4 threads ends in the same poses, bit for
+** bit: walkers gazing at and reaching for each other, facing each other,
+** one sitting. */
+static void threads_change_nothing(void **state) {
+  (void)state;
+  enum { N = 24, STEPS = 240 };
+  static adapt_xform poses[3][N][ADAPT_MAX_JOINTS];
+  static const int counts[3] = {1, 2, 4};
+  for (int r = 0; r < 3; r++) {
+    adapt_world_desc d = {0};
+    d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+    d.asset_paths[1] = ADAPT_SOURCE_ASSETS;
+    d.threads = counts[r];
+    adapt_world *w = adapt_world_make(&d, NULL);
+    assert_non_null(w);
+    adapt_character_id ids[N];
+    for (int i = 0; i < N; i++) {
+      char name[16];
+      snprintf(name, sizeof name, "c%d", i);
+      adapt_character_desc cd = {.name = name, .model = "humanoid", .position = {(float)(i % 6) * 1.5f, 0, (float)(i / 6) * 1.5f}};
+      ids[i] = adapt_world_spawn(w, &cd, NULL);
+      assert_true(ids[i] != 0);
+    }
+    adapt_error err;
+    for (int i = 0; i < N; i++) {
+      adapt_character_id other = ids[(i + 1) % N];
+      if (i % 3 == 0) { adapt_vec3 v = adapt_v3(0.3f * (float)(i % 5) - 0.6f, 0, 1.2f); adapt_character_drive(w, ids[i], &v); }
+      if (i % 3 == 1) adapt_character_face(w, ids[i], ADAPT_FACE_CHARACTER, adapt_v3(0, 0, 0), other, 0);
+      assert_true(adapt_body_gaze_at(w, ids[i], (adapt_target){ADAPT_TARGET_CHARACTER, {0, 0, 0}, other}, &err));
+      if (i % 4 == 2) assert_true(adapt_body_reach_for(w, ids[i], (adapt_target){ADAPT_TARGET_CHARACTER, {0, 0, 0}, other}, &err));
+    }
+    assert_true(adapt_body_sit_down(w, ids[5], &err));
+    for (int k = 0; k < STEPS; k++) adapt_world_step(w);
+    for (int i = 0; i < N; i++) {
+      const adapt_character *c = adapt_world_character(w, ids[i]);
+      memcpy(poses[r][i], c->model_pose, sizeof(adapt_xform) * (size_t)c->model->skeleton->joint_count);
+      poses[r][i][ADAPT_MAX_JOINTS - 1].t = c->position; /* and where it is */
+    }
+    adapt_world_destroy(w);
+  }
+  assert_memory_equal(poses[0], poses[1], sizeof poses[0]);
+  assert_memory_equal(poses[0], poses[2], sizeof poses[0]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+    cmocka_unit_test(threads_change_nothing),
     cmocka_unit_test(handles_detect_stale_ids),
     cmocka_unit_test(spawn_errors),
     cmocka_unit_test(walk_root_motion_follows_heading),

@@ -7,22 +7,26 @@
 -- windows after a warm-up), the update rate, microseconds per agent, and the
 -- split: animation (every character's graph), navigation (DetourCrowd and the
 -- layer), behavior (the scheduler's ticks), other (props, events, callbacks).
---   adapt bench fidelity [--agents 10,50,150] [--seconds S]
+--   adapt bench fidelity [--agents 10,50,150] [--seconds S] [--threads T]
+-- (T threads animate the characters; navigation and Lua stay on one)
 local adapt = require "adapt"
 local bt = require "adapt.bt"
 
-local counts, seconds = { 10, 50, 150, 300, 500, 1000, 2000 }, 1.0
+local counts, seconds, threads = { 10, 50, 150, 300, 500, 1000, 2000 }, 1.0, 1
 local i = 1
 while arg and arg[i] do
   if arg[i] == "--agents" and arg[i + 1] then
     counts = {}
     for n in arg[i + 1]:gmatch("%d+") do counts[#counts + 1] = tonumber(n) end
     i = i + 2
+  elseif arg[i] == "--threads" and arg[i + 1] then
+    threads = assert(math.tointeger(tonumber(arg[i + 1])), "--threads takes a whole number")
+    i = i + 2
   elseif arg[i] == "--seconds" and arg[i + 1] then
     seconds = assert(tonumber(arg[i + 1]), "--seconds takes a number")
     i = i + 2
   else
-    error("bench fidelity: unknown argument '" .. tostring(arg[i]) .. "' (--agents N,N,... --seconds S)")
+    error("bench fidelity: unknown argument '" .. tostring(arg[i]) .. "' (--agents N,N,... --seconds S --threads T)")
   end
 end
 
@@ -60,7 +64,7 @@ local function median(t) table.sort(t); return t[(#t + 1) // 2] end
 
 print(("%-8s %10s %8s %12s %10s %10s %10s %10s"):format("agents", "ms/step", "Hz", "us/agent", "anim ms", "nav ms", "behav ms", "other ms"))
 for _, n in ipairs(counts) do
-  local world = adapt.world{ seed = 1 }
+  local world = adapt.world{ seed = 1, threads = threads }
   local side = math.ceil(math.sqrt(n))
   local spacing = 2.5
   local obj = ground_obj(math.max(20, side * spacing / 2 + 12))
@@ -111,8 +115,8 @@ for _, n in ipairs(counts) do
   table.sort(rows, function(a, b) return a[1] < b[1] end)
   local r = rows[2]
   print(("%-8d %10.3f %8.1f %12.2f %10.3f %10.3f %10.3f %10.3f"):format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
-  print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=1 animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f")
-    :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
+  print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f")
+    :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5]))
   io.stdout:flush()
   world:close()
   collectgarbage()

@@ -361,6 +361,7 @@ int host_run(const run_options *opt) {
   h.lua.after_step = after_step;
   h.lua.ud = &h;
   h.lua.seed_override = opt->seed;
+  h.lua.threads_override = (int)opt->threads;
   adapt_lua_set_host(L, &h.lua);
   /* arg table, as lua.c makes it */
   lua_createtable(L, 0, 1);

@@ -17,6 +17,7 @@ typedef struct run_options {
   int every;                /* 0: only the last frame */
   int width, height;
   long long seed;           /* -1: the script's own */
+  long long threads;        /* threads animating characters in every world; 0: the script's own */
   const char *trace_path;
   bool trace_pose;
   bool trace_graph;         /* each character's weights and updated/bypassed nodes */

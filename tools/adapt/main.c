@@ -30,6 +30,7 @@ static const char usage[] =
   "  --every K            also write every K-th frame (default: only the last, headless)\n"
   "  --size WxH           image or window size (default 1280x720)\n"
   "  --seed N             seed for every world the script creates\n"
+  "  --threads N          threads animating characters (1..16; same results for any N)\n"
   "  --trace FILE.jsonl   write one JSON line per step ('-' for stdout)\n"
   "  --trace-pose         include every joint's 7 floats in the trace\n"
   "  --trace-graph        include each character's weights and updated/bypassed choreographers\n"
@@ -90,6 +91,9 @@ static int cmd_run(int argc, char **argv) {
       long long k;
       if (!v || !parse_long(v, &k) || k < 1 || k > 1000000000) return bad("--every needs a count >= 1, got", v ? v : "nothing");
       o.every = (int)k;
+      i++;
+    } else if (strcmp(a, "--threads") == 0) {
+      if (!v || !parse_long(v, &o.threads) || o.threads < 1 || o.threads > 16) return bad("--threads needs an integer 1..16, got", v ? v : "nothing");
       i++;
     } else if (strcmp(a, "--seed") == 0) {
       if (!v || !parse_long(v, &o.seed) || o.seed < 0) return bad("--seed needs an integer >= 0, got", v ? v : "nothing");

@@ -91,4 +91,4 @@ static void clamp_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
 }
 
 
-const adapt_choreo_type adapt_clamp_type = {"clamp", ADAPT_FILTER, sizeof(clamp_state), NULL, clamp_validate, NULL, clamp_init, NULL, NULL, clamp_update, NULL, NULL};
+const adapt_choreo_type adapt_clamp_type = {"clamp", ADAPT_FILTER, sizeof(clamp_state), NULL, clamp_validate, NULL, clamp_init, NULL, NULL, clamp_update, NULL, NULL, false };

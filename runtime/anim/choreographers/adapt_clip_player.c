@@ -92,4 +92,4 @@ static void clip_player_update(void *state, adapt_choreo_context *ctx, const ada
 
 
 const adapt_choreo_type adapt_clip_player_type = {"clip_player", ADAPT_GENERATOR, sizeof(clip_player), clip_player_commands, clip_player_validate, NULL,
-                                                   clip_player_init, NULL, clip_player_message, clip_player_update, NULL, NULL};
+                                                   clip_player_init, NULL, clip_player_message, clip_player_update, NULL, NULL, false };

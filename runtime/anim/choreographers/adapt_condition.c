@@ -66,4 +66,4 @@ static void condition_update(void *state, adapt_choreo_context *ctx, const adapt
 
 
 const adapt_choreo_type adapt_condition_type = {"condition", ADAPT_FILTER, sizeof(condition_state), NULL, condition_validate, NULL, condition_init, NULL,
-                                               NULL, condition_update, NULL, NULL};
+                                               NULL, condition_update, NULL, NULL, false };

@@ -186,5 +186,4 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
 
 /* A node that was bypassed (or a character placed anew) starts afresh. */
 const adapt_choreo_type adapt_foot_ik_type = {
-  "foot_ik", ADAPT_FILTER, sizeof(foot_ik), NULL, NULL, NULL, fik_init, NULL, NULL, fik_update, NULL, NULL,
-};
+  "foot_ik", ADAPT_FILTER, sizeof(foot_ik), NULL, NULL, NULL, fik_init, NULL, NULL, fik_update, NULL, NULL, false };

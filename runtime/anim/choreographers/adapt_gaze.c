@@ -223,5 +223,4 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
 static bool gaze_busy(const void *state) { const gaze *g = state; return g->has_target; }
 
 const adapt_choreo_type adapt_gaze_type = {
-  "gaze", ADAPT_TRANSFORMER, sizeof(gaze), gaze_commands, NULL, NULL, gaze_init, NULL, gaze_message, gaze_update, NULL, gaze_busy,
-};
+  "gaze", ADAPT_TRANSFORMER, sizeof(gaze), gaze_commands, NULL, NULL, gaze_init, NULL, gaze_message, gaze_update, NULL, gaze_busy, false };

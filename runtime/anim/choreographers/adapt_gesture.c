@@ -85,5 +85,4 @@ static bool gesture_busy(const void *state) { return ((const gesture *)state)->c
 
 const adapt_choreo_type adapt_gesture_type = {
   "gesture", ADAPT_GENERATOR, sizeof(gesture), gesture_commands, NULL, gesture_coverage, gesture_init, NULL, gesture_message,
-  gesture_update, NULL, gesture_busy,
-};
+  gesture_update, NULL, gesture_busy, false };

@@ -81,5 +81,4 @@ static void jump_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
 static bool jump_busy(const void *state) { return ((const jumping *)state)->active; }
 
 const adapt_choreo_type adapt_jump_type = {
-  "jump", ADAPT_GENERATOR, sizeof(jumping), jump_commands, NULL, NULL, jump_init, NULL, jump_message, jump_update, NULL, jump_busy,
-};
+  "jump", ADAPT_GENERATOR, sizeof(jumping), jump_commands, NULL, NULL, jump_init, NULL, jump_message, jump_update, NULL, jump_busy, false };

@@ -247,5 +247,4 @@ int adapt_locomotion_weights(const adapt_model *model, const char *const *clips,
 }
 
 const adapt_choreo_type adapt_locomotion_type = {
-  "locomotion", ADAPT_GENERATOR, sizeof(locomotion), loco_commands, NULL, NULL, loco_init, NULL, loco_message, loco_update, NULL, NULL,
-};
+  "locomotion", ADAPT_GENERATOR, sizeof(locomotion), loco_commands, NULL, NULL, loco_init, NULL, loco_message, loco_update, NULL, NULL, false };

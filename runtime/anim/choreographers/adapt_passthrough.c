@@ -15,4 +15,4 @@ static void passthrough_update(void *state, adapt_choreo_context *ctx, const ada
 }
 
 
-const adapt_choreo_type adapt_passthrough_type = {"passthrough", ADAPT_TRANSFORMER, 0, NULL, NULL, NULL, NULL, NULL, NULL, passthrough_update, NULL, NULL};
+const adapt_choreo_type adapt_passthrough_type = {"passthrough", ADAPT_TRANSFORMER, 0, NULL, NULL, NULL, NULL, NULL, NULL, passthrough_update, NULL, NULL, false };

@@ -197,5 +197,4 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
 static bool reach_busy(const void *state) { return ((const reach *)state)->has_target; }
 
 const adapt_choreo_type adapt_reach_type = {
-  "reach", ADAPT_TRANSFORMER, sizeof(reach), reach_commands, NULL, NULL, reach_init, NULL, reach_message, reach_update, NULL, reach_busy,
-};
+  "reach", ADAPT_TRANSFORMER, sizeof(reach), reach_commands, NULL, NULL, reach_init, NULL, reach_message, reach_update, NULL, reach_busy, false };

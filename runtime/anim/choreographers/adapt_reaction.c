@@ -210,5 +210,4 @@ static bool reaction_busy(const void *state) { const reaction *r = state; return
 
 const adapt_choreo_type adapt_reaction_type = {
   "reaction", ADAPT_TRANSFORMER, sizeof(reaction), reaction_commands, NULL, NULL, reaction_init, NULL, reaction_message,
-  reaction_update, NULL, reaction_busy,
-};
+  reaction_update, NULL, reaction_busy, false };

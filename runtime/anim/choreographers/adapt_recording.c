@@ -195,5 +195,4 @@ static void rec_update(void *state, adapt_choreo_context *ctx, const adapt_xform
 }
 
 const adapt_choreo_type adapt_recording_type = {
-  "recording", ADAPT_GENERATOR, sizeof(recording), NULL, NULL, NULL, rec_init, rec_destroy, NULL, rec_update, NULL, NULL,
-};
+  "recording", ADAPT_GENERATOR, sizeof(recording), NULL, NULL, NULL, rec_init, rec_destroy, NULL, rec_update, NULL, NULL, false };

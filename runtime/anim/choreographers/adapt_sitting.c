@@ -96,6 +96,5 @@ static void sit_update(void *state, adapt_choreo_context *ctx, const adapt_xform
 static bool sit_busy(const void *state) { return ((const sitting *)state)->state != STANDING; }
 
 const adapt_choreo_type adapt_sitting_type = {
-  "sitting", ADAPT_GENERATOR, sizeof(sitting), sit_commands, sit_validate, NULL, sit_init, NULL, sit_message, sit_update, NULL, sit_busy,
-};
+  "sitting", ADAPT_GENERATOR, sizeof(sitting), sit_commands, sit_validate, NULL, sit_init, NULL, sit_message, sit_update, NULL, sit_busy, false };
 
