@@ -145,6 +145,14 @@ bench)
   "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
   "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"
   ;;
+no_render)
+  "$adapt" run "$root/scripts/demo.lua" --no-render --frames 30 --out "$tmp/frames" --trace "$tmp/t.jsonl" > "$tmp/out" 2> "$tmp/err" ||
+    fail "exit status $?: $(cat "$tmp/err")"
+  [ "$(wc -l < "$tmp/t.jsonl")" -eq 30 ] || fail "expected 30 trace lines"
+  grep -q "no-render" "$tmp/err" || fail "no word of no-render: $(cat "$tmp/err")"
+  [ -z "$(ls "$tmp/frames" 2> /dev/null)" ] || fail "frames were written: $(ls "$tmp/frames")"
+  grep -q "wrote" "$tmp/out" && fail "it says it wrote a frame: $(cat "$tmp/out")"
+  ;;
 no_display)
   env -u DISPLAY -u WAYLAND_DISPLAY "$adapt" run "$root/scripts/demo.lua" --frames 5 --out "$tmp" > "$tmp/out" 2> "$tmp/err" || fail "exit $?"
   grep -q "running headless" "$tmp/err" || fail "no headless notice: $(cat "$tmp/err")"

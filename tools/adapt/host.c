@@ -134,6 +134,7 @@ static bool ensure_dir(const char *dir) {
 }
 
 static bool write_frame(host *h, adapt_lua_world *w) {
+  if (!h->renderer) return true; /* --no-render */
   const char *dir = h->opt->out_dir ? h->opt->out_dir : "out";
   if (!ensure_dir(dir)) { fprintf(stderr, "adapt: cannot create %s: %s\n", dir, strerror(errno)); h->failed = true; return false; }
   if (h->offscreen) { adapt_offscreen_make_current(h->offscreen); draw(h, w); }
@@ -322,14 +323,16 @@ int host_run(const run_options *opt) {
       headless = true;
     }
   }
-  if (headless) {
+  if (opt->no_render) {
+    /* nothing to draw with: no window, no OSMesa context, no frames */
+  } else if (headless) {
     h.offscreen = adapt_offscreen_make(h.width, h.height, &err);
     if (!h.offscreen) { fprintf(stderr, "adapt: %s\n", err.message); return 3; }
   } else {
     adapt_window_framebuffer_size(h.window, &h.width, &h.height);
   }
-  h.renderer = adapt_renderer_make(h.window ? adapt_window_getproc() : adapt_offscreen_getproc(), &err);
-  if (!h.renderer) {
+  if (!opt->no_render) h.renderer = adapt_renderer_make(h.window ? adapt_window_getproc() : adapt_offscreen_getproc(), &err);
+  if (!opt->no_render && !h.renderer) {
     fprintf(stderr, "adapt: %s\n", err.message);
     adapt_window_destroy(h.window);
     adapt_offscreen_destroy(h.offscreen);
@@ -348,8 +351,8 @@ int host_run(const run_options *opt) {
   h.progress = headless && !opt->quiet && isatty(2);
   h.wall_start = now_seconds();
   if (!opt->quiet)
-    fprintf(stderr, "adapt: %s %s (%s, %dx%d)\n", headless ? "headless" : "window", script, adapt_renderer_name(h.renderer), h.width,
-            h.height);
+    fprintf(stderr, "adapt: %s %s (%s, %dx%d)\n", opt->no_render ? "no-render" : headless ? "headless" : "window", script,
+            h.renderer ? adapt_renderer_name(h.renderer) : "no renderer", h.width, h.height);
 
   if (opt->console && !(h.console = console_open(opt->console_port, opt->quiet))) return 2;
   lua_State *L = luaL_newstate();
@@ -393,7 +396,7 @@ int host_run(const run_options *opt) {
   if (status == 0 && !h.failed) {
     adapt_lua_world *w = adapt_lua_push_current_world(L);
     if (w) {
-      if ((headless || opt->out_given) && h.last_written != adapt_world_frame(w->world)) {
+      if (h.renderer && (headless || opt->out_given) && h.last_written != adapt_world_frame(w->world)) {
         if (h.window) draw(&h, w);
         write_frame(&h, w);
       }

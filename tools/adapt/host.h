@@ -10,6 +10,7 @@
 typedef struct run_options {
   const char *script;       /* scripts/demo.lua when NULL */
   bool headless;
+  bool no_render;           /* no GL context at all: steps, traces and consoles only */
   long long frames;         /* -1: not given */
   double seconds;           /* < 0: not given */
   const char *out_dir;      /* NULL: "out" */

@@ -24,6 +24,7 @@ static const char usage[] =
   "\n"
   "run options:\n"
   "  --headless           render offscreen (OSMesa) even when a display exists\n"
+  "  --no-render          make no GL context and write no frames (traces, consoles, batch runs)\n"
   "  --frames N           stop after N steps\n"
   "  --seconds S          stop after S seconds of simulation time\n"
   "  --out DIR            folder for PNG frames (default: out)\n"
@@ -68,6 +69,7 @@ static int cmd_run(int argc, char **argv) {
     const char *a = argv[i];
     const char *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (strcmp(a, "--headless") == 0) o.headless = 1;
+    else if (strcmp(a, "--no-render") == 0) o.headless = o.no_render = 1;
     else if (strcmp(a, "--trace-pose") == 0) o.trace_pose = 1;
     else if (strcmp(a, "--trace-graph") == 0) o.trace_graph = 1;
     else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
