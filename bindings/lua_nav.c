@@ -22,20 +22,28 @@
 
 #include "lua_api.h"
 
+/* t[k] as a number in [lo, hi] (absent: 0, the backend's default). */
+static float field_in(lua_State *L, int t, const char *k, float lo, float hi) {
+  float v = adapt_lua_field_number(L, t, k, 0);
+  if (v != 0 && (v < lo || v > hi)) luaL_error(L, "build_navmesh: %s must be between %g and %g (got %g)", k, (double)lo, (double)hi, (double)v);
+  return v;
+}
+
 int l_nav_build_navmesh(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
   adapt_nav_build_desc d;
   memset(&d, 0, sizeof d);
   const char *obj = NULL;
   if (lua_istable(L, 2)) {
-    d.agent_radius = adapt_lua_field_number(L, 2, "agent_radius", 0);
-    d.agent_height = adapt_lua_field_number(L, 2, "agent_height", 0);
-    d.agent_climb = adapt_lua_field_number(L, 2, "agent_climb", 0);
-    d.max_slope = adapt_lua_field_number(L, 2, "max_slope", 0);
-    d.cell_size = adapt_lua_field_number(L, 2, "cell_size", 0);
-    d.cell_height = adapt_lua_field_number(L, 2, "cell_height", 0);
-    d.tile_size = (int)adapt_lua_field_number(L, 2, "tile_size", 0);
-    d.max_agents = (int)adapt_lua_field_number(L, 2, "max_agents", 0);
+    /* ranges a person-sized crowd needs; outside them Recast overflows or DetourCrowd asserts */
+    d.agent_radius = field_in(L, 2, "agent_radius", 0.05f, 5);
+    d.agent_height = field_in(L, 2, "agent_height", 0.1f, 10);
+    d.agent_climb = field_in(L, 2, "agent_climb", 0.01f, 5);
+    d.max_slope = field_in(L, 2, "max_slope", 1, 89);
+    d.cell_size = field_in(L, 2, "cell_size", 0.01f, 5);
+    d.cell_height = field_in(L, 2, "cell_height", 0.01f, 5);
+    d.tile_size = (int)field_in(L, 2, "tile_size", 8, 240);
+    d.max_agents = (int)field_in(L, 2, "max_agents", 1, 65535);
     lua_getfield(L, 2, "obj");
     obj = luaL_optstring(L, -1, NULL);
   } else if (!lua_isnoneornil(L, 2)) {

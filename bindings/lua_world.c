@@ -258,12 +258,14 @@ int l_world_dt(lua_State *L) { lua_pushnumber(L, adapt_world_dt(adapt_lua_checkw
 /* random() in [0,1); random(m) in [1,m]; random(m, n) in [m,n] -- like math.random */
 int l_world_random(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
-  double r = adapt_world_random(w->world);
-  if (lua_isnoneornil(L, 2)) { lua_pushnumber(L, r); return 1; }
+  if (lua_isnoneornil(L, 2)) { lua_pushnumber(L, adapt_world_random(w->world)); return 1; }
   lua_Integer lo = 1, hi = luaL_checkinteger(L, 2);
   if (!lua_isnoneornil(L, 3)) { lo = hi; hi = luaL_checkinteger(L, 3); }
   luaL_argcheck(L, lo <= hi, 2, "interval is empty");
-  lua_pushinteger(L, lo + (lua_Integer)(r * (double)(hi - lo + 1)));
+  /* in unsigned arithmetic, so any interval works (0, math.maxinteger included) */
+  lua_Unsigned span = (lua_Unsigned)hi - (lua_Unsigned)lo, r = (lua_Unsigned)adapt_world_random_u64(w->world);
+  if (span != (lua_Unsigned)-1) r %= span + 1;
+  lua_pushinteger(L, (lua_Integer)((lua_Unsigned)lo + r));
   return 1;
 }
 

@@ -112,7 +112,7 @@ adapt_bvh *adapt_bvh_load(const char *path, adapt_error *err) {
   bool ok = expect(&r, "HIERARCHY") && expect(&r, "ROOT") && joint(&r, b, -1) && expect(&r, "MOTION") && expect(&r, "Frames:");
   float frames = 0, ft = 0;
   ok = ok && number(&r, &frames) && expect(&r, "Frame") && expect(&r, "Time:") && number(&r, &ft);
-  if (ok && (frames < 1 || ft <= 0)) ok = bad(&r, "Frames must be >= 1 and Frame Time > 0", NULL);
+  if (ok && (frames < 1 || !(ft > 0) || !(ft <= 1))) ok = bad(&r, "Frames must be >= 1 and Frame Time between 0 and 1 s", NULL);
   if (ok) {
     b->frame_count = (int)frames;
     b->frame_time = ft;

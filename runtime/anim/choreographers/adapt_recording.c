@@ -76,6 +76,11 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
   r->loop = !((v = cJSON_GetObjectItemCaseSensitive(s->params, "loop")) && cJSON_IsFalse(v));
   r->in_place = !((v = cJSON_GetObjectItemCaseSensitive(s->params, "in_place")) && cJSON_IsFalse(v));
   r->speed = (v = cJSON_GetObjectItemCaseSensitive(s->params, "speed")) && cJSON_IsNumber(v) ? (float)v->valuedouble : 1.0f;
+  if (!(fabsf(r->speed) <= 100)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "recording '%s': params.speed must be a number between -100 and 100", s->node);
+    adapt_bvh_destroy(r->bvh);
+    return false;
+  }
   for (int j = 0; j < sk->joint_count; j++) r->map[j] = -1;
   const cJSON *mapping = cJSON_GetObjectItemCaseSensitive(s->params, "mapping");
   int mapped = 0;
