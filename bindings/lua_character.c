@@ -22,7 +22,8 @@ int l_char_index(lua_State *L) {
     return 1;
   }
   lua_pushvalue(L, 2);
-  lua_rawget(L, lua_upvalueindex(1));
+  if (lua_rawget(L, lua_upvalueindex(1)) == LUA_TNIL) /* a misspelt method is misuse, not a nil to trip over later */
+    return luaL_error(L, "a Character has no field or method '%s' (fields: name, world)", key ? key : luaL_typename(L, 2));
   return 1;
 }
 

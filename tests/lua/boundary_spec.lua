@@ -171,6 +171,7 @@ describe("the Lua boundary", function()
       function() c:attach("cup") end,
       function() c:hand_to({}) end,
       function() c:face(0 / 0) end,
+      function() return c.nmae end, -- a misspelt field
     }
     for i, f in ipairs(misuse) do
       assert.is_false(pcall(f), "misuse case " .. i .. " did not raise")

@@ -60,12 +60,19 @@ conversation_scene)
   echo "$out" | grep -q "conversation: success" || fail "the conversation did not succeed: $out"
   ;;
 console)
-  out=$(printf 'world:spawn{ name = "zed", at = { 1, 0, 1 } }\n#world:characters()\nnosuch()\nworld:find("zed"):position()\n' |
+  out=$(printf 'world:spawn{ name = "zed", at = { 1, 0, 1 } }\n#world:characters()\nnosuch()\nworld:find("zed"):position()\nadapt.degrees(90) * 2\n' |
         "$adapt" run "$root/scripts/demo.lua" --headless --frames 30 --console --quiet --out "$tmp") || fail "exit status $?"
   echo "$out" | grep -qx "Character 'zed'" || fail "spawn did not answer: $out"
   echo "$out" | grep -qx "5" || fail "the new character is not in the scene: $out"
   echo "$out" | grep -q "^error: console:1: attempt to call a nil value (global 'nosuch')" || fail "no error line: $out"
   echo "$out" | grep -q "adapt: wrote" || fail "the scene did not go on after the error: $out"
+  echo "$out" | grep -qx "3.1415926535898" || fail "adapt is not defined in the console: $out"
+  ;;
+run_help)
+  "$adapt" run --help > "$tmp/out" || fail "exit status $?"
+  grep -q "adapt run" "$tmp/out" || fail "no usage: $(cat "$tmp/out")"
+  "$adapt" run "$root/scripts/demo.lua" --no-render --frames 2 --trace "$tmp/not/yet/there/t.jsonl" > /dev/null 2>&1 || fail "--trace into a new folder: exit $?"
+  [ "$(wc -l < "$tmp/not/yet/there/t.jsonl")" -eq 2 ] || fail "no trace in the new folder"
   ;;
 console_socket)
   port=$((20000 + $$ % 20000))

@@ -59,8 +59,8 @@ console *console_open(int port, bool quiet) {
     c->listen_fd = fd;
   }
   if (!quiet) {
-    if (port > 0) fprintf(stderr, "adapt: console on stdin and 127.0.0.1:%d (one Lua chunk per line; `world` is the scene)\n", port);
-    else fprintf(stderr, "adapt: console on stdin (one Lua chunk per line; `world` is the scene)\n");
+    if (port > 0) fprintf(stderr, "adapt: console on stdin and 127.0.0.1:%d (one Lua chunk per line; `world` is the scene, `adapt` the module)\n", port);
+    else fprintf(stderr, "adapt: console on stdin (one Lua chunk per line; `world` is the scene, `adapt` the module)\n");
   }
   return c;
 }
@@ -80,6 +80,15 @@ static void evaluate(lua_State *L, int world_index, const char *line, int out_fd
   int top = lua_gettop(L);
   lua_pushvalue(L, world_index);
   lua_setglobal(L, "world");
+  if (lua_getglobal(L, "adapt") == LUA_TNIL) { /* the module, for adapt.reload() and friends, as the scene sees it */
+    lua_pop(L, 1);
+    lua_getglobal(L, "require");
+    lua_pushliteral(L, "adapt");
+    if (lua_pcall(L, 1, 1, 0) == LUA_OK) lua_setglobal(L, "adapt");
+    else lua_pop(L, 1);
+  } else {
+    lua_pop(L, 1);
+  }
   char *expr = malloc(strlen(line) + 8);
   if (!expr) return;
   sprintf(expr, "return %s", line);

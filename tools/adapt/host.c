@@ -149,7 +149,7 @@ static bool write_frame(host *h, adapt_lua_world *w) {
     return false;
   }
   if (h->progress) fprintf(stderr, "\r\033[K");
-  printf("adapt: wrote %s\n", path);
+  printf("adapt: wrote %s\n", path); /* the run's result, even with --quiet */
   fflush(stdout);
   h->last_written = adapt_world_frame(w->world);
   return true;
@@ -339,6 +339,12 @@ int host_run(const run_options *opt) {
     return 3;
   }
   h.pixels = malloc((size_t)h.width * h.height * 4);
+  if (opt->trace_path && strcmp(opt->trace_path, "-") != 0 && strrchr(opt->trace_path, '/')) { /* its folder, as --out makes its own */
+    char dir[1024];
+    snprintf(dir, sizeof dir, "%s", opt->trace_path);
+    *strrchr(dir, '/') = '\0';
+    if (dir[0] && !ensure_dir(dir)) fprintf(stderr, "adapt: cannot create %s: %s\n", dir, strerror(errno));
+  }
   if (opt->trace_path && !(h.trace = adapt_trace_open(opt->trace_path, opt->trace_pose, &err))) {
     fprintf(stderr, "adapt: %s\n", err.message);
     adapt_renderer_destroy(h.renderer);

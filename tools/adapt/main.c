@@ -68,6 +68,7 @@ static int cmd_run(int argc, char **argv) {
   for (int i = 0; i < argc; i++) {
     const char *a = argv[i];
     const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) { fputs(usage, stdout); return 0; }
     if (strcmp(a, "--headless") == 0) o.headless = 1;
     else if (strcmp(a, "--no-render") == 0) o.headless = o.no_render = 1;
     else if (strcmp(a, "--trace-pose") == 0) o.trace_pose = 1;
