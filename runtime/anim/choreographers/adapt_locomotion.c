@@ -14,6 +14,7 @@ typedef struct locomotion {
   int count;
   int clip[LOCO_MAX_CLIPS];
   float vx[LOCO_MAX_CLIPS], vz[LOCO_MAX_CLIPS]; /* clip velocity, character frame */
+  float speed[LOCO_MAX_CLIPS], angle[LOCO_MAX_CLIPS]; /* the same in polar form (atan2 once, at init) */
   float weight[LOCO_MAX_CLIPS];
   int idle, turn_left, turn_right;             /* indices into clip[], -1 none */
   float phase, idle_time, last_heading, run_speed;
@@ -34,6 +35,8 @@ static int add(locomotion *l, const adapt_model *m, int k) {
   l->clip[l->count] = k;
   l->vx[l->count] = a->velocity.x; /* model space: the character's frame */
   l->vz[l->count] = a->velocity.z;
+  l->speed[l->count] = sqrtf(a->velocity.x * a->velocity.x + a->velocity.z * a->velocity.z);
+  l->angle[l->count] = atan2f(a->velocity.x, a->velocity.z);
   return l->count++;
 }
 
@@ -82,17 +85,18 @@ static void gradient_band(const locomotion *l, float qx, float qz, float *w) {
   for (int i = 0; i < l->count; i++) {
     w[i] = 0;
     if (i == l->turn_left || i == l->turn_right) continue;
-    float pis = sqrtf(l->vx[i] * l->vx[i] + l->vz[i] * l->vz[i]), pia = atan2f(l->vx[i], l->vz[i]);
+    float pis = l->speed[i], pia = l->angle[i];
     float h_min = 1.0f;
     for (int j = 0; j < l->count; j++) {
       if (j == i || j == l->turn_left || j == l->turn_right) continue;
-      float pjs = sqrtf(l->vx[j] * l->vx[j] + l->vz[j] * l->vz[j]), pja = atan2f(l->vx[j], l->vz[j]);
+      float pjs = l->speed[j], pja = l->angle[j];
       float mean = 0.5f * (pis + pjs);
       if (mean < 1e-4f) continue;
-      /* angles from pi; an idle (zero speed) point takes its partner's direction */
+      /* angles from pi, wrapped to [-pi, pi]; an idle (zero speed) point
+         takes its partner's direction */
       float ai = pis < 1e-3f ? pja : pia;
-      float dpj = pjs < 1e-3f ? 0 : atan2f(sinf(pja - ai), cosf(pja - ai));
-      float dq = qs < 1e-3f ? 0 : atan2f(sinf(qa - ai), cosf(qa - ai));
+      float dpj = pjs < 1e-3f ? 0 : remainderf(pja - ai, 2 * ADAPT_PI);
+      float dq = qs < 1e-3f ? 0 : remainderf(qa - ai, 2 * ADAPT_PI);
       float pij[2] = {(pjs - pis) / mean, alpha * dpj}, piq[2] = {(qs - pis) / mean, alpha * dq};
       float len2 = pij[0] * pij[0] + pij[1] * pij[1];
       if (len2 < 1e-8f) continue;

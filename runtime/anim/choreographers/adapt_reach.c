@@ -152,22 +152,31 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
          carries on from here */
       if (previous - e < 1e-4f) break;
       previous = e;
+      /* from the hand up: turning joint k moves only what hangs below it, so
+         the joints above keep their model transforms and the effector is
+         carried along by each turn; one refresh per pass resyncs the rest */
+      adapt_vec3 eff = model[r->effector].t;
       for (int k = r->count - 1; k >= 0; k--) {
         int j = r->chain[k];
+        adapt_quat parent_r = model[s->parents[j]].r;
         /* relax toward the animated posture */
         pose[j].r = adapt_q_nlerp(pose[j].r, in[j].r, r->relax);
-        refresh(s, pose, model, r, k);
-        adapt_vec3 to_eff = adapt_v3_sub(model[r->effector].t, model[j].t), to_tgt = adapt_v3_sub(t, model[j].t);
+        adapt_quat relaxed = adapt_q_mul(parent_r, pose[j].r);
+        eff = adapt_v3_add(model[j].t, adapt_q_rotate(adapt_q_mul(relaxed, adapt_q_conj(model[j].r)), adapt_v3_sub(eff, model[j].t)));
+        model[j].r = relaxed;
+        adapt_vec3 to_eff = adapt_v3_sub(eff, model[j].t), to_tgt = adapt_v3_sub(t, model[j].t);
         if (adapt_v3_length(to_eff) < 1e-5f || adapt_v3_length(to_tgt) < 1e-5f) continue;
         adapt_quat turn = adapt_q_from_to(to_eff, to_tgt);
-        adapt_quat parent_r = model[s->parents[j]].r;
         adapt_quat local = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_r), adapt_q_mul(turn, model[j].r)));
         /* the joint's limit: no further than limit[k] from rest */
         float ang = adapt_q_angle(local, s->rest[j].r);
         if (ang > r->limit[k]) local = adapt_q_slerp(s->rest[j].r, local, r->limit[k] / ang);
         pose[j].r = local;
-        refresh(s, pose, model, r, k);
+        adapt_quat turned = adapt_q_mul(parent_r, local);
+        eff = adapt_v3_add(model[j].t, adapt_q_rotate(adapt_q_mul(turned, adapt_q_conj(model[j].r)), adapt_v3_sub(eff, model[j].t)));
+        model[j].r = turned;
       }
+      refresh(s, pose, model, r, 0);
     }
     for (int k = 0; k < r->count; k++) solved[k] = pose[r->chain[k]].r;
   } else {
