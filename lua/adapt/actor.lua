@@ -237,6 +237,7 @@ function Actor:reach_for(target, options)
       end
       if options.hold then return true end
       local until_ = now(c) + (options.duration or 0)
+      if now(c) < until_ then bt.sleep(until_ - now(c)) end
       while now(c) < until_ do bt.yield() end
       c:reach_for(nil, used)
       while c:weight(used == "left" and "reach_l" or "reach") > 0.01 do bt.yield() end

@@ -14,6 +14,14 @@
 -- (or `bt.yield()`) means "still running", returning true or nothing means
 -- success, returning false means failure. A Lua error anywhere fails the whole
 -- tree with a message naming the node path and file:line; runner.error keeps it.
+--
+-- Sleeping: a running node may say when it next needs a tick. A wait knows
+-- its end; a leaf says it with `bt.sleep(seconds)` (yield, and do not resume
+-- me before then); composites sleep until their earliest running child wakes.
+-- A sleeping node is not ticked, so a tree that waits costs nothing until it
+-- wakes. Conditions, asserts and guards never sleep (their predicates are
+-- asked every tick), and nothing sleeps while the runner keeps a trace (the
+-- trace records every node ticked, every tick).
 -- @module adapt.bt
 local bt = {}
 
@@ -65,10 +73,21 @@ local function record(runner, inst, status)
   return status
 end
 
--- Ticks a child instance, recording its status.
+-- Ticks a child instance, recording its status; a sleeping instance is
+-- still running and is not ticked. inst.wake is the runner time before which
+-- it needs no tick (nil: every tick).
 local function tick(inst)
-  local s = inst:tick()
-  return record(inst.runner, inst, s)
+  local runner, wake = inst.runner, inst.wake
+  if wake and runner.now < wake then return RUNNING end
+  local s, w = inst:tick()
+  inst.wake = s == RUNNING and not runner.trace and w or nil
+  return record(runner, inst, s)
+end
+
+-- The earlier of two wake times; nil (awake) wins.
+local function earliest(a, b)
+  if not a or not b then return nil end
+  return a < b and a or b
 end
 
 -- Terminates a list of instances; true when all have stopped.
@@ -101,7 +120,10 @@ kinds.leaf = function(n, inst)
       self.runner:fail(self.path, result, co)
       return FAILURE
     end
-    if coroutine.status(co) ~= "dead" then return RUNNING end
+    if coroutine.status(co) ~= "dead" then
+      -- bt.sleep(s) yielded s: no tick until s seconds from now
+      return RUNNING, type(result) == "number" and result > 0 and self.runner.now + result - 1e-9 or nil
+    end
     co, live = nil, false
     return result == false and FAILURE or SUCCESS
   end
@@ -123,7 +145,7 @@ local function composite(mode)
         if not n.children[i] then return mode == "sequence" and SUCCESS or FAILURE end
         current = current or make(n.children[i], inst.runner, child_path(inst.path, n.children[i], i))
         local s = tick(current)
-        if s == RUNNING then return RUNNING end
+        if s == RUNNING then return RUNNING, current.wake end
         current = nil
         if (mode == "sequence" and s == FAILURE) or (mode == "selector" and s == SUCCESS) then
           finishing = s
@@ -147,6 +169,7 @@ local function concurrent(mode)
     local children, results, verdict = {}, {}, nil
     for i, c in ipairs(n.children) do children[i] = make(c, inst.runner, child_path(inst.path, c, i)) end
     function inst:tick()
+      local wake = math.huge
       if not verdict then
         local all_done = true
         for i, c in ipairs(children) do
@@ -158,6 +181,7 @@ local function concurrent(mode)
               if mode == "race" or s == FAILURE then verdict = s; break end
             else
               all_done = false
+              wake = earliest(wake, c.wake)
             end
           end
         end
@@ -167,7 +191,7 @@ local function concurrent(mode)
         if terminate_all(children) then return verdict end
         return RUNNING -- the others are still winding down
       end
-      return RUNNING
+      return RUNNING, wake
     end
     function inst:terminate() return terminate_all(children) end
   end
@@ -185,7 +209,7 @@ kinds.loop = function(n, inst)
       if n.count and done >= n.count then return SUCCESS end
       current = current or make(n.child, inst.runner, child_path(inst.path, n.child))
       local s = tick(current)
-      if s == RUNNING then return RUNNING end
+      if s == RUNNING then return RUNNING, current.wake end
       current = nil
       done = done + 1
       if n.until_status then
@@ -226,7 +250,7 @@ kinds.random = function(n, inst)
       if not e then return n.mode == "selector" and FAILURE or SUCCESS end
       current = current or make(e.node, inst.runner, child_path(inst.path, e.node, e.index))
       local s = tick(current)
-      if s == RUNNING then return RUNNING end
+      if s == RUNNING then return RUNNING, current.wake end
       current = nil
       if n.mode == "one" then return s end
       if (n.mode == "sequence" and s == FAILURE) or (n.mode == "selector" and s == SUCCESS) then return s end
@@ -241,7 +265,7 @@ kinds.map = function(n, inst) -- invert / succeed / fail
   local child = make(n.child, inst.runner, child_path(inst.path, n.child))
   function inst:tick()
     local s = tick(child)
-    if s == RUNNING then return RUNNING end
+    if s == RUNNING then return RUNNING, child.wake end
     child.stopped = true
     return n.map[s]
   end
@@ -256,8 +280,9 @@ end
 kinds.wait = function(n, inst)
   local until_t
   function inst:tick()
-    until_t = until_t or inst.runner.clock() + n.seconds
-    return inst.runner.clock() >= until_t - 1e-9 and SUCCESS or RUNNING
+    until_t = until_t or inst.runner.now + n.seconds
+    if inst.runner.now >= until_t - 1e-9 then return SUCCESS end
+    return RUNNING, until_t - 1e-9
   end
   function inst:terminate() return true end
 end
@@ -265,14 +290,14 @@ end
 kinds.timeout = function(n, inst)
   local child, deadline, verdict = make(n.child, inst.runner, child_path(inst.path, n.child)), nil, nil
   function inst:tick()
-    deadline = deadline or inst.runner.clock() + n.seconds
+    deadline = deadline or inst.runner.now + n.seconds
     if not verdict then
       local s = tick(child)
       if s ~= RUNNING then child.stopped = true; return s end
-      if inst.runner.clock() >= deadline - 1e-9 then verdict = FAILURE end
+      if inst.runner.now >= deadline - 1e-9 then verdict = FAILURE end
     end
     if verdict then return terminate_all({ child }) and verdict or RUNNING end
-    return RUNNING
+    return RUNNING, earliest(child.wake, deadline - 1e-9)
   end
   function inst:terminate() return terminate_all({ child }) end
 end
@@ -351,6 +376,14 @@ end
 
 --- Inside a leaf: still running, come back next tick.
 bt.yield = coroutine.yield
+
+--- Inside a leaf: still running, and no tick for `seconds` (the leaf resumes
+-- on the first tick at or after then). For a leaf that knows nothing it
+-- waits on can change sooner; anything it must notice at once, poll instead.
+function bt.sleep(seconds)
+  if type(seconds) ~= "number" or seconds < 0 then error("bt.sleep: give seconds >= 0", 2) end
+  return coroutine.yield(seconds)
+end
 
 function bt.sequence(children) return node("sequence", { children = check_children("sequence", children) }) end
 function bt.selector(children) return node("selector", { children = check_children("selector", children) }) end
@@ -510,6 +543,7 @@ function bt.runner(tree, options)
     random = options.random or math.random,
     trace = type(options.trace) == "table" and options.trace or (options.trace and {} or nil),
     ticks = 0,
+    now = 0, -- the clock at the start of this tick
     status = RUNNING,
     error = nil,
     instances = {},
@@ -530,6 +564,7 @@ end
 function Runner:tick()
   if self.status ~= RUNNING then return self.status end
   self.ticks = self.ticks + 1
+  self.now = self.clock()
   if not self.error then
     local s = tick(self.root)
     if not self.error then self.status = s; return s end

@@ -105,6 +105,55 @@ describe("behavior tree nodes", function()
   end)
 end)
 
+describe("sleeping", function()
+  -- a clock the test moves: 0.1 s a tick
+  local function ticking()
+    local t = 0
+    return function() return t end, function() t = t + 0.1 end
+  end
+
+  it("a waiting branch is not ticked until its wait ends, and ends on the same tick as before", function()
+    local clock, advance = ticking()
+    local asked, finished_at = 0, nil
+    local tree = bt.parallel {
+      bt.sequence { bt.wait(1), bt.leaf(function() finished_at = clock() end) },
+      bt.loop(bt.sequence { bt.leaf(function() asked = asked + 1; bt.sleep(0.45) end), bt.wait(0) }),
+    }
+    local r = bt.runner(tree, { clock = clock })
+    local ticks = 0
+    while not finished_at and ticks < 100 do r:tick(); advance(); ticks = ticks + 1 end
+    assert.is_near(1.0, finished_at, 1e-6) -- the wait ends when the clock reaches 1 s
+    -- ticked every tick, it would start six times in these 11 ticks
+    assert.is_true(asked <= 3, "the sleeping leaf was resumed " .. asked .. " times in 11 ticks")
+  end)
+
+  it("conditions are asked every tick, even beside a sleeping branch", function()
+    local clock, advance = ticking()
+    local asked = 0
+    local tree = bt.parallel {
+      bt.wait(5),
+      bt.guard(function() asked = asked + 1; return true end, bt.wait(5)),
+    }
+    local r = bt.runner(tree, { clock = clock })
+    for _ = 1, 10 do r:tick(); advance() end
+    assert.equals(10, asked)
+  end)
+
+  it("nothing sleeps while the runner keeps a trace", function()
+    local clock, advance = ticking()
+    local resumed = 0
+    local r = bt.runner(bt.leaf(function() while true do resumed = resumed + 1; bt.sleep(10) end end), { clock = clock, trace = true })
+    for _ = 1, 5 do r:tick(); advance() end
+    assert.equals(5, resumed)
+    assert.equals(5, #r.trace)
+  end)
+
+  it("bt.sleep refuses what is not a duration", function()
+    assert.has_error(function() bt.sleep(-1) end)
+    assert.has_error(function() bt.sleep("soon") end)
+  end)
+end)
+
 describe("termination", function()
   it("reaches every running leaf through any nesting and can take several ticks", function()
     local log = {}
