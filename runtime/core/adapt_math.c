@@ -6,20 +6,6 @@
 #include <math.h>
 #include <string.h>
 
-float adapt_v3_length(adapt_vec3 a) { return sqrtf(adapt_v3_dot(a, a)); }
-
-adapt_vec3 adapt_v3_normalize(adapt_vec3 a) {
-  float len = adapt_v3_length(a);
-  return len > 0.0f ? adapt_v3_scale(a, 1.0f / len) : a;
-}
-
-adapt_quat adapt_q_normalize(adapt_quat q) {
-  float len2 = adapt_q_dot(q, q);
-  if (!(len2 > 0.0f)) return adapt_q_identity();
-  float inv = 1.0f / sqrtf(len2);
-  return adapt_q(q.x * inv, q.y * inv, q.z * inv, q.w * inv);
-}
-
 adapt_quat adapt_q_axis_angle(adapt_vec3 axis, float angle) {
   adapt_vec3 n = adapt_v3_normalize(axis);
   float s = sinf(angle * 0.5f);
@@ -43,12 +29,6 @@ adapt_quat adapt_q_from_to(adapt_vec3 from, adapt_vec3 to) {
   }
   adapt_vec3 c = adapt_v3_cross(a, b);
   return adapt_q_normalize(adapt_q(c.x, c.y, c.z, 1.0f + d));
-}
-
-adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t) {
-  if (adapt_q_dot(a, b) < 0.0f) b = adapt_q(-b.x, -b.y, -b.z, -b.w);
-  return adapt_q_normalize(adapt_q(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t,
-                                   a.z + (b.z - a.z) * t, a.w + (b.w - a.w) * t));
 }
 
 adapt_quat adapt_q_slerp(adapt_quat a, adapt_quat b, float t) {

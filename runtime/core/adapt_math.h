@@ -12,6 +12,7 @@
 #ifndef ADAPT_MATH_H
 #define ADAPT_MATH_H
 
+#include <math.h>
 #include <stdbool.h>
 
 typedef struct adapt_vec3 { float x, y, z; } adapt_vec3;
@@ -34,7 +35,7 @@ static inline adapt_vec3 adapt_v3_cross(adapt_vec3 a, adapt_vec3 b) {
 static inline adapt_vec3 adapt_v3_lerp(adapt_vec3 a, adapt_vec3 b, float t) {
   return adapt_v3(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t);
 }
-float adapt_v3_length(adapt_vec3 a);
+static inline float adapt_v3_length(adapt_vec3 a) { return sqrtf(adapt_v3_dot(a, a)); }
 /* atan2 within 2e-6 rad (a minimax polynomial on [0, 1] and octant
 ** folding): for solvers that take several a step; atan2(0, 0) is 0. */
 static inline float adapt_atan2_fast(float y, float x) {
@@ -46,7 +47,11 @@ static inline float adapt_atan2_fast(float y, float x) {
   if (x < 0) r = 3.14159265f - r;
   return y < 0 ? -r : r;
 }
-adapt_vec3 adapt_v3_normalize(adapt_vec3 a);   /* zero vector stays zero */
+/* zero vector stays zero */
+static inline adapt_vec3 adapt_v3_normalize(adapt_vec3 a) {
+  float len = adapt_v3_length(a);
+  return len > 0.0f ? adapt_v3_scale(a, 1.0f / len) : a;
+}
 
 static inline adapt_quat adapt_q(float x, float y, float z, float w) { adapt_quat q = {x, y, z, w}; return q; }
 static inline adapt_quat adapt_q_identity(void) { return adapt_q(0, 0, 0, 1); }
@@ -59,7 +64,14 @@ static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
                  a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
                  a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
 }
-adapt_quat adapt_q_normalize(adapt_quat q);                  /* zero quaternion becomes identity */
+/* zero quaternion becomes identity (inline, as the products: every pose
+** kernel ends a joint with it) */
+static inline adapt_quat adapt_q_normalize(adapt_quat q) {
+  float len2 = adapt_q_dot(q, q);
+  if (!(len2 > 0.0f)) return adapt_q_identity();
+  float inv = 1.0f / sqrtf(len2);
+  return adapt_q(q.x * inv, q.y * inv, q.z * inv, q.w * inv);
+}
 adapt_quat adapt_q_axis_angle(adapt_vec3 axis, float angle); /* axis need not be unit */
 adapt_quat adapt_q_euler_xyz(float x, float y, float z);     /* R = Rz * Ry * Rx (x applied first) */
 adapt_quat adapt_q_from_to(adapt_vec3 from, adapt_vec3 to);  /* shortest arc; inputs need not be unit */
@@ -69,7 +81,12 @@ static inline adapt_vec3 adapt_q_rotate(adapt_quat q, adapt_vec3 v) {
   adapt_vec3 t = adapt_v3_scale(adapt_v3_cross(u, v), 2.0f);
   return adapt_v3_add(adapt_v3_add(v, adapt_v3_scale(t, q.w)), adapt_v3_cross(u, t));
 }
-adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t); /* shortest path, normalized */
+/* shortest path, normalized */
+static inline adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t) {
+  if (adapt_q_dot(a, b) < 0.0f) b = adapt_q(-b.x, -b.y, -b.z, -b.w);
+  return adapt_q_normalize(adapt_q(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t,
+                                   a.z + (b.z - a.z) * t, a.w + (b.w - a.w) * t));
+}
 adapt_quat adapt_q_slerp(adapt_quat a, adapt_quat b, float t); /* shortest path */
 float adapt_q_angle(adapt_quat a, adapt_quat b);             /* angle between rotations, [0, pi] */
 float adapt_q_yaw(adapt_quat q);                             /* heading about +Y of q's +Z axis */
