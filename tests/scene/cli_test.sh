@@ -152,6 +152,48 @@ bench)
   "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
   "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"
   ;;
+bench_plot)
+  # the Figure 10 sweep, tiny: two counts at one and two threads, drawn
+  "$adapt" bench fidelity --agents 4,8 --seconds 0.05 --threads 1,2 --plot "$tmp/fid.png" > "$tmp/out" 2> "$tmp/err" ||
+    fail "exit status $?: $(cat "$tmp/err")"
+  [ "$(grep -c '^bench fidelity agents=[48] ms_per_step=[0-9.]* hz=[0-9.]* us_per_agent=[0-9.]* threads=[12] animation_ms=' "$tmp/out")" -eq 4 ] ||
+    fail "expected four bench lines: $(cat "$tmp/out")"
+  grep -q "^plot: $tmp/fid.png" "$tmp/out" || fail "no plot line: $(cat "$tmp/out")"
+  # a 900x600 PNG with both series' colours and the red 60 Hz line in it
+  python3 - "$tmp/fid.png" <<'PY' || fail "the plot is not what it should be"
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+w, h = struct.unpack(">II", data[16:24])
+assert (w, h) == (900, 600), (w, h)
+pos, idat = 8, b""
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    if kind == b"IDAT": idat += data[pos + 8:pos + 8 + n]
+    pos += 12 + n
+raw, stride, rows, prev = zlib.decompress(idat), w * 4, [], bytearray(w * 4)
+for y in range(h):
+    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - 4] if i >= 4 else 0
+        b = prev[i]
+        c = prev[i - 4] if i >= 4 else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    rows.append(bytes(line)); prev = line
+count = lambda rgb: sum(r.count(bytes(rgb) + b"\xff") for r in rows)
+for name, rgb in (("1 thread", (31, 119, 180)), ("2 threads", (255, 127, 14)), ("60 Hz", (200, 40, 40))):
+    assert count(rgb) > 300, "%s: %d pixels" % (name, count(rgb))
+PY
+  # a plot that cannot be written is refused before the sweep runs
+  "$adapt" bench fidelity --agents 4 --plot "$tmp/no/such/dir/x.png" > "$tmp/out" 2> "$tmp/err" && fail "unwritable plot accepted"
+  grep -q "cannot write the plot" "$tmp/err" || fail "no clear message: $(cat "$tmp/err")"
+  grep -q "^bench fidelity" "$tmp/out" && fail "it swept before refusing the plot"
+  ;;
 no_render)
   "$adapt" run "$root/scripts/demo.lua" --no-render --frames 30 --out "$tmp/frames" --trace "$tmp/t.jsonl" > "$tmp/out" 2> "$tmp/err" ||
     fail "exit status $?: $(cat "$tmp/err")"

@@ -7,12 +7,16 @@
 -- windows after a warm-up), the update rate, microseconds per agent, and the
 -- split: animation (every character's graph), navigation (DetourCrowd and the
 -- layer), behavior (the scheduler's ticks), other (props, events, callbacks).
---   adapt bench fidelity [--agents 10,50,150] [--seconds S] [--threads T]
--- (T threads animate the characters; navigation and Lua stay on one)
+--   adapt bench fidelity [--agents 10,50,150] [--seconds S] [--threads 1,2]
+--                        [--plot FILE.png]
+-- (T threads animate the characters; navigation and Lua stay on one. Several
+-- thread counts run the sweep once each; --plot draws update rate against
+-- agents on log axes with the 60 Hz line, one line per thread count, like
+-- the paper's Figure 10.)
 local adapt = require "adapt"
 local bt = require "adapt.bt"
 
-local counts, seconds, threads = { 10, 50, 150, 300, 500, 1000, 2000 }, 1.0, 1
+local counts, seconds, thread_counts, plot_path = { 10, 50, 150, 300, 500, 1000, 2000 }, 1.0, { 1 }, nil
 local i = 1
 while arg and arg[i] do
   if arg[i] == "--agents" and arg[i + 1] then
@@ -20,13 +24,25 @@ while arg and arg[i] do
     for n in arg[i + 1]:gmatch("%d+") do counts[#counts + 1] = tonumber(n) end
     i = i + 2
   elseif arg[i] == "--threads" and arg[i + 1] then
-    threads = assert(math.tointeger(tonumber(arg[i + 1])), "--threads takes a whole number")
+    thread_counts = {}
+    for t in arg[i + 1]:gmatch("[^,]+") do
+      local n = math.tointeger(tonumber(t))
+      if not n or n < 1 then error("bench fidelity: --threads takes whole numbers >= 1, like 1,2 (got '" .. arg[i + 1] .. "')") end
+      thread_counts[#thread_counts + 1] = n
+    end
+    i = i + 2
+  elseif arg[i] == "--plot" and arg[i + 1] then
+    plot_path = arg[i + 1]
+    -- fail now, not after the sweep: the file must be writable
+    local f, why = io.open(plot_path, "wb")
+    if not f then error("bench fidelity: cannot write the plot: " .. why) end
+    f:close()
     i = i + 2
   elseif arg[i] == "--seconds" and arg[i + 1] then
     seconds = assert(tonumber(arg[i + 1]), "--seconds takes a number")
     i = i + 2
   else
-    error("bench fidelity: unknown argument '" .. tostring(arg[i]) .. "' (--agents N,N,... --seconds S --threads T)")
+    error("bench fidelity: unknown argument '" .. tostring(arg[i]) .. "' (--agents N,N,... --seconds S --threads T,T --plot FILE.png)")
   end
 end
 
@@ -62,8 +78,9 @@ end
 
 local function median(t) table.sort(t); return t[(#t + 1) // 2] end
 
-print(("%-8s %10s %8s %12s %10s %10s %10s %10s"):format("agents", "ms/step", "Hz", "us/agent", "anim ms", "nav ms", "behav ms", "other ms"))
-for _, n in ipairs(counts) do
+-- One sweep point: returns ms per step and its split (animation,
+-- navigation, behavior, other), the median of three timed windows.
+local function measure(n, threads)
   local world = adapt.world{ seed = 1, threads = threads }
   local side = math.ceil(math.sqrt(n))
   local spacing = 2.5
@@ -113,11 +130,34 @@ for _, n in ipairs(counts) do
                         (total - p.animation - p.navigation - behavior) / frames * 1e3 }
   end
   table.sort(rows, function(a, b) return a[1] < b[1] end)
-  local r = rows[2]
-  print(("%-8d %10.3f %8.1f %12.2f %10.3f %10.3f %10.3f %10.3f"):format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
-  print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f")
-    :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5]))
-  io.stdout:flush()
   world:close()
   collectgarbage()
+  return rows[2]
+end
+
+local series = {}
+for _, threads in ipairs(thread_counts) do
+  print(("threads %d"):format(threads))
+  print(("%-8s %10s %8s %12s %10s %10s %10s %10s"):format("agents", "ms/step", "Hz", "us/agent", "anim ms", "nav ms", "behav ms", "other ms"))
+  local line = { label = threads == 1 and "1 thread" or (threads .. " threads"), x = {}, y = {} }
+  for _, n in ipairs(counts) do
+    local r = measure(n, threads)
+    print(("%-8d %10.3f %8.1f %12.2f %10.3f %10.3f %10.3f %10.3f"):format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
+    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f")
+      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5]))
+    io.stdout:flush()
+    line.x[#line.x + 1], line.y[#line.y + 1] = n, 1000 / r[1]
+  end
+  series[#series + 1] = line
+end
+
+if plot_path then
+  local plot = require "adapt.plot"
+  local ok, why = plot.loglog(plot_path, {
+    title = "adapt bench fidelity: update rate at full fidelity (no rendering)",
+    x_label = "agents", y_label = "steps per second (Hz)",
+    series = series, lines = { { y = 60, label = "60 Hz" } },
+  })
+  if not ok then error("bench fidelity: " .. why) end
+  print("plot: " .. plot_path)
 end

@@ -1,0 +1,179 @@
+/*
+** adapt_plot.c -- log-log line charts in software: a white canvas, decade grid
+** lines, series as lines with square markers, dashed reference lines, text
+** from stb_easy_font's quads scaled to whole pixels, then one PNG.
+*/
+#include "render/adapt_plot.h"
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#endif
+#include <stb/stb_easy_font.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/adapt_image.h"
+
+typedef struct canvas {
+  uint8_t *rgba;
+  int w, h;
+} canvas;
+
+typedef struct rgb { uint8_t r, g, b; } rgb;
+
+static const rgb INK = {30, 30, 30}, GRID = {215, 215, 215}, MINOR = {238, 238, 238}, REF = {200, 40, 40};
+static const rgb PALETTE[ADAPT_PLOT_MAX_SERIES] = {
+    {31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {23, 190, 207}};
+
+static void put(canvas *c, int x, int y, rgb k) {
+  if (x < 0 || y < 0 || x >= c->w || y >= c->h) return;
+  uint8_t *p = c->rgba + ((size_t)y * (size_t)c->w + (size_t)x) * 4;
+  p[0] = k.r; p[1] = k.g; p[2] = k.b; p[3] = 255;
+}
+
+static void fill(canvas *c, int x0, int y0, int x1, int y1, rgb k) { /* inclusive of x0,y0, exclusive of x1,y1 */
+  for (int y = y0; y < y1; y++)
+    for (int x = x0; x < x1; x++) put(c, x, y, k);
+}
+
+/* A line `thick` pixels wide (square brush); dash > 0 draws dash on, dash off. */
+static void line(canvas *c, double x0, double y0, double x1, double y1, int thick, int dash, rgb k) {
+  double dx = x1 - x0, dy = y1 - y0, len = sqrt(dx * dx + dy * dy);
+  int steps = (int)ceil(len) + 1, r = thick / 2;
+  for (int i = 0; i <= steps; i++) {
+    if (dash > 0 && (i / dash) % 2 == 1) continue;
+    double t = steps ? (double)i / steps : 0;
+    int x = (int)lround(x0 + dx * t), y = (int)lround(y0 + dy * t);
+    fill(c, x - r, y - r, x - r + thick, y - r + thick, k);
+  }
+}
+
+/* Text with its top left at (x, y), each font pixel `scale` pixels. */
+static void text(canvas *c, int x, int y, int scale, const char *s, rgb k) {
+  static char quads[16 * 4 * 1024];
+  unsigned char col[4] = {0, 0, 0, 255};
+  int q = stb_easy_font_print(0, 0, (char *)s, col, quads, sizeof quads);
+  for (int i = 0; i < q; i++) {
+    const float *v0 = (const float *)(quads + (size_t)i * 64), *v2 = (const float *)(quads + (size_t)i * 64 + 32);
+    fill(c, x + (int)(v0[0] * (float)scale), y + (int)(v0[1] * (float)scale), x + (int)(v2[0] * (float)scale), y + (int)(v2[1] * (float)scale), k);
+  }
+}
+
+static int text_width(const char *s, int scale) { return stb_easy_font_width((char *)s) * scale; }
+
+/* The decade range [lo, hi] (powers of ten) that holds [a, b]. */
+static void decades(double a, double b, double *lo, double *hi) {
+  *lo = pow(10.0, floor(log10(a) + 1e-9));
+  *hi = pow(10.0, ceil(log10(b) - 1e-9));
+  if (*hi <= *lo) *hi = *lo * 10.0;
+}
+
+static void label_of(double v, char *buf, size_t n) {
+  if (v >= 1e6 || v < 1e-2) snprintf(buf, n, "%.0e", v);
+  else snprintf(buf, n, "%g", v);
+}
+
+bool adapt_plot_write_png(const adapt_plot *p, const char *path, adapt_error *err) {
+  int W = p->width ? p->width : 900, H = p->height ? p->height : 600;
+  if (W < 200 || H < 200 || W > 8000 || H > 8000) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "plot: size %dx%d is outside 200..8000", W, H);
+    return false;
+  }
+  if (p->series_count < 0 || p->series_count > ADAPT_PLOT_MAX_SERIES || p->line_count < 0 || p->line_count > ADAPT_PLOT_MAX_LINES) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "plot: at most %d series and %d reference lines", ADAPT_PLOT_MAX_SERIES, ADAPT_PLOT_MAX_LINES);
+    return false;
+  }
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  int points = 0;
+  for (int s = 0; s < p->series_count; s++)
+    for (int i = 0; i < p->series[s].n; i++) {
+      double x = p->series[s].x[i], y = p->series[s].y[i];
+      if (!(x > 0) || !(y > 0) || !isfinite(x) || !isfinite(y)) continue;
+      xmin = fmin(xmin, x); xmax = fmax(xmax, x); ymin = fmin(ymin, y); ymax = fmax(ymax, y);
+      points++;
+    }
+  if (points == 0) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "plot: no point with positive finite x and y to draw");
+    return false;
+  }
+  for (int l = 0; l < p->line_count; l++)
+    if (p->lines[l].y > 0 && isfinite(p->lines[l].y)) { ymin = fmin(ymin, p->lines[l].y); ymax = fmax(ymax, p->lines[l].y); }
+  double x0, x1, y0, y1;
+  decades(xmin, xmax, &x0, &x1);
+  decades(ymin, ymax, &y0, &y1);
+
+  canvas c = {calloc((size_t)W * (size_t)H, 4), W, H};
+  if (!c.rgba) { adapt_error_set(err, ADAPT_ERR_NOMEM, "plot: out of memory for %dx%d", W, H); return false; }
+  fill(&c, 0, 0, W, H, (rgb){255, 255, 255});
+
+  const int scale = 2, left = 90, right = 30, top = 60, bottom = 70;
+  const int pw = W - left - right, ph = H - top - bottom;
+  double lx0 = log10(x0), lx1 = log10(x1), ly0 = log10(y0), ly1 = log10(y1);
+#define PX(v) (left + (log10(v) - lx0) / (lx1 - lx0) * pw)
+#define PY(v) (top + ph - (log10(v) - ly0) / (ly1 - ly0) * ph)
+  char buf[64];
+  /* grid: minor lines at 2..9 of each decade, major at the decades, labelled */
+  for (double d = x0; d < x1 * 1.0001; d *= 10.0) {
+    for (int m = 2; m <= 9 && d * m < x1 * 0.9999; m++) line(&c, PX(d * m), top, PX(d * m), top + ph, 1, 0, MINOR);
+    line(&c, PX(d), top, PX(d), top + ph, 1, 0, GRID);
+    label_of(d, buf, sizeof buf);
+    text(&c, (int)PX(d) - text_width(buf, scale) / 2, top + ph + 10, scale, buf, INK);
+  }
+  for (double d = y0; d < y1 * 1.0001; d *= 10.0) {
+    for (int m = 2; m <= 9 && d * m < y1 * 0.9999; m++) line(&c, left, PY(d * m), left + pw, PY(d * m), 1, 0, MINOR);
+    line(&c, left, PY(d), left + pw, PY(d), 1, 0, GRID);
+    label_of(d, buf, sizeof buf);
+    text(&c, left - 10 - text_width(buf, scale), (int)PY(d) - 7, scale, buf, INK);
+  }
+  /* frame */
+  line(&c, left, top, left + pw, top, 2, 0, INK);
+  line(&c, left, top + ph, left + pw, top + ph, 2, 0, INK);
+  line(&c, left, top, left, top + ph, 2, 0, INK);
+  line(&c, left + pw, top, left + pw, top + ph, 2, 0, INK);
+  /* reference lines, labelled at their right end */
+  for (int l = 0; l < p->line_count; l++) {
+    double y = p->lines[l].y;
+    if (!(y > 0) || !isfinite(y)) continue;
+    line(&c, left, PY(y), left + pw, PY(y), 2, 8, REF);
+    if (p->lines[l].label) text(&c, left + pw - text_width(p->lines[l].label, scale) - 6, (int)PY(y) - 22, scale, p->lines[l].label, REF);
+  }
+  /* series: lines between consecutive drawable points, a marker on each */
+  for (int s = 0; s < p->series_count; s++) {
+    const adapt_plot_series *se = &p->series[s];
+    rgb k = PALETTE[s];
+    bool have = false;
+    double px = 0, py = 0;
+    for (int i = 0; i < se->n; i++) {
+      double x = se->x[i], y = se->y[i];
+      if (!(x > 0) || !(y > 0) || !isfinite(x) || !isfinite(y)) { have = false; continue; }
+      double qx = PX(x), qy = PY(y);
+      if (have) line(&c, px, py, qx, qy, 3, 0, k);
+      fill(&c, (int)qx - 5, (int)qy - 5, (int)qx + 6, (int)qy + 6, k);
+      px = qx; py = qy; have = true;
+    }
+    /* legend, top right inside the frame */
+    if (se->label) {
+      int ly = top + 12 + s * 28, lx = left + pw - 20 - text_width(se->label, scale) - 40;
+      line(&c, lx, ly + 7, lx + 30, ly + 7, 3, 0, k);
+      fill(&c, lx + 10, ly + 2, lx + 21, ly + 13, k);
+      text(&c, lx + 40, ly, scale, se->label, INK);
+    }
+  }
+#undef PX
+#undef PY
+  if (p->title) text(&c, left, 8, scale, p->title, INK);
+  if (p->x_label) text(&c, left + pw / 2 - text_width(p->x_label, scale) / 2, top + ph + 40, scale, p->x_label, INK);
+  if (p->y_label) text(&c, 10, top - 22, scale, p->y_label, INK);
+  bool ok = adapt_image_write_png(path, c.rgba, W, H, err);
+  free(c.rgba);
+  return ok;
+}
