@@ -35,7 +35,7 @@ subdir('bindings')
 subdir('tools')
 adapt_exe = executable('adapt', adapt_sources,
   c_args : adapt_c_args, cpp_args : adapt_c_args,
-  dependencies : [adapt_lua_dep, lua_dep, adapt_render_dep, adapt_steer_dep, adapt_measure_dep, recast_dep],
+  dependencies : [adapt_lua_dep, lua_dep, adapt_render_dep, adapt_steer_dep, adapt_measure_dep, recast_dep, cjson_dep],
   include_directories : include_directories('tools'),
   install : true)
 if get_option('tests')

@@ -194,6 +194,40 @@ PY
   grep -q "cannot write the plot" "$tmp/err" || fail "no clear message: $(cat "$tmp/err")"
   grep -q "^bench fidelity" "$tmp/out" && fail "it swept before refusing the plot"
   ;;
+batch)
+  # many seeds as independent headless runs: commands, run by GNU parallel
+  # (or sh when it is missing), then one table of their summaries
+  cat > "$tmp/walk.lua" <<'LUA'
+local adapt = require "adapt"
+local w = adapt.world{}
+local a = w:spawn{ name = "ann", at = { 0, 0, 0 } }
+function summary() return { roll = w:random(), who = a.name } end
+LUA
+  printf 'error("broken on purpose")\n' > "$tmp/broken.lua"
+  "$adapt" batch "$tmp/walk.lua" "$tmp/broken.lua" --seeds 1-2 --frames 20 --out "$tmp/runs" -- --trace '{}.jsonl' > "$tmp/cmds" ||
+    fail "batch exit status $?"
+  [ "$(wc -l < "$tmp/cmds")" -eq 4 ] || fail "expected 4 commands: $(cat "$tmp/cmds")"
+  grep -q -- "--no-render --quiet --seed 2 --frames '20' --summary '$tmp/runs/walk-seed2.json' '--trace' '$tmp/runs/walk-seed2.jsonl'" "$tmp/cmds" ||
+    fail "command not as documented: $(cat "$tmp/cmds")"
+  if command -v parallel > /dev/null; then parallel -j2 < "$tmp/cmds" 2> "$tmp/err"; else sh "$tmp/cmds" 2> "$tmp/err"; fi
+  [ $? -ne 0 ] || fail "the broken scene's runs did not fail"
+  "$adapt" batch --collect "$tmp/runs" > "$tmp/table" 2> "$tmp/err"
+  [ $? -eq 1 ] || fail "collect should exit 1 when a run failed: $(cat "$tmp/err")"
+  grep -q "4 runs, 2 ok, 2 failed" "$tmp/err" || fail "no count line: $(cat "$tmp/err")"
+  head -1 "$tmp/table" | grep -q "^scene	seed	status	frames	seconds	wall_seconds	error	roll	who" || fail "header: $(head -1 "$tmp/table")"
+  [ "$(grep -c "^$tmp/walk.lua	[12]	ok	20	" "$tmp/table")" -eq 2 ] || fail "walk rows: $(cat "$tmp/table")"
+  [ "$(grep -c "^$tmp/broken.lua	[12]	error	.*broken on purpose" "$tmp/table")" -eq 2 ] || fail "broken rows: $(cat "$tmp/table")"
+  r1=$(grep "walk.lua	1	" "$tmp/table" | cut -f8); r2=$(grep "walk.lua	2	" "$tmp/table" | cut -f8)
+  [ -n "$r1" ] && [ "$r1" != "$r2" ] || fail "the seed did not reach the world: rolls '$r1' and '$r2'"
+  [ "$(wc -l < "$tmp/runs/walk-seed1.jsonl")" -eq 20 ] || fail "{} did not become the run's stem"
+  # bad input
+  "$adapt" batch "$tmp/walk.lua" --seeds two 2> /dev/null; [ $? -eq 2 ] || fail "bad seeds should exit 2"
+  "$adapt" batch "$tmp/nope.lua" --seeds 1 2> "$tmp/err"; [ $? -eq 2 ] || fail "a missing scene should exit 2"
+  grep -q "cannot read scene" "$tmp/err" || fail "no clear message: $(cat "$tmp/err")"
+  "$adapt" run "$tmp/walk.lua" --no-render --quiet --frames 2 --summary "$tmp/no/such/s.json" 2> "$tmp/err"; [ $? -eq 2 ] || fail "an unwritable summary should exit 2"
+  grep -q "cannot write the summary" "$tmp/err" || fail "no clear summary message: $(cat "$tmp/err")"
+  mkdir "$tmp/empty"; "$adapt" batch --collect "$tmp/empty" > /dev/null 2>&1; [ $? -eq 1 ] || fail "collecting nothing should exit 1"
+  ;;
 no_render)
   "$adapt" run "$root/scripts/demo.lua" --no-render --frames 30 --out "$tmp/frames" --trace "$tmp/t.jsonl" > "$tmp/out" 2> "$tmp/err" ||
     fail "exit status $?: $(cat "$tmp/err")"

@@ -10,6 +10,7 @@
 */
 #include "host.h"
 
+#include <cjson/cJSON.h>
 #include <errno.h>
 #include <lauxlib.h>
 #include <lualib.h>
@@ -63,8 +64,10 @@ typedef struct host {
   int selected;                /* the inspected character, 1-based */
   orbit cam;
   double wall_start, sim_start;
+  double run_start;            /* wall clock at the start, for --summary */
   uint8_t *pixels;
   bool progress;
+  char error[1024];            /* the first Lua error, for --summary */
 } host;
 
 static double now_seconds(void) {
@@ -285,13 +288,86 @@ static void set_paths(lua_State *L, const char *script) {
   lua_pop(L, 1);
 }
 
-static int report_lua_error(lua_State *L) {
+static int report_lua_error(host *h, lua_State *L) {
   const char *msg = lua_tostring(L, -1);
   fprintf(stderr, "adapt: %s\n", msg ? msg : "(error without a message)");
+  if (!h->error[0]) snprintf(h->error, sizeof h->error, "%s", msg ? msg : "(error without a message)");
   lua_getfield(L, LUA_REGISTRYINDEX, ADAPT_LUA_ASSET_ERROR_KEY);
   int asset = lua_toboolean(L, -1);
   lua_pop(L, 2);
   return asset ? 2 : 1;
+}
+
+/* The Lua value on top of the stack as JSON (numbers, strings, booleans,
+** tables as arrays or objects, `depth` levels deep); NULL for other types. */
+static cJSON *json_of(lua_State *L, int depth) {
+  int t = lua_type(L, -1);
+  if (t == LUA_TBOOLEAN) return cJSON_CreateBool(lua_toboolean(L, -1));
+  if (t == LUA_TNUMBER) return cJSON_CreateNumber(lua_tonumber(L, -1));
+  if (t == LUA_TSTRING) return cJSON_CreateString(lua_tostring(L, -1));
+  if (t != LUA_TTABLE || depth <= 0) return NULL;
+  lua_Integer n = (lua_Integer)lua_rawlen(L, -1);
+  cJSON *out = n > 0 ? cJSON_CreateArray() : cJSON_CreateObject();
+  if (n > 0) {
+    for (lua_Integer i = 1; i <= n; i++) {
+      lua_rawgeti(L, -1, i);
+      cJSON *v = json_of(L, depth - 1);
+      lua_pop(L, 1);
+      cJSON_AddItemToArray(out, v ? v : cJSON_CreateNull());
+    }
+    return out;
+  }
+  lua_pushnil(L);
+  while (lua_next(L, -2)) {
+    if (lua_type(L, -2) == LUA_TSTRING) {
+      cJSON *v = json_of(L, depth - 1);
+      if (v) cJSON_AddItemToObject(out, lua_tostring(L, -2), v);
+    }
+    lua_pop(L, 1);
+  }
+  return out;
+}
+
+/* --summary FILE.json: one object for the run, whatever its outcome: scene,
+** seed, status ("ok" or "error"), exit, error, frames, seconds (simulation),
+** wall_seconds, characters, and `result`: the script's global `summary` (a
+** table, or a function returning one), so a batch can tabulate what a scene
+** measures. False (with a message) when the file cannot be written. */
+static bool write_summary(host *h, lua_State *L, const char *script, int status) {
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "scene", script);
+  if (h->opt->seed >= 0) cJSON_AddNumberToObject(o, "seed", (double)h->opt->seed);
+  else cJSON_AddNullToObject(o, "seed");
+  cJSON_AddStringToObject(o, "status", status == 0 ? "ok" : "error");
+  cJSON_AddNumberToObject(o, "exit", status);
+  if (status != 0) cJSON_AddStringToObject(o, "error", h->error[0] ? h->error : "the run failed (see its messages)");
+  adapt_lua_world *w = L ? adapt_lua_push_current_world(L) : NULL;
+  if (w) {
+    cJSON_AddNumberToObject(o, "frames", (double)adapt_world_frame(w->world));
+    cJSON_AddNumberToObject(o, "seconds", adapt_world_time(w->world));
+    cJSON_AddNumberToObject(o, "characters", adapt_world_characters(w->world, NULL, 0));
+    lua_pop(L, 1);
+  }
+  cJSON_AddNumberToObject(o, "wall_seconds", now_seconds() - h->run_start);
+  if (L) {
+    lua_getglobal(L, "summary");
+    if (lua_isfunction(L, -1) && lua_pcall(L, 0, 1, 0) != LUA_OK) {
+      cJSON_AddStringToObject(o, "summary_error", lua_tostring(L, -1) ? lua_tostring(L, -1) : "?");
+      lua_pop(L, 1);
+      lua_pushnil(L);
+    }
+    cJSON *r = json_of(L, 4);
+    lua_pop(L, 1);
+    if (r) cJSON_AddItemToObject(o, "result", r);
+  }
+  char *text = cJSON_Print(o);
+  cJSON_Delete(o);
+  FILE *f = text ? fopen(h->opt->summary_path, "w") : NULL;
+  bool ok = f && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
+  if (f && fclose(f) != 0) ok = false;
+  if (!ok) fprintf(stderr, "adapt: cannot write the summary %s: %s\n", h->opt->summary_path, strerror(errno));
+  free(text);
+  return ok;
 }
 
 int host_run(const run_options *opt) {
@@ -303,6 +379,7 @@ int host_run(const run_options *opt) {
   host h;
   memset(&h, 0, sizeof h);
   h.opt = opt;
+  h.run_start = now_seconds();
   h.last_written = -1;
   h.width = opt->width > 0 ? opt->width : 1280;
   h.height = opt->height > 0 ? opt->height : 720;
@@ -380,9 +457,9 @@ int host_run(const run_options *opt) {
 
   int status = 0;
   if (luaL_loadfile(L, script) != LUA_OK) {
-    status = report_lua_error(L);
+    status = report_lua_error(&h, L);
   } else if (adapt_lua_pcall(L, 0, 0) != LUA_OK) {
-    status = report_lua_error(L);
+    status = report_lua_error(&h, L);
   } else if (!h.lua.stopped && !h.failed) {
     adapt_lua_world *w = adapt_lua_push_current_world(L);
     if (w) {
@@ -393,7 +470,7 @@ int host_run(const run_options *opt) {
       if (more) {
         lua_pushcfunction(L, keep_running);
         lua_pushlightuserdata(L, &h);
-        if (adapt_lua_pcall(L, 1, 0) != LUA_OK) status = report_lua_error(L);
+        if (adapt_lua_pcall(L, 1, 0) != LUA_OK) status = report_lua_error(&h, L);
       }
     }
   }
@@ -429,6 +506,8 @@ int host_run(const run_options *opt) {
     }
     lua_pop(L, 1);
   }
+  if (status == 0 && h.failed) status = 1;
+  if (opt->summary_path && !write_summary(&h, L, script, status) && status == 0) status = 2;
   lua_close(L);
   console_close(h.console);
   if (h.trace && !adapt_trace_close(h.trace, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h.failed = true; }

@@ -27,6 +27,7 @@ typedef struct run_options {
   int console_port;         /* 0: stdin only */
   bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */
+  const char *summary_path; /* --summary FILE.json: the run's outcome and the script's `summary` */
 } run_options;
 
 /* Runs a scene; returns the process exit status (0 ok, 1 script error,

@@ -8,6 +8,7 @@
 #include "bench.h"
 
 int graph_main(int argc, char **argv);
+int batch_main(const char *self, int argc, char **argv);
 #include "host.h"
 
 #ifndef ADAPT_VERSION
@@ -40,6 +41,13 @@ static const char usage[] =
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
   "  --overlay            draw the inspector (trees, graph, reload errors) over the frames\n"
   "  --trees PREFIX       at the end, every active behavior tree to PREFIX.json and PREFIX.dot\n"
+  "  --summary FILE.json  at the end, the run's outcome (status, frames, times) and the\n"
+  "                       script's global `summary` (a table, or a function returning one)\n"
+  "\n"
+  "batch (many seeds or scenes as independent headless runs; see README, Batch runs):\n"
+  "  adapt batch SCENE.lua... --seeds 1-8 [--frames N | --seconds S] [--out DIR] [-- RUN OPTIONS]\n"
+  "                       print one 'adapt run' command per (scene, seed), for GNU parallel\n"
+  "  adapt batch --collect DIR   tabulate the runs' summaries (DIR/*.json)\n"
   "\n"
   "Window keys: Space pause, . single step (paused), S skeletons, N navigation, C joint\n"
   "colours by choreographer, R reload modules, I inspector, Tab next character, F re-frame,\n"
@@ -114,6 +122,10 @@ static int cmd_run(int argc, char **argv) {
       if (!v) return bad("--trees needs a file prefix", NULL);
       o.trees_prefix = v;
       i++;
+    } else if (strcmp(a, "--summary") == 0) {
+      if (!v) return bad("--summary needs a file", NULL);
+      o.summary_path = v;
+      i++;
     } else if (strcmp(a, "--trace") == 0) {
       if (!v) return bad("--trace needs a file", NULL);
       o.trace_path = v;
@@ -136,6 +148,7 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "run") == 0) return cmd_run(argc - 2, argv + 2);
   if (strcmp(argv[1], "bench") == 0) return bench_main(argc - 2, argv + 2);
   if (strcmp(argv[1], "graph") == 0) return graph_main(argc - 2, argv + 2);
+  if (strcmp(argv[1], "batch") == 0) return batch_main(argv[0], argc - 2, argv + 2);
   if (strstr(argv[1], ".lua")) return cmd_run(argc - 1, argv + 1); /* adapt FILE.lua */
   return bad("unknown command", argv[1]);
 }
