@@ -13,7 +13,7 @@
 **   adapt batch --collect DIR
 ** reads every summary in DIR and prints one tab-separated table, a row per run
 ** (sorted by scene and seed): scene, seed, status, frames, seconds,
-** wall_seconds, then each key of the scripts' `summary` results. Exit status 1
+** wall_seconds, then each key of the scripts' `summary` results (sorted). Exit status 1
 ** when a run failed or a summary cannot be read.
 */
 #include <cjson/cJSON.h>
@@ -240,6 +240,9 @@ static int collect(const char *dirname) {
       if (!seen && nkeys < 256) keys[nkeys++] = k->string;
     }
   }
+  /* alphabetical: a Lua table's keys come in no fixed order */
+  for (int m = 1; m < nkeys; m++)
+    for (int k = m; k > 0 && strcmp(keys[k - 1], keys[k]) > 0; k--) { const char *t = keys[k]; keys[k] = keys[k - 1]; keys[k - 1] = t; }
   static const char *fixed[] = {"scene", "seed", "status", "frames", "seconds", "wall_seconds", "error"};
   for (size_t c = 0; c < sizeof fixed / sizeof *fixed; c++) printf("%s%s", c ? "\t" : "", fixed[c]);
   for (int m = 0; m < nkeys; m++) printf("\t%s", keys[m]);
