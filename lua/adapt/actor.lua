@@ -60,11 +60,12 @@ function Actor:go_to(target)
       c:face(nil)         -- and face the way it walks
       local ok, why = c:go_to(target_of(target))
       if not ok then return failed(self, why) end
+      local function status() return (c:nav_status()) end
       while true do
-        local status, reason = c:nav_status()
-        if status == "arrived" then return true end
-        if status == "failed" or status == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
-        bt.yield()
+        local status_now, reason = c:nav_status()
+        if status_now == "arrived" then return true end
+        if status_now == "failed" or status_now == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
+        bt.watch(status) -- asleep while it stays "moving"
       end
     end,
     stop = function() c:stop_moving(); return true end,
@@ -272,8 +273,13 @@ function Actor:gesture(name)
       if not ok then return failed(self, why) end
       local started, length = now(c), c:clip_duration(name) or 5
       local seen = false
+      local function playing_now() return c:flag("is_gesturing") > 0.5 end
+      local first = true
       while true do
-        bt.yield()
+        -- one tick for the gesture to start, then asleep until the flag
+        -- changes or the clip's length (and a second) has passed
+        if first then bt.yield(); first = false
+        else bt.watch(playing_now, math.max(0, started + length + 1 - now(c))) end
         local playing = c:flag("is_gesturing") > 0.5
         if playing then seen = true elseif seen then return true end
         if now(c) - started > length + 1 then return true end

@@ -42,7 +42,9 @@ end)
 --- A scheduler over a world. options: hz (behavior ticks per simulated
 -- second, default 30), trace (true: keep every tree's node statuses in
 -- scheduler.trace as {tick, path, status}, and note them in the world's JSON
--- trace as {"behavior_tick", "nodes": [{"path", "status"}]}).
+-- trace as {"behavior_tick", "nodes": [{"path", "status"}]}), sleep (false:
+-- every node of every tree ticked every tick, none asleep: for checking that
+-- sleeping changes nothing).
 function behavior.scheduler(world, options)
   options = options or {}
   local hz = options.hz or 30
@@ -51,6 +53,7 @@ function behavior.scheduler(world, options)
     world = world, period = 1 / hz, behind = 0, ticks = 0,
     processes = {}, order = {}, events = {}, trace = options.trace and {} or nil,
     pending = options.trace and {} or nil, -- the runners' shared sink for this tick's statuses
+    sleep = options.sleep ~= false,
   }, Scheduler)
   world:on_step(function() s:advance(world:dt()) end)
   schedulers[s] = true
@@ -86,7 +89,7 @@ local function new_personal_runner(s, p)
     p.runner = nil
     return
   end
-  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending })
+  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep })
 end
 
 --- Gives a character its personal tree: a function of its actor that
@@ -272,7 +275,7 @@ local function begin(s, inst)
     release(s, inst)
     return
   end
-  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.pending })
+  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep })
   inst.state = "running"
 end
 

@@ -17,7 +17,10 @@
 --
 -- Sleeping: a running node may say when it next needs a tick. A wait knows
 -- its end; a leaf says it with `bt.sleep(seconds)` (yield, and do not resume
--- me before then); composites sleep until their earliest running child wakes.
+-- me before then) or `bt.watch(probe)` (not before probe() changes: the
+-- runner asks the probe each tick, which costs far less than walking the
+-- tree to resume the leaf); composites sleep until their earliest running
+-- child wakes.
 -- A sleeping node is not ticked, so a tree that waits costs nothing until it
 -- wakes. Conditions, asserts and guards never sleep (their predicates are
 -- asked every tick), and nothing sleeps while the runner keeps a trace (the
@@ -56,7 +59,7 @@ end
 
 -- ---- instances --------------------------------------------------------------
 
--- make(node, runner, path) -> instance with tick() and terminate()
+-- make(node, runner, path, parent) -> instance with tick() and terminate()
 local make
 
 local function child_path(path, n, i)
@@ -80,8 +83,11 @@ local function tick(inst)
   local runner, wake = inst.runner, inst.wake
   if wake and runner.now < wake then return RUNNING end
   local s, w = inst:tick()
-  inst.wake = s == RUNNING and not runner.trace and w or nil
-  return record(runner, inst, s)
+  inst.last = s -- as record() does, inline: this is the hot path
+  local t = runner.trace
+  if t then t[#t + 1] = { tick = runner.ticks, path = inst.path, status = s } end
+  inst.wake = s == RUNNING and not runner.awake and w or nil
+  return s
 end
 
 -- The earlier of two wake times; nil (awake) wins.
@@ -109,20 +115,39 @@ end
 
 local kinds = {}
 
--- A leaf: the function runs as a coroutine with the leaf's arguments.
+-- A leaf: the function runs as a coroutine with the leaf's arguments (the
+-- first resume passes them; later resumes pass nothing). The coroutine's body
+-- returns FINISHED before the function's result, so one resume tells a
+-- finished leaf from a yielding one.
+local FINISHED = {}
+local Watch = {} -- the metatable of what bt.watch yields
+local resume, create = coroutine.resume, coroutine.create
 kinds.leaf = function(n, inst)
   local co, live = nil, false
+  local body = function(...) return FINISHED, n.run(...) end
   function inst:tick()
-    if not co then co, live = coroutine.create(n.run), true end
-    local ok, result = coroutine.resume(co, table.unpack(n.args, 1, n.args.n))
+    local ok, what, result
+    self.watch = nil
+    if not co then
+      co, live = create(body), true
+      ok, what, result = resume(co, table.unpack(n.args, 1, n.args.n))
+    else
+      ok, what, result = resume(co)
+    end
     if not ok then
       live = false
-      self.runner:fail(self.path, result, co)
+      self.runner:fail(self.path, what, co)
       return FAILURE
     end
-    if coroutine.status(co) ~= "dead" then
+    if what ~= FINISHED then
+      local runner = self.runner
+      if getmetatable(what) == Watch then -- bt.watch: asleep until the probe's value changes
+        what.inst, self.watch = self, what
+        runner.watches[#runner.watches + 1] = what
+        return RUNNING, what.seconds and runner.now + what.seconds - 1e-9 or math.huge
+      end
       -- bt.sleep(s) yielded s: no tick until s seconds from now
-      return RUNNING, type(result) == "number" and result > 0 and self.runner.now + result - 1e-9 or nil
+      return RUNNING, type(what) == "number" and what > 0 and runner.now + what - 1e-9 or nil
     end
     co, live = nil, false
     return result == false and FAILURE or SUCCESS
@@ -143,7 +168,7 @@ local function composite(mode)
       while true do
         if finishing then return finishing end
         if not n.children[i] then return mode == "sequence" and SUCCESS or FAILURE end
-        current = current or make(n.children[i], inst.runner, child_path(inst.path, n.children[i], i))
+        current = current or make(n.children[i], inst.runner, child_path(inst.path, n.children[i], i), inst)
         local s = tick(current)
         if s == RUNNING then return RUNNING, current.wake end
         current = nil
@@ -167,7 +192,7 @@ kinds.selector = composite("selector")
 local function concurrent(mode)
   return function(n, inst)
     local children, results, verdict = {}, {}, nil
-    for i, c in ipairs(n.children) do children[i] = make(c, inst.runner, child_path(inst.path, c, i)) end
+    for i, c in ipairs(n.children) do children[i] = make(c, inst.runner, child_path(inst.path, c, i), inst) end
     function inst:tick()
       local wake = math.huge
       if not verdict then
@@ -207,7 +232,7 @@ kinds.loop = function(n, inst)
   function inst:tick()
     while true do
       if n.count and done >= n.count then return SUCCESS end
-      current = current or make(n.child, inst.runner, child_path(inst.path, n.child))
+      current = current or make(n.child, inst.runner, child_path(inst.path, n.child), inst)
       local s = tick(current)
       if s == RUNNING then return RUNNING, current.wake end
       current = nil
@@ -248,7 +273,7 @@ kinds.random = function(n, inst)
     while true do
       local e = order[i]
       if not e then return n.mode == "selector" and FAILURE or SUCCESS end
-      current = current or make(e.node, inst.runner, child_path(inst.path, e.node, e.index))
+      current = current or make(e.node, inst.runner, child_path(inst.path, e.node, e.index), inst)
       local s = tick(current)
       if s == RUNNING then return RUNNING, current.wake end
       current = nil
@@ -262,7 +287,7 @@ end
 
 -- decorators
 kinds.map = function(n, inst) -- invert / succeed / fail
-  local child = make(n.child, inst.runner, child_path(inst.path, n.child))
+  local child = make(n.child, inst.runner, child_path(inst.path, n.child), inst)
   function inst:tick()
     local s = tick(child)
     if s == RUNNING then return RUNNING, child.wake end
@@ -288,7 +313,7 @@ kinds.wait = function(n, inst)
 end
 
 kinds.timeout = function(n, inst)
-  local child, deadline, verdict = make(n.child, inst.runner, child_path(inst.path, n.child)), nil, nil
+  local child, deadline, verdict = make(n.child, inst.runner, child_path(inst.path, n.child), inst), nil, nil
   function inst:tick()
     deadline = deadline or inst.runner.now + n.seconds
     if not verdict then
@@ -316,7 +341,7 @@ end
 -- assert: the child runs while the predicate holds; it fails (after the
 -- child has stopped) the first tick the predicate is false.
 kinds.assert = function(n, inst)
-  local child, verdict = make(n.child, inst.runner, child_path(inst.path, n.child)), nil
+  local child, verdict = make(n.child, inst.runner, child_path(inst.path, n.child), inst), nil
   function inst:tick()
     if not verdict and not check(inst.runner, inst.path, n.predicate) then verdict = FAILURE end
     if verdict then return terminate_all({ child }) and verdict or RUNNING end
@@ -343,7 +368,7 @@ kinds.guard = function(n, inst)
       active = want
       local target = want and n.yes or n.no
       if not target then return FAILURE end
-      branch = make(target, inst.runner, child_path(inst.path, target, want and 1 or 2))
+      branch = make(target, inst.runner, child_path(inst.path, target, want and 1 or 2), inst)
     end
     local s = tick(branch)
     if s ~= RUNNING then branch.stopped = true; branch = nil end
@@ -352,8 +377,8 @@ kinds.guard = function(n, inst)
   function inst:terminate() return not branch or terminate_all({ branch }) end
 end
 
-make = function(n, runner, path)
-  local inst = { runner = runner, path = path, node = n }
+make = function(n, runner, path, parent)
+  local inst = { runner = runner, path = path, node = n, parent = parent }
   runner.instances[path] = inst -- the newest instance at each path, for snapshots
   local k = kinds[n.kind]
   if not k then error("bt: unknown node kind '" .. tostring(n.kind) .. "'") end
@@ -376,6 +401,17 @@ end
 
 --- Inside a leaf: still running, come back next tick.
 bt.yield = coroutine.yield
+
+--- Inside a leaf: still running, and not resumed until `probe()` returns
+-- something else (compared with ~=) than it returns now, or, when given,
+-- `seconds` have passed. The leaf may be resumed sooner (a runner keeping a
+-- trace resumes every tick), so call it in a loop that checks again:
+--   while c:nav_status() == "moving" do bt.watch(status) end
+function bt.watch(probe, seconds)
+  if type(probe) ~= "function" then error("bt.watch: give a function", 2) end
+  if seconds ~= nil and (type(seconds) ~= "number" or seconds < 0) then error("bt.watch: seconds must be >= 0", 2) end
+  return coroutine.yield(setmetatable({ probe = probe, value = probe(), seconds = seconds }, Watch))
+end
 
 --- Inside a leaf: still running, and no tick for `seconds` (the leaf resumes
 -- on the first tick at or after then). For a leaf that knows nothing it
@@ -533,7 +569,9 @@ Runner.__index = Runner
 -- options: name (the path's root, default "tree"), clock (a function giving
 -- seconds; default os.clock), random (a function giving [0, 1); default
 -- math.random), trace (true: keep {tick, path, status} records in runner.trace;
--- a table: append them to it, so several runners can share one sink)
+-- a table: append them to it, so several runners can share one sink), sleep
+-- (false: tick every node every tick, as a trace does; the same results,
+-- slower)
 function bt.runner(tree, options)
   if not is_node(tree) then error("bt.runner: give a node", 2) end
   options = options or {}
@@ -542,8 +580,10 @@ function bt.runner(tree, options)
     clock = options.clock or os.clock,
     random = options.random or math.random,
     trace = type(options.trace) == "table" and options.trace or (options.trace and {} or nil),
+    awake = options.trace ~= nil and options.trace ~= false or options.sleep == false, -- nothing sleeps
     ticks = 0,
     now = 0, -- the clock at the start of this tick
+    watches = {}, -- leaves asleep in bt.watch
     status = RUNNING,
     error = nil,
     instances = {},
@@ -565,6 +605,26 @@ function Runner:tick()
   if self.status ~= RUNNING then return self.status end
   self.ticks = self.ticks + 1
   self.now = self.clock()
+  local ws = self.watches
+  if ws[1] then -- wake the leaves whose probe changed, and the path down to them
+    local keep = 0
+    for i = 1, #ws do
+      local w = ws[i]
+      ws[i] = nil
+      local inst = w.inst
+      if inst.watch == w and not inst.stopped then
+        local ok, v = pcall(w.probe)
+        if not ok then self:fail(inst.path .. " (watch)", v) end
+        if not ok or v ~= w.value then
+          inst.watch = nil
+          while inst do inst.wake = nil; inst = inst.parent end
+        else
+          keep = keep + 1
+          ws[keep] = w
+        end
+      end
+    end
+  end
   if not self.error then
     local s = tick(self.root)
     if not self.error then self.status = s; return s end

@@ -208,6 +208,38 @@ describe("events and the scheduler", function()
     assert.is_true(counter.bo >= 29)
   end)
 
+  it("sleeping trees change nothing: the same walk, gestures and reaches as trees ticked throughout", function()
+    local function run(sleep)
+      local world = adapt.world{ seed = 5 }
+      world:use_local_navigation()
+      local director = adapt.scheduler(world, { sleep = sleep })
+      local people = {}
+      for i = 1, 4 do
+        people[i] = world:spawn{ name = "w" .. i, at = { 3 * i, 0, 0 } }
+        director:set_personal(people[i], function(me)
+          return bt.parallel {
+            dofile("events/wander.lua")(me),
+            bt.loop(bt.sequence { me:gesture "beat", bt.wait(0.7) }),
+            bt.loop(bt.sequence { me:reach_for({ 3 * i + 0.3, 1.2, 0.4 }, { duration = 0.5 }), bt.wait(0.4) }),
+          }
+        end)
+      end
+      local lines = {}
+      for _ = 1, 60 * 8 do
+        world:step()
+        for _, c in ipairs(people) do
+          local x, _, z = c:position()
+          local b = c:body()
+          lines[#lines + 1] = ("%.5f %.5f %s %.3f %.3f"):format(x, z, c:nav_status(), b.weights.reach or 0, c:flag("is_gesturing"))
+        end
+      end
+      return table.concat(lines, "\n"), director
+    end
+    local asleep, awake = run(true), run(false)
+    assert.is_true(#asleep > 10000)
+    assert.are.equal(awake, asleep)
+  end)
+
   it("give identical traces for identical seeds", function()
     local function trace(seed)
       local world = adapt.world{ seed = seed }

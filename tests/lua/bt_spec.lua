@@ -148,6 +148,40 @@ describe("sleeping", function()
     assert.equals(5, #r.trace)
   end)
 
+  it("a watching leaf is resumed when its probe changes, not before, inside any nesting", function()
+    local clock, advance = ticking()
+    local door, resumed, opened_at = "closed", 0, nil
+    local tree = bt.loop(bt.sequence { bt.parallel { bt.wait(0.05), bt.leaf(function()
+      local function state() return door end
+      while door == "closed" do resumed = resumed + 1; bt.watch(state) end
+      opened_at = opened_at or clock()
+    end) } })
+    local r = bt.runner(tree, { clock = clock })
+    for k = 1, 20 do
+      if k == 12 then door = "open" end -- changed between ticks 11 and 12
+      r:tick(); advance()
+    end
+    assert.is_near(1.1, opened_at, 1e-6) -- the 12th tick, as polling would
+    assert.equals(1, resumed) -- and never resumed in between
+  end)
+
+  it("a watch with seconds also wakes when they have passed; a failing probe fails the tree", function()
+    local clock, advance = ticking()
+    local woke
+    local r = bt.runner(bt.leaf(function() bt.watch(function() return 1 end, 0.5); woke = clock() end), { clock = clock })
+    for _ = 1, 10 do r:tick(); advance() end
+    assert.is_near(0.5, woke, 1e-6)
+    local broken = bt.runner(bt.leaf(function()
+      local first = true
+      bt.watch(function() if first then first = false; return 1 end error("probe broke") end)
+    end):named "looking", { clock = clock })
+    for _ = 1, 3 do broken:tick(); advance() end
+    assert.equals("failure", broken.status)
+    assert.truthy(broken.error:find("looking (watch)", 1, true), broken.error)
+    assert.truthy(broken.error:find("probe broke", 1, true))
+    assert.has_error(function() bt.watch("door") end)
+  end)
+
   it("bt.sleep refuses what is not a duration", function()
     assert.has_error(function() bt.sleep(-1) end)
     assert.has_error(function() bt.sleep("soon") end)
