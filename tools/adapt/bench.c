@@ -84,9 +84,31 @@ static int bench_sample(int argc, char **argv) {
   return 0;
 }
 
+/* The reference the kernel is measured against: the plain scalar blend of
+** DESIGN section 3 as anyone would first write it (per joint, per input: the
+** weighted position, the hemisphere flip by a branch, then one normalize). */
+static void blend_reference(const adapt_blend_input *in, int n, int joints, adapt_xform *out) {
+  float wsum = 0.0f;
+  for (int i = 0; i < n; i++) wsum += in[i].weight;
+  for (int j = 0; j < joints; j++) {
+    adapt_vec3 t = {0, 0, 0};
+    adapt_quat q = {0, 0, 0, 0}, ref = in[0].pose[j].r;
+    for (int i = 0; i < n; i++) {
+      const adapt_xform *x = &in[i].pose[j];
+      float w = in[i].weight / wsum;
+      t = adapt_v3_add(t, adapt_v3_scale(x->t, w));
+      if (adapt_q_dot(x->r, ref) < 0.0f) w = -w;
+      q.x += w * x->r.x; q.y += w * x->r.y; q.z += w * x->r.z; q.w += w * x->r.w;
+    }
+    out[j].t = t;
+    out[j].r = adapt_q_normalize(q);
+  }
+}
+
 /* ns per joint of an n-input blend over many joints, every input covering
-** every joint with a positive weight (the full kernel path). */
-static double blend_ns_per_joint(int inputs) {
+** every joint with a positive weight (the full kernel path); `reference`
+** times blend_reference on the same data instead. */
+static double blend_ns_per_joint(int inputs, bool reference) {
   enum { JOINTS = 256, REPS = 9 }; /* 5 inputs x 256 joints x 28 B = 36 KB: cache-resident, as a character's poses are */
   static adapt_xform poses[5][JOINTS], out[JOINTS], rest[JOINTS];
   for (int i = 0; i < inputs; i++)
@@ -103,7 +125,10 @@ static double blend_ns_per_joint(int inputs) {
   int iters = 6000;
   for (int r = 0; r < REPS; r++) {
     double t0 = bench_now();
-    for (int k = 0; k < iters; k++) { in[0].weight = 0.2f + (float)(k & 7) * 1e-3f; adapt_blend_run(&job); sink += out[k & 255].r.w; }
+    if (reference)
+      for (int k = 0; k < iters; k++) { in[0].weight = 0.2f + (float)(k & 7) * 1e-3f; blend_reference(in, inputs, JOINTS, out); sink += out[k & 255].r.w; }
+    else
+      for (int k = 0; k < iters; k++) { in[0].weight = 0.2f + (float)(k & 7) * 1e-3f; adapt_blend_run(&job); sink += out[k & 255].r.w; }
     t[r] = (bench_now() - t0) / ((double)iters * JOINTS);
   }
   return bench_median(t, REPS) * 1e9;
@@ -120,12 +145,18 @@ static adapt_world *bench_world(adapt_error *err) {
 
 static int bench_blend(int argc, char **argv) {
   (void)argc; (void)argv;
-  double b2 = blend_ns_per_joint(2), b5 = blend_ns_per_joint(5);
-  printf("%-34s %10s\n", "blend kernel", "ns/joint");
-  printf("%-34s %10.2f\n", "2 inputs", b2);
-  printf("%-34s %10.2f\n", "5 inputs", b5);
-  printf("bench blend2 ns_per_joint=%.3f\n", b2);
-  printf("bench blend5 ns_per_joint=%.3f\n", b5);
+  /* kernel and reference alternate, so both see the same machine load */
+  double b2 = 0, b5 = 0, r2 = 0, r5 = 0;
+  for (int round = 0; round < 2; round++) {
+    b2 += blend_ns_per_joint(2, false); r2 += blend_ns_per_joint(2, true);
+    b5 += blend_ns_per_joint(5, false); r5 += blend_ns_per_joint(5, true);
+  }
+  b2 /= 2; b5 /= 2; r2 /= 2; r5 /= 2;
+  printf("%-34s %10s %12s %8s\n", "blend kernel", "ns/joint", "scalar ref", "ratio");
+  printf("%-34s %10.2f %12.2f %8.3f\n", "2 inputs", b2, r2, b2 / r2);
+  printf("%-34s %10.2f %12.2f %8.3f\n", "5 inputs", b5, r5, b5 / r5);
+  printf("bench blend2 ns_per_joint=%.3f reference_ns_per_joint=%.3f ratio=%.3f\n", b2, r2, b2 / r2);
+  printf("bench blend5 ns_per_joint=%.3f reference_ns_per_joint=%.3f ratio=%.3f\n", b5, r5, b5 / r5);
 
   /* the default humanoid graph (Figure 3), walking with a gesture half faded
      in and gaze on: 3 of 6 choreographers updated, 3 bypassed */
