@@ -87,6 +87,8 @@ local function measure(n, threads)
   local obj = ground_obj(math.max(20, side * spacing / 2 + 12))
   assert(world:build_navmesh{ obj = obj, max_agents = n + 16, tile_size = 128 })
   os.remove(obj)
+  collectgarbage("collect")
+  local heap_before = collectgarbage("count") -- KB, before anyone exists
   local director = adapt.scheduler(world, { hz = 30 })
   local people = {}
   for k = 0, n - 1 do
@@ -130,9 +132,13 @@ local function measure(n, threads)
                         (total - p.animation - p.navigation - behavior) / frames * 1e3 }
   end
   table.sort(rows, function(a, b) return a[1] < b[1] end)
+  collectgarbage("collect")
+  local heap_kb = (collectgarbage("count") - heap_before) / n -- the Lua heap each agent keeps, live
+  local r = rows[2]
+  r[6], r[7] = heap_kb, world:time()
   world:close()
   collectgarbage()
-  return rows[2]
+  return r
 end
 
 local series = {}
@@ -143,8 +149,8 @@ for _, threads in ipairs(thread_counts) do
   for _, n in ipairs(counts) do
     local r = measure(n, threads)
     print(("%-8d %10.3f %8.1f %12.2f %10.3f %10.3f %10.3f %10.3f"):format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
-    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f")
-      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5]))
+    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f lua_kb_per_agent=%.2f simulated_s=%.1f")
+      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5], r[6], r[7]))
     io.stdout:flush()
     line.x[#line.x + 1], line.y[#line.y + 1] = n, 1000 / r[1]
   end
