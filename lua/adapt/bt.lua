@@ -97,23 +97,54 @@ local function earliest(a, b)
 end
 
 -- Terminates a list of instances; true when all have stopped.
+local terminate_one
 local function terminate_all(list)
   local done = true
   for _, inst in pairs(list) do
-    if inst and not inst.stopped then
-      if inst:terminate() then
-        inst.stopped = true
-        if inst.last == RUNNING or inst.last == "terminating" then inst.last = "terminated" end
-      else
-        done = false
-        inst.last = "terminating"
-      end
-    end
+    if not terminate_one(inst) then done = false end
   end
   return done
 end
 
+-- Each kind is a class: make() sets an instance's metatable to its kind and
+-- calls init; tick and terminate are methods, and an instance's state lives
+-- in its own fields (no closures per instance: one table each).
 local kinds = {}
+local function kind(name)
+  local k = {}
+  k.__index = k
+  kinds[name] = k
+  return k
+end
+
+-- The path of a parent's child `key` (an index or true for a lone child),
+-- made once per runner and parent path: loops remake their children every
+-- iteration, with the same paths.
+local function path_of(inst, child, key)
+  local cache = inst.runner.paths
+  local mine = cache[inst.path]
+  if not mine then mine = {}; cache[inst.path] = mine end
+  local p = mine[key]
+  if not p then
+    p = child_path(inst.path, child, key ~= true and key or nil)
+    mine[key] = p
+  end
+  return p
+end
+
+local function child_of(inst, child, key) return make(child, inst.runner, path_of(inst, child, key), inst) end
+
+-- Stops one instance: true once it has (see terminate_all).
+terminate_one = function(inst)
+  if not inst or inst.stopped then return true end
+  if inst:terminate() then
+    inst.stopped = true
+    if inst.last == RUNNING or inst.last == "terminating" then inst.last = "terminated" end
+    return true
+  end
+  inst.last = "terminating"
+  return false
+end
 
 -- A leaf: the function runs as a coroutine with the leaf's arguments (the
 -- first resume passes them; later resumes pass nothing). The coroutine's body
@@ -122,131 +153,136 @@ local kinds = {}
 local FINISHED = {}
 local Watch = {} -- the metatable of what bt.watch yields
 local resume, create = coroutine.resume, coroutine.create
-kinds.leaf = function(n, inst)
-  local co, live = nil, false
-  local body = function(...) return FINISHED, n.run(...) end
-  function inst:tick()
-    local ok, what, result
-    self.watch = nil
-    if not co then
-      co, live = create(body), true
-      ok, what, result = resume(co, table.unpack(n.args, 1, n.args.n))
-    else
-      ok, what, result = resume(co)
-    end
-    if not ok then
-      live = false
-      self.runner:fail(self.path, what, co)
-      return FAILURE
-    end
-    if what ~= FINISHED then
-      local runner = self.runner
-      if getmetatable(what) == Watch then -- bt.watch: asleep until the probe's value changes
-        what.inst, self.watch = self, what
-        runner.watches[#runner.watches + 1] = what
-        return RUNNING, what.seconds and runner.now + what.seconds - 1e-9 or math.huge
-      end
-      -- bt.sleep(s) yielded s: no tick until s seconds from now
-      return RUNNING, type(what) == "number" and what > 0 and runner.now + what - 1e-9 or nil
-    end
-    co, live = nil, false
-    return result == false and FAILURE or SUCCESS
+local Leaf = kind("leaf")
+function Leaf:init() self.live = false end
+function Leaf:tick()
+  local ok, what, result
+  local n, co = self.node, self.co
+  self.watch = nil
+  if not co then
+    local run = n.run
+    co = create(function(...) return FINISHED, run(...) end)
+    self.co, self.live = co, true
+    ok, what, result = resume(co, table.unpack(n.args, 1, n.args.n))
+  else
+    ok, what, result = resume(co)
   end
-  function inst:terminate()
-    if not live or not n.stop then live = false; return true end
-    local ok, done = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
-    if not ok then self.runner:fail(self.path .. " (stopping)", done); live = false; return true end
-    if done ~= false then live = false; return true end
-    return false
+  if not ok then
+    self.live = false
+    self.runner:fail(self.path, what, co)
+    return FAILURE
   end
+  if what ~= FINISHED then
+    local runner = self.runner
+    if getmetatable(what) == Watch then -- bt.watch: asleep until the probe's value changes
+      what.inst, self.watch = self, what
+      runner.watches[#runner.watches + 1] = what
+      return RUNNING, what.seconds and runner.now + what.seconds - 1e-9 or math.huge
+    end
+    -- bt.sleep(s) yielded s: no tick until s seconds from now
+    return RUNNING, type(what) == "number" and what > 0 and runner.now + what - 1e-9 or nil
+  end
+  self.co, self.live = nil, false
+  return result == false and FAILURE or SUCCESS
+end
+function Leaf:terminate()
+  local n = self.node
+  if not self.live or not n.stop then self.live = false; return true end
+  local ok, done = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
+  if not ok then self.runner:fail(self.path .. " (stopping)", done); self.live = false; return true end
+  if done ~= false then self.live = false; return true end
+  return false
 end
 
-local function composite(mode)
-  return function(n, inst)
-    local i, current, finishing = 1, nil, nil
-    function inst:tick()
-      while true do
-        if finishing then return finishing end
-        if not n.children[i] then return mode == "sequence" and SUCCESS or FAILURE end
-        current = current or make(n.children[i], inst.runner, child_path(inst.path, n.children[i], i), inst)
-        local s = tick(current)
-        if s == RUNNING then return RUNNING, current.wake end
-        current = nil
-        if (mode == "sequence" and s == FAILURE) or (mode == "selector" and s == SUCCESS) then
-          finishing = s
-        else
-          i = i + 1
-        end
-      end
-    end
-    function inst:terminate()
-      return not current or terminate_all({ current })
+-- sequence and selector: the children one after another; a sequence stops
+-- at the first failure, a selector at the first success.
+local function composite(name, stop_on, otherwise)
+  local K = kind(name)
+  function K:init() self.i = 1 end
+  function K:tick()
+    local children = self.node.children
+    while true do
+      if self.finishing then return self.finishing end
+      local i = self.i
+      local c = children[i]
+      if not c then return otherwise end
+      local current = self.current
+      if not current then current = child_of(self, c, i); self.current = current end
+      local s = tick(current)
+      if s == RUNNING then return RUNNING, current.wake end
+      self.current = nil
+      if s == stop_on then self.finishing = s else self.i = i + 1 end
     end
   end
+  function K:terminate() return terminate_one(self.current) end
 end
-kinds.sequence = composite("sequence")
-kinds.selector = composite("selector")
+composite("sequence", FAILURE, SUCCESS)
+composite("selector", SUCCESS, FAILURE)
 
 -- parallel: all must succeed (the first failure ends it); race: the first to
 -- finish decides. Either way the others are terminated before it reports.
-local function concurrent(mode)
-  return function(n, inst)
-    local children, results, verdict = {}, {}, nil
-    for i, c in ipairs(n.children) do children[i] = make(c, inst.runner, child_path(inst.path, c, i), inst) end
-    function inst:tick()
-      local wake = math.huge
-      if not verdict then
-        local all_done = true
-        for i, c in ipairs(children) do
-          if not results[i] then
-            local s = tick(c)
-            if s ~= RUNNING then
-              results[i] = s
-              c.stopped = true
-              if mode == "race" or s == FAILURE then verdict = s; break end
-            else
-              all_done = false
-              wake = earliest(wake, c.wake)
-            end
+local function concurrent(name, race)
+  local K = kind(name)
+  function K:init()
+    local children = {}
+    for i, c in ipairs(self.node.children) do children[i] = child_of(self, c, i) end
+    self.children, self.results = children, {}
+  end
+  function K:tick()
+    local wake, children, results = math.huge, self.children, self.results
+    if not self.verdict then
+      local all_done = true
+      for i = 1, #children do
+        if not results[i] then
+          local c = children[i]
+          local s = tick(c)
+          if s ~= RUNNING then
+            results[i] = s
+            c.stopped = true
+            if race or s == FAILURE then self.verdict = s; break end
+          else
+            all_done = false
+            wake = earliest(wake, c.wake)
           end
         end
-        if not verdict and all_done then verdict = SUCCESS end
       end
-      if verdict then
-        if terminate_all(children) then return verdict end
-        return RUNNING -- the others are still winding down
-      end
-      return RUNNING, wake
+      if not self.verdict and all_done then self.verdict = SUCCESS end
     end
-    function inst:terminate() return terminate_all(children) end
+    if self.verdict then
+      if terminate_all(children) then return self.verdict end
+      return RUNNING -- the others are still winding down
+    end
+    return RUNNING, wake
   end
+  function K:terminate() return terminate_all(self.children) end
 end
-kinds.parallel = concurrent("parallel")
-kinds.race = concurrent("race")
+concurrent("parallel", false)
+concurrent("race", true)
 
 -- loop: count times (the first failure fails it), until a status, or
 -- forever (whatever the child reports). An until- or forever-loop starts at
 -- most one iteration a tick, so an instant child cannot hang the scheduler.
-kinds.loop = function(n, inst)
-  local done, current = 0, nil
-  function inst:tick()
-    while true do
-      if n.count and done >= n.count then return SUCCESS end
-      current = current or make(n.child, inst.runner, child_path(inst.path, n.child), inst)
-      local s = tick(current)
-      if s == RUNNING then return RUNNING, current.wake end
-      current = nil
-      done = done + 1
-      if n.until_status then
-        if s == n.until_status then return SUCCESS end
-        return RUNNING
-      end
-      if not n.count then return RUNNING end
-      if s == FAILURE then return FAILURE end
+local Loop = kind("loop")
+function Loop:init() self.done = 0 end
+function Loop:tick()
+  local n = self.node
+  while true do
+    if n.count and self.done >= n.count then return SUCCESS end
+    local current = self.current
+    if not current then current = child_of(self, n.child, true); self.current = current end
+    local s = tick(current)
+    if s == RUNNING then return RUNNING, current.wake end
+    self.current = nil
+    self.done = self.done + 1
+    if n.until_status then
+      if s == n.until_status then return SUCCESS end
+      return RUNNING
     end
+    if not n.count then return RUNNING end
+    if s == FAILURE then return FAILURE end
   end
-  function inst:terminate() return not current or terminate_all({ current }) end
 end
+function Loop:terminate() return terminate_one(self.current) end
 
 -- weighted random choices; entries keep their weights paired with them
 local function weighted_order(runner, entries)
@@ -265,67 +301,72 @@ local function weighted_order(runner, entries)
   return order
 end
 
-kinds.random = function(n, inst)
-  local order = weighted_order(inst.runner, n.entries)
+local Random = kind("random")
+function Random:init()
+  local n = self.node
+  local order = weighted_order(self.runner, n.entries)
   if n.mode == "one" then order = { order[1] } end
-  local i, current = 1, nil -- paths keep each child's own index, whatever the draw
-  function inst:tick()
-    while true do
-      local e = order[i]
-      if not e then return n.mode == "selector" and FAILURE or SUCCESS end
-      current = current or make(e.node, inst.runner, child_path(inst.path, e.node, e.index), inst)
-      local s = tick(current)
-      if s == RUNNING then return RUNNING, current.wake end
-      current = nil
-      if n.mode == "one" then return s end
-      if (n.mode == "sequence" and s == FAILURE) or (n.mode == "selector" and s == SUCCESS) then return s end
-      i = i + 1
-    end
-  end
-  function inst:terminate() return not current or terminate_all({ current }) end
+  self.order, self.i = order, 1 -- paths keep each child's own index, whatever the draw
 end
+function Random:tick()
+  local mode = self.node.mode
+  while true do
+    local e = self.order[self.i]
+    if not e then return mode == "selector" and FAILURE or SUCCESS end
+    local current = self.current
+    if not current then current = child_of(self, e.node, e.index); self.current = current end
+    local s = tick(current)
+    if s == RUNNING then return RUNNING, current.wake end
+    self.current = nil
+    if mode == "one" then return s end
+    if (mode == "sequence" and s == FAILURE) or (mode == "selector" and s == SUCCESS) then return s end
+    self.i = self.i + 1
+  end
+end
+function Random:terminate() return terminate_one(self.current) end
 
 -- decorators
-kinds.map = function(n, inst) -- invert / succeed / fail
-  local child = make(n.child, inst.runner, child_path(inst.path, n.child), inst)
-  function inst:tick()
+local Map = kind("map") -- invert / succeed / fail
+function Map:init() self.child = child_of(self, self.node.child, true) end
+function Map:tick()
+  local child = self.child
+  local s = tick(child)
+  if s == RUNNING then return RUNNING, child.wake end
+  child.stopped = true
+  return self.node.map[s]
+end
+function Map:terminate() return terminate_one(self.child) end
+
+local Constant = kind("constant")
+function Constant:init() end
+function Constant:tick() return self.node.status end
+function Constant:terminate() return true end
+
+local Wait = kind("wait")
+function Wait:init() end
+function Wait:tick()
+  local now = self.runner.now
+  local until_t = self.until_t
+  if not until_t then until_t = now + self.node.seconds; self.until_t = until_t end
+  if now >= until_t - 1e-9 then return SUCCESS end
+  return RUNNING, until_t - 1e-9
+end
+function Wait:terminate() return true end
+
+local Timeout = kind("timeout")
+function Timeout:init() self.child = child_of(self, self.node.child, true) end
+function Timeout:tick()
+  local now, child = self.runner.now, self.child
+  self.deadline = self.deadline or now + self.node.seconds
+  if not self.verdict then
     local s = tick(child)
-    if s == RUNNING then return RUNNING, child.wake end
-    child.stopped = true
-    return n.map[s]
+    if s ~= RUNNING then child.stopped = true; return s end
+    if now >= self.deadline - 1e-9 then self.verdict = FAILURE end
   end
-  function inst:terminate() return terminate_all({ child }) end
+  if self.verdict then return terminate_one(child) and self.verdict or RUNNING end
+  return RUNNING, earliest(child.wake, self.deadline - 1e-9)
 end
-
-kinds.constant = function(n, inst)
-  function inst:tick() return n.status end
-  function inst:terminate() return true end
-end
-
-kinds.wait = function(n, inst)
-  local until_t
-  function inst:tick()
-    until_t = until_t or inst.runner.now + n.seconds
-    if inst.runner.now >= until_t - 1e-9 then return SUCCESS end
-    return RUNNING, until_t - 1e-9
-  end
-  function inst:terminate() return true end
-end
-
-kinds.timeout = function(n, inst)
-  local child, deadline, verdict = make(n.child, inst.runner, child_path(inst.path, n.child), inst), nil, nil
-  function inst:tick()
-    deadline = deadline or inst.runner.now + n.seconds
-    if not verdict then
-      local s = tick(child)
-      if s ~= RUNNING then child.stopped = true; return s end
-      if inst.runner.now >= deadline - 1e-9 then verdict = FAILURE end
-    end
-    if verdict then return terminate_all({ child }) and verdict or RUNNING end
-    return RUNNING, earliest(child.wake, deadline - 1e-9)
-  end
-  function inst:terminate() return terminate_all({ child }) end
-end
+function Timeout:terminate() return terminate_one(self.child) end
 
 local function check(runner, path, fn, ...)
   local ok, v = pcall(fn, ...)
@@ -333,56 +374,55 @@ local function check(runner, path, fn, ...)
   return v and true or false
 end
 
-kinds.condition = function(n, inst)
-  function inst:tick() return check(inst.runner, inst.path, n.predicate) and SUCCESS or FAILURE end
-  function inst:terminate() return true end
-end
+local Condition = kind("condition")
+function Condition:init() end
+function Condition:tick() return check(self.runner, self.path, self.node.predicate) and SUCCESS or FAILURE end
+function Condition:terminate() return true end
 
 -- assert: the child runs while the predicate holds; it fails (after the
 -- child has stopped) the first tick the predicate is false.
-kinds.assert = function(n, inst)
-  local child, verdict = make(n.child, inst.runner, child_path(inst.path, n.child), inst), nil
-  function inst:tick()
-    if not verdict and not check(inst.runner, inst.path, n.predicate) then verdict = FAILURE end
-    if verdict then return terminate_all({ child }) and verdict or RUNNING end
-    local s = tick(child)
-    if s ~= RUNNING then child.stopped = true end
-    return s
-  end
-  function inst:terminate() return terminate_all({ child }) end
+local Assert = kind("assert")
+function Assert:init() self.child = child_of(self, self.node.child, true) end
+function Assert:tick()
+  if not self.verdict and not check(self.runner, self.path, self.node.predicate) then self.verdict = FAILURE end
+  if self.verdict then return terminate_one(self.child) and self.verdict or RUNNING end
+  local s = tick(self.child)
+  if s ~= RUNNING then self.child.stopped = true end
+  return s
 end
+function Assert:terminate() return terminate_one(self.child) end
 
 -- guard: runs `yes` while the predicate holds and `no` (or fails) while it
 -- does not; when the predicate changes, the running branch is terminated
 -- (over as many ticks as it takes) and the other branch starts afresh.
-kinds.guard = function(n, inst)
-  local branch, active, switching = nil, nil, false
-  function inst:tick()
-    local want = check(inst.runner, inst.path, n.predicate)
-    if branch and active ~= want then switching = true end
-    if switching then
-      if not terminate_all({ branch }) then return RUNNING end
-      branch, switching = nil, false
-    end
-    if not branch then
-      active = want
-      local target = want and n.yes or n.no
-      if not target then return FAILURE end
-      branch = make(target, inst.runner, child_path(inst.path, target, want and 1 or 2), inst)
-    end
-    local s = tick(branch)
-    if s ~= RUNNING then branch.stopped = true; branch = nil end
-    return s
+local Guard = kind("guard")
+function Guard:init() self.switching = false end
+function Guard:tick()
+  local n = self.node
+  local want = check(self.runner, self.path, n.predicate)
+  if self.branch and self.active ~= want then self.switching = true end
+  if self.switching then
+    if not terminate_one(self.branch) then return RUNNING end
+    self.branch, self.switching = nil, false
   end
-  function inst:terminate() return not branch or terminate_all({ branch }) end
+  if not self.branch then
+    self.active = want
+    local target = want and n.yes or n.no
+    if not target then return FAILURE end
+    self.branch = child_of(self, target, want and 1 or 2)
+  end
+  local s = tick(self.branch)
+  if s ~= RUNNING then self.branch.stopped = true; self.branch = nil end
+  return s
 end
+function Guard:terminate() return terminate_one(self.branch) end
 
 make = function(n, runner, path, parent)
-  local inst = { runner = runner, path = path, node = n, parent = parent }
-  runner.instances[path] = inst -- the newest instance at each path, for snapshots
   local k = kinds[n.kind]
   if not k then error("bt: unknown node kind '" .. tostring(n.kind) .. "'") end
-  k(n, inst)
+  local inst = setmetatable({ runner = runner, path = path, node = n, parent = parent }, k)
+  runner.instances[path] = inst -- the newest instance at each path, for snapshots
+  inst:init()
   return inst
 end
 
@@ -584,6 +624,7 @@ function bt.runner(tree, options)
     ticks = 0,
     now = 0, -- the clock at the start of this tick
     watches = {}, -- leaves asleep in bt.watch
+    paths = {}, -- child paths by parent path (see path_of)
     status = RUNNING,
     error = nil,
     instances = {},
