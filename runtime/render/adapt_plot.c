@@ -5,15 +5,7 @@
 */
 #include "render/adapt_plot.h"
 
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#endif
-#include <stb/stb_easy_font.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include "render/adapt_font.h"
 
 #include <math.h>
 #include <stdint.h>
