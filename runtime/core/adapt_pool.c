@@ -1,10 +1,12 @@
 /*
 ** adapt_pool.c -- worker threads waiting on a condition variable for the
-** next loop (a generation counter), each running its own index range.
+** next loop (a generation counter), taking chunks of indices from one atomic
+** counter until none are left (so a thread that drew cheap work takes more).
 */
 #include "core/adapt_pool.h"
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdlib.h>
 
@@ -18,15 +20,22 @@ struct adapt_pool {
   bool quit;
   /* the current loop */
   int count;
+  atomic_int next;         /* the first index not yet taken */
   void (*fn)(void *ud, int index, int thread);
   void *ud;
 };
 
 typedef struct worker_arg { adapt_pool *pool; int thread; } worker_arg;
 
+enum { CHUNK = 8 }; /* indices taken at a time: a few characters' work, far more than the atomic costs */
+
 static void run_range(adapt_pool *p, int thread) {
-  int from = (int)((long long)p->count * thread / p->threads), to = (int)((long long)p->count * (thread + 1) / p->threads);
-  for (int i = from; i < to; i++) p->fn(p->ud, i, thread);
+  for (;;) {
+    int from = atomic_fetch_add_explicit(&p->next, CHUNK, memory_order_relaxed);
+    if (from >= p->count) return;
+    int to = from + CHUNK < p->count ? from + CHUNK : p->count;
+    for (int i = from; i < to; i++) p->fn(p->ud, i, thread);
+  }
 }
 
 typedef struct pool_with_args { adapt_pool pool; worker_arg arg[ADAPT_MAX_THREADS]; } pool_with_args;
@@ -54,6 +63,7 @@ adapt_pool *adapt_pool_make(int threads, adapt_error *err) {
   if (!pa) { adapt_error_set(err, ADAPT_ERR_NOMEM, "threads: out of memory"); return NULL; }
   adapt_pool *p = &pa->pool;
   p->threads = threads < 1 ? 1 : threads > ADAPT_MAX_THREADS ? ADAPT_MAX_THREADS : threads;
+  atomic_init(&p->next, 0);
   pthread_mutex_init(&p->lock, NULL);
   pthread_cond_init(&p->start, NULL);
   pthread_cond_init(&p->done, NULL);
@@ -91,6 +101,7 @@ void adapt_pool_run(adapt_pool *p, int count, void (*fn)(void *ud, int index, in
   }
   pthread_mutex_lock(&p->lock);
   p->count = count;
+  atomic_store_explicit(&p->next, 0, memory_order_relaxed); /* published by the lock */
   p->fn = fn;
   p->ud = ud;
   p->running = p->threads - 1;

@@ -3,10 +3,12 @@
 ** loops (POSIX threads).
 **
 ** adapt_pool_run(pool, count, fn, ud) calls fn(ud, index, thread) once for
-** every index in [0, count), thread 0 being the caller's own; indices are
-** split into contiguous ranges by thread, so the same count and thread count
-** give the same assignment every time. It returns when all calls have. fn
-** must not touch what another index's call writes. A pool of 1 thread runs
+** every index in [0, count), thread 0 being the caller's own; threads take
+** indices in small chunks of consecutive ones until none are left, so which
+** thread runs an index varies from run to run: fn's result must not depend
+** on `thread` (use it only to pick scratch space the thread owns). It
+** returns when all calls have. fn must not touch what another index's call
+** writes. A pool of 1 thread runs
 ** everything on the caller, with no threads made.
 */
 #ifndef ADAPT_POOL_H
