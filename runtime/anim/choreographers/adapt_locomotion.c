@@ -17,6 +17,12 @@ typedef struct locomotion {
   float speed[LOCO_MAX_CLIPS], angle[LOCO_MAX_CLIPS]; /* the same in polar form (atan2 once, at init) */
   float weight[LOCO_MAX_CLIPS];
   int idle, turn_left, turn_right;             /* indices into clip[], -1 none */
+  /* the gradient band's per-pair angle differences (band_prepare, once the
+     clips are known), and its last query and answer (a repeated query, as
+     when the velocity command has not changed, is answered from them) */
+  float band_dp[LOCO_MAX_CLIPS][LOCO_MAX_CLIPS];
+  float band_q[2], band_w[LOCO_MAX_CLIPS];
+  bool band_cached;
   float phase, idle_time, last_heading, run_speed;
   bool started;
   /* play override */
@@ -25,6 +31,8 @@ typedef struct locomotion {
   bool forced_loop, forced_done;
   char weight_name[ADAPT_NAME_MAX];            /* its own weight (params.weight, default "locomotion") */
 } locomotion;
+
+static void band_prepare(locomotion *l);
 
 static const char *const loco_commands[] = {"play", "stop", "auto", "set_speed", "give_way", NULL};
 
@@ -74,29 +82,49 @@ static bool loco_init(void *state, const adapt_choreo_setup *s, adapt_error *err
     if (!strcmp(m->clips[k]->name, "turn_left")) l->turn_left = add(l, m, k);
     if (!strcmp(m->clips[k]->name, "turn_right")) l->turn_right = add(l, m, k);
   }
+  band_prepare(l);
   return true;
 }
 
+/* What the gradient band needs of each clip pair, computed once: the angle
+** from clip i to clip j, wrapped to [-pi, pi]; an idle (zero speed) point
+** takes its partner's direction. */
+static void band_prepare(locomotion *l) {
+  for (int i = 0; i < l->count; i++)
+    for (int j = 0; j < l->count; j++) {
+      float pis = l->speed[i], pia = l->angle[i], pjs = l->speed[j], pja = l->angle[j];
+      float ai = pis < 1e-3f ? pja : pia;
+      l->band_dp[i][j] = pjs < 1e-3f ? 0 : remainderf(pja - ai, 2 * ADAPT_PI);
+    }
+  l->band_cached = false;
+}
+
 /* Polar gradient-band weights of query (qx, qz) over the moving clips. */
-static void gradient_band(const locomotion *l, float qx, float qz, float *w) {
+static void gradient_band(locomotion *l, float qx, float qz, float *w) {
   const float alpha = 2.0f;
+  if (l->band_cached && qx == l->band_q[0] && qz == l->band_q[1]) {
+    memcpy(w, l->band_w, sizeof(float) * (size_t)l->count);
+    return;
+  }
   float qs = sqrtf(qx * qx + qz * qz), qa = atan2f(qx, qz);
+  /* the query's angle from each clip's (the same remainderf the pairs would
+     each call: from clip i's angle, or from clip j's when i is idle) */
+  float dq_of[LOCO_MAX_CLIPS];
+  for (int k = 0; k < l->count; k++) dq_of[k] = qs < 1e-3f ? 0 : remainderf(qa - l->angle[k], 2 * ADAPT_PI);
   float sum = 0;
   for (int i = 0; i < l->count; i++) {
     w[i] = 0;
     if (i == l->turn_left || i == l->turn_right) continue;
-    float pis = l->speed[i], pia = l->angle[i];
+    float pis = l->speed[i];
     float h_min = 1.0f;
     for (int j = 0; j < l->count; j++) {
       if (j == i || j == l->turn_left || j == l->turn_right) continue;
-      float pjs = l->speed[j], pja = l->angle[j];
+      float pjs = l->speed[j];
       float mean = 0.5f * (pis + pjs);
       if (mean < 1e-4f) continue;
-      /* angles from pi, wrapped to [-pi, pi]; an idle (zero speed) point
-         takes its partner's direction */
-      float ai = pis < 1e-3f ? pja : pia;
-      float dpj = pjs < 1e-3f ? 0 : remainderf(pja - ai, 2 * ADAPT_PI);
-      float dq = qs < 1e-3f ? 0 : remainderf(qa - ai, 2 * ADAPT_PI);
+      /* angles from pi (band_prepare) */
+      float dpj = l->band_dp[i][j];
+      float dq = dq_of[pis < 1e-3f ? j : i];
       float pij[2] = {(pjs - pis) / mean, alpha * dpj}, piq[2] = {(qs - pis) / mean, alpha * dq};
       float len2 = pij[0] * pij[0] + pij[1] * pij[1];
       if (len2 < 1e-8f) continue;
@@ -108,6 +136,10 @@ static void gradient_band(const locomotion *l, float qx, float qz, float *w) {
   }
   if (sum > 0) for (int i = 0; i < l->count; i++) w[i] /= sum;
   else if (l->idle >= 0) w[l->idle] = 1;
+  l->band_q[0] = qx;
+  l->band_q[1] = qz;
+  memcpy(l->band_w, w, sizeof(float) * (size_t)l->count);
+  l->band_cached = true;
 }
 
 static bool loco_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
@@ -245,6 +277,7 @@ int adapt_locomotion_weights(const adapt_model *model, const char *const *clips,
     int j = add(&l, model, k);
     if (j >= 0 && model->analysis[k].speed < 0.05f && l.idle < 0) l.idle = j;
   }
+  band_prepare(&l);
   gradient_band(&l, vx, vz, weights);
   for (int i = 0; i < l.count; i++) names[i] = model->clips[l.clip[i]]->name;
   return l.count;
