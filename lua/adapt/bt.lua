@@ -84,6 +84,7 @@ local function tick(inst)
   if wake and runner.now < wake then return RUNNING end
   local s, w = inst:tick()
   inst.last = s -- as record() does, inline: this is the hot path
+  if s ~= RUNNING then runner.final[inst.path] = s end
   local t = runner.trace
   if t then t[#t + 1] = { tick = runner.ticks, path = inst.path, status = s } end
   inst.wake = s == RUNNING and not runner.awake and w or nil
@@ -140,6 +141,7 @@ terminate_one = function(inst)
   if inst:terminate() then
     inst.stopped = true
     if inst.last == RUNNING or inst.last == "terminating" then inst.last = "terminated" end
+    inst.runner.final[inst.path] = inst.last
     return true
   end
   inst.last = "terminating"
@@ -421,7 +423,7 @@ make = function(n, runner, path, parent)
   local k = kinds[n.kind]
   if not k then error("bt: unknown node kind '" .. tostring(n.kind) .. "'") end
   local inst = setmetatable({ runner = runner, path = path, node = n, parent = parent }, k)
-  runner.instances[path] = inst -- the newest instance at each path, for snapshots
+  runner.instances[path] = inst -- the live instance at each path, for snapshots
   inst:init()
   return inst
 end
@@ -563,7 +565,8 @@ end
 function bt.snapshot(runner)
   local function walk(n, path)
     local inst = runner.instances[path]
-    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = inst and inst.last or "idle", children = {} }
+    local status = inst and inst.last or runner.final[path] or "idle"
+    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = status, children = {} }
     for _, c in ipairs(children_of(n)) do out.children[#out.children + 1] = walk(c[1], child_path(path, c[1], c[2])) end
     if #out.children == 0 then out.children = nil end -- leaves
     return out
@@ -627,7 +630,10 @@ function bt.runner(tree, options)
     paths = {}, -- child paths by parent path (see path_of)
     status = RUNNING,
     error = nil,
-    instances = {},
+    -- for snapshots: the instance at each path while it lives (weak: a
+    -- finished one is not kept for this), and each path's last result
+    instances = setmetatable({}, { __mode = "v" }),
+    final = {},
   }, Runner)
   r.root = make(tree, r, r.name .. "/" .. (tree.label or tree.display or tree.kind))
   return r

@@ -266,6 +266,18 @@ describe("errors and traces", function()
 end)
 
 describe("snapshots", function()
+  it("keep the result of nodes that finished long ago, after their instances are collected", function()
+    local t = 0
+    local r = bt.runner(bt.sequence { bt.leaf(function() return true end):named "greet", bt.invert(bt.fail()), bt.wait(10) },
+      { clock = function() return t end })
+    for _ = 1, 3 do r:tick(); t = t + 0.1 end
+    collectgarbage(); collectgarbage()
+    local snap = bt.snapshot(r)
+    assert.are.same({ "success", "success", "running" },
+      { snap.children[1].status, snap.children[2].status, snap.children[3].status })
+    assert.are.equal("failure", snap.children[2].children[1].status) -- fail() inside the invert
+  end)
+
   it("show each node's latest status, terminating ones included, as tables and as DOT", function()
     local stops = 0
     local hold = bt.leaf { name = "hold", run = function() while true do bt.yield() end end,
