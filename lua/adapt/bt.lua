@@ -430,15 +430,18 @@ end
 
 -- ---- constructors -------------------------------------------------------------
 
+local NO_ARGS = table.pack() -- shared by every leaf without arguments (never written)
+
 --- A leaf from a plain function, run as a coroutine with `...` as arguments.
 -- `stop`, when given, is called on termination with the same arguments until
 -- it returns something other than false.
 function bt.leaf(run, stop, ...)
   if type(run) == "table" then
-    return node("leaf", { run = run.run, stop = run.stop, label = run.name, args = table.pack(table.unpack(run.args or {})) })
+    local args = run.args and table.pack(table.unpack(run.args)) or NO_ARGS
+    return node("leaf", { run = run.run, stop = run.stop, label = run.name, args = args })
   end
   if type(run) ~= "function" then error("bt.leaf: give a function", 2) end
-  return node("leaf", { run = run, stop = stop, args = table.pack(...) })
+  return node("leaf", { run = run, stop = stop, args = select("#", ...) > 0 and table.pack(...) or NO_ARGS })
 end
 
 --- Inside a leaf: still running, come back next tick.
