@@ -369,7 +369,7 @@ int bench_fidelity(int argc, char **argv);
 
 static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
-  {"blend", "blend kernel (2, 5 inputs) and the default graph at 1..1000 characters", bench_blend},
+  {"blend", "blend kernel (2, 5 inputs) against a scalar reference, and the default graph at 1..1000 characters", bench_blend},
   {"locomotion", "velocity-driven locomotion at 1..1000 characters; clip foot slide", bench_locomotion},
   {"foot_slide", "foot slide of the clips, and of planted feet through start, stop, turn90, turn180", bench_foot_slide},
   {"nav", "navigation layer vs raw DetourCrowd, circle and random crowds, 10..1000 agents", bench_nav},
@@ -377,7 +377,7 @@ static const bench_entry benches[] = {
   {"gaze", "gaze toward a moving target: us per solve", bench_gaze},
   {"steer", "SteerBench metrics over the standard scenarios [--backend local] [SteerSuite.xml ...]", bench_steer},
   {"behavior", "behavior ticks of the wander personal tree at 100 and 1000 agents: us per agent tick", bench_behavior},
-  {"fidelity", "the full-fidelity sweep (Figure 10): update rate against agents [--agents N,N,...] [--seconds S]", bench_fidelity},
+  {"fidelity", "the full-fidelity sweep (Figure 10): update rate against agents [--agents N,N,...] [--seconds S] [--threads 1,2] [--plot F.png]", bench_fidelity},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
 
