@@ -55,12 +55,16 @@ function behavior.scheduler(world, options)
     pending = options.trace and {} or nil, -- the runners' shared sink for this tick's statuses
     sleep = options.sleep ~= false,
   }, Scheduler)
+  s.now = world:time()
+  s.clock = function() return s.now end
   world:on_step(function() s:advance(world:dt()) end)
   schedulers[s] = true
   return s
 end
 
-local function clock_of(s) return function() return s.world:time() end end
+-- The behavior clock every runner of a scheduler reads: the world's time,
+-- read once per behavior tick (Scheduler:tick) rather than once per runner.
+local function clock_of(s) return s.clock end
 local function random_of(s) return function() return s.world:random() end end
 
 local function report(s, what, message)
@@ -367,6 +371,7 @@ end
 --- One behavior tick (the world's steps call this through advance).
 function Scheduler:tick()
   self.ticks = self.ticks + 1
+  self.now = self.world:time()
   check_triggers(self)
   for _, inst in ipairs(self.events) do
     if inst.state == "queued" then self:admit(inst) end

@@ -67,23 +67,15 @@ local function child_path(path, n, i)
   return i and ("%s/%d:%s"):format(path, i, name) or (path .. "/" .. name)
 end
 
-local function record(runner, inst, status)
-  inst.last = status -- for snapshots: the node's latest status, kept on the instance just ticked
-  if runner.trace then
-    local t = runner.trace
-    t[#t + 1] = { tick = runner.ticks, path = inst.path, status = status }
-  end
-  return status
-end
-
--- Ticks a child instance, recording its status; a sleeping instance is
--- still running and is not ticked. inst.wake is the runner time before which
--- it needs no tick (nil: every tick).
+-- Ticks a child instance and records its status: inst.last (for snapshots),
+-- runner.final once it has finished, the trace when one is kept. A sleeping
+-- instance is still running and is not ticked; inst.wake is the runner time
+-- before which it needs no tick (nil: every tick).
 local function tick(inst)
   local runner, wake = inst.runner, inst.wake
   if wake and runner.now < wake then return RUNNING end
   local s, w = inst:tick()
-  inst.last = s -- as record() does, inline: this is the hot path
+  inst.last = s
   if s ~= RUNNING then runner.final[inst.path] = s end
   local t = runner.trace
   if t then t[#t + 1] = { tick = runner.ticks, path = inst.path, status = s } end
@@ -97,12 +89,25 @@ local function earliest(a, b)
   return a < b and a or b
 end
 
--- Terminates a list of instances; true when all have stopped.
-local terminate_one
+-- Stops one instance (nil: nothing to stop): true once it has; until then
+-- it reports "terminating". Call it every tick until it returns true.
+local function terminate_one(inst)
+  if not inst or inst.stopped then return true end
+  if inst:terminate() then
+    inst.stopped = true
+    if inst.last == RUNNING or inst.last == "terminating" then inst.last = "terminated" end
+    inst.runner.final[inst.path] = inst.last
+    return true
+  end
+  inst.last = "terminating"
+  return false
+end
+
+-- Stops every instance of a list; true when all have stopped.
 local function terminate_all(list)
   local done = true
-  for _, inst in pairs(list) do
-    if not terminate_one(inst) then done = false end
+  for i = 1, #list do
+    if not terminate_one(list[i]) then done = false end
   end
   return done
 end
@@ -135,18 +140,6 @@ end
 
 local function child_of(inst, child, key) return make(child, inst.runner, path_of(inst, child, key), inst) end
 
--- Stops one instance: true once it has (see terminate_all).
-terminate_one = function(inst)
-  if not inst or inst.stopped then return true end
-  if inst:terminate() then
-    inst.stopped = true
-    if inst.last == RUNNING or inst.last == "terminating" then inst.last = "terminated" end
-    inst.runner.final[inst.path] = inst.last
-    return true
-  end
-  inst.last = "terminating"
-  return false
-end
 
 -- A leaf: the function runs as a coroutine with the leaf's arguments (the
 -- first resume passes them; later resumes pass nothing). The coroutine's body
@@ -680,7 +673,7 @@ function Runner:tick()
     if not self.error then self.status = s; return s end
   end
   -- a Lua error fails the tree: what is still running winds down first
-  if terminate_all({ self.root }) then self.status = FAILURE end
+  if terminate_one(self.root) then self.status = FAILURE end
   return self.status == RUNNING and RUNNING or FAILURE
 end
 
@@ -688,7 +681,7 @@ end
 -- or "failure" after an error). Call it every tick until it returns true.
 function Runner:terminate()
   if self.status ~= RUNNING then return true end
-  if terminate_all({ self.root }) then
+  if terminate_one(self.root) then
     self.status = self.error and FAILURE or "terminated"
     return true
   end
