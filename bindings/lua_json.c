@@ -66,7 +66,7 @@ static cJSON *convert(lua_State *L, int idx, int depth, char *path, size_t cap, 
     case LUA_TSTRING: return cJSON_CreateString(lua_tostring(L, idx));
     case LUA_TTABLE: break;
     default:
-      snprintf(err, errcap, "%s: a %s cannot be part of a graph", path[0] ? path : "value", luaL_typename(L, idx));
+      snprintf(err, errcap, "%s: a %s has no JSON form", path[0] ? path : "value", luaL_typename(L, idx));
       return NULL;
   }
   if (depth > 32) { snprintf(err, errcap, "%s: nested too deeply (a cycle?)", path); return NULL; }

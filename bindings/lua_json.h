@@ -1,5 +1,6 @@
 /*
-** lua_json.h -- Lua values <-> cJSON (private to the bindings).
+** lua_json.h -- Lua values <-> cJSON (the bindings', and the adapt host's run
+** summaries).
 */
 #ifndef ADAPT_LUA_JSON_H
 #define ADAPT_LUA_JSON_H

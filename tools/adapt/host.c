@@ -24,6 +24,7 @@
 
 #include "render/adapt_image.h"
 #include "adapt_lua.h"
+#include "lua_json.h"
 #include "render/adapt_offscreen.h"
 #include "render/adapt_render.h"
 #include "world/adapt_trace.h"
@@ -268,7 +269,7 @@ static int keep_running(lua_State *L) {
   return 0;
 }
 
-static void set_paths(lua_State *L, const char *script) {
+void host_lua_paths(lua_State *L, const char *script) {
   /* package.path: the script's folder, the source tree's lua/, events/ and
      scripts/ (by module name: require "events.conversation"), then defaults */
   char dir[1024];
@@ -298,41 +299,13 @@ static int report_lua_error(host *h, lua_State *L) {
   return asset ? 2 : 1;
 }
 
-/* The Lua value on top of the stack as JSON (numbers, strings, booleans,
-** tables as arrays or objects, `depth` levels deep); NULL for other types. */
-static cJSON *json_of(lua_State *L, int depth) {
-  int t = lua_type(L, -1);
-  if (t == LUA_TBOOLEAN) return cJSON_CreateBool(lua_toboolean(L, -1));
-  if (t == LUA_TNUMBER) return cJSON_CreateNumber(lua_tonumber(L, -1));
-  if (t == LUA_TSTRING) return cJSON_CreateString(lua_tostring(L, -1));
-  if (t != LUA_TTABLE || depth <= 0) return NULL;
-  lua_Integer n = (lua_Integer)lua_rawlen(L, -1);
-  cJSON *out = n > 0 ? cJSON_CreateArray() : cJSON_CreateObject();
-  if (n > 0) {
-    for (lua_Integer i = 1; i <= n; i++) {
-      lua_rawgeti(L, -1, i);
-      cJSON *v = json_of(L, depth - 1);
-      lua_pop(L, 1);
-      cJSON_AddItemToArray(out, v ? v : cJSON_CreateNull());
-    }
-    return out;
-  }
-  lua_pushnil(L);
-  while (lua_next(L, -2)) {
-    if (lua_type(L, -2) == LUA_TSTRING) {
-      cJSON *v = json_of(L, depth - 1);
-      if (v) cJSON_AddItemToObject(out, lua_tostring(L, -2), v);
-    }
-    lua_pop(L, 1);
-  }
-  return out;
-}
-
 /* --summary FILE.json: one object for the run, whatever its outcome: scene,
 ** seed, status ("ok" or "error"), exit, error, frames, seconds (simulation),
 ** wall_seconds, characters, and `result`: the script's global `summary` (a
 ** table, or a function returning one), so a batch can tabulate what a scene
-** measures. False (with a message) when the file cannot be written. */
+** measures; a summary that cannot be JSON (a function in it, a cycle) is
+** named in summary_error. False (with a message) when the file cannot be
+** written. */
 static bool write_summary(host *h, lua_State *L, const char *script, int status) {
   cJSON *o = cJSON_CreateObject();
   cJSON_AddStringToObject(o, "scene", script);
@@ -356,9 +329,13 @@ static bool write_summary(host *h, lua_State *L, const char *script, int status)
       lua_pop(L, 1);
       lua_pushnil(L);
     }
-    cJSON *r = json_of(L, 4);
+    if (!lua_isnil(L, -1)) { /* the bindings' converter: the same JSON as core.json */
+      char why[256];
+      cJSON *r = adapt_lua_to_json(L, -1, why, sizeof why);
+      if (r) cJSON_AddItemToObject(o, "result", r);
+      else cJSON_AddStringToObject(o, "summary_error", why);
+    }
     lua_pop(L, 1);
-    if (r) cJSON_AddItemToObject(o, "result", r);
   }
   char *text = cJSON_Print(o);
   cJSON_Delete(o);
@@ -443,7 +420,7 @@ int host_run(const run_options *opt) {
   h.overlay = opt->overlay;
   h.selected = 1;
   luaL_openlibs(L);
-  set_paths(L, script);
+  host_lua_paths(L, script);
   h.lua.after_step = after_step;
   h.lua.ud = &h;
   h.lua.seed_override = opt->seed;

@@ -30,6 +30,12 @@ typedef struct run_options {
   const char *summary_path; /* --summary FILE.json: the run's outcome and the script's `summary` */
 } run_options;
 
+struct lua_State;
+/* A fresh Lua state's package.path for `script`: its folder, the source
+** tree's lua/, events/ and scripts/ (by module name), then the defaults; and
+** adapt.core preloaded (it is built in). The benchmark runner shares it. */
+void host_lua_paths(struct lua_State *L, const char *script);
+
 /* Runs a scene; returns the process exit status (0 ok, 1 script error,
 ** 2 missing file or asset, 3 rendering unavailable). */
 int host_run(const run_options *opt);
