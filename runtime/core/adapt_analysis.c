@@ -102,3 +102,84 @@ void adapt_clip_analyze(const adapt_clip *clip, const adapt_skeleton *s, int sam
   free(model);
   free(pos);
 }
+
+/* ---- gesture phases --------------------------------------------------------- */
+
+void adapt_clip_gesture_syncs(const adapt_clip *clip, const adapt_skeleton *s, float out[7]) {
+  const int samples = 100;
+  float d = clip->duration > 0 ? clip->duration : 0;
+  float extent[101], largest = 0;
+  adapt_xform *first = malloc(sizeof(adapt_xform) * (size_t)s->joint_count), *pose = malloc(sizeof(adapt_xform) * (size_t)s->joint_count);
+  if (first && pose && d > 0) {
+    for (int k = 0; k <= samples; k++) {
+      adapt_sample_job job = {clip, s, d * (float)k / (float)samples, false, true, k == 0 ? first : pose};
+      adapt_sample_run(&job);
+      float e = 0;
+      for (int j = 0; j < s->joint_count; j++) {
+        adapt_part p = (adapt_part)s->parts[j];
+        if (p != ADAPT_PART_SPINE && p != ADAPT_PART_HEAD && p != ADAPT_PART_ARM_L && p != ADAPT_PART_ARM_R && p != ADAPT_PART_HAND_L &&
+            p != ADAPT_PART_HAND_R)
+          continue;
+        const adapt_xform *now = k == 0 ? first : pose;
+        float w = fabsf(adapt_q_dot(first[j].r, now[j].r));
+        e += 2 * acosf(w > 1 ? 1 : w);
+      }
+      extent[k] = e;
+      if (e > largest) largest = e;
+    }
+  }
+  free(first);
+  free(pose);
+  float fr[7] = {0, 0.2f, 0.2f, 0.5f, 0.8f, 0.8f, 1};
+  if (d > 0 && largest > 2 * ADAPT_PI / 180) {
+    int rise = -1, fall = -1, peak = 0;
+    for (int k = 0; k <= samples; k++) {
+      if (extent[k] >= 0.8f * largest) { if (rise < 0) rise = k; fall = k; }
+      if (extent[k] > extent[peak] + 1e-4f * largest) peak = k;
+    }
+    fr[1] = fr[2] = (float)rise / samples;
+    fr[3] = (float)peak / samples;
+    fr[4] = fr[5] = (float)fall / samples;
+  }
+  for (int i = 0; i < 7; i++) out[i] = fr[i] * d;
+  for (int i = 1; i < 7; i++) if (out[i] < out[i - 1]) out[i] = out[i - 1];
+}
+
+/* ---- procedural head movements ---------------------------------------------- */
+
+static float smooth01(float u) { u = u < 0 ? 0 : u > 1 ? 1 : u; return u * u * (3 - 2 * u); }
+
+float adapt_head_curve(adapt_head_move move, int repeats, float u) {
+  if (repeats < 1) repeats = 1;
+  if (u <= 0 || u >= 1) return 0;
+  switch (move) {
+    case ADAPT_HEAD_NOD: { float s = sinf(ADAPT_PI * (float)repeats * u); return s * s; }
+    case ADAPT_HEAD_SHAKE: return sinf(2 * ADAPT_PI * (float)repeats * u) * smooth01(u * 6) * smooth01((1 - u) * 6);
+    case ADAPT_HEAD_TILT: return smooth01(u / 0.25f) * smooth01((1 - u) / 0.25f);
+  }
+  return 0;
+}
+
+void adapt_head_syncs(adapt_head_move move, int repeats, float out[7]) {
+  if (repeats < 1) repeats = 1;
+  float r = (float)repeats;
+  switch (move) {
+    case ADAPT_HEAD_NOD: { /* peaks at (k + 1/2) / repeats */
+      float first = 0.5f / r, last = 1 - 0.5f / r;
+      float u[7] = {0, first * 0.6f, first * 0.6f, first, last, last + 0.4f * (1 - last), 1};
+      memcpy(out, u, sizeof u);
+      break;
+    }
+    case ADAPT_HEAD_SHAKE: { /* extremes at (k/2 + 1/4) / repeats */
+      float first = 0.25f / r, last = 1 - 0.25f / r;
+      float u[7] = {0, first * 0.6f, first * 0.6f, first, last, last + 0.4f * (1 - last), 1};
+      memcpy(out, u, sizeof u);
+      break;
+    }
+    case ADAPT_HEAD_TILT: {
+      float u[7] = {0, 0.25f, 0.25f, 0.25f, 0.75f, 0.75f, 1};
+      memcpy(out, u, sizeof u);
+      break;
+    }
+  }
+}

@@ -31,4 +31,29 @@ typedef struct adapt_clip_analysis {
 /* samples: how many poses over the clip (0: 120). */
 void adapt_clip_analyze(const adapt_clip *clip, const adapt_skeleton *skeleton, int samples, adapt_clip_analysis *out);
 
+/*
+** A gesture's phases (BML's sync points), in seconds from its start, into
+** out[7]: start, ready, strokeStart, stroke, strokeEnd, relax, end. Read from
+** how far the upper body (joints tagged spine, head, arm, hand) has turned
+** away from the clip's first pose, its extent: ready and strokeStart when the
+** extent first reaches 80 % of its largest, stroke at the largest, strokeEnd
+** and relax when it last leaves 80 %, end at the clip's end. A clip that
+** hardly moves (largest extent under 2 degrees: a held pose) gets 20, 50 and
+** 80 % of its length. The times never decrease.
+*/
+void adapt_clip_gesture_syncs(const adapt_clip *clip, const adapt_skeleton *skeleton, float out[7]);
+
+/*
+** The procedural head movements (the head choreographer draws them, the BML
+** realizer schedules them): an angle, as a fraction of the movement's
+** amplitude, at phase u in [0, 1] of a movement with `repeats` repetitions.
+** NOD: down and back up, repeats times (about the character's right axis);
+** SHAKE: side to side, repeats times, easing in and out (about up); TILT:
+** over to one side, held, and back (about forward; repeats ignored). syncs:
+** the seven sync points as phases.
+*/
+typedef enum adapt_head_move { ADAPT_HEAD_NOD, ADAPT_HEAD_SHAKE, ADAPT_HEAD_TILT } adapt_head_move;
+float adapt_head_curve(adapt_head_move move, int repeats, float u);
+void adapt_head_syncs(adapt_head_move move, int repeats, float out[7]);
+
 #endif

@@ -62,16 +62,16 @@ static void bypass_skips_updates(void **state) {
   step(c, 1, NULL);
   adapt_coord_stats st = adapt_coord_last_stats(c);
   /* only locomotion (and the foot_ik filter after it) run: sitting, jump,
-     gesture and the four transformers (gaze, both reaches, reaction) are bypassed */
+     gesture and the five transformers (gaze, both reaches, reaction, head) are bypassed */
   assert_int_equal(st.updated, 2);
-  assert_int_equal(st.skipped, 7);
+  assert_int_equal(st.skipped, 8);
   adapt_error err;
   assert_true(adapt_coord_set_weight_now(c, "gaze", 1, &err));
   assert_true(adapt_coord_set_weight_now(c, "gesture", 1, &err));
   step(c, 1, NULL);
   st = adapt_coord_last_stats(c);
   assert_int_equal(st.updated, 4);
-  assert_int_equal(st.skipped, 5);
+  assert_int_equal(st.skipped, 6);
   adapt_coord_destroy(c);
 }
 

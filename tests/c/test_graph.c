@@ -48,9 +48,9 @@ static void humanoid_graph_is_figure_3(void **state) {
   if (!g) fail_msg("%s", err.message);
   char order[512];
   order_of(g, order, sizeof order);
-  assert_string_equal(order, "sitting locomotion jump gesture body jump_blend feet gesture_blend gaze gaze_blend reach reach_blend reach_l reach_l_blend reaction reaction_blend");
-  assert_int_equal(g->slot_count, 9); /* 8 choreographers (a reach per arm) and the foot_ik filter */
-  assert_int_equal(g->weight_count, 8);
+  assert_string_equal(order, "sitting locomotion jump gesture body jump_blend feet gesture_blend gaze gaze_blend reach reach_blend reach_l reach_l_blend reaction reaction_blend head head_blend");
+  assert_int_equal(g->slot_count, 10); /* 9 choreographers (a reach per arm) and the foot_ik filter */
+  assert_int_equal(g->weight_count, 9);
   const adapt_graph_node *gaze = &g->nodes[adapt_graph_find_node(g, "gaze")];
   assert_int_equal(gaze->type->kind, ADAPT_TRANSFORMER);
   assert_int_equal(gaze->mask.covered_count, 5); /* spine, spine1, chest, neck, head */
@@ -166,7 +166,7 @@ static void swap_rearranges_priority(void **state) {
   assert_true(adapt_graph_swap(g, "gaze", "reach", &err));
   char order[512];
   order_of(g, order, sizeof order);
-  assert_string_equal(order, "sitting locomotion jump gesture body jump_blend feet gesture_blend reach gaze_blend gaze reach_blend reach_l reach_l_blend reaction reaction_blend");
+  assert_string_equal(order, "sitting locomotion jump gesture body jump_blend feet gesture_blend reach gaze_blend gaze reach_blend reach_l reach_l_blend reaction reaction_blend head head_blend");
   /* reach now re-solves on the gesture blend, gaze on top of reach; each kept its weight */
   int gb = adapt_graph_find_node(g, "gaze_blend"), rb = adapt_graph_find_node(g, "reach_blend");
   assert_string_equal(g->nodes[g->nodes[gb].inputs[1].from].name, "reach");
@@ -181,7 +181,7 @@ static void swap_rearranges_priority(void **state) {
   /* swapping back restores the original order */
   assert_true(adapt_graph_swap(g, "gaze", "reach", &err));
   order_of(g, order, sizeof order);
-  assert_string_equal(order, "sitting locomotion jump gesture body jump_blend feet gesture_blend gaze gaze_blend reach reach_blend reach_l reach_l_blend reaction reaction_blend");
+  assert_string_equal(order, "sitting locomotion jump gesture body jump_blend feet gesture_blend gaze gaze_blend reach reach_blend reach_l reach_l_blend reaction reaction_blend head head_blend");
   adapt_graph_destroy(g);
 }
 

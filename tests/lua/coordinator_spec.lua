@@ -16,7 +16,7 @@ describe("the humanoid's default graph", function()
     local g = ada:graph()
     assert.are.equal("humanoid", g.name)
     assert.are.same({ "sitting", "locomotion", "jump", "gesture", "body", "jump_blend", "feet", "gesture_blend", "gaze",
-                      "gaze_blend", "reach", "reach_blend", "reach_l", "reach_l_blend", "reaction", "reaction_blend" }, g.order)
+                      "gaze_blend", "reach", "reach_blend", "reach_l", "reach_l_blend", "reaction", "reaction_blend", "head", "head_blend" }, g.order)
     assert.are.equal("transformer", g.nodes.gaze.kind)
     assert.are.equal("generator", g.nodes.gesture.kind)
     assert.are.equal(16, g.nodes.gesture.joints) -- upper body only
@@ -24,11 +24,11 @@ describe("the humanoid's default graph", function()
 
   it("bypasses choreographers whose weight is zero", function()
     world:step()
-    assert.are.same({ 2, 7 }, { ada:stats() }) -- locomotion and the foot_ik filter
+    assert.are.same({ 2, 8 }, { ada:stats() }) -- locomotion and the foot_ik filter
     ada:set_weight_now("gaze", 1)
     world:step()
-    assert.are.same({ 3, 6 }, { ada:stats() })
-    assert.are.same({ 3, 6 }, { world:stats() })
+    assert.are.same({ 3, 7 }, { ada:stats() })
+    assert.are.same({ 3, 7 }, { world:stats() })
   end)
 
   it("fades weights at the default rate of 2 per second", function()

@@ -110,7 +110,7 @@ trace_graph)
   "$adapt" run "$root/scripts/demo.lua" --headless --frames 2 --size 160x120 --quiet --out "$tmp" --trace "$tmp/t.jsonl" --trace-graph > /dev/null ||
     fail "exit status $?"
   head -n 1 "$tmp/t.jsonl" | grep -q '"graph":{"weights":{"sitting":0,"locomotion":1,' || fail "no weights: $(head -c 300 "$tmp/t.jsonl")"
-  head -n 1 "$tmp/t.jsonl" | grep -q '"updated":\["locomotion","feet"\],"bypassed":\["sitting","jump","gesture","gaze","reach","reach_l","reaction"\]' ||
+  head -n 1 "$tmp/t.jsonl" | grep -q '"updated":\["locomotion","feet"\],"bypassed":\["sitting","jump","gesture","gaze","reach","reach_l","reaction","head"\]' ||
     fail "no updated/bypassed lists: $(head -c 400 "$tmp/t.jsonl")"
   ;;
 overlay)
@@ -250,7 +250,7 @@ window)
 graph)
   "$adapt" graph "$root/assets/humanoid.graph.json" | grep -q "^ok: graph 'humanoid'" || fail "valid graph not ok"
   [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | head -n 1)" = "sitting" ] || fail "--order"
-  [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | wc -l)" -eq 16 ] || fail "--order line count"
+  [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | wc -l)" -eq 18 ] || fail "--order line count"
   "$adapt" graph "$root/assets/humanoid.graph.json" --derive | grep -q "^reach  *9  *6  *1.500" || fail "--derive: $("$adapt" graph "$root/assets/humanoid.graph.json" --derive)"
   "$adapt" graph "$root/assets/humanoid.graph.json" --dot | grep -q '"gesture_blend" -> "gaze"' || fail "--dot"
   printf '{"output":"a","nodes":[{"name":"a","choreographer":"passthrough","input":"b"}]}' > "$tmp/bad.json"

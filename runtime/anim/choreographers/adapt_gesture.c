@@ -9,7 +9,7 @@
 
 typedef struct gesture {
   int clip;             /* playing, -1 none */
-  float time, fade;
+  float time, fade, speed;
   char weight[ADAPT_NAME_MAX];
   bool fading;
 } gesture;
@@ -46,17 +46,25 @@ static bool gesture_message(void *state, adapt_choreo_context *ctx, const adapt_
     if (g->clip >= 0) adapt_choreo_set_weight(ctx, g->weight, 0, 1.0f / g->fade);
     g->clip = -1;
     adapt_choreo_set_flag(ctx, "is_gesturing", 0);
+    adapt_choreo_set_flag(ctx, "gesture_time", -1);
     return true;
   }
-  const char *name;
-  if (!adapt_message_string(m, 0, &name, err)) return false;
-  int k = adapt_choreo_find_clip(ctx->model, name, "gesture", err);
-  if (k < 0) return false;
+  int k;
+  bool loop;
+  float speed;
+  double from;
+  if (!adapt_message_play(m, ctx->model, &k, &loop, &speed, err) || !adapt_message_number(m, 3, 0, &from, err)) return false;
+  if (!(speed >= 0.1f && speed <= 10) || !(from >= 0)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "gesture: speed must be 0.1..10 and the start time >= 0");
+    return false;
+  }
   g->clip = k;
-  g->time = 0;
+  g->speed = speed;
+  g->time = (float)from;
   g->fading = false;
-  adapt_choreo_set_weight(ctx, g->weight, 1, 1.0f / g->fade);
+  adapt_choreo_set_weight(ctx, g->weight, 1, g->speed / g->fade);
   adapt_choreo_set_flag(ctx, "is_gesturing", 1);
+  adapt_choreo_set_flag(ctx, "gesture_time", g->time);
   return true;
 }
 
@@ -65,10 +73,11 @@ static void gesture_update(void *state, adapt_choreo_context *ctx, const adapt_x
   gesture *g = state;
   if (g->clip < 0) return; /* holds its last pose while the weight fades */
   const adapt_clip *clip = ctx->model->clips[g->clip];
-  g->time += ctx->dt;
+  g->time += ctx->dt * g->speed;
+  adapt_choreo_set_flag(ctx, "gesture_time", g->time);
   if (!g->fading && g->time >= clip->duration - g->fade) {
     g->fading = true;
-    adapt_choreo_set_weight(ctx, g->weight, 0, 1.0f / g->fade);
+    adapt_choreo_set_weight(ctx, g->weight, 0, g->speed / g->fade);
   }
   float t = g->time < clip->duration ? g->time : clip->duration;
   adapt_sample_job job = {clip, ctx->skeleton, t, false, true, ctx->scratch};
@@ -77,6 +86,7 @@ static void gesture_update(void *state, adapt_choreo_context *ctx, const adapt_x
   if (g->time >= clip->duration) {
     g->clip = -1;
     adapt_choreo_set_flag(ctx, "is_gesturing", 0);
+    adapt_choreo_set_flag(ctx, "gesture_time", -1);
     adapt_choreo_raise(ctx, "done_animation");
   }
 }

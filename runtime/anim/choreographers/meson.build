@@ -6,7 +6,7 @@
 choreographers = [
   'clip_player', 'passthrough', 'clamp', 'condition',      # basic
   'locomotion', 'gesture', 'sitting', 'jump', 'recording', # generators
-  'gaze', 'reach', 'reaction',                             # transformers
+  'gaze', 'reach', 'reaction', 'head',                     # transformers
   'foot_ik',                                               # filters
 ]
 
