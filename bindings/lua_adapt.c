@@ -48,7 +48,7 @@ static const luaL_Reg world_methods[] = {
 **   position() -> x, y, z   set_position{x,y,z}   heading()   set_heading(r)   velocity() -> x, y, z
 **   set_velocity({x,y,z} | nil)   joint_position(name) -> x, y, z | nil, message
 **   joints()  clips()  clip_duration(name) -> s | nil, message   exists()   clock()
-**   Body layer: reach_for, gaze_at, go_to, face, gesture, play, stop, sit_down, stand_up
+**   Body layer: reach_for, gaze_at, go_to, face, gesture, head, gaze_influence, play, stop, sit_down, stand_up
 **               -> true | nil, message (go_to(nil) stops);  body() -> state;  can_reach(point) -> boolean
 **               seat_offset() -> back, height | nil, message
 **   props: attach(prop [, joint]), hand_to(other), drop() -> true | nil, message;  held() -> prop | nil
@@ -62,9 +62,9 @@ static const luaL_Reg character_methods[] = {
   {"position", l_char_position}, {"set_position", l_char_set_position}, {"heading", l_char_heading},
   {"set_heading", l_char_set_heading}, {"velocity", l_char_velocity}, {"set_velocity", l_char_set_velocity},
   {"joint_position", l_char_joint_position}, {"joints", l_char_joints}, {"clips", l_char_clips},
-  {"clip_duration", l_char_clip_duration}, {"exists", l_char_exists}, {"clock", l_char_clock},
+  {"clip_duration", l_char_clip_duration}, {"clip_syncs", l_char_clip_syncs}, {"exists", l_char_exists}, {"clock", l_char_clock},
   {"reach_for", l_body_reach_for}, {"gaze_at", l_body_gaze_at}, {"go_to", l_body_go_to}, {"face", l_body_face},
-  {"gesture", l_body_gesture}, {"play", l_body_play}, {"stop", l_body_stop},
+  {"gesture", l_body_gesture}, {"head", l_body_head}, {"gaze_influence", l_body_gaze_influence}, {"play", l_body_play}, {"stop", l_body_stop},
   {"sit_down", l_body_sit_down}, {"stand_up", l_body_stand_up}, {"body", l_body_state}, {"can_reach", l_body_can_reach},
   {"seat_offset", l_body_seat_offset},
   {"attach", l_body_attach}, {"hand_to", l_body_hand_to}, {"drop", l_body_drop}, {"held", l_body_held},
@@ -77,11 +77,27 @@ static const luaL_Reg character_methods[] = {
   {NULL, NULL},
 };
 
+static int l_add_character_method(lua_State *L);
+
 static const luaL_Reg module_functions[] = {
-  {"world", l_world_new}, {"asset_dirs", l_assets_dirs}, {"json", l_json_encode},
+  {"world", l_world_new}, {"bml_parse", l_bml_parse}, {"add_character_method", l_add_character_method}, {"asset_dirs", l_assets_dirs}, {"json", l_json_encode},
   {"file_stamp", l_watch_file_stamp}, {"wall_clock", l_watch_wall_clock}, {"watcher", l_watch_watcher},
   {NULL, NULL},
 };
+
+/* add_character_method(name, fn): a Character method written in Lua (the
+** BML realizer's c:bml). Replacing a method is misuse and raises; adding the
+** same name again (a module reloaded) replaces the Lua one. */
+static int l_add_character_method(lua_State *L) {
+  const char *name = luaL_checkstring(L, 1);
+  luaL_checktype(L, 2, LUA_TFUNCTION);
+  for (const luaL_Reg *r = character_methods; r->name; r++)
+    if (!strcmp(r->name, name)) return luaL_error(L, "add_character_method: '%s' is a built-in method", name);
+  lua_getfield(L, LUA_REGISTRYINDEX, "adapt.character_methods");
+  lua_pushvalue(L, 2);
+  lua_setfield(L, -2, name);
+  return 0;
+}
 
 /* api() -> {World = {names}, Character = {names}}: for specs and tools. */
 static int l_api(lua_State *L) {
@@ -107,6 +123,8 @@ int luaopen_adapt_core(lua_State *L) {
   lua_pop(L, 1);
   if (luaL_newmetatable(L, ADAPT_CHARACTER_MT)) {
     luaL_newlib(L, character_methods);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, "adapt.character_methods"); /* for add_character_method */
     lua_pushcclosure(L, l_char_index, 1); /* fields first, then the methods (upvalue 1) */
     lua_setfield(L, -2, "__index");
     lua_pushcfunction(L, l_char_tostring);

@@ -52,6 +52,7 @@ int l_char_joint_position(lua_State *L);
 int l_char_joints(lua_State *L);
 int l_char_clips(lua_State *L);
 int l_char_clip_duration(lua_State *L);
+int l_char_clip_syncs(lua_State *L);
 int l_char_exists(lua_State *L);
 int l_char_clock(lua_State *L);
 
@@ -75,6 +76,8 @@ int l_body_gaze_at(lua_State *L);
 int l_body_go_to(lua_State *L);
 int l_body_face(lua_State *L);
 int l_body_gesture(lua_State *L);
+int l_body_gaze_influence(lua_State *L);
+int l_body_head(lua_State *L);
 int l_body_play(lua_State *L);
 int l_body_stop(lua_State *L);
 int l_body_sit_down(lua_State *L);
@@ -122,5 +125,8 @@ int l_watch_file_stamp(lua_State *L);
 int l_watch_watcher(lua_State *L);
 int l_watch_wall_clock(lua_State *L);
 void adapt_lua_open_watcher(lua_State *L);
+
+/* lua_bml.c -- io/adapt_bml.h: core.bml_parse */
+int l_bml_parse(lua_State *L);
 
 #endif

@@ -7,7 +7,8 @@
 **   c:reach_for(target | nil [, "right" | "left" | "either"])  c:gaze_at(target | nil)  c:face(target | heading | nil)
 **   c:go_to(point | character | nil [, {snap = true, distance = 1}])   nil: stop
 **       (a character is a moving target: c follows it, stopping `distance` away)
-**   c:gesture(name | nil)  c:play(clip [, {loop = true, speed = 1}])  c:stop()
+**   c:gesture(name | nil [, {speed = 1, from = 0}])  c:head("nod" | "shake" | "tilt" | nil [, {amount, repeats, duration}])
+**   c:gaze_influence("eyes" | "neck" | "head" | "shoulder" | "waist" | "whole")  c:play(clip [, {loop = true, speed = 1}])  c:stop()
 **   c:sit_down()  c:stand_up()
 **   c:body() -> { moving, has_arrived, nav_failed, is_sitting, is_gesturing,
 **                 reaching, reached, gazing, reach_error, gaze_error,
@@ -89,7 +90,43 @@ int l_body_gesture(lua_State *L) {
   adapt_lua_checkcharacter(L, 1, &w, &id);
   const char *name = lua_isnoneornil(L, 2) ? NULL : luaL_checkstring(L, 2);
   adapt_error err;
-  if (!adapt_body_gesture(w->world, id, name, &err)) return adapt_lua_fail(L, &err, NULL);
+  bool ok;
+  if (name && !lua_isnoneornil(L, 3)) { /* {speed =, from =} */
+    luaL_checktype(L, 3, LUA_TTABLE);
+    float speed = adapt_lua_field_number(L, 3, "speed", 1), from = adapt_lua_field_number(L, 3, "from", 0);
+    ok = adapt_body_gesture_at(w->world, id, name, speed, from, &err);
+  } else ok = adapt_body_gesture(w->world, id, name, &err);
+  if (!ok) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
+}
+
+/* c:gaze_influence("eyes" | "neck" | "head" | "shoulder" | "waist" | "whole") */
+int l_body_gaze_influence(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  const char *level = luaL_checkstring(L, 2);
+  adapt_error err;
+  if (!adapt_body_gaze_influence(w->world, id, level, &err)) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
+}
+
+/* c:head("nod" | "shake" | "tilt" [, {amount = 0.5, repeats = 1, duration = 0.6 * repeats}]); c:head(nil) stops */
+int l_body_head(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  const char *move = lua_isnoneornil(L, 2) ? NULL : luaL_checkstring(L, 2);
+  if (!lua_isnoneornil(L, 3)) luaL_checktype(L, 3, LUA_TTABLE);
+  float amount = 0.5f, repeats = 1, duration = -1;
+  if (lua_istable(L, 3)) {
+    amount = adapt_lua_field_number(L, 3, "amount", amount);
+    repeats = adapt_lua_field_number(L, 3, "repeats", repeats);
+    duration = adapt_lua_field_number(L, 3, "duration", duration);
+  }
+  if (duration < 0) duration = (move && !strcmp(move, "tilt") ? 1.2f : 0.6f * repeats);
+  adapt_error err;
+  if (!adapt_body_head(w->world, id, move, amount, (int)repeats, duration, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);
 }
 

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/adapt_analysis.h"
 #include "lua_api.h"
 
 /* __index(c, key): the fields, then the methods (upvalue 1). */
@@ -119,6 +120,22 @@ int l_char_clip_duration(lua_State *L) {
   const adapt_clip *clip = adapt_model_find_clip(c->model, name);
   if (!clip) return adapt_lua_failf(L, "clip_duration: '%s' has no clip named '%s'", c->name, name);
   lua_pushnumber(L, clip->duration);
+  return 1;
+}
+
+/* c:clip_syncs(name) -> { start =, ready =, strokeStart =, stroke =, strokeEnd =,
+** relax =, end = } seconds into the clip (core/adapt_analysis.h: the gesture
+** phases), or nil and a message for an unknown clip */
+int l_char_clip_syncs(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  const char *name = luaL_checkstring(L, 2);
+  const adapt_clip *clip = adapt_model_find_clip(c->model, name);
+  if (!clip) return adapt_lua_failf(L, "clip_syncs: '%s' has no clip named '%s'", c->name, name);
+  static const char *const NAMES[7] = {"start", "ready", "strokeStart", "stroke", "strokeEnd", "relax", "end"};
+  float t[7];
+  adapt_clip_gesture_syncs(clip, c->model->skeleton, t);
+  lua_createtable(L, 0, 7);
+  for (int i = 0; i < 7; i++) { lua_pushnumber(L, t[i]); lua_setfield(L, -2, NAMES[i]); }
   return 1;
 }
 

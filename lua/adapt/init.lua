@@ -53,5 +53,7 @@ local objects = require "adapt.objects"
 adapt.smart_object = objects.smart_object
 adapt.chair = objects.chair
 adapt.theater = objects.theater
+--- BML blocks on characters (c:bml(xml)), their lexicon and feedback.
+adapt.bml = require "adapt.bml"
 
 return adapt

@@ -18,6 +18,12 @@ Object.__index = Object
 -- faces), affordances ({ name = function(object, actor) -> node }), and
 -- optionally obstacle (a size { width, height, depth }, or true) with world:
 -- navigation then goes round it (see Object:block).
+-- Every smart object by name (weak: a scene's objects live while it does).
+local named = setmetatable({}, { __mode = "v" })
+
+--- The smart object called name (the newest of that name), or nil.
+function objects.named(name) return named[name] end
+
 function objects.smart_object(def)
   if type(def) ~= "table" or type(def.name) ~= "string" then error("adapt.smart_object: give a table with a name", 2) end
   if type(def.affordances) ~= "table" then error("adapt.smart_object '" .. def.name .. "': affordances must be a table of functions", 2) end
@@ -28,6 +34,7 @@ function objects.smart_object(def)
   local object = setmetatable({ name = def.name, at = { at[1], at[2] or 0, at[3] }, heading = def.heading or 0,
                                 affordances = def.affordances, occupant = nil, reserved_by = nil }, Object)
   if def.obstacle then object:block(def.world, def.obstacle) end
+  named[def.name] = object
   return object
 end
 

@@ -125,6 +125,29 @@ bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name,
   return send(c, "gesture", "play", 2, v, err);
 }
 
+bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *name, float speed, float from, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "gesture", err);
+  if (!c) return false;
+  adapt_value v[4] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = false}},
+                      {ADAPT_VALUE_NUMBER, {.number = speed}}, {ADAPT_VALUE_NUMBER, {.number = from}}};
+  return send(c, "gesture", "play", 4, v, err);
+}
+
+bool adapt_body_gaze_influence(adapt_world *w, adapt_character_id id, const char *level, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "gaze influence", err);
+  adapt_value v = {ADAPT_VALUE_STRING, {.string = level}};
+  return c && send(c, "gaze", "influence", 1, &v, err);
+}
+
+bool adapt_body_head(adapt_world *w, adapt_character_id id, const char *move, float amount, int repeats, float duration, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "head", err);
+  if (!c) return false;
+  if (!move) return send(c, "head", "stop", 0, NULL, err);
+  adapt_value v[4] = {{ADAPT_VALUE_STRING, {.string = move}}, {ADAPT_VALUE_NUMBER, {.number = amount}},
+                      {ADAPT_VALUE_NUMBER, {.number = repeats}}, {ADAPT_VALUE_NUMBER, {.number = duration}}};
+  return send(c, "head", "move", 4, v, err);
+}
+
 bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err) {
   adapt_character *c = body_of(w, id, "sit_down", err);
   if (!c) return false;

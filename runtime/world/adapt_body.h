@@ -5,8 +5,8 @@
 **
 ** Commands act through the character's pose graph and its navigation
 ** agent. This layer is the one place below Lua that knows node names: the
-** commands address the nodes named locomotion (play), gaze, reach, gesture
-** and sitting, as in the humanoid's graph; a graph without the node a
+** commands address the nodes named locomotion (play), gaze, reach, gesture,
+** head and sitting, as in the humanoid's graph; a graph without the node a
 ** command needs fails that command with a message naming it. A target of kind ADAPT_TARGET_NONE ends that task. Sitting and
 ** navigating exclude each other, and both refuse rather than guess: go_to on
 ** a seated character fails ("stand up first"), sit_down while it is moving
@@ -41,8 +41,16 @@ bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target
 ** back to facing the direction of movement. face_heading: a fixed heading. */
 bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 bool adapt_body_face_heading(adapt_world *w, adapt_character_id id, float heading, adapt_error *err);
-/* An upper-body clip for its duration; NULL stops the current one. */
+/* An upper-body clip for its duration; NULL stops the current one.
+** gesture_at: played speed times as fast (0.1..10) from clip time `from`. */
 bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err);
+bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *name, float speed, float from, adapt_error *err);
+/* How much of the body a gaze turns: "eyes", "neck", "head" (the head
+** alone), "shoulder", "waist", "whole" (the default). */
+bool adapt_body_gaze_influence(adapt_world *w, adapt_character_id id, const char *level, adapt_error *err);
+/* A procedural head movement on the node "head": "nod", "shake" or "tilt",
+** amount 0..1, repeats >= 1, duration seconds; NULL stops it. */
+bool adapt_body_head(adapt_world *w, adapt_character_id id, const char *move, float amount, int repeats, float duration, adapt_error *err);
 bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err);
 bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err);
 

@@ -40,10 +40,14 @@ local expected = {
   Character = {
     joint_position = function(c) return c:joint_position("tail") end,
     clip_duration = function(c) return c:clip_duration("moonwalk") end,
+    clip_syncs = function(c) return c:clip_syncs("moonwalk") end,
     reach_for = function(c) return c.world:spawn{ name = "m1", graph = minimal }:reach_for{ 0, 1, 1 } end, -- no reach node
     gaze_at = function(c) return c.world:spawn{ name = "m2", graph = minimal }:gaze_at{ 0, 1, 1 } end,
     go_to = function(c) return c:go_to{ 1, 0, 1 } end, -- no navigation
     gesture = function(c) return c:gesture("tango") end,
+    head = function(c) return c:head("wiggle") end,
+    gaze_influence = function(c) return c:gaze_influence("toes") end,
+    bml = function(c) return c:bml("<bml id='b'><gesture lexeme='BEAT' stroke='nobody:stroke'/></bml>") end,
     play = function(c) return c:play("moonwalk") end,
     stop = function(c) return c.world:spawn{ name = "m3", graph = minimal }:stop() end, -- no locomotion node
     sit_down = function(c) return c.world:spawn{ name = "m4", graph = minimal }:sit_down() end,

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "anim/choreographers/adapt_gaze.h"
 
@@ -17,6 +18,7 @@ typedef struct segment {
 
 typedef struct gaze {
   segment seg[2];
+  float spine_share;                /* influence: 1 the whole spine, 1/3 the shoulders, 0 the head alone */
   bool has_target, is_character, letting_go;
   adapt_vec3 point;
   uint32_t character;
@@ -28,7 +30,7 @@ typedef struct gaze {
 
 _Static_assert(ADAPT_MAX_JOINTS <= 256, "gaze paths store joints in bytes");
 
-static const char *const gaze_commands[] = {"set_target", "set", NULL};
+static const char *const gaze_commands[] = {"set_target", "set", "influence", NULL};
 
 static void read_segment(const cJSON *p, segment *s) {
   const char *keys[5] = {"threshold", "multiplier", "max_difference", "max_bend", "responsiveness"};
@@ -44,6 +46,7 @@ static bool gaze_init(void *state, const adapt_choreo_setup *s, adapt_error *err
   segment def[2] = {{0, {0}, 30 * DEG, 0.75f, 35 * DEG, 90 * DEG, 3.5f, 0, 0}, {0, {0}, 10 * DEG, 1.0f, 90 * DEG, 55 * DEG, 10.0f, 0, 0}};
   g->seg[0] = def[0];
   g->seg[1] = def[1];
+  g->spine_share = 1;
   for (int k = 0; k < s->shadow->covered_count; k++) {
     int j = s->shadow->joints[k];
     int which = s->skeleton->parts[j] == ADAPT_PART_SPINE ? 0 : s->skeleton->parts[j] == ADAPT_PART_HEAD ? 1 : -1;
@@ -92,6 +95,16 @@ static bool gaze_set(gaze *g, const adapt_message *m, adapt_error *err) {
 static bool gaze_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
   gaze *g = state;
   if (!strcmp(m->command, "set")) return gaze_set(g, m, err);
+  if (!strcmp(m->command, "influence")) {
+    const char *level;
+    if (!adapt_message_string(m, 0, &level, err)) return false;
+    static const char *const NAMES[] = {"eyes", "neck", "head", "shoulder", "waist", "whole"};
+    static const float SHARE[] = {0, 0, 0, 1.0f / 3.0f, 1, 1};
+    for (int i = 0; i < 6; i++)
+      if (!strcasecmp(level, NAMES[i])) { g->spine_share = SHARE[i]; return true; }
+    adapt_error_set(err, ADAPT_ERR_INVALID, "influence: no level '%s' (eyes, neck, head, shoulder, waist, whole)", level);
+    return false;
+  }
   if (m->argc == 0 || m->argv[0].type == ADAPT_VALUE_NIL) {
     g->letting_go = true;
     adapt_choreo_set_weight(ctx, g->weight, 0, 2.0f);
@@ -173,7 +186,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       float flat_len = adapt_v3_length(flat);
       float yaw = flat_len > 1e-4f ? signed_angle(fwd, adapt_v3_scale(flat, 1.0f / flat_len), up) : 0;
       float pitch = adapt_atan2_fast(dir.y, flat_len);
-      float bend = sg->max_bend * (si == 0 && running ? 1.0f / 3.0f : 1.0f);
+      float bend = sg->max_bend * (si == 0 && running ? 1.0f / 3.0f : 1.0f) * (si == 0 ? g->spine_share : 1.0f);
       float angles[2] = {yaw, pitch}, goals[2];
       for (int a = 0; a < 2; a++) {
         float full = fabsf(angles[a]), sign = angles[a] < 0 ? -1.0f : 1.0f;

@@ -88,6 +88,7 @@ static void head_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     h->active = false;
     adapt_choreo_set_weight(ctx, h->weight, 0, 1000);
     adapt_choreo_set_flag(ctx, "is_moving_head", 0);
+    adapt_choreo_set_flag(ctx, "head_time", -1);
     adapt_choreo_raise(ctx, "done_head");
     return;
   }
