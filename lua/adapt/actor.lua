@@ -153,6 +153,36 @@ function Actor:step_to(target, options)
   }
 end
 
+--- Runs a BML block on the character (c:bml; see adapt.bml): success when
+-- the block ends with every behavior done, failure when it cannot start
+-- (malformed BML, an unknown target or lexeme: `a.why` has the message) or
+-- ends failed or interrupted. Terminating the leaf interrupts the block.
+-- `xml` may be a function giving the text when the leaf starts.
+function Actor:bml(xml)
+  local c = self.character
+  local block
+  return bt.leaf {
+    name = "bml",
+    run = function()
+      local why
+      block, why = c:bml(type(xml) == "function" and xml() or xml)
+      if not block then return failed(self, why) end
+      while true do
+        local status = block.status
+        if status == "done" then return true end
+        if status == "failed" or status == "interrupted" then
+          return failed(self, block.why or ("bml block '" .. block.id .. "' " .. status))
+        end
+        bt.watch(function() return block.status end)
+      end
+    end,
+    stop = function()
+      if block then block:interrupt() end
+      return true
+    end,
+  }
+end
+
 -- Leaves whose task lasts until it is called off: the gaze.
 local function fading(c, weight, off)
   local asked = false

@@ -308,6 +308,10 @@ local function try_plan(block, b, now)
     end
   end
   table.sort(cons, function(x, y) return x.rel < y.rel or (x.rel == y.rel and x.i < y.i) end)
+  -- a gaze, pointing or wait told only when to end holds from the block's start
+  if b.fit == "hold" and cons[1] and cons[1].i > b.hold then
+    table.insert(cons, 1, { i = START, T = block.start, rel = 0, text = "start" })
+  end
   local a, z = cons[1], cons[#cons]
   if not a then b.start = block.start; b.state = "planned"; return true end
   if z ~= a and z.rel > a.rel then

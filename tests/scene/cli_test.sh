@@ -194,6 +194,22 @@ PY
   grep -q "cannot write the plot" "$tmp/err" || fail "no clear message: $(cat "$tmp/err")"
   grep -q "^bench fidelity" "$tmp/out" && fail "it swept before refusing the plot"
   ;;
+bml)
+  # a block on the default scene: feedback lines, a frame, exit 0; bad input exits non-zero naming it
+  "$adapt" bml "$root/docs/bml/greeting.xml" --character ada --headless --size 320x200 --quiet --out "$tmp" > "$tmp/out" 2> "$tmp/err" ||
+    fail "exit status $?: $(cat "$tmp/err")"
+  stroke=$(awk '$3 == "sync" && $4 == "g1:stroke" { print $2 }' "$tmp/out")
+  mark=$(awk '$3 == "sync" && $4 == "s1:name" { print $2 }' "$tmp/out")
+  [ -n "$stroke" ] && [ "$stroke" = "$mark" ] || fail "the wave's stroke ($stroke) is not at the speech mark ($mark)"
+  grep -q "^bml block 'greeting' done" "$tmp/out" || fail "no end line: $(tail -3 "$tmp/out")"
+  ls "$tmp"/bml_*.png > /dev/null 2>&1 || fail "no frame written"
+  printf '<bml id="b"><gaze id="z" target="zork"/></bml>' > "$tmp/bad.xml"
+  "$adapt" bml "$tmp/bad.xml" --no-render --quiet > "$tmp/out" 2> "$tmp/err" && fail "an unknown target exited 0"
+  grep -q "no character, joint, object or point 'zork'" "$tmp/err" || fail "unknown target not named: $(cat "$tmp/err")"
+  "$adapt" bml "$tmp/bad.xml" --character nobody --no-render --quiet > "$tmp/out" 2> "$tmp/err" && fail "an unknown character exited 0"
+  grep -q "no character 'nobody'" "$tmp/err" || fail "unknown character not named: $(cat "$tmp/err")"
+  "$adapt" bml > /dev/null 2>&1 && fail "no file exited 0"
+  ;;
 batch)
   # many seeds as independent headless runs: commands, run by GNU parallel
   # (or sh when it is missing), then one table of their summaries

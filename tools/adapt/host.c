@@ -348,7 +348,7 @@ static bool write_summary(host *h, lua_State *L, const char *script, int status)
 }
 
 int host_run(const run_options *opt) {
-  const char *script = opt->script ? opt->script : ADAPT_SOURCE_DIR "/scripts/demo.lua";
+  const char *script = opt->bml ? ADAPT_SOURCE_DIR "/scripts/bml.lua" : opt->script ? opt->script : ADAPT_SOURCE_DIR "/scripts/demo.lua";
   if (access(script, R_OK) != 0) {
     fprintf(stderr, "adapt: cannot read script %s: %s\n", script, strerror(errno));
     return 2;
@@ -427,9 +427,10 @@ int host_run(const run_options *opt) {
   h.lua.threads_override = (int)opt->threads;
   adapt_lua_set_host(L, &h.lua);
   /* arg table, as lua.c makes it */
-  lua_createtable(L, 0, 1);
+  lua_createtable(L, opt->script_argc, 1);
   lua_pushstring(L, script);
   lua_rawseti(L, -2, 0);
+  for (int i = 0; i < opt->script_argc; i++) { lua_pushstring(L, opt->script_args[i]); lua_rawseti(L, -2, i + 1); }
   lua_setglobal(L, "arg");
 
   int status = 0;

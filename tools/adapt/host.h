@@ -28,6 +28,9 @@ typedef struct run_options {
   bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */
   const char *summary_path; /* --summary FILE.json: the run's outcome and the script's `summary` */
+  const char *script_args[4]; /* arg[1..script_argc] for the script (adapt bml: the file, the character) */
+  int script_argc;
+  bool bml;                 /* adapt bml: the script is the source tree's scripts/bml.lua */
 } run_options;
 
 struct lua_State;

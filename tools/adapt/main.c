@@ -20,6 +20,9 @@ static const char usage[] =
   "  adapt run [FILE.lua] [options]   run a scene (default: scripts/demo.lua)\n"
   "  adapt graph FILE.json [--model NAME] [--order] [--derive] [--dot]\n"
   "                                   validate a pose graph, print its order, derivation or DOT\n"
+  "  adapt bml FILE.xml [--character NAME] [run options]\n"
+  "                                   run a BML block on the default scene (headless unless a\n"
+  "                                   display exists), printing its feedback\n"
   "  adapt bench NAME | --list        run a benchmark\n"
   "  adapt --help | --version\n"
   "\n"
@@ -67,9 +70,44 @@ static int parse_long(const char *s, long long *out) {
   return 1;
 }
 
-static int cmd_run(int argc, char **argv) {
+static int cmd_run_with(int argc, char **argv, const run_options *base);
+static int cmd_run(int argc, char **argv) { return cmd_run_with(argc, argv, NULL); }
+
+/* adapt bml FILE.xml [--character NAME] [run options]: scripts/bml.lua with
+** arg[1] the file and arg[2] the character. */
+static int cmd_bml(int argc, char **argv) {
   run_options o;
   memset(&o, 0, sizeof o);
+  o.bml = true;
+  if (argc < 1 || argv[0][0] == '-') return bad("bml needs a BML file first", NULL);
+  const char *file = argv[0], *character = "ada";
+  char **rest = malloc(sizeof(char *) * (size_t)(argc + 1));
+  if (!rest) return 1;
+  int n = 0;
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--character") == 0) {
+      if (i + 1 >= argc) { free(rest); return bad("--character needs a name", NULL); }
+      character = argv[++i];
+    } else if (argv[i][0] != '-') {
+      free(rest);
+      return bad("bml takes one BML file; extra argument", argv[i]);
+    } else {
+      rest[n++] = argv[i];
+      if (i + 1 < argc && argv[i + 1][0] != '-') rest[n++] = argv[++i]; /* an option's value */
+    }
+  }
+  o.script_args[0] = file;
+  o.script_args[1] = character;
+  o.script_argc = 2;
+  int status = cmd_run_with(n, rest, &o);
+  free(rest);
+  return status;
+}
+
+static int cmd_run_with(int argc, char **argv, const run_options *base) {
+  run_options o;
+  memset(&o, 0, sizeof o);
+  if (base) o = *base;
   o.frames = -1;
   o.seconds = -1;
   o.seed = -1;
@@ -147,6 +185,7 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "--version") == 0) { printf("adapt %s\n", ADAPT_VERSION); return 0; }
   if (strcmp(argv[1], "run") == 0) return cmd_run(argc - 2, argv + 2);
   if (strcmp(argv[1], "bench") == 0) return bench_main(argc - 2, argv + 2);
+  if (strcmp(argv[1], "bml") == 0) return cmd_bml(argc - 2, argv + 2);
   if (strcmp(argv[1], "graph") == 0) return graph_main(argc - 2, argv + 2);
   if (strcmp(argv[1], "batch") == 0) return batch_main(argv[0], argc - 2, argv + 2);
   if (strstr(argv[1], ".lua")) return cmd_run(argc - 1, argv + 1); /* adapt FILE.lua */

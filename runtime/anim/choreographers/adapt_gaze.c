@@ -18,7 +18,7 @@ typedef struct segment {
 
 typedef struct gaze {
   segment seg[2];
-  float spine_share;                /* influence: 1 the whole spine, 1/3 the shoulders, 0 the head alone */
+  float spine_share;                /* influence: 1 the whole spine, 0.2 the shoulders, 0 the head alone */
   bool has_target, is_character, letting_go;
   adapt_vec3 point;
   uint32_t character;
@@ -99,7 +99,7 @@ static bool gaze_message(void *state, adapt_choreo_context *ctx, const adapt_mes
     const char *level;
     if (!adapt_message_string(m, 0, &level, err)) return false;
     static const char *const NAMES[] = {"eyes", "neck", "head", "shoulder", "waist", "whole"};
-    static const float SHARE[] = {0, 0, 0, 1.0f / 3.0f, 1, 1};
+    static const float SHARE[] = {0, 0, 0, 0.2f, 1, 1};
     for (int i = 0; i < 6; i++)
       if (!strcasecmp(level, NAMES[i])) { g->spine_share = SHARE[i]; return true; }
     adapt_error_set(err, ADAPT_ERR_INVALID, "influence: no level '%s' (eyes, neck, head, shoulder, waist, whole)", level);

@@ -18,7 +18,7 @@
 ** (degrees, as above). influence(level) says how much of the body turns
 ** (BML's gaze influence): "eyes", "neck" and "head" keep the spine still
 ** (the head segment alone turns, up to its own limits), "shoulder" lets the
-** spine bend a third of its maximum, "waist" and "whole" (the default) all of
+** spine bend a fifth of its maximum, "waist" and "whole" (the default) all of
 ** it. set_target(point | character) aims at a point (world) or a character's
 ** head; set_target() with no argument lets go. The node raises its weight
 ** (params.weight, default "gaze") while it has a target and fades it after;
