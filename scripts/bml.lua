@@ -18,8 +18,8 @@ world:use_local_navigation()
 local cast = {
   world:spawn{ name = "ada",   at = { -1.0, 0, 0.0 }, heading = adapt.degrees(60) },
   world:spawn{ name = "boris", at = {  1.2, 0, 1.2 }, heading = adapt.degrees(-120) },
-  world:spawn{ name = "anna",  at = { -2.5, 0, 2.5 }, heading = adapt.degrees(140) },
-  world:spawn{ name = "carl",  at = {  2.0, 0, -1.5 }, heading = adapt.degrees(-40) },
+  world:spawn{ name = "anna",  at = { 3.0, 0, -2.0 }, heading = adapt.degrees(-60) },
+  world:spawn{ name = "carl",  at = {  4.0, 0, 0.5 }, heading = adapt.degrees(-90) },
 }
 local who = world:find(name)
 if not who then
@@ -29,10 +29,13 @@ if not who then
 end
 for _, c in ipairs(cast) do if c ~= who then c:face(who) end end
 
--- a camera in front of the character, a little to its side
-local x, _, z = who:position()
-local h = who:heading()
-world:camera{ eye = { x + 3.2 * math.sin(h + 0.5), 1.7, z + 3.2 * math.cos(h + 0.5) }, target = { x, 1.1, z } }
+-- a camera beside the character and the one nearest it, seeing both
+local other = who == cast[2] and cast[1] or cast[2]
+local ax, _, az = who:position()
+local bx, _, bz = other:position()
+local mx, mz, dx, dz = (ax + bx) / 2, (az + bz) / 2, bx - ax, bz - az
+local d = math.max(math.sqrt(dx * dx + dz * dz), 1e-3)
+world:camera{ eye = { mx - dz / d * 4.5, 1.6, mz + dx / d * 4.5 }, target = { mx, 1.0, mz } }
 
 local block, err = who:bml(xml)
 if not block then error(err, 0) end
@@ -46,15 +49,15 @@ end
 for _, r in ipairs(block.feedback) do show(r) end
 block:on(show)
 
-local limit, ended = 60, nil
+local limit, ended, stopped = 60, nil, false
 while world:time() < limit do
   if block.status ~= "running" and block.status ~= "pending" then
     ended = ended or world:time()
     if world:time() - ended >= 0.5 then break end
   end
-  if not world:run{ frames = 1 } then break end
+  if not world:run{ frames = 1 } then stopped = true; break end -- --frames, --seconds, a closed window
 end
 print(("bml block '%s' %s after %.2f s%s"):format(block.id, block.status, ended or world:time(),
                                                    block.why and (": " .. block.why) or ""))
 summary = { block = block.id, status = block.status, warnings = #block.warnings }
-if block.status ~= "done" then error(("bml: block '%s' %s"):format(block.id, block.status), 0) end
+if block.status ~= "done" and not stopped then error(("bml: block '%s' %s"):format(block.id, block.status), 0) end

@@ -285,27 +285,56 @@ local function planned(b, i) return time_of(b, SYNCS[i]) end
 
 local TERMINAL = { done = true, failed = true, skipped = true, interrupted = true }
 
+-- The time a constraint stands for; nil while unknown; nil, why when it will
+-- never be known (what it waits on ended without reaching that point).
+local function ref_time(block, b, ref)
+  if not ref.behavior then return block.start + ref.offset end
+  local other = block.behaviors[ref.behavior]
+  local base = time_of(other, ref.sync, ref.mark)
+  if base then return base + ref.offset end
+  if TERMINAL[other.state] then
+    return nil, ("%s waits on %s:%s, which %s"):format(label(b), other.id, ref.mark or ref.sync, other.state == "done" and "never came" or other.state)
+  end
+  return nil
+end
+
+-- A held behavior's end, once what it waits on has happened: the hold is
+-- stretched so that the constrained point lands there.
+local function resolve_deferred(block, b, now)
+  local last
+  for _, d in ipairs(b.deferred) do
+    local T, why = ref_time(block, b, d.ref)
+    if why then b.deferred = nil; warn(block, why .. "; ended it now"); for i = b.hold + 1, 7 do b.open[i] = nil end; b.extra = (now - b.start) * b.speed - b.rel[7]; return end
+    if not T then return end
+    if not last or d.i > last.i then last = { i = d.i, T = T } end
+  end
+  b.deferred = nil
+  for i = b.hold + 1, 7 do b.open[i] = nil end
+  local shortest = -(b.rel[b.hold + 1] - b.rel[b.hold])
+  b.extra = math.max(shortest, (last.T - b.start) * b.speed - b.rel[last.i])
+end
+
 -- Plans b when every time it refers to is known: returns true when planned,
 -- false to wait, or nil, why when it never can be (what it waits on ended
 -- without reaching that point).
 local function try_plan(block, b, now)
-  local cons = {}
+  local cons, deferred = {}, {}
   for i, s in ipairs(SYNCS) do
     local ref = b.spec.sync[s]
     if ref then
-      local T
-      if not ref.behavior then T = block.start + ref.offset
-      else
-        local other = block.behaviors[ref.behavior]
-        local base = time_of(other, ref.sync, ref.mark)
-        if not base then
-          if TERMINAL[other.state] then return nil, ("%s waits on %s:%s, which %s"):format(label(b), other.id, ref.mark or ref.sync, other.state == "done" and "never came" or other.state) end
-          return false
-        end
-        T = base + ref.offset
-      end
-      cons[#cons + 1] = { i = i, T = T, rel = b.rel[i], text = s }
+      local T, why = ref_time(block, b, ref)
+      if why then return nil, why end
+      if T then cons[#cons + 1] = { i = i, T = T, rel = b.rel[i], text = s }
+      elseif b.fit == "hold" and i > b.hold then deferred[#deferred + 1] = { i = i, ref = ref, text = s }
+      else return false end
     end
+  end
+  if deferred[1] then
+    -- a gaze, pointing or wait that knows its start but not yet its end (a
+    -- walk's arrival): it starts, holds, and is told the end when it comes
+    for _, con in ipairs(cons) do if con.i > b.hold then return false end end
+    b.deferred = deferred
+    for i = b.hold + 1, 7 do b.open[i] = true end
   end
   table.sort(cons, function(x, y) return x.rel < y.rel or (x.rel == y.rel and x.i < y.i) end)
   -- a gaze, pointing or wait told only when to end holds from the block's start
@@ -461,8 +490,9 @@ local function begin(block, b, now)
     elseif b.stance == "sit" then ok, why = c:sit_down()
     else ok, why = c:stand_up() end
   elseif b.kind == "speech" then
-    block.state.speaking[c.name] = { text = spec.text, block = block.id }
-    block.state.world:trace_note { speech = spec.text, character = c.name }
+    local text = (spec.text or ""):gsub("%s+", " "):gsub("^ ", ""):gsub(" $", "")
+    block.state.speaking[c.name] = { text = text, block = block.id }
+    block.state.world:trace_note { speech = text, character = c.name }
   end
   if not ok then finish(block, b, now, "failed", ("%s: %s"):format(label(b), why)); return end
   reach(block, b, START, now)
@@ -471,6 +501,7 @@ end
 -- Each step: the sync points a running behavior reached.
 local function poll(block, b, now, dt)
   local c = block.character
+  if b.deferred then resolve_deferred(block, b, now) end
   local function due(i) return not b.open[i] and planned(b, i) and planned(b, i) <= now + dt * 0.5 end
   if b.kind == "gesture" and b.channel == "gesture" then
     local t = c:flag("gesture_time")

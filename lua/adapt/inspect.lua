@@ -2,10 +2,11 @@
 -- into headless frames too): the characters with what each is doing, the
 -- selected one's behavior tree with every node's live status, its pose
 -- graph's weights with the choreographers updated or bypassed this frame,
--- and the last reload error. Tab selects the next character.
+-- what each character is saying (a BML speech), and the last reload error. Tab selects the next character.
 -- @module adapt.inspect
 local reload = require "adapt.reload"
 local behavior = require "adapt.behavior"
+local bml = require "adapt.bml"
 
 local inspect = {}
 
@@ -35,6 +36,8 @@ function inspect.text(world, selected)
       if s.world == world then doing = s:doing(c) end
     end
     lines[#lines + 1] = ("%s %-12s %s"):format(i == index and ">" or " ", c.name, doing)
+    local said = bml.speech(c)
+    if said then lines[#lines + 1] = ("  %-12s says: \"%s\""):format("", said) end
   end
   -- the selected one's trees
   for _, s in ipairs(scheds) do

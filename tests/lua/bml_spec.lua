@@ -143,6 +143,31 @@ describe("BML", function()
                    ("errors HEAD %.1f, SHOULDER %.1f, WAIST %.1f degrees"):format(math.deg(head_err), math.deg(shoulder_err), math.deg(waist_err)))
   end)
 
+  it("walks to a seat, looks at it on the way, sits, then gestures: times the world tells", function()
+    local world = assert(adapt.world{ seed = 3 })
+    world:use_local_navigation()
+    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    local chair = adapt.chair{ name = "bml seat", at = { 3, 0, 4 }, heading = math.pi, world = world }
+    local block = assert(ada:bml [[<bml id="go">
+      <locomotion id="walk" target="bml seat" manner="JOG"/>
+      <gaze id="look" target="bml seat" start="0" end="walk:end"/>
+      <postureShift id="sit" target="bml seat" start="walk:end"><stance type="SITTING"/></postureShift>
+      <gesture id="g" lexeme="SHRUG" start="sit:end+0.2"/>
+    </bml>]])
+    run_until_done(world, block, 30)
+    assert.are.equal("done", block.status)
+    local walked = block:time_of("walk:end")
+    assert.is_true(block:time_of("look:start") < 0.05, "the gaze waited for the walk")
+    assert.is_true(math.abs(block:time_of("look:end") - walked) <= FRAME + 1e-6)
+    assert.is_true(block:time_of("sit:start") >= walked - 1e-6)
+    assert.is_true(math.abs(block:time_of("g:start") - (block:time_of("sit:end") + 0.2)) <= FRAME + 1e-6)
+    assert.is_true(ada:body().is_sitting)
+    assert.are.equal(chair, chair.occupant and chair or nil)
+    local x, _, z = ada:position()
+    local sx, _, sz = table.unpack(chair:sit_point(adapt.actor(ada)))
+    assert.is_true(math.sqrt((x - sx) ^ 2 + (z - sz) ^ 2) < 0.05, "not on the seat's sit point")
+  end)
+
   it("reaches every clip of the built-in humanoid through a lexeme", function()
     local _, ada = stage()
     local reached = {}
