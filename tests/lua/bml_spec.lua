@@ -250,6 +250,30 @@ describe("malformed BML", function()
     assert.is_truthy(block:time_of("h1:end"))
   end)
 
+  it("reads every prefix and random corruption of a block without crashing", function()
+    local core = require "adapt.core"
+    local f = assert(io.open("docs/bml/greeting.xml"))
+    local xml = f:read("a")
+    f:close()
+    assert.is_table(core.bml_parse(xml))
+    local function check(text)
+      local block, why = core.bml_parse(text)
+      assert.is_true(type(block) == "table" or type(why) == "string")
+    end
+    for i = 0, #xml do check(xml:sub(1, i)) end
+    local seed = 7
+    local function random(n) seed = (seed * 1103515245 + 12345) % 2147483648; return seed % n end
+    for _ = 1, 300 do
+      local t = {}
+      for i = 1, #xml do
+        local r, ch = random(100), xml:sub(i, i)
+        if r < 2 then ch = string.char(random(256)) elseif r < 3 then ch = "" elseif r < 4 then ch = ch .. ch end
+        t[#t + 1] = ch
+      end
+      check(table.concat(t))
+    end
+  end)
+
   it("raises on misuse", function()
     assert.has_error(function() ada:bml(42) end)
     assert.has_error(function() adapt.bml.run("ada", "<bml id='x'/>") end)
