@@ -80,7 +80,7 @@ static const luaL_Reg character_methods[] = {
 static int l_add_character_method(lua_State *L);
 
 static const luaL_Reg module_functions[] = {
-  {"world", l_world_new}, {"bml_parse", l_bml_parse}, {"add_character_method", l_add_character_method}, {"asset_dirs", l_assets_dirs}, {"json", l_json_encode},
+  {"world", l_world_new}, {"bml_parse", l_bml_parse}, {"bml_head_syncs", l_bml_head_syncs}, {"add_character_method", l_add_character_method}, {"asset_dirs", l_assets_dirs}, {"json", l_json_encode},
   {"file_stamp", l_watch_file_stamp}, {"wall_clock", l_watch_wall_clock}, {"watcher", l_watch_watcher},
   {NULL, NULL},
 };

@@ -128,5 +128,6 @@ void adapt_lua_open_watcher(lua_State *L);
 
 /* lua_bml.c -- io/adapt_bml.h: core.bml_parse */
 int l_bml_parse(lua_State *L);
+int l_bml_head_syncs(lua_State *L);
 
 #endif

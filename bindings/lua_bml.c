@@ -14,6 +14,7 @@
 */
 #include <string.h>
 
+#include "core/adapt_analysis.h"
 #include "io/adapt_bml.h"
 #include "lua_api.h"
 
@@ -102,4 +103,19 @@ int l_bml_parse(lua_State *L) {
   lua_setfield(L, -2, "behaviors");
   adapt_bml_free(b);
   return 1;
+}
+
+/* core.head_syncs("nod" | "shake" | "tilt", repeats) -> { seven sync times in
+** seconds at the usual length }, duration: the head node's own curves
+** (core/adapt_analysis.h), so the realizer plans what the node draws. */
+int l_bml_head_syncs(lua_State *L) {
+  static const char *const MOVES[] = {"nod", "shake", "tilt", NULL};
+  adapt_head_move move = (adapt_head_move)luaL_checkoption(L, 1, NULL, MOVES);
+  int repeats = (int)luaL_optinteger(L, 2, 1);
+  float u[7], d = adapt_head_duration(move, repeats);
+  adapt_head_syncs(move, repeats, u);
+  lua_createtable(L, 7, 0);
+  for (int i = 0; i < 7; i++) { lua_pushnumber(L, u[i] * d); lua_rawseti(L, -2, i + 1); }
+  lua_pushnumber(L, d);
+  return 2;
 }

@@ -124,7 +124,6 @@ int l_body_head(lua_State *L) {
     repeats = adapt_lua_field_number(L, 3, "repeats", repeats);
     duration = adapt_lua_field_number(L, 3, "duration", duration);
   }
-  if (duration < 0) duration = (move && !strcmp(move, "tilt") ? 1.2f : 0.6f * repeats);
   adapt_error err;
   if (!adapt_body_head(w->world, id, move, amount, (int)repeats, duration, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);

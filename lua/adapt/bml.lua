@@ -170,24 +170,6 @@ local function gesture_profile(c, entry)
   return rel
 end
 
-local function head_profile(move, repeats, duration)
-  -- the curves' sync phases (core/adapt_analysis.c adapt_head_syncs), scaled
-  local r = math.max(1, math.floor(repeats))
-  local u
-  if move == "nod" then
-    local first, last = 0.5 / r, 1 - 0.5 / r
-    u = { 0, first * 0.6, first * 0.6, first, last, last + 0.4 * (1 - last), 1 }
-  elseif move == "shake" then
-    local first, last = 0.25 / r, 1 - 0.25 / r
-    u = { 0, first * 0.6, first * 0.6, first, last, last + 0.4 * (1 - last), 1 }
-  else
-    u = { 0, 0.25, 0.25, 0.25, 0.75, 0.75, 1 }
-  end
-  local rel = {}
-  for i = 1, 7 do rel[i] = u[i] * duration end
-  return rel
-end
-
 local function flat_profile(ready, stroke_end, finish)
   return { 0, ready, ready, ready, stroke_end, stroke_end, finish }
 end
@@ -216,8 +198,8 @@ local function prepare(state, block, spec)
     local move = HEAD_MOVES[spec.lexeme:upper()]
     if not move then return nil, ("%s: no head lexeme '%s' (NOD, SHAKE, TILT)"):format(label(b), spec.lexeme) end
     b.move, b.repeats, b.amount = move, math.max(1, math.floor(spec.repetition or 1)), math.min(1, spec.amount or 0.5)
-    b.duration = move == "tilt" and 1.2 or 0.6 * b.repeats
-    b.rel, b.fit, b.channel = head_profile(move, b.repeats, b.duration), "warp", "head"
+    b.rel, b.duration = core.bml_head_syncs(move, b.repeats) -- the head node's own curves
+    b.fit, b.channel = "warp", "head"
   elseif kind == "speech" then
     local rate = bml.speaking_rate
     local n = math.max(spec.words or 0, 0)

@@ -183,3 +183,8 @@ void adapt_head_syncs(adapt_head_move move, int repeats, float out[7]) {
     }
   }
 }
+
+float adapt_head_duration(adapt_head_move move, int repeats) {
+  if (repeats < 1) repeats = 1;
+  return move == ADAPT_HEAD_TILT ? 1.2f : 0.6f * (float)repeats;
+}

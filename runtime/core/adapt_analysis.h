@@ -55,5 +55,7 @@ void adapt_clip_gesture_syncs(const adapt_clip *clip, const adapt_skeleton *skel
 typedef enum adapt_head_move { ADAPT_HEAD_NOD, ADAPT_HEAD_SHAKE, ADAPT_HEAD_TILT } adapt_head_move;
 float adapt_head_curve(adapt_head_move move, int repeats, float u);
 void adapt_head_syncs(adapt_head_move move, int repeats, float out[7]);
+/* The usual length of a movement (seconds): 0.6 a repetition, a tilt 1.2. */
+float adapt_head_duration(adapt_head_move move, int repeats);
 
 #endif

@@ -145,7 +145,7 @@ bool adapt_body_head(adapt_world *w, adapt_character_id id, const char *move, fl
   if (!move) return send(c, "head", "stop", 0, NULL, err);
   adapt_value v[4] = {{ADAPT_VALUE_STRING, {.string = move}}, {ADAPT_VALUE_NUMBER, {.number = amount}},
                       {ADAPT_VALUE_NUMBER, {.number = repeats}}, {ADAPT_VALUE_NUMBER, {.number = duration}}};
-  return send(c, "head", "move", 4, v, err);
+  return send(c, "head", "move", duration < 0 ? 3 : 4, v, err); /* < 0: the node's usual length */
 }
 
 bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err) {

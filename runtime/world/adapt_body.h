@@ -49,7 +49,8 @@ bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *na
 ** alone), "shoulder", "waist", "whole" (the default). */
 bool adapt_body_gaze_influence(adapt_world *w, adapt_character_id id, const char *level, adapt_error *err);
 /* A procedural head movement on the node "head": "nod", "shake" or "tilt",
-** amount 0..1, repeats >= 1, duration seconds; NULL stops it. */
+** amount 0..1, repeats >= 1, duration seconds (< 0: the usual length,
+** adapt_head_duration); NULL stops it. */
 bool adapt_body_head(adapt_world *w, adapt_character_id id, const char *move, float amount, int repeats, float duration, adapt_error *err);
 bool adapt_body_sit_down(adapt_world *w, adapt_character_id id, adapt_error *err);
 bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err);

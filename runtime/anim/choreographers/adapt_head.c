@@ -54,11 +54,12 @@ static bool head_message(void *state, adapt_choreo_context *ctx, const adapt_mes
   const char *kind;
   double amount, repeats, duration;
   if (!adapt_message_string(m, 0, &kind, err) || !adapt_message_number(m, 1, 0.5, &amount, err) ||
-      !adapt_message_number(m, 2, 1, &repeats, err) || !adapt_message_number(m, 3, 0.6 * repeats, &duration, err))
+      !adapt_message_number(m, 2, 1, &repeats, err))
     return false;
   int move = -1;
   for (int i = 0; i < 3; i++) if (!strcmp(kind, MOVE_NAMES[i])) move = i;
   if (move < 0) { adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "head: no movement '%s' (nod, shake, tilt)", kind); return false; }
+  if (!adapt_message_number(m, 3, adapt_head_duration((adapt_head_move)move, (int)repeats), &duration, err)) return false;
   if (!(amount >= 0 && amount <= 1) || !(repeats >= 1 && repeats <= 100) || !(duration > 0 && duration < 600)) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "head: amount must be 0..1, repeats 1..100, duration 0..600 s");
     return false;
