@@ -35,6 +35,7 @@ void adapt_lua_init_worlds(lua_State *L);
 /* lua_assets.c -- world/adapt_assets.h, world/adapt_ground.h */
 int l_assets_dirs(lua_State *L);
 int l_assets_load_environment(lua_State *L);
+int l_assets_add_block(lua_State *L);
 /* Fills desc's asset folders (the World's own list, ADAPT_ASSET_PATH, the
 ** built-in folders) into store. */
 void adapt_lua_asset_dirs(lua_State *L, int world_table, adapt_world_desc *desc, char store[][512]);
@@ -90,6 +91,12 @@ int l_body_hand_to(lua_State *L);
 int l_body_drop(lua_State *L);
 int l_body_held(lua_State *L);
 
+/* lua_footsteps.c -- footsteps (world/adapt_body.h, core/adapt_footstep.h) */
+int l_steps_follow(lua_State *L);
+int l_steps_feet(lua_State *L);
+int l_steps_limits(lua_State *L);
+void adapt_lua_checkfootprint(lua_State *L, int idx, int step, adapt_footprint *p);
+void adapt_lua_pushfootprint(lua_State *L, const adapt_footprint *p);
 /* lua_nav.c -- nav/adapt_nav.h and the world's navigation */
 int l_nav_build_navmesh(lua_State *L);
 int l_nav_use_local(lua_State *L);

@@ -79,3 +79,26 @@ int l_assets_load_environment(lua_State *L) {
   if (!adapt_world_add_environment(w->world, name, at, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);
 }
+
+/* world:add_block{at = {x, y, z}, size = {x, y, z}, heading = 0, color = {r, g, b}}
+** -> true | nil, message: a box standing on `at` (its base's centre) */
+int l_assets_add_block(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  lua_getfield(L, 2, "at");
+  adapt_vec3 at = adapt_lua_checkvec3(L, lua_gettop(L), "add_block: 'at'");
+  lua_getfield(L, 2, "size");
+  adapt_vec3 size = adapt_lua_checkvec3(L, lua_gettop(L), "add_block: 'size'");
+  lua_pop(L, 2);
+  float color[3] = {0.62f, 0.60f, 0.56f};
+  if (lua_getfield(L, 2, "color") == LUA_TTABLE) {
+    adapt_vec3 c = adapt_lua_checkvec3(L, lua_gettop(L), "add_block: 'color'");
+    color[0] = c.x; color[1] = c.y; color[2] = c.z;
+  } else if (!lua_isnil(L, -1)) {
+    return luaL_error(L, "add_block: 'color' must be a table {r, g, b}");
+  }
+  lua_pop(L, 1);
+  adapt_error err;
+  if (!adapt_world_add_block(w->world, at, size, adapt_lua_field_number(L, 2, "heading", 0), color, &err)) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
+}

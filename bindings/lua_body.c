@@ -177,6 +177,8 @@ int l_body_state(lua_State *L) {
   set_bool(L, "nav_failed", s.nav_failed);
   set_bool(L, "is_sitting", s.is_sitting);
   set_bool(L, "is_gesturing", s.is_gesturing);
+  set_bool(L, "stepping", s.stepping);
+  lua_pushinteger(L, s.footsteps_landed); lua_setfield(L, -2, "footsteps_landed");
   set_bool(L, "reaching", s.reaching);
   set_bool(L, "reached", s.reached);
   set_bool(L, "gazing", s.gazing);

@@ -3,7 +3,8 @@
 # core only: no GL library is loaded by `require "adapt"`.
 asset_dirs = assets_build_dir + ':' + assets_source_dir
 binding_sources = files('lua_adapt.c', 'lua_common.c', 'lua_world.c', 'lua_assets.c', 'lua_character.c', 'lua_coord.c',
-  'lua_body.c', 'lua_nav.c', 'lua_props.c', 'lua_graph.c', 'lua_choreo.c', 'lua_json.c', 'lua_watch.c', 'lua_bml.c')
+  'lua_body.c', 'lua_nav.c', 'lua_props.c', 'lua_graph.c', 'lua_choreo.c', 'lua_json.c', 'lua_watch.c', 'lua_bml.c',
+  'lua_footsteps.c')
 binding_args = ['-DADAPT_ASSET_DIRS="' + asset_dirs + '"', '-DADAPT_VERSION="' + meson.project_version() + '"']
 bindings_inc = include_directories('.')
 

@@ -81,7 +81,8 @@ typedef struct adapt_choreo_context {
   ** or its root when it has none). May be NULL. */
   bool (*character_point)(const void *ud, uint32_t character, const char *joint, adapt_vec3 *out);
   adapt_vec3 root_delta;            /* out: horizontal root travel this step, skeleton root space */
-  bool has_root_delta;              /* out: set when root_delta is meaningful */
+  float root_turn;                  /* out: the root's turn this step, radians (heading grows) */
+  bool has_root_delta;              /* out: set when root_delta and root_turn are meaningful */
   void *type_user;                  /* the type's user pointer */
   adapt_coord *coord;               /* for the functions below */
 } adapt_choreo_context;

@@ -318,13 +318,13 @@ static void joint_weights(const adapt_blend_input *in, int n, int j, float *w) {
 }
 
 void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_coord_scratch *s, adapt_xform *out,
-                        adapt_vec3 *root_delta) {
+                        adapt_root_motion *root_motion) {
   const adapt_graph *g = c->graph;
   const adapt_skeleton *sk = g->skeleton;
   const int J = sk->joint_count, S = g->slot_count;
   c->frame = *frame;
   c->stats.updated = c->stats.skipped = 0;
-  if (root_delta) *root_delta = adapt_v3(0, 0, 0);
+  if (root_motion) *root_motion = (adapt_root_motion){{0, 0, 0}, 0};
   if (!scratch_fit(s, g->node_count, J, S, c->track)) { adapt_pose_rest(sk, out); return; }
 
   /* 1. weights toward their targets */
@@ -364,7 +364,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   }
 
   /* 3. evaluate in order */
-  adapt_vec3 delta[ADAPT_MAX_NODES];
+  adapt_root_motion delta[ADAPT_MAX_NODES];
   bool has_delta[ADAPT_MAX_NODES];
   const bool track = c->track && s->contrib;
   for (int k = 0; k < g->node_count; k++) {
@@ -373,7 +373,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
     adapt_xform *pose = s->pose + (size_t)i * J;
     uint8_t *cov = s->covers + (size_t)i * J;
     float *contrib = track ? s->contrib + (size_t)i * J * S : NULL;
-    delta[i] = adapt_v3(0, 0, 0);
+    delta[i] = (adapt_root_motion){{0, 0, 0}, 0};
     has_delta[i] = false;
     c->ran[i] = needed[i] && n->kind == ADAPT_NODE_CHOREO;
     if (!needed[i]) {
@@ -401,7 +401,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       for (int j = 0; j < J; j++) if (!cov[j]) pose[j] = sk->rest[j];
       int root = 0;
       if (n->mask.covers[root]) {
-        if (n->type->kind == ADAPT_GENERATOR) { delta[i] = ctx.root_delta; has_delta[i] = ctx.has_root_delta; }
+        if (n->type->kind == ADAPT_GENERATOR) { delta[i] = (adapt_root_motion){ctx.root_delta, ctx.root_turn}; has_delta[i] = ctx.has_root_delta; }
         else { delta[i] = delta[n->input]; has_delta[i] = has_delta[n->input]; }
       }
       if (contrib) {
@@ -429,7 +429,11 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
     float rw[ADAPT_MAX_BLEND_INPUTS];
     joint_weights(ins, m, 0, rw);
     for (int x = 0; x < m; x++)
-      if (rw[x] > 0 && has_delta[from[x]]) { delta[i] = adapt_v3_add(delta[i], adapt_v3_scale(delta[from[x]], rw[x])); has_delta[i] = true; }
+      if (rw[x] > 0 && has_delta[from[x]]) {
+        delta[i].travel = adapt_v3_add(delta[i].travel, adapt_v3_scale(delta[from[x]].travel, rw[x]));
+        delta[i].turn += delta[from[x]].turn * rw[x];
+        has_delta[i] = true;
+      }
     if (contrib) {
       memset(contrib, 0, sizeof(float) * (size_t)J * S);
       for (int j = 0; j < J; j++)
@@ -446,7 +450,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   const adapt_xform *res = s->pose + (size_t)g->output * J;
   const uint8_t *cov = s->covers + (size_t)g->output * J;
   for (int j = 0; j < J; j++) out[j] = cov[j] ? res[j] : sk->rest[j];
-  if (root_delta && has_delta[g->output]) *root_delta = delta[g->output];
+  if (root_motion && has_delta[g->output]) *root_motion = delta[g->output];
   if (track && c->contrib) memcpy(c->contrib, s->contrib + (size_t)g->output * J * S, sizeof(float) * (size_t)J * S);
 }
 

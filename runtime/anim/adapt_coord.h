@@ -76,10 +76,18 @@ int adapt_coord_event_count(const adapt_coord *c);
 /* Queues an event from outside the graph (the world's prop hits). */
 void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node);
 
-/* Evaluates one step. out: joint_count local transforms. root_delta: the
-** horizontal root travel of this step in the skeleton's root space. */
+/* What the graph moves the root by in one step: travel, horizontal, in the
+** skeleton's root space; turn, radians about up (counter-clockwise seen from
+** above, as headings grow). Blends mix their inputs' by the root joint's weights. */
+typedef struct adapt_root_motion {
+  adapt_vec3 travel;
+  float turn;
+} adapt_root_motion;
+
+/* Evaluates one step. out: joint_count local transforms. root_motion (may be
+** NULL): the root travel and turn the graph's output asks for. */
 void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_coord_scratch *scratch, adapt_xform *out,
-                        adapt_vec3 *root_delta);
+                        adapt_root_motion *root_motion);
 adapt_coord_stats adapt_coord_last_stats(const adapt_coord *c);
 /* Whether choreographer (or filter) node `node` was updated in the last step;
 ** false for bypassed ones and for blends. */

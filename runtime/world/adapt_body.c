@@ -94,6 +94,11 @@ bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target t, flo
   if (t.kind == ADAPT_TARGET_NONE) { adapt_character_stop_moving(w, id); return true; }
   if (seated(c)) { adapt_error_set(err, ADAPT_ERR_INVALID, "sitting; stand up first"); return false; }
   if (c->driven) adapt_character_drive(w, id, NULL); /* walking ends a script's drive (or a hold) */
+  if (c->stepping) { /* and footsteps: navigation moves it again */
+    if (adapt_coord_flag(c->coord, "footsteps") > 0.5f) send(c, "locomotion", "footsteps_stop", 0, NULL, NULL);
+    adapt_character_set_stepping(w, id, false);
+    if (c->facing == ADAPT_FACE_ANIMATION) adapt_character_face(w, id, ADAPT_FACE_MOVEMENT, adapt_v3(0, 0, 0), 0, 0);
+  }
   if (t.kind == ADAPT_TARGET_CHARACTER) return adapt_character_follow(w, id, t.character, distance, err);
   return adapt_character_go_to(w, id, t.point, snap, err);
 }
@@ -186,6 +191,8 @@ bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_st
   s->nav_failed = n == ADAPT_NAV_FAILED;
   s->is_sitting = seated(c);
   s->is_gesturing = adapt_coord_flag(c->coord, "is_gesturing") > 0.5f;
+  s->stepping = adapt_coord_flag(c->coord, "footsteps") > 0.5f;
+  s->footsteps_landed = (int)adapt_coord_flag(c->coord, "footstep");
   s->reach_weight = weight_of(c, "reach");
   s->reach_l_weight = weight_of(c, "reach_l");
   s->gaze_weight = weight_of(c, "gaze");
@@ -295,4 +302,86 @@ bool adapt_body_drop(adapt_world *w, adapt_character_id id, adapt_error *err) {
   adapt_prop_id prop = adapt_body_held(w, id);
   if (!prop) { adapt_error_set(err, ADAPT_ERR_INVALID, "drop: '%s' holds nothing", c->name); return false; }
   return adapt_world_prop_release(w, prop);
+}
+
+/* ---- footsteps ----------------------------------------------------------------- */
+
+bool adapt_body_gait_limits(const adapt_world *w, adapt_character_id id, adapt_gait_limits *out) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  return c && adapt_gait_limits_of(c->model->skeleton, out);
+}
+
+bool adapt_body_feet(const adapt_world *w, adapt_character_id id, adapt_footprint feet[2]) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) return false;
+  const adapt_skeleton *s = c->model->skeleton;
+  int foot[2] = {-1, -1};
+  for (int j = 0; j < s->joint_count; j++) {
+    if (s->parts[j] == ADAPT_PART_FOOT_L && foot[0] < 0) foot[0] = j;
+    if (s->parts[j] == ADAPT_PART_FOOT_R && foot[1] < 0) foot[1] = j;
+  }
+  if (foot[0] < 0 || foot[1] < 0) return false;
+  adapt_xform rest[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {s, s->rest, rest, NULL};
+  adapt_l2m_run(&l2m);
+  adapt_xform root = adapt_character_root(c);
+  for (int k = 0; k < 2; k++) {
+    adapt_vec3 p = adapt_xform_point(root, c->model_pose[foot[k]].t);
+    /* the foot's way: its rest forward (+Z) carried by how it turned since rest */
+    adapt_vec3 fw = adapt_q_rotate(adapt_q_mul(root.r, adapt_q_mul(c->model_pose[foot[k]].r, adapt_q_conj(rest[foot[k]].r))), adapt_v3(0, 0, 1));
+    float g = c->position.y;
+    if (!adapt_world_ground_height(w, p.x, p.z, p.y, &g)) g = c->position.y;
+    feet[k] = (adapt_footprint){p.x, g, p.z, atan2f(fw.x, fw.z), (adapt_foot)k, 0};
+  }
+  return true;
+}
+
+bool adapt_body_follow_footsteps(adapt_world *w, adapt_character_id id, const adapt_footprint *steps, int n, adapt_error *err) {
+  adapt_character *c = body_of(w, id, "follow_footsteps", err);
+  if (!c) return false;
+  if (n == 0) return send(c, "locomotion", "footsteps_stop", 0, NULL, err);
+  if (n < 0 || n > 128) { adapt_error_set(err, ADAPT_ERR_INVALID, "follow_footsteps: 1 to 128 footprints at a time, not %d", n); return false; }
+  if (seated(c)) { adapt_error_set(err, ADAPT_ERR_INVALID, "sitting; stand up first"); return false; }
+  adapt_gait_limits g;
+  adapt_footprint feet[2];
+  if (!adapt_gait_limits_of(c->model->skeleton, &g) || !adapt_body_feet(w, id, feet)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "follow_footsteps: '%s' has no legs tagged foot.l and foot.r", c->name);
+    return false;
+  }
+  adapt_footprint prints[128];
+  const adapt_footprint *before = &feet[steps[0].foot == ADAPT_FOOT_LEFT ? 1 : 0];
+  for (int i = 0; i < n; i++) {
+    adapt_footprint p = steps[i];
+    if (!isfinite(p.x) || !isfinite(p.z) || !isfinite(p.heading) || !(isfinite(p.duration) || isnan(p.duration)) || (p.foot != ADAPT_FOOT_LEFT && p.foot != ADAPT_FOOT_RIGHT)) {
+      adapt_error_set(err, ADAPT_ERR_INVALID, "footstep %d: x, z and heading must be finite numbers and the foot \"l\" or \"r\"", i + 1);
+      return false;
+    }
+    if (isnan(p.y) && !adapt_world_ground_height(w, p.x, p.z, before->y + g.max_rise, &p.y)) p.y = before->y;
+    if (!isfinite(p.y)) { adapt_error_set(err, ADAPT_ERR_INVALID, "footstep %d: y must be a finite number (or absent)", i + 1); return false; }
+    char why[160];
+    if (!adapt_footstep_reachable(&g, before, &p, why, (int)sizeof why)) {
+      adapt_error_set(err, ADAPT_ERR_INVALID, "footstep %d: %s", i + 1, why);
+      return false;
+    }
+    prints[i] = p;
+    before = &prints[i];
+  }
+  adapt_value v[8];
+  for (int k = 0; k < 2; k++) {
+    const float f[4] = {feet[k].x, feet[k].y, feet[k].z, feet[k].heading};
+    for (int q = 0; q < 4; q++) v[4 * k + q] = (adapt_value){ADAPT_VALUE_NUMBER, {.number = f[q]}};
+  }
+  if (c->driven) adapt_character_drive(w, id, NULL);
+  if (!send(c, "locomotion", "footsteps_begin", 8, v, err)) return false;
+  for (int i = 0; i < n; i++) {
+    const adapt_footprint *p = &prints[i];
+    adapt_value a[6] = {{ADAPT_VALUE_NUMBER, {.number = p->x}}, {ADAPT_VALUE_NUMBER, {.number = p->y}}, {ADAPT_VALUE_NUMBER, {.number = p->z}},
+                        {ADAPT_VALUE_NUMBER, {.number = p->heading}}, {ADAPT_VALUE_STRING, {.string = p->foot == ADAPT_FOOT_LEFT ? "l" : "r"}},
+                        {ADAPT_VALUE_NUMBER, {.number = isnan(p->duration) ? 0 : p->duration}}};
+    if (!send(c, "locomotion", "footstep", 6, a, err)) return false;
+  }
+  adapt_character_stop_moving(w, id);
+  adapt_character_set_stepping(w, id, true);
+  adapt_character_face(w, id, ADAPT_FACE_ANIMATION, adapt_v3(0, 0, 0), 0, 0);
+  return true;
 }

@@ -15,6 +15,7 @@
 #ifndef ADAPT_BODY_H
 #define ADAPT_BODY_H
 
+#include "core/adapt_footstep.h"
 #include "world/adapt_world.h"
 
 typedef enum adapt_target_kind { ADAPT_TARGET_NONE = 0, ADAPT_TARGET_POINT, ADAPT_TARGET_CHARACTER } adapt_target_kind;
@@ -60,6 +61,25 @@ bool adapt_body_stand_up(adapt_world *w, adapt_character_id id, adapt_error *err
 ** plays backwards). Fails for an unknown clip, listing the model's clips. */
 bool adapt_body_play(adapt_world *w, adapt_character_id id, const char *name, bool loop, float speed, adapt_error *err);
 
+/* Walks on footprints (core/adapt_footstep.h) with the node "locomotion":
+** each footprint reached from the one before it (the first from the foot
+** that stands now) within the gait's limits, else false naming the step
+** ("footstep 3: a step 1.02 m long is beyond the gait's 0.70 m"); a
+** footprint whose y is NAN stands on the environment's ground there (the
+** surface under it nearest below the previous footprint's height plus the
+** gait's rise), or at the root's height without an environment. From then
+** on the character's root follows its feet (its navigation agent waits and
+** is carried along; it faces the way its feet turn it) until a go_to, and
+** the flag footsteps is 1 until the last footprint lands (the event
+** done_footsteps). n = 0 ends the walk after the step under way. At most
+** 128 footprints at a time. */
+bool adapt_body_follow_footsteps(adapt_world *w, adapt_character_id id, const adapt_footprint *steps, int n, adapt_error *err);
+/* Where a character's feet stand now (ground points under the ankles, and
+** the way they point), left then right; false without foot-tagged legs. */
+bool adapt_body_feet(const adapt_world *w, adapt_character_id id, adapt_footprint feet[2]);
+/* Its gait's reach (adapt_gait_limits_of on its skeleton). */
+bool adapt_body_gait_limits(const adapt_world *w, adapt_character_id id, adapt_gait_limits *out);
+
 /* Props (adapt_props.h): attach one to a joint (by name, e.g. "hand_r"; it
 ** follows the joint), hand what this character holds to another (into the
 ** same-named joint of the other), drop it (it falls from where it is). A prop
@@ -73,6 +93,8 @@ adapt_prop_id adapt_body_held(const adapt_world *w, adapt_character_id id);
 typedef struct adapt_body_state {
   bool moving, has_arrived, nav_failed; /* navigation */
   bool is_sitting, is_gesturing;
+  bool stepping;                        /* on footprints (the flag footsteps) */
+  int footsteps_landed;                 /* of the last follow_footsteps */
   bool reaching, reached;               /* a reach target is set / the hand, fully faded in, is within tolerance */
   adapt_hand reach_hand;                /* the hand reaching most (AUTO: none) */
   bool gazing;

@@ -74,9 +74,9 @@ static bool character_point(const void *ud, uint32_t id, const char *joint, adap
   return true;
 }
 
-void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_vec3 *root_delta) {
+void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_root_motion *root_motion) {
   adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, ground_query, w, character_point};
-  adapt_coord_update(c->coord, &frame, scratch, c->local, root_delta);
+  adapt_coord_update(c->coord, &frame, scratch, c->local, root_motion);
   adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
   adapt_l2m_run(&l2m);
 }
@@ -107,13 +107,16 @@ static void orient(adapt_world *w, adapt_character *c, float dt) {
       break;
     }
     case ADAPT_FACE_FIXED: want = c->face_heading; break;
+    case ADAPT_FACE_ANIMATION: return; /* the graph's root turn, in world_character_animate */
   }
   float d = wrap_angle(want - c->heading), step = c->turn_rate * dt;
   c->heading = wrap_angle(fabsf(d) <= step ? want : c->heading + (d > 0 ? step : -step));
 }
 
 /* Whether something other than the graph's root travel moves it. */
-static bool moved_from_outside(const adapt_world *w, const adapt_character *c) { return c->driven || (c->agent >= 0 && w->nav); }
+static bool moved_from_outside(const adapt_world *w, const adapt_character *c) {
+  return c->driven || (!c->stepping && c->agent >= 0 && w->nav);
+}
 
 void world_character_move(adapt_world *w, adapt_character *c, float dt) {
   if (c->driven) { /* a script's direct control wins over the agent, which is carried along */
@@ -123,6 +126,10 @@ void world_character_move(adapt_world *w, adapt_character *c, float dt) {
   } else if (moved_from_outside(w, c)) { /* the agent moved the root already */
     c->position = adapt_nav_position(w->nav, c->agent);
     c->velocity = adapt_nav_velocity(w->nav, c->agent);
+  } else if (c->stepping && c->agent >= 0 && w->nav) { /* the feet moved it: the agent comes along */
+    adapt_vec3 a = adapt_nav_position(w->nav, c->agent);
+    float dx = a.x - c->position.x, dz = a.z - c->position.z;
+    if (dx * dx + dz * dz > 0.05f * 0.05f) adapt_nav_teleport(w->nav, c->agent, c->position);
   }
   if (c->agent < 0) { /* off the navmesh the root keeps to the ground */
     float g;
@@ -132,17 +139,20 @@ void world_character_move(adapt_world *w, adapt_character *c, float dt) {
 }
 
 void world_character_animate(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch) {
-  adapt_vec3 d;
-  world_character_pose(w, c, dt, scratch, &d);
+  adapt_root_motion m;
+  world_character_pose(w, c, dt, scratch, &m);
   if (moved_from_outside(w, c)) return;
+  adapt_vec3 d = m.travel;
   if (c->root_motion && (d.x != 0 || d.z != 0)) {
     /* the travel is in the skeleton's root space: into model space (the
-       root matrix's rotation and scale), then the character's heading */
+       root matrix's rotation and scale), then the character's heading
+       (before this step's turn) */
     d = adapt_skeleton_root_to_model(c->model->skeleton, d);
     d.y = 0.0f;
     d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
     c->position = adapt_v3_add(c->position, d);
   }
+  if (c->root_motion && c->facing == ADAPT_FACE_ANIMATION && m.turn != 0) c->heading = wrap_angle(c->heading + m.turn);
   c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, c->seen_position), 1.0f / dt);
 }
 
@@ -207,6 +217,13 @@ void adapt_character_drive(adapt_world *w, adapt_character_id id, const adapt_ve
   if (!velocity) c->velocity = adapt_v3(0, 0, 0);
   /* the agent stops where the drive takes over, and resumes from where it ends */
   if (c->agent >= 0 && w->nav && (was != c->driven)) adapt_nav_teleport(w->nav, c->agent, c->position);
+}
+
+void adapt_character_set_stepping(adapt_world *w, adapt_character_id id, bool on) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) return;
+  if (c->stepping && !on && c->agent >= 0 && w->nav) adapt_nav_teleport(w->nav, c->agent, c->position);
+  c->stepping = on;
 }
 
 void adapt_character_face(adapt_world *w, adapt_character_id id, adapt_facing mode, adapt_vec3 point, adapt_character_id target, float heading) {

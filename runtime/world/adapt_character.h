@@ -35,7 +35,8 @@ typedef enum adapt_facing {
   ADAPT_FACE_MOVEMENT = 0,  /* the direction of its velocity (default) */
   ADAPT_FACE_POINT,         /* a fixed point */
   ADAPT_FACE_CHARACTER,     /* another character */
-  ADAPT_FACE_FIXED          /* a fixed heading */
+  ADAPT_FACE_FIXED,         /* a fixed heading */
+  ADAPT_FACE_ANIMATION      /* the pose graph turns it (its root motion's turn): footsteps */
 } adapt_facing;
 
 typedef struct adapt_character {
@@ -64,6 +65,8 @@ typedef struct adapt_character {
   bool root_motion;         /* apply the graph's root travel (default true) */
   int agent;                /* navigation agent, -1 none (created on the first go_to/follow) */
   bool driven;              /* moved at drive_velocity every step */
+  bool stepping;            /* moved by the graph's root motion even with an agent,
+                               which is carried along (footsteps) */
   adapt_vec3 drive_velocity;
   adapt_facing facing;
   adapt_vec3 face_point;
@@ -102,6 +105,10 @@ adapt_nav_status adapt_character_nav_status(const adapt_world *world, adapt_char
 ** goal), so a zero velocity holds the character where it is (seated, say);
 ** when the drive ends the agent resumes from there. */
 void adapt_character_drive(adapt_world *world, adapt_character_id id, const adapt_vec3 *velocity);
+/* Whether the graph's root motion moves the character even when it has a
+** navigation agent (the agent waits, and is carried along): the Body's
+** footsteps set it, its navigation commands clear it. */
+void adapt_character_set_stepping(adapt_world *world, adapt_character_id id, bool on);
 /* The orientation rule; point, target or heading is used by the matching mode. */
 void adapt_character_face(adapt_world *world, adapt_character_id id, adapt_facing mode, adapt_vec3 point,
                           adapt_character_id target, float heading);

@@ -5,6 +5,7 @@
 #include "world/world_state.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +20,64 @@ bool adapt_world_add_environment(adapt_world *w, const char *name, adapt_xform a
   g->items[g->count].model = m;
   g->items[g->count++].transform = at;
   return true;
+}
+
+bool adapt_world_add_block(adapt_world *w, adapt_vec3 at, adapt_vec3 size, float heading, const float color[3], adapt_error *err) {
+  world_ground *g = &w->ground;
+  if (!isfinite(at.x + at.y + at.z + heading) || !(size.x > 0 && size.y > 0 && size.z > 0) || !isfinite(size.x + size.y + size.z)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "add_block: at and heading must be finite, and each size positive");
+    return false;
+  }
+  if (g->count == ADAPT_MAX_ENVIRONMENT) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d environment pieces", ADAPT_MAX_ENVIRONMENT);
+    return false;
+  }
+  adapt_model *m = calloc(1, sizeof *m);
+  adapt_mesh *mesh = m ? calloc(1, sizeof *mesh) : NULL;
+  adapt_vertex *v = mesh ? calloc(24, sizeof *v) : NULL;
+  uint32_t *idx = v ? calloc(36, sizeof *idx) : NULL;
+  if (!idx) { free(v); free(mesh); free(m); adapt_error_set(err, ADAPT_ERR_NOMEM, "add_block: out of memory"); return false; }
+  snprintf(m->path, sizeof m->path, "block %d", g->count);
+  snprintf(mesh->name, sizeof mesh->name, "block");
+  mesh->vertices = v;
+  mesh->indices = idx;
+  mesh->vertex_count = 24;
+  mesh->index_count = 36;
+  mesh->skin = -1;
+  m->meshes = mesh;
+  m->mesh_count = 1;
+  float hx = size.x / 2, hz = size.z / 2;
+  m->bounds_min = adapt_v3(-hx, 0, -hz);
+  m->bounds_max = adapt_v3(hx, size.y, hz);
+  /* six faces, each four corners (counter-clockwise seen from outside) */
+  static const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int f = 0; f < 6; f++) {
+    adapt_vec3 nn = adapt_v3(n[f][0], n[f][1], n[f][2]);
+    adapt_vec3 u = fabsf(nn.y) > 0.5f ? adapt_v3(1, 0, 0) : adapt_v3(0, 1, 0);
+    adapt_vec3 t = adapt_v3_cross(nn, u); /* u x ... so that (u, t) turn counter-clockwise about n */
+    for (int k = 0; k < 4; k++) {
+      float a = (k == 1 || k == 2) ? 1.0f : -1.0f, b = (k >= 2) ? 1.0f : -1.0f;
+      adapt_vec3 p = adapt_v3_add(nn, adapt_v3_add(adapt_v3_scale(u, a), adapt_v3_scale(t, b)));
+      adapt_vertex *q = &v[f * 4 + k];
+      q->pos[0] = p.x * hx;
+      q->pos[1] = (p.y + 1) * 0.5f * size.y;
+      q->pos[2] = p.z * hz;
+      q->normal[0] = nn.x; q->normal[1] = nn.y; q->normal[2] = nn.z;
+      for (int c = 0; c < 3; c++) q->color[c] = color[c];
+      q->color[3] = 1;
+    }
+    const uint32_t quad[6] = {0, 1, 2, 0, 2, 3};
+    for (int k = 0; k < 6; k++) idx[f * 6 + k] = (uint32_t)(f * 4) + quad[k];
+  }
+  g->owned[g->count] = m;
+  g->items[g->count].model = m;
+  g->items[g->count++].transform = (adapt_xform){at, adapt_q_axis_angle(adapt_v3(0, 1, 0), heading)};
+  return true;
+}
+
+void world_ground_destroy(adapt_world *w) {
+  world_ground_free(w);
+  for (int i = 0; i < w->ground.count; i++) { adapt_model_destroy(w->ground.owned[i]); w->ground.owned[i] = NULL; }
 }
 
 int adapt_world_environment_count(const adapt_world *w) { return w->ground.count; }

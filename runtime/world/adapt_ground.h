@@ -11,7 +11,7 @@
 
 #include "world/adapt_character.h"
 
-#define ADAPT_MAX_ENVIRONMENT 64
+#define ADAPT_MAX_ENVIRONMENT 256
 
 typedef struct adapt_environment_item {
   const adapt_model *model;
@@ -20,6 +20,11 @@ typedef struct adapt_environment_item {
 
 /* Loads a model (adapt_world_load_model) and places it. */
 bool adapt_world_add_environment(adapt_world *world, const char *name, adapt_xform at, adapt_error *err);
+/* A box made in place (the world owns it): its base's centre at `at` on the
+** ground, size x (width), y (height), z (depth) in metres, turned by heading
+** about +Y, of one colour (linear RGB). It is drawn, stood on (the ground),
+** and built into navmeshes made after it, like a loaded model. */
+bool adapt_world_add_block(adapt_world *world, adapt_vec3 at, adapt_vec3 size, float heading, const float color[3], adapt_error *err);
 int adapt_world_environment_count(const adapt_world *world);
 const adapt_environment_item *adapt_world_environment(const adapt_world *world, int index); /* NULL past the end */
 

@@ -70,7 +70,7 @@ void adapt_world_destroy(adapt_world *w) {
   cJSON_Delete(w->trace_notes);
   free(w->lines);
   adapt_nav_destroy(w->nav);
-  world_ground_free(w);
+  world_ground_destroy(w);
   adapt_pool_destroy(w->pool);
   for (int t = 0; t < ADAPT_MAX_THREADS; t++) adapt_coord_scratch_destroy(w->scratch[t]);
   free(w->animate);

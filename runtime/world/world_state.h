@@ -36,6 +36,7 @@ typedef struct world_assets {
 
 typedef struct world_ground {
   adapt_environment_item items[ADAPT_MAX_ENVIRONMENT];
+  adapt_model *owned[ADAPT_MAX_ENVIRONMENT]; /* items[i]'s model when the world made it (blocks) */
   int count;
   float *tris;                  /* cached triangles, world space, 9 floats each */
   int tri_count, built_from;    /* triangles, and the item count they were made from */
@@ -75,7 +76,8 @@ world_slot *world_slot_of(const adapt_world *w, adapt_character_id id);
 adapt_character_id world_id_of(const adapt_world *w, const world_slot *s);
 void world_assets_init(adapt_world *w, const adapt_world_desc *desc);
 void world_assets_free(adapt_world *w);
-void world_ground_free(adapt_world *w);
+void world_ground_free(adapt_world *w);    /* the triangle cache */
+void world_ground_destroy(adapt_world *w); /* and the blocks */
 /* The character module: a new character's movement fields; what the others
 ** see of it (before anyone is animated); the step in two parts, moving the
 ** root (on the stepping thread: it may touch navigation) and animating
@@ -85,7 +87,7 @@ void world_character_init(adapt_character *c);
 void world_character_seen(adapt_character *c);
 void world_character_move(adapt_world *w, adapt_character *c, float dt);
 void world_character_animate(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch);
-void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_vec3 *root_delta);
+void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_root_motion *root_motion);
 /* Builds the ground's triangle cache now if the environment changed, so
 ** that animating threads only read it. */
 void world_ground_prepare(adapt_world *w);

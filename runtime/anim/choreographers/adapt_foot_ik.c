@@ -2,6 +2,7 @@
 ** adapt_foot_ik.c -- the "foot_ik" node type; its contract is in adapt_foot_ik.h.
 */
 #include <math.h>
+#include <string.h>
 
 #include "anim/choreographers/adapt_foot_ik.h"
 #include "core/adapt_ik.h"
@@ -123,6 +124,10 @@ static adapt_vec3 locked_target(foot_ik *f, int k, adapt_vec3 anim, float floor_
 static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   (void)in;
   foot_ik *f = state;
+  if (adapt_choreo_flag(ctx, "footsteps") > 0.5f) { /* the locomotion node places the feet on footprints */
+    memset(f->locks, 0, sizeof f->locks);          /* and they lock afresh where they are after */
+    return;
+  }
   const adapt_skeleton *s = ctx->skeleton;
   adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
   bool terrain = ctx->ground != NULL;

@@ -6,9 +6,33 @@
 #include <string.h>
 
 #include "core/adapt_blend.h"
+#include "core/adapt_footstep.h"
+#include "core/adapt_ik.h"
 #include "anim/choreographers/adapt_locomotion.h"
 
 #define LOCO_MAX_CLIPS 16
+#define LOCO_MAX_STEPS 128 /* footprints queued at once */
+
+/* The footstep mode (see the header): contacts c[0], c[1] are where the
+** feet stood when it began (c[1] the support of the first step), then the
+** footprints; step j (j >= 2) swings c[j].foot from c[j - 2] to c[j] while
+** c[j - 1] holds. The root's keys are the midpoints of consecutive contacts
+** (key[1]: where the root stood), passed through on a Catmull-Rom curve
+** that starts and ends at rest. */
+typedef struct footsteps {
+  bool active, rig;            /* following; the skeleton has legs it knows */
+  bool begun, flagged;         /* footsteps_begin said where the feet stand; the flag footsteps is 1 */
+  int count, step;             /* contacts in c[]; the one being stepped onto */
+  float u;                     /* 0..1 through that step */
+  float phase0, span, lift_off;/* its gait phase at the start, the phase it spans, where its swing foot lifts (0..1) */
+  float drop;                  /* smoothed pelvis drop for a leg that cannot reach */
+  adapt_footprint c[LOCO_MAX_STEPS + 2];
+  float kx[LOCO_MAX_STEPS + 2], kz[LOCO_MAX_STEPS + 2], kh[LOCO_MAX_STEPS + 2]; /* root keys (heading unwrapped) */
+  float time[LOCO_MAX_STEPS + 2];  /* step j's duration */
+  int foot[2], knee[2], hip[2];
+  float leg[2];
+  adapt_vec3 forward[2];       /* each foot's forward, in its own frame (its rest pointing) */
+} footsteps;
 
 typedef struct locomotion {
   int count;
@@ -30,11 +54,15 @@ typedef struct locomotion {
   float forced_time, forced_speed;
   bool forced_loop, forced_done;
   char weight_name[ADAPT_NAME_MAX];            /* its own weight (params.weight, default "locomotion") */
+  int slowest;                                 /* the slowest moving clip (the walk), -1 none */
+  footsteps steps;
 } locomotion;
 
 static void band_prepare(locomotion *l);
 
-static const char *const loco_commands[] = {"play", "stop", "auto", "set_speed", "give_way", NULL};
+static const char *const loco_commands[] = {"play", "stop", "auto", "set_speed", "give_way",
+                                            "footsteps_begin", "footstep", "footsteps_stop", NULL};
+static void steps_init(locomotion *l, const adapt_skeleton *s);
 
 static int add(locomotion *l, const adapt_model *m, int k) {
   if (l->count == LOCO_MAX_CLIPS || k < 0) return -1;
@@ -53,6 +81,7 @@ static bool loco_init(void *state, const adapt_choreo_setup *s, adapt_error *err
   const adapt_model *m = s->model;
   l->idle = l->turn_left = l->turn_right = -1;
   l->forced = -1;
+  l->slowest = -1;
   l->run_speed = 3.0f;
   adapt_param_name(s, "weight", "locomotion", l->weight_name);
   const cJSON *rs = cJSON_GetObjectItemCaseSensitive(s->params, "run_speed");
@@ -83,6 +112,11 @@ static bool loco_init(void *state, const adapt_choreo_setup *s, adapt_error *err
     if (!strcmp(m->clips[k]->name, "turn_right")) l->turn_right = add(l, m, k);
   }
   band_prepare(l);
+  l->slowest = -1;
+  for (int i = 0; i < l->count; i++)
+    if (i != l->idle && i != l->turn_left && i != l->turn_right && l->speed[i] > 0.05f && (l->slowest < 0 || l->speed[i] < l->speed[l->slowest]))
+      l->slowest = i;
+  steps_init(l, s->skeleton);
   return true;
 }
 
@@ -142,8 +176,264 @@ static void gradient_band(locomotion *l, float qx, float qz, float *w) {
   l->band_cached = true;
 }
 
+
+/* ---- the footstep mode ------------------------------------------------------ */
+
+static float smooth(float u) { u = u < 0 ? 0 : u > 1 ? 1 : u; return u * u * (3 - 2 * u); }
+
+static void steps_init(locomotion *l, const adapt_skeleton *s) {
+  footsteps *st = &l->steps;
+  st->foot[0] = st->foot[1] = -1;
+  for (int j = 0; j < s->joint_count; j++) {
+    if (s->parts[j] == ADAPT_PART_FOOT_L && st->foot[0] < 0) st->foot[0] = j;
+    if (s->parts[j] == ADAPT_PART_FOOT_R && st->foot[1] < 0) st->foot[1] = j;
+  }
+  st->rig = l->slowest >= 0;
+  for (int k = 0; k < 2 && st->rig; k++) {
+    if (st->foot[k] < 0 || (st->knee[k] = s->parents[st->foot[k]]) < 0 || (st->hip[k] = s->parents[st->knee[k]]) < 0) { st->rig = false; break; }
+    st->leg[k] = s->bone_length[st->knee[k]] + s->bone_length[st->foot[k]];
+  }
+  if (!st->rig) return;
+  adapt_xform rest[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {s, s->rest, rest, NULL};
+  adapt_l2m_run(&l2m);
+  for (int k = 0; k < 2; k++) st->forward[k] = adapt_q_rotate(adapt_q_conj(rest[st->foot[k]].r), adapt_v3(0, 0, 1));
+}
+
+/* The gait's own step: half the walk's cycle, and the length it covers. */
+static void nominal_step(const locomotion *l, const adapt_model *m, float *time, float *length) {
+  *time = 0.5f * m->analysis[l->clip[l->slowest]].cycle;
+  if (!(*time > 0.1f)) *time = 0.5f;
+  *length = l->speed[l->slowest] * *time;
+}
+
+/* Root keys, durations from contact `from` on (the keys before it stand). */
+static void steps_keys(locomotion *l, const adapt_model *m, int from) {
+  footsteps *st = &l->steps;
+  float t0, len0;
+  nominal_step(l, m, &t0, &len0);
+  for (int j = from < 2 ? 2 : from; j < st->count; j++) {
+    const adapt_footprint *a = &st->c[j - 1], *b = &st->c[j];
+    st->kx[j] = 0.5f * (a->x + b->x);
+    st->kz[j] = 0.5f * (a->z + b->z);
+    float mean = a->heading + 0.5f * remainderf(b->heading - a->heading, 2 * ADAPT_PI);
+    st->kh[j] = st->kh[j - 1] + remainderf(mean - st->kh[j - 1], 2 * ADAPT_PI);
+    float L = hypotf(st->kx[j] - st->kx[j - 1], st->kz[j] - st->kz[j - 1]);
+    float f = 0.65f + 0.35f * (len0 > 1e-3f ? L / len0 : 1.0f);
+    st->time[j] = b->duration > 0 ? b->duration : t0 * (f < 0.7f ? 0.7f : f > 1.3f ? 1.3f : f);
+  }
+}
+
+/* The root's key velocity at key j (x, z, heading): at rest at the first and last. */
+static void key_velocity(const footsteps *st, int j, float v[3]) {
+  v[0] = v[1] = v[2] = 0;
+  if (j <= 1 || j >= st->count - 1) return;
+  float T = st->time[j] + st->time[j + 1];
+  v[0] = (st->kx[j + 1] - st->kx[j - 1]) / T;
+  v[1] = (st->kz[j + 1] - st->kz[j - 1]) / T;
+  v[2] = (st->kh[j + 1] - st->kh[j - 1]) / T;
+}
+
+/* Where the root is at u of step j: x, z, heading. */
+static void root_at(const footsteps *st, int j, float u, float out[3]) {
+  float v0[3], v1[3], T = st->time[j];
+  key_velocity(st, j - 1, v0);
+  key_velocity(st, j, v1);
+  float u2 = u * u, u3 = u2 * u;
+  float h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+  const float p0[3] = {st->kx[j - 1], st->kz[j - 1], st->kh[j - 1]}, p1[3] = {st->kx[j], st->kz[j], st->kh[j]};
+  for (int i = 0; i < 3; i++) out[i] = h00 * p0[i] + h10 * T * v0[i] + h01 * p1[i] + h11 * T * v1[i];
+}
+
+/* The gait phase step j starts at, the phase it spans, and where in it the
+** swing foot leaves the ground, from the walk's contacts (phase 0 is the
+** left foot's contact, as in the velocity mode). */
+static void step_phases(locomotion *l, const adapt_model *m) {
+  footsteps *st = &l->steps;
+  const adapt_clip_analysis *a = &m->analysis[l->clip[l->slowest]];
+  float right = fmodf(a->contact_start[1] - a->contact_start[0] + 1.0f, 1.0f);
+  if (!(right > 0.2f && right < 0.8f)) right = 0.5f;
+  int f = st->c[st->step].foot;
+  st->phase0 = f == ADAPT_FOOT_LEFT ? right : 0.0f;
+  st->span = f == ADAPT_FOOT_LEFT ? 1.0f - right : right;
+  float off = fmodf(a->contact_end[f] - a->contact_start[0] + 2.0f, 1.0f);
+  float u = fmodf(off - st->phase0 + 1.0f, 1.0f) / st->span;
+  st->lift_off = u < 0.6f ? u : 0.25f;
+}
+
+static bool steps_message(locomotion *l, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
+  footsteps *st = &l->steps;
+  if (!strcmp(m->command, "footsteps_stop")) { /* the step under way is the last */
+    if (st->active) { st->count = st->step + 1; steps_keys(l, ctx->model, st->step); }
+    return true;
+  }
+  if (!st->rig) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion '%s': footsteps need legs tagged foot.l and foot.r and a walking clip", ctx->node);
+    return false;
+  }
+  double v[8];
+  int need = !strcmp(m->command, "footsteps_begin") ? 8 : 6;
+  for (int i = 0; i < need; i++) {
+    if (i == 4 && need == 6) continue; /* the foot, below */
+    if (!adapt_message_number(m, i, i == 5 ? 0 : NAN, &v[i], err)) return false;
+    if (!isfinite(v[i])) { adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion: %s argument %d must be a finite number", m->command, i + 1); return false; }
+  }
+  if (need == 8) { /* footsteps_begin(left x, y, z, heading, right x, y, z, heading): where the feet stand */
+    memset(st->c, 0, sizeof st->c);
+    for (int k = 0; k < 2; k++) st->c[k] = (adapt_footprint){(float)v[4 * k], (float)v[4 * k + 1], (float)v[4 * k + 2], (float)v[4 * k + 3], (adapt_foot)k, 0};
+    st->count = 0; /* the first footstep says which foot moves first */
+    st->active = false;
+    st->begun = true;
+    adapt_choreo_set_flag(ctx, "footstep", 0.0f);
+    st->kx[1] = ctx->root_position.x;
+    st->kz[1] = ctx->root_position.z;
+    st->kh[1] = ctx->heading;
+    return true;
+  }
+  /* footstep(x, y, z, heading, "l" | "r", duration) */
+  const char *foot;
+  if (!adapt_message_string(m, 4, &foot, err)) return false;
+  if (strcmp(foot, "l") && strcmp(foot, "r")) { adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion: footstep foot must be \"l\" or \"r\", not '%s'", foot); return false; }
+  adapt_footprint p = {(float)v[0], (float)v[1], (float)v[2], (float)v[3], foot[0] == 'l' ? ADAPT_FOOT_LEFT : ADAPT_FOOT_RIGHT, (float)v[5]};
+  if (st->count == 0) { /* c[0]: the first stepping foot where it stands, c[1] the other */
+    if (!st->begun) { adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion: footstep before footsteps_begin"); return false; }
+    if (st->c[0].foot != p.foot) { adapt_footprint t = st->c[0]; st->c[0] = st->c[1]; st->c[1] = t; }
+    st->count = 2;
+  }
+  if (st->count >= LOCO_MAX_STEPS + 2) { adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion: more than %d footsteps at once", LOCO_MAX_STEPS); return false; }
+  if (p.foot == st->c[st->count - 1].foot) { adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion: footsteps alternate feet"); return false; }
+  st->c[st->count++] = p;
+  steps_keys(l, ctx->model, st->count - 1);
+  if (!st->active) { st->active = true; st->step = 2; st->u = 0; step_phases(l, ctx->model); }
+  return true;
+}
+
+/* World to model space of a root at (x, y, z) turned by heading h. */
+static adapt_vec3 to_model(adapt_vec3 p, float x, float y, float z, float h) {
+  return adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), -h), adapt_v3(p.x - x, p.y - y, p.z - z));
+}
+
+/* One step of the footstep mode: the walk's phase from the step's progress,
+** the root along its curve, the pelvis at the footprints' height, and each
+** leg (two-bone IK) on its footprint or on its way to the next. */
+static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *out) {
+  footsteps *st = &l->steps;
+  const adapt_skeleton *s = ctx->skeleton;
+  const adapt_model *m = ctx->model;
+  const adapt_joint_mask *mask = ctx->shadow;
+  int j = st->step;
+  if (st->u >= 1.0f) { /* the last frame landed step j: on to the next */
+    st->u -= 1.0f;
+    st->step = ++j;
+    step_phases(l, m);
+  }
+  float T = st->time[j];
+  st->u = fminf(1.0f, st->u + (ctx->dt > 0 ? ctx->dt / T : 0));
+  float u = st->u;
+  l->phase = fmodf(st->phase0 + u * st->span, 1.0f);
+  float root[3];
+  root_at(st, j, u, root);
+  /* the gait the step's travel asks for (character frame), no slower than the walk */
+  float dx = (st->kx[j] - st->kx[j - 1]) / T, dz = (st->kz[j] - st->kz[j - 1]) / T;
+  float ch = cosf(root[2]), sh = sinf(root[2]);
+  float qx = ch * dx - sh * dz, qz = sh * dx + ch * dz;
+  float qs = sqrtf(qx * qx + qz * qz), slow = l->speed[l->slowest];
+  if (qs < slow) { if (qs > 1e-3f) { qx *= slow / qs; qz *= slow / qs; } else { qx = 0; qz = slow; } }
+  float target[LOCO_MAX_CLIPS];
+  gradient_band(l, qx, qz, target);
+  float sum = 0;
+  for (int i = 0; i < l->count; i++) { if (i == l->idle || i == l->turn_left || i == l->turn_right) target[i] = 0; sum += target[i]; }
+  if (sum <= 0) { memset(target, 0, sizeof target); target[l->slowest] = 1; sum = 1; }
+  float k = ctx->dt > 0 ? 1.0f - expf(-ctx->dt / 0.2f) : 1.0f;
+  for (int i = 0; i < l->count; i++) l->weight[i] += (target[i] / sum - l->weight[i]) * k;
+  adapt_xform poses[LOCO_MAX_CLIPS][ADAPT_MAX_JOINTS];
+  adapt_blend_input ins[LOCO_MAX_CLIPS];
+  int n = 0;
+  for (int i = 0; i < l->count && n < ADAPT_MAX_BLEND_INPUTS; i++) {
+    if (l->weight[i] <= 1e-3f || i == l->idle || i == l->turn_left || i == l->turn_right) continue;
+    const adapt_clip *clip = m->clips[l->clip[i]];
+    float t = fmodf(l->phase + m->analysis[l->clip[i]].contact_start[0], 1.0f) * clip->duration;
+    adapt_sample_job job = {clip, s, t, true, true, poses[n]};
+    adapt_sample_run(&job);
+    ins[n] = (adapt_blend_input){poses[n], NULL, l->weight[i]};
+    n++;
+  }
+  adapt_xform *local = ctx->scratch;
+  if (n > 0) {
+    adapt_blend_job bj = {s->joint_count, n, ins, s->rest, local, NULL, NULL};
+    adapt_blend_run(&bj);
+  } else {
+    memcpy(local, s->rest, sizeof(adapt_xform) * (size_t)s->joint_count);
+  }
+  adapt_xform model[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {s, local, model, NULL};
+  adapt_l2m_run(&l2m);
+  /* where each foot goes (world): the support on its footprint, the swing
+     foot from its last footprint to its next over the animation's lift */
+  const adapt_footprint *sup = &st->c[j - 1], *from = &st->c[j - 2], *to = &st->c[j];
+  float ry = ctx->root_position.y, rh = root[2];
+  adapt_vec3 goal[2];
+  float yaw[2];
+  float sw = u <= st->lift_off ? 0.0f : smooth((u - st->lift_off) / (1.0f - st->lift_off));
+  for (int q = 0; q < 2; q++) {
+    float height = model[st->foot[q]].t.y; /* the animation's ankle over its floor */
+    if (q == (int)sup->foot) { goal[q] = adapt_v3(sup->x, sup->y + height, sup->z); yaw[q] = sup->heading; continue; }
+    float rise = to->y - from->y, base;
+    if (rise >= 0) base = from->y + rise * smooth(sw / 0.6f);        /* up early */
+    else base = from->y + rise * smooth((sw - 0.4f) / 0.6f);         /* down late */
+    float clear = (0.5f * fabsf(rise) + 0.02f) * sinf(ADAPT_PI * sw);
+    goal[q] = adapt_v3(from->x + (to->x - from->x) * sw, base + height + clear, from->z + (to->z - from->z) * sw);
+    yaw[q] = from->heading + remainderf(to->heading - from->heading, 2 * ADAPT_PI) * sw;
+  }
+  /* the body over its feet: the floor under it follows the footprints */
+  float floor0 = 0.5f * (sup->y + from->y), floor1 = 0.5f * (sup->y + to->y);
+  float body = floor0 + (floor1 - floor0) * smooth(u);
+  adapt_vec3 tgt[2];
+  for (int q = 0; q < 2; q++) tgt[q] = to_model(goal[q], root[0], body, root[1], rh);
+  /* a leg that cannot reach: the pelvis sinks (up to 12 cm) */
+  float need = 0;
+  for (int q = 0; q < 2; q++) {
+    adapt_vec3 d = adapt_v3_sub(tgt[q], model[st->hip[q]].t);
+    float h2 = d.x * d.x + d.z * d.z, L = st->leg[q] * 0.995f;
+    if (h2 >= L * L) { need = 0.12f; continue; }
+    float v = -d.y, reach = sqrtf(L * L - h2);
+    if (v > reach) need = fmaxf(need, v - reach);
+  }
+  need = fminf(need, 0.12f);
+  float kd = ctx->dt > 0 ? 1.0f - expf(-ctx->dt / (need > st->drop ? 0.04f : 0.15f)) : 1.0f;
+  st->drop += (need - st->drop) * kd;
+  /* the pelvis: the body's floor is `body`, the root's is ry */
+  adapt_vec3 lift = adapt_v3(0, body - ry - st->drop, 0);
+  local[0].t = adapt_v3_add(local[0].t, adapt_skeleton_model_to_root(s, lift));
+  adapt_l2m_run(&l2m);
+  for (int q = 0; q < 2; q++) {
+    tgt[q] = to_model(goal[q], root[0], ry, root[1], rh);
+    /* the foot turned about up to its footprint's heading, then the leg to it */
+    int f = st->foot[q], kn = st->knee[q];
+    adapt_vec3 fw = adapt_q_rotate(model[f].r, st->forward[q]);
+    float turn = remainderf((yaw[q] - rh) - atan2f(fw.x, fw.z), 2 * ADAPT_PI);
+    model[f].r = adapt_q_normalize(adapt_q_mul(adapt_q_axis_angle(adapt_v3(0, 1, 0), turn), model[f].r));
+    local[f].r = adapt_q_normalize(adapt_q_mul(adapt_q_conj(model[kn].r), model[f].r));
+    adapt_two_bone_job job = {s, local, model, st->hip[q], kn, f, tgt[q], 0};
+    adapt_two_bone_run(&job);
+  }
+  for (int q = 0; q < mask->covered_count; q++) out[q] = local[mask->joints[q]];
+  /* the root to where the curve has it now (skeleton root space) and turned to its heading */
+  adapt_vec3 travel = to_model(adapt_v3(root[0], ry, root[1]), ctx->root_position.x, ry, ctx->root_position.z, ctx->heading);
+  ctx->root_delta = adapt_skeleton_model_to_root(s, travel);
+  ctx->root_turn = remainderf(rh - ctx->heading, 2 * ADAPT_PI);
+  ctx->has_root_delta = true;
+  if (!st->flagged) { adapt_choreo_set_flag(ctx, "footsteps", 1.0f); st->flagged = true; }
+  if (u >= 1.0f) {
+    adapt_choreo_set_flag(ctx, "footstep", (float)(j - 1)); /* footprints landed */
+    if (j == st->count - 1) { st->active = st->begun = false; adapt_choreo_raise(ctx, "done_footsteps"); }
+  }
+  l->started = true;
+}
+
 static bool loco_message(void *state, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
   locomotion *l = state;
+  if (!strncmp(m->command, "footstep", 8)) return steps_message(l, ctx, m, err);
   if (!strcmp(m->command, "auto") || !strcmp(m->command, "stop")) { l->forced = -1; return true; }
   if (!strcmp(m->command, "set_speed")) {
     double sp;
@@ -198,6 +488,8 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     for (int k = 0; k < mask->covered_count; k++) out[k] = ctx->scratch[mask->joints[k]];
     return;
   }
+  if (l->steps.active) { steps_update(l, ctx, out); return; }
+  if (l->steps.flagged) { adapt_choreo_set_flag(ctx, "footsteps", 0.0f); l->steps.flagged = false; }
   if (l->count == 0) return;
   /* the root's velocity in the character's frame (= model space) */
   adapt_vec3 v = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), -ctx->heading), ctx->root_velocity);
