@@ -35,6 +35,7 @@ local expected = {
       for _ = 1, 4096 do w:draw_line({ 0, 0, 0 }, { 1, 0, 0 }) end
       return w:draw_line({ 0, 0, 0 }, { 1, 0, 0 })
     end,
+    add_block = function(w) return w:add_block{ at = { 0, 0, 0 }, size = { 1, 0, 1 } } end, -- no height
     use_local_navigation = false, -- fails only when out of memory
   },
   Character = {
@@ -63,6 +64,9 @@ local expected = {
     swap_nodes = function(c) return c:swap_nodes("gaze", "ghost") end,
     contributions = function(c) return c:contributions() end,
     face = false, -- a live target is always faced; a dead one is misuse
+    follow_footsteps = function(c) return c:follow_footsteps{ { 0.1, 2.5, 0, foot = "l" } } end, -- beyond the gait's reach
+    feet = function(c) return assert(c.world:spawn{ name = "fig2", model = "../shared/thirdparty/gltf-khronos/RiggedFigure.glb" }):feet() end, -- no foot tags
+    gait_limits = function(c) return assert(c.world:spawn{ name = "fig3", model = "../shared/thirdparty/gltf-khronos/RiggedFigure.glb" }):gait_limits() end,
     seat_offset = function(c) -- a rig without a sitting clip
       return assert(c.world:spawn{ name = "fox", model = "../shared/thirdparty/gltf-khronos/Fox.glb" }):seat_offset()
     end,

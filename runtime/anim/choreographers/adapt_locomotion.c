@@ -3,6 +3,7 @@
 */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "core/adapt_blend.h"
@@ -55,14 +56,14 @@ typedef struct locomotion {
   bool forced_loop, forced_done;
   char weight_name[ADAPT_NAME_MAX];            /* its own weight (params.weight, default "locomotion") */
   int slowest;                                 /* the slowest moving clip (the walk), -1 none */
-  footsteps steps;
+  footsteps *steps;                            /* made by the first footsteps_begin (most never step) */
 } locomotion;
 
 static void band_prepare(locomotion *l);
 
 static const char *const loco_commands[] = {"play", "stop", "auto", "set_speed", "give_way",
                                             "footsteps_begin", "footstep", "footsteps_stop", NULL};
-static void steps_init(locomotion *l, const adapt_skeleton *s);
+static bool steps_init(locomotion *l, const adapt_skeleton *s);
 
 static int add(locomotion *l, const adapt_model *m, int k) {
   if (l->count == LOCO_MAX_CLIPS || k < 0) return -1;
@@ -116,8 +117,13 @@ static bool loco_init(void *state, const adapt_choreo_setup *s, adapt_error *err
   for (int i = 0; i < l->count; i++)
     if (i != l->idle && i != l->turn_left && i != l->turn_right && l->speed[i] > 0.05f && (l->slowest < 0 || l->speed[i] < l->speed[l->slowest]))
       l->slowest = i;
-  steps_init(l, s->skeleton);
   return true;
+}
+
+static void loco_destroy(void *state) {
+  locomotion *l = state;
+  free(l->steps);
+  l->steps = NULL;
 }
 
 /* What the gradient band needs of each clip pair, computed once: the angle
@@ -181,8 +187,11 @@ static void gradient_band(locomotion *l, float qx, float qz, float *w) {
 
 static float smooth(float u) { u = u < 0 ? 0 : u > 1 ? 1 : u; return u * u * (3 - 2 * u); }
 
-static void steps_init(locomotion *l, const adapt_skeleton *s) {
-  footsteps *st = &l->steps;
+/* Makes l->steps: false when the rig has no legs it knows or no walk. */
+static bool steps_init(locomotion *l, const adapt_skeleton *s) {
+  if (l->steps) return l->steps->rig;
+  footsteps *st = l->steps = calloc(1, sizeof *st);
+  if (!st) return false;
   st->foot[0] = st->foot[1] = -1;
   for (int j = 0; j < s->joint_count; j++) {
     if (s->parts[j] == ADAPT_PART_FOOT_L && st->foot[0] < 0) st->foot[0] = j;
@@ -193,11 +202,12 @@ static void steps_init(locomotion *l, const adapt_skeleton *s) {
     if (st->foot[k] < 0 || (st->knee[k] = s->parents[st->foot[k]]) < 0 || (st->hip[k] = s->parents[st->knee[k]]) < 0) { st->rig = false; break; }
     st->leg[k] = s->bone_length[st->knee[k]] + s->bone_length[st->foot[k]];
   }
-  if (!st->rig) return;
+  if (!st->rig) return false;
   adapt_xform rest[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);
   for (int k = 0; k < 2; k++) st->forward[k] = adapt_q_rotate(adapt_q_conj(rest[st->foot[k]].r), adapt_v3(0, 0, 1));
+  return true;
 }
 
 /* The gait's own step: half the walk's cycle, and the length it covers. */
@@ -209,7 +219,7 @@ static void nominal_step(const locomotion *l, const adapt_model *m, float *time,
 
 /* Root keys, durations from contact `from` on (the keys before it stand). */
 static void steps_keys(locomotion *l, const adapt_model *m, int from) {
-  footsteps *st = &l->steps;
+  footsteps *st = l->steps;
   float t0, len0;
   nominal_step(l, m, &t0, &len0);
   for (int j = from < 2 ? 2 : from; j < st->count; j++) {
@@ -249,7 +259,7 @@ static void root_at(const footsteps *st, int j, float u, float out[3]) {
 ** swing foot leaves the ground, from the walk's contacts (phase 0 is the
 ** left foot's contact, as in the velocity mode). */
 static void step_phases(locomotion *l, const adapt_model *m) {
-  footsteps *st = &l->steps;
+  footsteps *st = l->steps;
   const adapt_clip_analysis *a = &m->analysis[l->clip[l->slowest]];
   float right = fmodf(a->contact_start[1] - a->contact_start[0] + 1.0f, 1.0f);
   if (!(right > 0.2f && right < 0.8f)) right = 0.5f;
@@ -262,15 +272,16 @@ static void step_phases(locomotion *l, const adapt_model *m) {
 }
 
 static bool steps_message(locomotion *l, adapt_choreo_context *ctx, const adapt_message *m, adapt_error *err) {
-  footsteps *st = &l->steps;
+  footsteps *st = l->steps;
   if (!strcmp(m->command, "footsteps_stop")) { /* the step under way is the last */
-    if (st->active) { st->count = st->step + 1; steps_keys(l, ctx->model, st->step); }
+    if (st && st->active) { st->count = st->step + 1; steps_keys(l, ctx->model, st->step); }
     return true;
   }
-  if (!st->rig) {
+  if (!steps_init(l, ctx->skeleton)) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "locomotion '%s': footsteps need legs tagged foot.l and foot.r and a walking clip", ctx->node);
     return false;
   }
+  st = l->steps;
   double v[8];
   int need = !strcmp(m->command, "footsteps_begin") ? 8 : 6;
   for (int i = 0; i < need; i++) {
@@ -317,7 +328,7 @@ static adapt_vec3 to_model(adapt_vec3 p, float x, float y, float z, float h) {
 ** the root along its curve, the pelvis at the footprints' height, and each
 ** leg (two-bone IK) on its footprint or on its way to the next. */
 static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *out) {
-  footsteps *st = &l->steps;
+  footsteps *st = l->steps;
   const adapt_skeleton *s = ctx->skeleton;
   const adapt_model *m = ctx->model;
   const adapt_joint_mask *mask = ctx->shadow;
@@ -488,8 +499,8 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     for (int k = 0; k < mask->covered_count; k++) out[k] = ctx->scratch[mask->joints[k]];
     return;
   }
-  if (l->steps.active) { steps_update(l, ctx, out); return; }
-  if (l->steps.flagged) { adapt_choreo_set_flag(ctx, "footsteps", 0.0f); l->steps.flagged = false; }
+  if (l->steps && l->steps->active) { steps_update(l, ctx, out); return; }
+  if (l->steps && l->steps->flagged) { adapt_choreo_set_flag(ctx, "footsteps", 0.0f); l->steps->flagged = false; }
   if (l->count == 0) return;
   /* the root's velocity in the character's frame (= model space) */
   adapt_vec3 v = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), -ctx->heading), ctx->root_velocity);
@@ -576,4 +587,4 @@ int adapt_locomotion_weights(const adapt_model *model, const char *const *clips,
 }
 
 const adapt_choreo_type adapt_locomotion_type = {
-  "locomotion", ADAPT_GENERATOR, sizeof(locomotion), loco_commands, NULL, NULL, loco_init, NULL, loco_message, loco_update, NULL, NULL, false };
+  "locomotion", ADAPT_GENERATOR, sizeof(locomotion), loco_commands, NULL, NULL, loco_init, loco_destroy, loco_message, loco_update, NULL, NULL, false };
