@@ -67,7 +67,7 @@ static const luaL_Reg character_methods[] = {
   {"gesture", l_body_gesture}, {"head", l_body_head}, {"gaze_influence", l_body_gaze_influence}, {"play", l_body_play}, {"stop", l_body_stop},
   {"sit_down", l_body_sit_down}, {"stand_up", l_body_stand_up}, {"body", l_body_state}, {"can_reach", l_body_can_reach},
   {"seat_offset", l_body_seat_offset},
-  {"follow_footsteps", l_steps_follow}, {"feet", l_steps_feet}, {"gait_limits", l_steps_limits},
+  {"follow_footsteps", l_steps_follow}, {"feet", l_steps_feet}, {"gait_limits", l_steps_limits}, {"plan_footsteps", l_steps_plan},
   {"attach", l_body_attach}, {"hand_to", l_body_hand_to}, {"drop", l_body_drop}, {"held", l_body_held},
   {"stop_moving", l_nav_stop_moving}, {"set_speed", l_nav_set_speed}, {"nav_status", l_nav_status},
   {"has_arrived", l_nav_has_arrived},

@@ -12,6 +12,9 @@
 **   c:follow_footsteps{ fp, fp, ... } -> true | nil, "footstep 3: ..."
 **   c:follow_footsteps(nil)            ends the walk after the step under way
 **   c:feet() -> { left footprint, right footprint }: where they stand now
+**   c:plan_footsteps(goal [, {surface = patches | "navmesh" | "ground", radius = 0.15}])
+**       -> { footprints, expanded = placements searched } | nil, message   (patches: tables {at =, size =, heading =}
+**       as world:add_block takes; their tops are where feet may stand)
 **   c:gait_limits() -> { leg, hip_width, max_length, max_back, min_width,
 **                        max_width, max_reach, max_turn_out, max_turn_in,
 **                        max_rise, foot_front, foot_back, foot_half_width }
@@ -110,5 +113,64 @@ int l_steps_limits(lua_State *L) {
     {"max_rise", g.max_rise}, {"foot_front", g.foot_front}, {"foot_back", g.foot_back}, {"foot_half_width", g.foot_half_width}};
   lua_createtable(L, 0, (int)(sizeof f / sizeof f[0]));
   for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) { lua_pushnumber(L, f[i].v); lua_setfield(L, -2, f[i].k); }
+  return 1;
+}
+
+/* The surface option at idx (a table's field `surface`): a list of patches
+** (tables {at = {x, y, z}, size = {x, y, z}, heading =}, as world:add_block
+** takes: the top of each is walkable), "navmesh", "ground", or absent. The
+** patches go to store[cap]. */
+static void check_surface(lua_State *L, int idx, adapt_footstep_surface *s, adapt_foot_patch *store, int cap) {
+  memset(s, 0, sizeof *s);
+  if (lua_isnoneornil(L, idx)) return;
+  luaL_checktype(L, idx, LUA_TTABLE);
+  int t = lua_getfield(L, idx, "surface");
+  int at = lua_gettop(L);
+  if (t == LUA_TSTRING) {
+    static const char *const KINDS[] = {"auto", "patches", "navmesh", "ground", NULL};
+    s->kind = (adapt_surface_kind)luaL_checkoption(L, at, NULL, KINDS);
+    if (s->kind == ADAPT_SURFACE_PATCHES) luaL_error(L, "plan_footsteps: give the patches themselves as surface");
+  } else if (t == LUA_TTABLE) {
+    s->kind = ADAPT_SURFACE_PATCHES;
+    int n = (int)luaL_len(L, at);
+    if (n > cap) luaL_error(L, "plan_footsteps: at most %d patches", cap);
+    for (int i = 0; i < n; i++) {
+      lua_rawgeti(L, at, i + 1);
+      int p = lua_gettop(L);
+      if (!lua_istable(L, p)) luaL_error(L, "plan_footsteps: patch %d must be a table {at =, size =, heading =}", i + 1);
+      lua_getfield(L, p, "at");
+      adapt_vec3 a = adapt_lua_checkvec3(L, lua_gettop(L), "plan_footsteps: a patch's 'at'");
+      lua_getfield(L, p, "size");
+      adapt_vec3 z = adapt_lua_checkvec3(L, lua_gettop(L), "plan_footsteps: a patch's 'size'");
+      if (!(z.x > 0 && z.z > 0)) luaL_error(L, "plan_footsteps: patch %d needs a positive size", i + 1);
+      store[i] = (adapt_foot_patch){a.x, a.z, 0.5f * z.x, 0.5f * z.z, adapt_lua_field_number(L, p, "heading", 0), a.y + z.y};
+      lua_pop(L, 3);
+    }
+    s->patches = store;
+    s->patch_count = n;
+  } else if (t != LUA_TNIL) {
+    luaL_error(L, "plan_footsteps: surface must be a list of patches, \"navmesh\" or \"ground\"");
+  }
+  lua_pop(L, 1);
+}
+
+/* c:plan_footsteps(goal [, {surface =, radius = 0.15}]) -> { footprints } | nil, message */
+int l_steps_plan(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_vec3 goal = adapt_lua_checkvec3(L, 2, "plan_footsteps: the goal");
+  adapt_foot_patch patches[512];
+  adapt_footstep_surface surface;
+  check_surface(L, 3, &surface, patches, 512);
+  float radius = lua_istable(L, 3) ? adapt_lua_field_number(L, 3, "radius", 0.15f) : 0.15f;
+  adapt_footprint out[128];
+  adapt_footplan_result res;
+  adapt_error err;
+  if (!adapt_body_plan_footsteps(w->world, id, goal, radius, &surface, out, 128, &res, &err)) return adapt_lua_fail(L, &err, NULL);
+  lua_createtable(L, res.count, 1);
+  for (int i = 0; i < res.count; i++) { adapt_lua_pushfootprint(L, &out[i]); lua_rawseti(L, -2, i + 1); }
+  lua_pushinteger(L, res.expanded);
+  lua_setfield(L, -2, "expanded");
   return 1;
 }

@@ -385,3 +385,52 @@ bool adapt_body_follow_footsteps(adapt_world *w, adapt_character_id id, const ad
   adapt_character_face(w, id, ADAPT_FACE_ANIMATION, adapt_v3(0, 0, 0), 0, 0);
   return true;
 }
+
+/* Surfaces for the planner: the navmesh (a point on it, the ground's height
+** there) and the ground (anywhere; the environment's height, or flat). */
+typedef struct plan_surface { adapt_world *w; float flat; } plan_surface;
+
+static bool on_ground(const void *ud, float x, float z, float near, float *y) {
+  const plan_surface *p = ud;
+  if (!adapt_world_ground_height(p->w, x, z, near, y)) *y = p->flat;
+  return true;
+}
+
+static bool on_navmesh(const void *ud, float x, float z, float near, float *y) {
+  const plan_surface *p = ud;
+  adapt_vec3 at;
+  if (!adapt_nav_nearest(adapt_world_nav(p->w), adapt_v3(x, near, z), &at)) return false;
+  if ((at.x - x) * (at.x - x) + (at.z - z) * (at.z - z) > 0.01f * 0.01f) return false;
+  return on_ground(ud, x, z, near, y);
+}
+
+bool adapt_body_plan_footsteps(adapt_world *w, adapt_character_id id, adapt_vec3 goal, float radius, const adapt_footstep_surface *surface,
+                               adapt_footprint *out, int cap, adapt_footplan_result *res, adapt_error *err) {
+  memset(res, 0, sizeof *res);
+  adapt_character *c = body_of(w, id, "plan_footsteps", err);
+  if (!c) return false;
+  if (!isfinite(goal.x + goal.y + goal.z) || !isfinite(radius)) { adapt_error_set(err, ADAPT_ERR_INVALID, "plan_footsteps: the goal must be finite"); return false; }
+  adapt_gait_limits g;
+  adapt_footprint feet[2];
+  if (!adapt_gait_limits_of(c->model->skeleton, &g) || !adapt_body_feet(w, id, feet)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "plan_footsteps: '%s' has no legs tagged foot.l and foot.r", c->name);
+    return false;
+  }
+  plan_surface ps = {w, c->position.y};
+  adapt_foot_patches patches = {surface->patches, surface->patch_count};
+  adapt_footplan_request r = {{feet[0], feet[1]}, goal.x, goal.z, radius, &g, on_ground, &ps, 0};
+  adapt_surface_kind kind = surface->kind;
+  const adapt_nav *nav = adapt_world_nav_const(w);
+  if (kind == ADAPT_SURFACE_AUTO) kind = nav && !strcmp(adapt_nav_backend(nav), "detour") ? ADAPT_SURFACE_NAVMESH : ADAPT_SURFACE_GROUND;
+  if (kind == ADAPT_SURFACE_NAVMESH) {
+    if (!nav) { adapt_error_set(err, ADAPT_ERR_INVALID, "plan_footsteps: the world has no navigation mesh (build_navmesh first)"); return false; }
+    r.walkable = on_navmesh;
+  } else if (kind == ADAPT_SURFACE_PATCHES) {
+    if (patches.count <= 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "plan_footsteps: the surface has no patches"); return false; }
+    r.walkable = adapt_foot_patches_walkable;
+    r.ud = &patches;
+    /* the feet stand where they are, whatever is under them */
+  }
+  if (!adapt_footplan(&r, out, cap, res)) { adapt_error_set(err, ADAPT_ERR_INVALID, "'%s': %s", c->name, res->why); return false; }
+  return true;
+}

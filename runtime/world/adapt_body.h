@@ -16,6 +16,7 @@
 #define ADAPT_BODY_H
 
 #include "core/adapt_footstep.h"
+#include "nav/adapt_footplan.h"
 #include "world/adapt_world.h"
 
 typedef enum adapt_target_kind { ADAPT_TARGET_NONE = 0, ADAPT_TARGET_POINT, ADAPT_TARGET_CHARACTER } adapt_target_kind;
@@ -77,6 +78,22 @@ bool adapt_body_follow_footsteps(adapt_world *w, adapt_character_id id, const ad
 /* Where a character's feet stand now (ground points under the ankles, and
 ** the way they point), left then right; false without foot-tagged legs. */
 bool adapt_body_feet(const adapt_world *w, adapt_character_id id, adapt_footprint feet[2]);
+/* Plans footsteps (nav/adapt_footplan.h) from where the feet stand to goal
+** (the feet's midpoint within radius metres; <= 0: 0.15) over a surface:
+** PATCHES, only the given rectangles (stepping stones); NAVMESH, the world's
+** navigation mesh, heights from the ground; GROUND, anywhere, heights from
+** the environment (flat at the root's height without one); AUTO, NAVMESH
+** when the world has a navigation mesh, else GROUND. Writes up to cap
+** footprints (result: how many, and how many placements the search
+** expanded); false with a message when there is no plan. */
+typedef enum adapt_surface_kind { ADAPT_SURFACE_AUTO = 0, ADAPT_SURFACE_PATCHES, ADAPT_SURFACE_NAVMESH, ADAPT_SURFACE_GROUND } adapt_surface_kind;
+typedef struct adapt_footstep_surface {
+  adapt_surface_kind kind;
+  const adapt_foot_patch *patches;
+  int patch_count;
+} adapt_footstep_surface;
+bool adapt_body_plan_footsteps(adapt_world *w, adapt_character_id id, adapt_vec3 goal, float radius, const adapt_footstep_surface *surface,
+                               adapt_footprint *out, int cap, adapt_footplan_result *result, adapt_error *err);
 /* Its gait's reach (adapt_gait_limits_of on its skeleton). */
 bool adapt_body_gait_limits(const adapt_world *w, adapt_character_id id, adapt_gait_limits *out);
 

@@ -316,6 +316,7 @@ static bool steps_message(locomotion *l, adapt_choreo_context *ctx, const adapt_
   st->c[st->count++] = p;
   steps_keys(l, ctx->model, st->count - 1);
   if (!st->active) { st->active = true; st->step = 2; st->u = 0; step_phases(l, ctx->model); }
+  if (!st->flagged) { adapt_choreo_set_flag(ctx, "footsteps", 1.0f); st->flagged = true; } /* stepping from now */
   return true;
 }
 
