@@ -96,6 +96,8 @@ int l_steps_follow(lua_State *L);
 int l_steps_feet(lua_State *L);
 int l_steps_limits(lua_State *L);
 int l_steps_plan(lua_State *L);
+/* c:go_to(point, {footsteps = true, ...}): plans (as plan_footsteps) and follows */
+int adapt_lua_go_to_footsteps(lua_State *L);
 void adapt_lua_checkfootprint(lua_State *L, int idx, int step, adapt_footprint *p);
 void adapt_lua_pushfootprint(lua_State *L, const adapt_footprint *p);
 /* lua_nav.c -- nav/adapt_nav.h and the world's navigation */

@@ -6,6 +6,7 @@
 **
 **   c:reach_for(target | nil [, "right" | "left" | "either"])  c:gaze_at(target | nil)  c:face(target | heading | nil)
 **   c:go_to(point | character | nil [, {snap = true, distance = 1}])   nil: stop
+**   c:go_to(point, {footsteps = true, surface =, radius =})  on planned footprints (lua_footsteps.c)
 **       (a character is a moving target: c follows it, stopping `distance` away)
 **   c:gesture(name | nil [, {speed = 1, from = 0}])  c:head("nod" | "shake" | "tilt" | nil [, {amount, repeats, duration}])
 **   c:gaze_influence("eyes" | "neck" | "head" | "shoulder" | "waist" | "whole")  c:play(clip [, {loop = true, speed = 1}])  c:stop()
@@ -75,6 +76,12 @@ int l_body_go_to(lua_State *L) {
   adapt_lua_world *w;
   adapt_character_id id;
   adapt_character *c = adapt_lua_checkcharacter(L, 1, &w, &id);
+  if (lua_istable(L, 3)) { /* {footsteps = true}: on planned footprints */
+    lua_getfield(L, 3, "footsteps");
+    bool steps = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    if (steps) return adapt_lua_go_to_footsteps(L);
+  }
   bool snap = true;
   float distance = 1.0f;
   options(L, 3, "snap", &snap, "distance", &distance);

@@ -154,20 +154,38 @@ static void check_surface(lua_State *L, int idx, adapt_footstep_surface *s, adap
   lua_pop(L, 1);
 }
 
-/* c:plan_footsteps(goal [, {surface =, radius = 0.15}]) -> { footprints } | nil, message */
-int l_steps_plan(lua_State *L) {
-  adapt_lua_world *w;
-  adapt_character_id id;
-  adapt_lua_checkcharacter(L, 1, &w, &id);
+/* Plans for c:plan_footsteps and c:go_to{footsteps = true}: into out[128]. */
+static bool plan(lua_State *L, adapt_lua_world **w, adapt_character_id *id, adapt_footprint *out, adapt_footplan_result *res, adapt_error *err) {
+  adapt_lua_checkcharacter(L, 1, w, id);
   adapt_vec3 goal = adapt_lua_checkvec3(L, 2, "plan_footsteps: the goal");
   adapt_foot_patch patches[512];
   adapt_footstep_surface surface;
   check_surface(L, 3, &surface, patches, 512);
   float radius = lua_istable(L, 3) ? adapt_lua_field_number(L, 3, "radius", 0.15f) : 0.15f;
+  return adapt_body_plan_footsteps((*w)->world, *id, goal, radius, &surface, out, 128, res, err);
+}
+
+int adapt_lua_go_to_footsteps(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
   adapt_footprint out[128];
   adapt_footplan_result res;
   adapt_error err;
-  if (!adapt_body_plan_footsteps(w->world, id, goal, radius, &surface, out, 128, &res, &err)) return adapt_lua_fail(L, &err, NULL);
+  if (!plan(L, &w, &id, out, &res, &err)) return adapt_lua_fail(L, &err, NULL);
+  if (res.count == 0) return adapt_lua_ok(L); /* there already */
+  adapt_body_go_to(w->world, id, (adapt_target){ADAPT_TARGET_NONE, {0, 0, 0}, 0}, 0, false, &err); /* navigation stops */
+  if (!adapt_body_follow_footsteps(w->world, id, out, res.count, &err)) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
+}
+
+/* c:plan_footsteps(goal [, {surface =, radius = 0.15}]) -> { footprints } | nil, message */
+int l_steps_plan(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_footprint out[128];
+  adapt_footplan_result res;
+  adapt_error err;
+  if (!plan(L, &w, &id, out, &res, &err)) return adapt_lua_fail(L, &err, NULL);
   lua_createtable(L, res.count, 1);
   for (int i = 0; i < res.count; i++) { adapt_lua_pushfootprint(L, &out[i]); lua_rawseti(L, -2, i + 1); }
   lua_pushinteger(L, res.expanded);

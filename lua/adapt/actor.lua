@@ -50,13 +50,29 @@ local function target_of(t)
   return t
 end
 
+-- Asleep until the feet are off their footprints' walk (the flag footsteps drops).
+local function until_stepped(c)
+  local function stepping() return c:flag("footsteps") end
+  while stepping() > 0.5 do bt.watch(stepping) end
+  return true
+end
+
 --- Walks to a point or an actor (stopping 1 m short); success on arrival.
-function Actor:go_to(target)
+-- With options.footsteps, to a point on planned footprints (c:go_to with
+-- footsteps = true; options.surface as c:plan_footsteps takes it).
+function Actor:go_to(target, options)
   local c = self.character
   return bt.leaf {
     name = "go_to",
     run = function()
       c:set_velocity(nil) -- let go of a step_to hold
+      if options and options.footsteps then
+        local t = target_of(target)
+        if type(t) == "userdata" then t = { t:position() } end
+        local ok, why = c:go_to(t, options)
+        if not ok then return failed(self, why) end
+        return until_stepped(c)
+      end
       c:face(nil)         -- and face the way it walks
       local ok, why = c:go_to(target_of(target))
       if not ok then return failed(self, why) end
@@ -69,6 +85,26 @@ function Actor:go_to(target)
       end
     end,
     stop = function() c:stop_moving(); return true end,
+  }
+end
+
+--- Walks on footprints (c:follow_footsteps; `steps` may be a function
+-- giving them when the leaf starts): success when the last one lands,
+-- failure at once when one is out of reach (`a.why` names the step and the
+-- limit). Terminated, it stops after the step under way.
+function Actor:follow_footsteps(steps)
+  local c = self.character
+  return bt.leaf {
+    name = "follow_footsteps",
+    run = function()
+      local ok, why = c:follow_footsteps(type(steps) == "function" and steps() or steps)
+      if not ok then return failed(self, why) end
+      return until_stepped(c)
+    end,
+    stop = function()
+      c:follow_footsteps(nil)
+      return c:flag("footsteps") < 0.5
+    end,
   }
 end
 

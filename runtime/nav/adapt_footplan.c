@@ -151,6 +151,7 @@ bool adapt_footplan(const adapt_footplan_request *r, adapt_footprint *out, int c
     s.count++;
   }
   int found = -1;
+  float closest = INFINITY; /* metres from the goal of the nearest stance expanded */
   while (s.heap_count > 0) {
     int n = pop(&s);
     node cur = s.nodes[n];
@@ -158,10 +159,12 @@ bool adapt_footplan(const adapt_footplan_request *r, adapt_footprint *out, int c
     if (mine->node != n) continue; /* a cheaper way here was found since */
     res->expanded++;
     /* the body's middle after the other foot joins this one: at the goal? */
-    if (cur.parent >= 0) {
+    {
       float sx, sz;
       stance_middle(g, &cur.p, &sx, &sz);
-      if (hypotf(sx - r->goal_x, sz - r->goal_z) <= radius) { found = n; break; }
+      float d = hypotf(sx - r->goal_x, sz - r->goal_z);
+      closest = fminf(closest, d);
+      if (cur.parent >= 0 && d <= radius) { found = n; break; }
     }
     /* the turn that points the next foot at the goal (feet line up on a beam) */
     float side = cur.p.foot == ADAPT_FOOT_LEFT ? -1.0f : 1.0f; /* the next foot's side */
@@ -193,8 +196,12 @@ bool adapt_footplan(const adapt_footplan_request *r, adapt_footprint *out, int c
   }
 budget:
   if (found < 0) {
-    if (s.heap_count == 0) snprintf(res->why, sizeof res->why, "plan_footsteps: no footholds lead to the goal (%d placements tried)", res->expanded);
-    else snprintf(res->why, sizeof res->why, "plan_footsteps: no plan within the search budget (%d nodes)", cap_nodes);
+    if (s.heap_count == 0)
+      snprintf(res->why, sizeof res->why, "plan_footsteps: no footholds lead to the goal (the closest stance is %.2f m from it, %d placements searched)",
+               closest, res->expanded);
+    else
+      snprintf(res->why, sizeof res->why, "plan_footsteps: no way to the goal found within the search budget (%d placements; the closest stance is %.2f m from it)",
+               cap_nodes, closest);
     free(s.nodes); free(s.table); free(s.heap);
     return false;
   }

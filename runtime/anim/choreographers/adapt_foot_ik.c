@@ -124,12 +124,18 @@ static adapt_vec3 locked_target(foot_ik *f, int k, adapt_vec3 anim, float floor_
 static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   (void)in;
   foot_ik *f = state;
-  if (adapt_choreo_flag(ctx, "footsteps") > 0.5f) { /* the locomotion node places the feet on footprints */
-    memset(f->locks, 0, sizeof f->locks);          /* and they lock afresh where they are after */
-    return;
-  }
   const adapt_skeleton *s = ctx->skeleton;
   adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
+  if (adapt_choreo_flag(ctx, "footsteps") > 0.5f) {
+    /* the locomotion node places the feet on footprints; they are held
+       where it put them when it hands the body back */
+    legs_to_model(f, s, out, ctx->scratch);
+    for (int k = 0; k < 2; k++) {
+      adapt_vec3 w = adapt_xform_point(root, ctx->scratch[f->foot[k]].t);
+      f->locks[k] = (foot_lock){true, w, w.y - f->standing[k], 0, false, 0, w};
+    }
+    return;
+  }
   bool terrain = ctx->ground != NULL;
   float floor_y = root.t.y;
   if (terrain && !ctx->ground(ctx->ground_ud, root.t.x, root.t.z, root.t.y, &floor_y)) { terrain = false; floor_y = root.t.y; }
