@@ -65,6 +65,7 @@ local expected = {
     contributions = function(c) return c:contributions() end,
     face = false, -- a live target is always faced; a dead one is misuse
     follow_footsteps = function(c) return c:follow_footsteps{ { 0.1, 2.5, 0, foot = "l" } } end, -- beyond the gait's reach
+    plan_footsteps = function(c) return c:plan_footsteps({ 0, 0, 5 }, { surface = { { at = { 0, 0, 0 }, size = { 0.4, 0, 0.4 } } } }) end,
     feet = function(c) return assert(c.world:spawn{ name = "fig2", model = "../shared/thirdparty/gltf-khronos/RiggedFigure.glb" }):feet() end, -- no foot tags
     gait_limits = function(c) return assert(c.world:spawn{ name = "fig3", model = "../shared/thirdparty/gltf-khronos/RiggedFigure.glb" }):gait_limits() end,
     seat_offset = function(c) -- a rig without a sitting clip
