@@ -20,7 +20,7 @@ course.stones = {
 }
 course.platform = { at = { 3.1, 0, 3.9 }, size = { 1.2, 0.35, 1.4 } }
 course.beam = { at = { 5.2, 0, 3.9 }, size = { 3.0, 0.35, 0.16 } }
-course.landing = { at = { 7.3, 0, 3.9 }, size = { 1.2, 0.35, 1.4 } }
+course.landing = { at = { 7.3, 0, 3.9 }, size = { 1.2, 0.2, 1.4 } } -- a step down off the beam
 for _, s in ipairs(course.stones) do s.size = { 0.42, 0.15, 0.42 } end
 
 local STONE, WATER, WOOD = { 0.55, 0.53, 0.50 }, { 0.16, 0.32, 0.55 }, { 0.55, 0.38, 0.22 }
@@ -64,7 +64,7 @@ if not ... or ... ~= "scripts.footsteps" then
   assert(walker:follow_footsteps(across))
   while walker:body().stepping or walker:body().footsteps_landed < #across do world:run{ seconds = 0.1 } end
   world:run{ seconds = 0.5 }
-  local along = assert(walker:plan_footsteps({ 7.2, 0.35, 3.9 }, { surface = beam, radius = 0.2 }))
+  local along = assert(walker:plan_footsteps({ 7.2, 0.2, 3.9 }, { surface = beam, radius = 0.2 }))
   for _, fp in ipairs(along) do course.draw(world, walker, fp) end
   print(("%d footsteps along the beam"):format(#along))
   world:camera{ eye = { 5.2, 2.2, 0.9 }, target = { 5.2, 0.6, 3.9 } }

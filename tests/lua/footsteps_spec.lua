@@ -150,7 +150,7 @@ describe("footsteps", function()
     assert.is_true(hy > 0.35 + 0.8) -- the body went up with the feet
 
     -- the beam: feet one in front of the other, never off it
-    local along = assert(c:plan_footsteps({ 7.2, 0.35, 3.9 }, { surface = beam, radius = 0.2 }))
+    local along = assert(c:plan_footsteps({ 7.2, 0.2, 3.9 }, { surface = beam, radius = 0.2 }))
     local narrowest = math.huge
     for i = 2, #along - 1 do
       if along[i].x > 3.8 and along[i].x < 6.6 then
@@ -158,6 +158,7 @@ describe("footsteps", function()
         assert.is_true(math.abs(along[i].z - 3.9) <= 0.08 - lim.foot_half_width + 1e-3)
       end
     end
+    assert.is_true(math.abs(along[#along].y - 0.2) < 1e-3) -- and down off its end
     local rb = walk(world, c, along)
     print(("beam: %d footprints, worst %.1f mm off"):format(#along, rb.worst * 1000))
     assert.are.equal(#along, rb.landed)

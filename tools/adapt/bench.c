@@ -134,8 +134,7 @@ static double blend_ns_per_joint(int inputs, bool reference) {
   return bench_median(t, REPS) * 1e9;
 }
 
-/* A bench world over the built-in assets; NULL (err says why) on failure. */
-static adapt_world *bench_world(adapt_error *err) {
+adapt_world *bench_world(adapt_error *err) {
   adapt_world_desc d;
   memset(&d, 0, sizeof d);
   d.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
@@ -366,6 +365,8 @@ static int bench_locomotion(int argc, char **argv) {
 int bench_steer(int argc, char **argv);
 int bench_behavior(int argc, char **argv);
 int bench_fidelity(int argc, char **argv);
+int bench_footsteps(int argc, char **argv);
+int bench_footstep_plan(int argc, char **argv);
 
 static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
@@ -377,6 +378,8 @@ static const bench_entry benches[] = {
   {"gaze", "gaze toward a moving target: us per solve", bench_gaze},
   {"steer", "SteerBench metrics over the standard scenarios [--backend local] [SteerSuite.xml ...]", bench_steer},
   {"behavior", "behavior ticks of the wander personal tree at 100 and 1000 agents: us per agent tick", bench_behavior},
+  {"footsteps", "characters on footprints against velocity-driven walkers, 1..500: us per character (planner excluded)", bench_footsteps},
+  {"footstep_plan", "the footstep planner over a 10 m course, open and stepping stones: ms per plan", bench_footstep_plan},
   {"fidelity", "the full-fidelity sweep (Figure 10): update rate against agents [--agents N,N,...] [--seconds S] [--threads 1,2] [--plot F.png]", bench_fidelity},
 };
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);

@@ -21,6 +21,9 @@ int bench_main(int argc, char **argv);
 /* Shared helpers for benchmark files. */
 double bench_now(void);
 double bench_median(double *values, int n); /* sorts values */
+#include "world/adapt_world.h"
+/* A world over the built-in assets; NULL (err says why) on failure. */
+adapt_world *bench_world(adapt_error *err);
 
 #include "nav/adapt_nav.h"
 /* Seconds per step of raw DetourCrowd (only its update, nothing of the
