@@ -51,25 +51,29 @@ function course.draw(world, walker, fp)
   for i = 1, 4 do world:draw_line(corners[i], corners[i % 4 + 1], colour) end
 end
 
--- Run as a scene (not required as a module by a test): plan, draw, walk.
-if not ... or ... ~= "scripts.footsteps" then
+-- Walks `plan`, printing when the last foot is down.
+local function walk(world, walker, plan, what)
+  for _, fp in ipairs(plan) do course.draw(world, walker, fp) end
+  assert(walker:follow_footsteps(plan))
+  while walker:body().stepping do world:run{ seconds = 0.1 } end
+  print(("%5.1f s  %s: %d of %d footprints landed"):format(world:time(), what, walker:body().footsteps_landed, #plan))
+end
+
+-- Run as a scene (not when a test requires it as a module): plan, draw, walk,
+-- seen from the walker's right side.
+if ... ~= "scripts.footsteps" then
   local world = adapt.world{ scene = "plaza", seed = 7 }
   local stones, beam = course.build(world)
   local walker = world:spawn{ name = "walker", at = { 0, 0, -0.6 } }
+  world:on_step(function()
+    local x, y, z = walker:position()
+    local h = walker:heading()
+    world:camera{ eye = { x - 3.4 * math.cos(h), y + 1.0, z + 3.4 * math.sin(h) }, target = { x, y + 0.6, z } }
+  end)
   world:run{ seconds = 0.2 }
-  local across = assert(walker:plan_footsteps({ 3.0, 0.35, 3.9 }, { surface = stones, radius = 0.2 }))
-  for _, fp in ipairs(across) do course.draw(world, walker, fp) end
-  print(("%d footsteps across the stones"):format(#across))
-  world:camera{ eye = { -3.2, 2.6, 0.4 }, target = { 1.2, 0.3, 2.6 } }
-  assert(walker:follow_footsteps(across))
-  while walker:body().stepping or walker:body().footsteps_landed < #across do world:run{ seconds = 0.1 } end
+  walk(world, walker, assert(walker:plan_footsteps({ 3.0, 0.35, 3.9 }, { surface = stones, radius = 0.2 })), "across the stones")
   world:run{ seconds = 0.5 }
-  local along = assert(walker:plan_footsteps({ 7.2, 0.2, 3.9 }, { surface = beam, radius = 0.2 }))
-  for _, fp in ipairs(along) do course.draw(world, walker, fp) end
-  print(("%d footsteps along the beam"):format(#along))
-  world:camera{ eye = { 5.2, 2.2, 0.9 }, target = { 5.2, 0.6, 3.9 } }
-  assert(walker:follow_footsteps(along))
-  while walker:body().stepping or walker:body().footsteps_landed < #along do world:run{ seconds = 0.1 } end
+  walk(world, walker, assert(walker:plan_footsteps({ 7.2, 0.2, 3.9 }, { surface = beam, radius = 0.2 })), "along the beam")
   world:run{ seconds = 1 }
 end
 

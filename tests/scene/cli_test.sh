@@ -55,6 +55,12 @@ theater_scene)
   [ "$(echo "$out" | grep -c ': seated$')" -eq 6 ] || fail "expected six seated: $out"
   [ "$(echo "$out" | grep -c 'no seat (every chair is taken)')" -eq 2 ] || fail "expected two without a seat: $out"
   ;;
+footsteps_scene)
+  out=$("$adapt" run "$root/scripts/footsteps.lua" --headless --out "$tmp" --size 320x180) || fail "exit status $?"
+  echo "$out" | grep -Eq "across the stones: ([0-9]+) of \1 footprints landed" || fail "the stones were not crossed: $out"
+  echo "$out" | grep -Eq "along the beam: ([0-9]+) of \1 footprints landed" || fail "the beam was not walked: $out"
+  echo "$out" | grep -q "adapt: wrote $tmp/footsteps_000[0-9]*.png" || fail "no frame: $out"
+  ;;
 conversation_scene)
   out=$("$adapt" run "$root/scripts/conversation.lua" --headless --out "$tmp" --size 320x180 --quiet) || fail "exit status $?"
   echo "$out" | grep -q "conversation: success" || fail "the conversation did not succeed: $out"
