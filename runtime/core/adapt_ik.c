@@ -19,9 +19,11 @@ static void refresh_below(const adapt_skeleton *s, adapt_xform *local, adapt_xfo
   for (int i = joint + 1; i < s->joint_count && s->parents[i] >= joint; i++) model[i] = adapt_xform_mul(model[s->parents[i]], local[i]);
 }
 
+/* atan2 of the cross and dot products: as exact for small angles as for
+** large ones (acos of the dot loses half the digits near 0, which a second
+** pass that starts nearly there would turn into noise). */
 static float angle_between(adapt_vec3 u, adapt_vec3 v) {
-  float d = adapt_v3_dot(adapt_v3_normalize(u), adapt_v3_normalize(v));
-  return acosf(d > 1 ? 1 : d < -1 ? -1 : d);
+  return atan2f(adapt_v3_length(adapt_v3_cross(u, v)), adapt_v3_dot(u, v));
 }
 
 /*
@@ -31,8 +33,20 @@ static float angle_between(adapt_vec3 u, adapt_vec3 v) {
 ** bends in, then the chain swings about a so c points at t. Rotations are
 ** applied in each joint's own frame.
 */
+static float two_bone_pass(const adapt_two_bone_job *j);
+
+/* The swing about a is worked out from the chain before it bends, so one
+** pass can leave a few millimetres; a second pass, from nearly there, takes
+** the rest (it runs only when the first left more than a millimetre of a
+** reachable target). */
 float adapt_two_bone_run(const adapt_two_bone_job *j) {
   if (!adapt_two_bone_validate(j)) return INFINITY;
+  float left = two_bone_pass(j);
+  if (left > 1e-3f) left = two_bone_pass(j);
+  return left;
+}
+
+static float two_bone_pass(const adapt_two_bone_job *j) {
   const adapt_skeleton *s = j->skeleton;
   adapt_xform *L = j->local, *M = j->model;
   adapt_vec3 a = M[j->top].t, b = M[j->middle].t, c = M[j->end].t, t = j->target;

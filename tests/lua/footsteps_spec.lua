@@ -73,10 +73,27 @@ describe("footsteps", function()
       assert.is_true(r.worst < 0.03)
       assert.is_true(r.worst_angle < 10)
       assert.is_true(r.slide < 0.01)
-      -- it ends on its feet where the last two footprints are, facing their way
+      -- it ends on its feet where the last two footprints are
       local x, _, z = c:position()
       local a, b = steps[#steps], steps[#steps - 1]
       assert.is_true(math.sqrt((x - 0.5 * (a[1] + b[1])) ^ 2 + (z - 0.5 * (a[2] + b[2])) ^ 2) < 0.05)
+      -- and comes to rest in its stride: a foot that moves after is lifted
+      -- (it gathers its feet with a step), never dragged along the ground
+      local drag = 0
+      local at = {}
+      for _, fp in ipairs { a, b } do local px, py, pz = c:joint_position(JOINT[fp.foot]); at[fp.foot] = { px, py, pz, down = true } end
+      for _ = 1, 90 do
+        world:step()
+        for foot, p in pairs(at) do
+          local px, py, pz = c:joint_position(JOINT[foot])
+          local down = py < p[2] + 0.01
+          if down and not p.down then p[1], p[3] = px, pz end -- landed again: held from here
+          if down then drag = math.max(drag, math.sqrt((px - p[1]) ^ 2 + (pz - p[3]) ^ 2)) end
+          p.down = down
+        end
+      end
+      print(("  at rest in its stride: a foot on the ground moved %.1f mm"):format(drag * 1000))
+      assert.is_true(drag < 0.01)
     end
   end)
 
@@ -148,6 +165,18 @@ describe("footsteps", function()
     assert.is_true(lowest > 0.15 + 0.05) -- the stones' top and then some (the ankle stands 8 cm over the sole)
     local _, hy = c:joint_position("hips")
     assert.is_true(hy > 0.35 + 0.8) -- the body went up with the feet
+    -- come to rest: the walk fades to standing with both feet where they landed
+    local rest = 0
+    for _ = 1, 90 do
+      world:step()
+      for k = 0, 1 do
+        local fp = across[#across - k]
+        local x, _, z = c:joint_position(JOINT[fp.foot])
+        rest = math.max(rest, math.sqrt((x - fp.x) ^ 2 + (z - fp.z) ^ 2))
+      end
+    end
+    print(("at rest: feet within %.1f mm of the last two footprints over 1.5 s"):format(rest * 1000))
+    assert.is_true(rest < 0.01)
 
     -- the beam: feet one in front of the other, never off it
     local along = assert(c:plan_footsteps({ 7.2, 0.2, 3.9 }, { surface = beam, radius = 0.2 }))

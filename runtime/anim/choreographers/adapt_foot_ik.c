@@ -101,9 +101,14 @@ static adapt_vec3 locked_target(foot_ik *f, int k, adapt_vec3 anim, float floor_
     l->duration = far > least ? (far < 0.4f ? far : 0.4f) : least;
   }
   adapt_vec3 p = anim;
-  if (l->locked) p = adapt_v3(l->at.x, l->ground + (anim.y - floor_y), l->at.z); /* held, at the animation's height over the floor there */
+  /* held, at the animation's height over the floor there (never below
+     standing: a blend can hold an ankle lower than any of its clips) */
+  if (l->locked) p = adapt_v3(l->at.x, l->ground + (anim.y - floor_y), l->at.z);
   else if (l->release > 0) {
-    float u = l->release * l->release * (3 - 2 * l->release); /* smooth */
+    /* smooth; a step moves across only in the middle 70 % of its time, so
+       the foot is off the ground before it travels and down after */
+    float r = l->step ? fminf(1.0f, fmaxf(0.0f, (l->release - 0.15f) / 0.7f)) : l->release;
+    float u = r * r * (3 - 2 * r);
     float lift = l->step ? STEP_LIFT * sinf(ADAPT_PI * l->release) : 0;
     l->release -= dt / l->duration;
     p = adapt_v3(anim.x + (l->from.x - anim.x) * u, anim.y + (l->from.y - anim.y) * u + lift, anim.z + (l->from.z - anim.z) * u);
@@ -126,14 +131,15 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   foot_ik *f = state;
   const adapt_skeleton *s = ctx->skeleton;
   adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
-  if (adapt_choreo_flag(ctx, "footsteps") > 0.5f) {
+  if (adapt_choreo_flag(ctx, "footsteps") > 0.5f || adapt_choreo_flag(ctx, "footstep_hold") > 0.5f) {
     /* the locomotion node places the feet on footprints; they are held
-       where it put them when it hands the body back */
+       where it put them, the pelvis as low, when it hands the body back */
     legs_to_model(f, s, out, ctx->scratch);
     for (int k = 0; k < 2; k++) {
       adapt_vec3 w = adapt_xform_point(root, ctx->scratch[f->foot[k]].t);
       f->locks[k] = (foot_lock){true, w, w.y - f->standing[k], 0, false, 0, w};
     }
+    f->drop = adapt_choreo_flag(ctx, "footstep_drop"); /* and the pelvis as low as the walk had it */
     return;
   }
   bool terrain = ctx->ground != NULL;

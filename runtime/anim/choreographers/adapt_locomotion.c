@@ -13,6 +13,7 @@
 
 #define LOCO_MAX_CLIPS 16
 #define LOCO_MAX_STEPS 128 /* footprints queued at once */
+#define HOLD_TIME 0.4f     /* seconds the feet stay on the last footprints while the walk fades to standing */
 
 /* The footstep mode (see the header): contacts c[0], c[1] are where the
 ** feet stood when it began (c[1] the support of the first step), then the
@@ -27,11 +28,12 @@ typedef struct footsteps {
   float u;                     /* 0..1 through that step */
   float phase0, span, lift_off;/* its gait phase at the start, the phase it spans, where its swing foot lifts (0..1) */
   float drop;                  /* smoothed pelvis drop for a leg that cannot reach */
+  float hold;                  /* seconds left standing on the last footprints */
   adapt_footprint c[LOCO_MAX_STEPS + 2];
   float kx[LOCO_MAX_STEPS + 2], kz[LOCO_MAX_STEPS + 2], kh[LOCO_MAX_STEPS + 2]; /* root keys (heading unwrapped) */
   float time[LOCO_MAX_STEPS + 2];  /* step j's duration */
   int foot[2], knee[2], hip[2];
-  float leg[2];
+  float leg[2], standing[2];   /* hip to ankle; the ankle's height at rest */
   adapt_vec3 forward[2];       /* each foot's forward, in its own frame (its rest pointing) */
 } footsteps;
 
@@ -206,7 +208,10 @@ static bool steps_init(locomotion *l, const adapt_skeleton *s) {
   adapt_xform rest[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);
-  for (int k = 0; k < 2; k++) st->forward[k] = adapt_q_rotate(adapt_q_conj(rest[st->foot[k]].r), adapt_v3(0, 0, 1));
+  for (int k = 0; k < 2; k++) {
+    st->forward[k] = adapt_q_rotate(adapt_q_conj(rest[st->foot[k]].r), adapt_v3(0, 0, 1));
+    st->standing[k] = rest[st->foot[k]].t.y;
+  }
   return true;
 }
 
@@ -294,6 +299,7 @@ static bool steps_message(locomotion *l, adapt_choreo_context *ctx, const adapt_
     for (int k = 0; k < 2; k++) st->c[k] = (adapt_footprint){(float)v[4 * k], (float)v[4 * k + 1], (float)v[4 * k + 2], (float)v[4 * k + 3], (adapt_foot)k, 0};
     st->count = 0; /* the first footstep says which foot moves first */
     st->active = false;
+    adapt_choreo_set_flag(ctx, "footstep_hold", 0.0f); /* a walk that was coming to rest is over */
     st->begun = true;
     adapt_choreo_set_flag(ctx, "footstep", 0.0f);
     st->kx[1] = ctx->root_position.x;
@@ -334,13 +340,20 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
   const adapt_model *m = ctx->model;
   const adapt_joint_mask *mask = ctx->shadow;
   int j = st->step;
-  if (st->u >= 1.0f) { /* the last frame landed step j: on to the next */
+  /* after the last footprint: the feet stay on their footprints while the
+     walk, its phase held, fades to standing (then foot_ik holds them) */
+  bool holding = st->u >= 1.0f && j == st->count - 1;
+  if (holding && (st->hold -= ctx->dt) <= 0) {
+    st->active = false;
+    adapt_choreo_set_flag(ctx, "footstep_hold", 0.0f);
+  }
+  if (st->u >= 1.0f && !holding) { /* the last frame landed step j: on to the next */
     st->u -= 1.0f;
     st->step = ++j;
     step_phases(l, m);
   }
   float T = st->time[j];
-  st->u = fminf(1.0f, st->u + (ctx->dt > 0 ? ctx->dt / T : 0));
+  if (!holding) st->u = fminf(1.0f, st->u + (ctx->dt > 0 ? ctx->dt / T : 0));
   float u = st->u;
   l->phase = fmodf(st->phase0 + u * st->span, 1.0f);
   float root[3];
@@ -352,19 +365,24 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
   float qs = sqrtf(qx * qx + qz * qz), slow = l->speed[l->slowest];
   if (qs < slow) { if (qs > 1e-3f) { qx *= slow / qs; qz *= slow / qs; } else { qx = 0; qz = slow; } }
   float target[LOCO_MAX_CLIPS];
-  gradient_band(l, qx, qz, target);
   float sum = 0;
-  for (int i = 0; i < l->count; i++) { if (i == l->idle || i == l->turn_left || i == l->turn_right) target[i] = 0; sum += target[i]; }
-  if (sum <= 0) { memset(target, 0, sizeof target); target[l->slowest] = 1; sum = 1; }
+  if (holding && l->idle >= 0) { /* standing */
+    memset(target, 0, sizeof target);
+    target[l->idle] = sum = 1;
+  } else {
+    gradient_band(l, qx, qz, target);
+    for (int i = 0; i < l->count; i++) { if (i == l->idle || i == l->turn_left || i == l->turn_right) target[i] = 0; sum += target[i]; }
+    if (sum <= 0) { memset(target, 0, sizeof target); target[l->slowest] = 1; sum = 1; }
+  }
   float k = ctx->dt > 0 ? 1.0f - expf(-ctx->dt / 0.2f) : 1.0f;
   for (int i = 0; i < l->count; i++) l->weight[i] += (target[i] / sum - l->weight[i]) * k;
   adapt_xform poses[LOCO_MAX_CLIPS][ADAPT_MAX_JOINTS];
   adapt_blend_input ins[LOCO_MAX_CLIPS];
   int n = 0;
   for (int i = 0; i < l->count && n < ADAPT_MAX_BLEND_INPUTS; i++) {
-    if (l->weight[i] <= 1e-3f || i == l->idle || i == l->turn_left || i == l->turn_right) continue;
+    if (l->weight[i] <= 1e-3f || i == l->turn_left || i == l->turn_right) continue;
     const adapt_clip *clip = m->clips[l->clip[i]];
-    float t = fmodf(l->phase + m->analysis[l->clip[i]].contact_start[0], 1.0f) * clip->duration;
+    float t = i == l->idle ? l->idle_time : fmodf(l->phase + m->analysis[l->clip[i]].contact_start[0], 1.0f) * clip->duration;
     adapt_sample_job job = {clip, s, t, true, true, poses[n]};
     adapt_sample_run(&job);
     ins[n] = (adapt_blend_input){poses[n], NULL, l->weight[i]};
@@ -388,7 +406,9 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
   float yaw[2];
   float sw = u <= st->lift_off ? 0.0f : smooth((u - st->lift_off) / (1.0f - st->lift_off));
   for (int q = 0; q < 2; q++) {
-    float height = model[st->foot[q]].t.y; /* the animation's ankle over its floor */
+    /* the animation's ankle over its floor, never below standing (a blend of
+       two gaits can hold the ankle lower than either: the sole would sink) */
+    float height = fmaxf(model[st->foot[q]].t.y, st->standing[q]);
     if (q == (int)sup->foot) { goal[q] = adapt_v3(sup->x, sup->y + height, sup->z); yaw[q] = sup->heading; continue; }
     float rise = to->y - from->y, base;
     if (rise >= 0) base = from->y + rise * smooth(sw / 0.6f);        /* up early */
@@ -412,8 +432,9 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
     if (v > reach) need = fmaxf(need, v - reach);
   }
   need = fminf(need, 0.12f);
-  float kd = ctx->dt > 0 ? 1.0f - expf(-ctx->dt / (need > st->drop ? 0.04f : 0.15f)) : 1.0f;
-  st->drop += (need - st->drop) * kd;
+  /* down at once (the need grows smoothly with the root's travel), up gently */
+  if (need >= st->drop) st->drop = need;
+  else st->drop += (need - st->drop) * (ctx->dt > 0 ? 1.0f - expf(-ctx->dt / 0.15f) : 1.0f);
   /* the pelvis: the body's floor is `body`, the root's is ry */
   adapt_vec3 lift = adapt_v3(0, body - ry - st->drop, 0);
   local[0].t = adapt_v3_add(local[0].t, adapt_skeleton_model_to_root(s, lift));
@@ -435,11 +456,20 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
   ctx->root_delta = adapt_skeleton_model_to_root(s, travel);
   ctx->root_turn = remainderf(rh - ctx->heading, 2 * ADAPT_PI);
   ctx->has_root_delta = true;
-  if (!st->flagged) { adapt_choreo_set_flag(ctx, "footsteps", 1.0f); st->flagged = true; }
-  if (u >= 1.0f) {
+  if (!st->flagged && !holding) { adapt_choreo_set_flag(ctx, "footsteps", 1.0f); st->flagged = true; }
+  adapt_choreo_set_flag(ctx, "footstep_drop", st->drop); /* foot_ik carries on from it */
+  if (u >= 1.0f && !holding) {
     adapt_choreo_set_flag(ctx, "footstep", (float)(j - 1)); /* footprints landed */
-    if (j == st->count - 1) { st->active = st->begun = false; adapt_choreo_raise(ctx, "done_footsteps"); }
+    if (j == st->count - 1) { /* the last: done, and standing still from here */
+      st->begun = false;
+      st->hold = HOLD_TIME;
+      adapt_choreo_set_flag(ctx, "footsteps", 0.0f);
+      adapt_choreo_set_flag(ctx, "footstep_hold", 1.0f);
+      st->flagged = false;
+      adapt_choreo_raise(ctx, "done_footsteps");
+    }
   }
+  l->idle_time += ctx->dt;
   l->started = true;
 }
 
