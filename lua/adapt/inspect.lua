@@ -2,7 +2,8 @@
 -- into headless frames too): the characters with what each is doing, the
 -- selected one's behavior tree with every node's live status, its pose
 -- graph's weights with the choreographers updated or bypassed this frame,
--- what each character is saying (a BML speech), and the last reload error. Tab selects the next character.
+-- what each character is saying (a BML speech) or how far along its
+-- footprints it is, and the last reload error. Tab selects the next character.
 -- @module adapt.inspect
 local reload = require "adapt.reload"
 local behavior = require "adapt.behavior"
@@ -38,6 +39,9 @@ function inspect.text(world, selected)
     lines[#lines + 1] = ("%s %-12s %s"):format(i == index and ">" or " ", c.name, doing)
     local said = bml.speech(c)
     if said then lines[#lines + 1] = ("  %-12s says: \"%s\""):format("", said) end
+    if c:flag("footsteps") > 0.5 then
+      lines[#lines + 1] = ("  %-12s on footprints: %d landed"):format("", c:flag("footstep"))
+    end
   end
   -- the selected one's trees
   for _, s in ipairs(scheds) do

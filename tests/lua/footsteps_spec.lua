@@ -262,6 +262,18 @@ describe("footsteps", function()
     end
     assert.are.equal("success", status)
     assert.are.equal(4, c:body().footsteps_landed)
+    -- terminated, the leaf lets the step under way land and stops there, standing
+    local long = path(c, 12, 0.5, 0, 0.09)
+    local walker = bt.runner(a:follow_footsteps(long), { clock = function() return world:time() end })
+    for _ = 1, 60 do world:step(); walker:tick() end
+    assert.matches("on footprints: %d landed", require("adapt.inspect").text(world)) -- the overlay says so
+    local landed_then = c:body().footsteps_landed
+    for _ = 1, 60 * 3 do
+      world:step()
+      if walker:terminate() then break end -- asked every tick until the last foot is down
+    end
+    assert.is_false(c:body().stepping)
+    assert.is_true(c:body().footsteps_landed <= landed_then + 1 and c:body().footsteps_landed < #long)
     local far = { { 5, 5, 0, foot = "l" } }
     local fail = bt.runner(a:follow_footsteps(far), { clock = function() return world:time() end })
     assert.are.equal("failure", fail:tick())
