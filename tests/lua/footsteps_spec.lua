@@ -232,6 +232,31 @@ describe("footsteps", function()
     assert.matches("no footholds lead to the goal %(the closest stance is 2%.%d%d m from it", why)
   end)
 
+  it("plan over the navigation mesh, around what stands in the way", function()
+    local world = adapt.world{ scene = "plaza", seed = 5 }
+    assert(world:build_navmesh{})
+    local c = world:spawn{ name = "walker", at = { 6, 0, 3.2 } }
+    assert(c:go_to{ 6, 0, 3.5 }) -- it has a navigation agent
+    world:run{ seconds = 2 }
+    -- the plaza's pillar at (6, 6), 0.6 m square, stands on the straight way
+    local plan = assert(c:plan_footsteps({ 6, 0, 8.5 }, { surface = "navmesh", radius = 0.2 }))
+    local nearest = math.huge
+    for _, fp in ipairs(plan) do
+      nearest = math.min(nearest, math.max(math.abs(fp.x - 6), math.abs(fp.z - 6)) - 0.3)
+    end
+    print(("\nround the pillar: %d footprints (%d placements searched), the nearest %.2f m from it"):format(#plan, plan.expanded, nearest))
+    assert.is_true(nearest > 0.1)
+    local r = walk(world, c, plan)
+    assert.are.equal(#plan, r.landed)
+    local x, _, z = c:position()
+    assert.is_true(math.sqrt((x - 6) ^ 2 + (z - 8.5) ^ 2) < 0.25)
+    -- its agent came along: navigating again starts from where the feet took it
+    assert(c:go_to{ 6, 0, 10 })
+    world:step()
+    local x2, _, z2 = c:position()
+    assert.is_true(math.sqrt((x2 - x) ^ 2 + (z2 - z) ^ 2) < 0.05)
+  end)
+
   it("walk a planned way with go_to and the Actor leaf", function()
     local world = adapt.world{ seed = 3 }
     local c = world:spawn{ name = "walker", at = { 0, 0, 0 } }

@@ -19,6 +19,11 @@
 ** 0.30 m from the lock while still down, it takes a step there instead
 ** (0.3 s, lifted 7 cm). A leg that cannot reach its held foot lowers the
 ** pelvis, by up to 12 cm.
+**
+** While the flag footsteps or footstep_hold is up (locomotion walks on
+** footprints and puts the feet there itself) the filter leaves the pose
+** alone, keeping each foot locked where the walk put it and the pelvis as
+** low (flag footstep_drop), so it takes over without a jump.
 */
 #ifndef ADAPT_FOOT_IK_H
 #define ADAPT_FOOT_IK_H

@@ -21,6 +21,26 @@
 ** node's own weight (params.weight, default "locomotion") out, or back in,
 ** while another node (sitting) takes the body. Params: clips = {names} (default: the
 ** model's looping clips that travel, the first idle, and turn_left/right).
+**
+** The footstep mode (the Body layer's follow_footsteps drives it):
+** footsteps_begin(lx, ly, lz, lheading, rx, ry, rz, rheading) says where the
+** feet stand; footstep(x, y, z, heading, "l" | "r", duration) queues a
+** footprint (core/adapt_footstep.h; duration <= 0: the gait's own, from the
+** step's length); the first footstep starts the walk and later ones extend
+** it; footsteps_stop() makes the step under way the last. While it walks the
+** node owns the root: its travel and turn follow a Catmull-Rom curve through
+** the midpoints of consecutive footprints, from rest to rest; the walk plays
+** at the phase each step's progress gives (a left step from the right foot's
+** contact to the left's), its clips chosen by the step's travel; two-bone IK
+** holds the support foot on its footprint and carries the swing foot from
+** its last footprint to its next (lifted by the walk, higher over a rise),
+** each turned to its footprint's heading; the pelvis follows the
+** footprints' heights, sinking (up to 12 cm) for a leg that cannot reach.
+** After the last footprint the feet stay on it while the walk fades to
+** standing (0.4 s). Flags: footsteps (1 while walking), footstep (footprints
+** landed), footstep_hold (1 while coming to rest), footstep_drop (the
+** pelvis's sinking, for foot_ik to carry on from). Event: done_footsteps
+** when the last footprint lands.
 */
 #ifndef ADAPT_LOCOMOTION_H
 #define ADAPT_LOCOMOTION_H
