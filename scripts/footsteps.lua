@@ -60,7 +60,7 @@ local function walk(world, walker, plan, what)
 end
 
 -- Run as a scene (not when a test requires it as a module): plan, draw, walk,
--- seen from the walker's right side.
+-- seen from the walker's left side.
 if ... ~= "scripts.footsteps" then
   local world = adapt.world{ scene = "plaza", seed = 7 }
   local stones, beam = course.build(world)
@@ -68,7 +68,7 @@ if ... ~= "scripts.footsteps" then
   world:on_step(function()
     local x, y, z = walker:position()
     local h = walker:heading()
-    world:camera{ eye = { x - 3.4 * math.cos(h), y + 1.0, z + 3.4 * math.sin(h) }, target = { x, y + 0.6, z } }
+    world:camera{ eye = { x + 3.4 * math.cos(h), y + 1.0, z - 3.4 * math.sin(h) }, target = { x, y + 0.6, z } }
   end)
   world:run{ seconds = 0.2 }
   walk(world, walker, assert(walker:plan_footsteps({ 3.0, 0.35, 3.9 }, { surface = stones, radius = 0.2 })), "across the stones")
