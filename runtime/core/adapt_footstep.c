@@ -10,25 +10,17 @@
 static float wrap(float a) { return remainderf(a, 2 * ADAPT_PI); }
 
 bool adapt_gait_limits_of(const adapt_skeleton *s, adapt_gait_limits *out) {
-  int foot[2] = {-1, -1};
-  for (int j = 0; j < s->joint_count; j++) {
-    if (s->parts[j] == ADAPT_PART_FOOT_L && foot[0] < 0) foot[0] = j;
-    if (s->parts[j] == ADAPT_PART_FOOT_R && foot[1] < 0) foot[1] = j;
-  }
-  if (foot[0] < 0 || foot[1] < 0) return false;
-  float leg = 0;
-  for (int k = 0; k < 2; k++) {
-    int knee = s->parents[foot[k]];
-    if (knee < 0 || s->parents[knee] < 0) return false;
-    leg += 0.5f * (s->bone_length[foot[k]] + s->bone_length[knee]);
-  }
+  adapt_legs legs;
+  if (!adapt_legs_of(s, &legs)) return false;
+  const int *foot = legs.foot;
+  float leg = 0.5f * (legs.length[0] + legs.length[1]);
   adapt_xform rest[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);
-  adapt_vec3 a = adapt_skeleton_root_to_model(s, rest[foot[0]].t), b = adapt_skeleton_root_to_model(s, rest[foot[1]].t);
+  adapt_vec3 a = rest[foot[0]].t, b = rest[foot[1]].t; /* model space: the character's frame */
   float toe = 0; /* how far ahead of the ankle the toes are at rest */
   for (int j = foot[0] + 1; j < s->joint_count; j++)
-    if (s->parents[j] == foot[0]) { toe = adapt_skeleton_root_to_model(s, rest[j].t).z - a.z; break; }
+    if (s->parents[j] == foot[0]) { toe = rest[j].t.z - a.z; break; }
   if (!(toe > 0.02f * leg)) toe = 0.16f * leg;
   out->leg = leg;
   out->hip_width = fabsf(a.x - b.x);

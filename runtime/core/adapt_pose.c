@@ -129,3 +129,21 @@ void adapt_mask_finish(adapt_joint_mask *m) {
   for (int i = 0; i < m->joint_count; i++)
     if (m->covers[i]) m->joints[m->covered_count++] = (int16_t)i;
 }
+
+bool adapt_legs_of(const adapt_skeleton *s, adapt_legs *g) {
+  g->foot[0] = g->foot[1] = -1;
+  for (int j = 0; j < s->joint_count; j++) {
+    if (s->parts[j] == ADAPT_PART_FOOT_L && g->foot[0] < 0) g->foot[0] = j;
+    if (s->parts[j] == ADAPT_PART_FOOT_R && g->foot[1] < 0) g->foot[1] = j;
+  }
+  for (int k = 0; k < 2; k++)
+    if (g->foot[k] < 0 || (g->knee[k] = s->parents[g->foot[k]]) < 0 || (g->hip[k] = s->parents[g->knee[k]]) < 0) return false;
+  adapt_xform rest[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {s, s->rest, rest, NULL};
+  adapt_l2m_run(&l2m);
+  for (int k = 0; k < 2; k++) {
+    g->length[k] = s->bone_length[g->knee[k]] + s->bone_length[g->foot[k]];
+    g->standing[k] = rest[g->foot[k]].t.y;
+  }
+  return true;
+}

@@ -54,6 +54,17 @@ adapt_xform adapt_l2m_root(const adapt_skeleton *skeleton);
 ** not the scaled ones adapt_l2m_run puts in model[].t. */
 void adapt_l2m_partial(const adapt_skeleton *skeleton, const adapt_xform *local, adapt_xform *model, const uint8_t *joints, int count);
 
+/* A two-legged rig's legs, left then right: the first joints tagged foot.l
+** and foot.r (the ankles), their parents (knees) and grandparents (hips),
+** each leg's length (shin and thigh bones) and its ankle's height at rest
+** (model space). False when a foot is missing or not two joints below
+** another joint. */
+typedef struct adapt_legs {
+  int foot[2], knee[2], hip[2];
+  float length[2], standing[2];
+} adapt_legs;
+bool adapt_legs_of(const adapt_skeleton *skeleton, adapt_legs *out);
+
 /*
 ** Joint mask: which joints of a skeleton a shadow covers. A joint mask is a
 ** byte per joint (1 covered, 0 not) plus the sorted list of covered joints.

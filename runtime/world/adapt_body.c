@@ -315,12 +315,9 @@ bool adapt_body_feet(const adapt_world *w, adapt_character_id id, adapt_footprin
   const adapt_character *c = adapt_world_character_const(w, id);
   if (!c) return false;
   const adapt_skeleton *s = c->model->skeleton;
-  int foot[2] = {-1, -1};
-  for (int j = 0; j < s->joint_count; j++) {
-    if (s->parts[j] == ADAPT_PART_FOOT_L && foot[0] < 0) foot[0] = j;
-    if (s->parts[j] == ADAPT_PART_FOOT_R && foot[1] < 0) foot[1] = j;
-  }
-  if (foot[0] < 0 || foot[1] < 0) return false;
+  adapt_legs legs;
+  if (!adapt_legs_of(s, &legs)) return false;
+  const int *foot = legs.foot;
   adapt_xform rest[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);

@@ -51,23 +51,17 @@ static void legs_to_model(const foot_ik *f, const adapt_skeleton *s, const adapt
 static bool fik_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
   foot_ik *f = state;
   const adapt_skeleton *sk = s->skeleton;
-  f->foot[0] = f->foot[1] = -1;
-  for (int j = 0; j < sk->joint_count; j++) {
-    if (sk->parts[j] == ADAPT_PART_FOOT_L && f->foot[0] < 0) f->foot[0] = j;
-    if (sk->parts[j] == ADAPT_PART_FOOT_R && f->foot[1] < 0) f->foot[1] = j;
+  adapt_legs legs;
+  if (!adapt_legs_of(sk, &legs)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "foot_ik '%s': the skeleton needs joints tagged foot.l and foot.r, each two joints below a hip", s->node);
+    return false;
   }
   for (int k = 0; k < 2; k++) {
-    if (f->foot[k] < 0 || (f->knee[k] = sk->parents[f->foot[k]]) < 0 || (f->hip[k] = sk->parents[f->knee[k]]) < 0) {
-      adapt_error_set(err, ADAPT_ERR_INVALID, "foot_ik '%s': the skeleton needs joints tagged foot.l and foot.r, each two joints below a hip", s->node);
-      return false;
-    }
-  }
-  adapt_xform rest[ADAPT_MAX_JOINTS];
-  adapt_l2m_job l2m = {sk, sk->rest, rest, NULL};
-  adapt_l2m_run(&l2m);
-  for (int k = 0; k < 2; k++) {
-    f->standing[k] = adapt_skeleton_root_to_model(sk, rest[f->foot[k]].t).y;
-    f->leg[k] = sk->bone_length[f->knee[k]] + sk->bone_length[f->foot[k]];
+    f->foot[k] = legs.foot[k];
+    f->knee[k] = legs.knee[k];
+    f->hip[k] = legs.hip[k];
+    f->standing[k] = legs.standing[k];
+    f->leg[k] = legs.length[k];
   }
   uint8_t need[ADAPT_MAX_JOINTS] = {0};
   for (int k = 0; k < 2; k++) {

@@ -194,23 +194,19 @@ static bool steps_init(locomotion *l, const adapt_skeleton *s) {
   if (l->steps) return l->steps->rig;
   footsteps *st = l->steps = calloc(1, sizeof *st);
   if (!st) return false;
-  st->foot[0] = st->foot[1] = -1;
-  for (int j = 0; j < s->joint_count; j++) {
-    if (s->parts[j] == ADAPT_PART_FOOT_L && st->foot[0] < 0) st->foot[0] = j;
-    if (s->parts[j] == ADAPT_PART_FOOT_R && st->foot[1] < 0) st->foot[1] = j;
-  }
-  st->rig = l->slowest >= 0;
-  for (int k = 0; k < 2 && st->rig; k++) {
-    if (st->foot[k] < 0 || (st->knee[k] = s->parents[st->foot[k]]) < 0 || (st->hip[k] = s->parents[st->knee[k]]) < 0) { st->rig = false; break; }
-    st->leg[k] = s->bone_length[st->knee[k]] + s->bone_length[st->foot[k]];
-  }
+  adapt_legs legs;
+  st->rig = l->slowest >= 0 && adapt_legs_of(s, &legs);
   if (!st->rig) return false;
   adapt_xform rest[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);
   for (int k = 0; k < 2; k++) {
+    st->foot[k] = legs.foot[k];
+    st->knee[k] = legs.knee[k];
+    st->hip[k] = legs.hip[k];
+    st->leg[k] = legs.length[k];
+    st->standing[k] = legs.standing[k];
     st->forward[k] = adapt_q_rotate(adapt_q_conj(rest[st->foot[k]].r), adapt_v3(0, 0, 1));
-    st->standing[k] = rest[st->foot[k]].t.y;
   }
   return true;
 }
