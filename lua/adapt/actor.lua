@@ -39,7 +39,7 @@ local function now(c) return c:clock() end
 
 local function failed(self, message)
   self.why = message
-  return false
+  return false, message -- the reason reaches the tree's runner (bt: last_failure)
 end
 
 -- The character behind an actor or a character; points pass through; a

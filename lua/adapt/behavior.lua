@@ -16,7 +16,9 @@
 -- not eligible is refused with a reason, or queued with `{ queue = true }`.
 --
 -- Event instances are tables whose `state` is one of: queued, waiting,
--- running, terminating, success, failure, terminated, refused (`why` says why).
+-- running, suspending, suspended (an event with on_preempt = "resume", on
+-- hold while a higher one has part of its cast), terminating, success,
+-- failure, terminated, refused (`why` says why).
 -- @module adapt.behavior
 local bt = require "adapt.bt"
 local actor = require "adapt.actor"
@@ -29,6 +31,12 @@ local Event = event.metatable
 
 --- Defines an event (adapt.event): name, roles, priority, tree.
 behavior.event = event
+
+-- Named parameters (a table with string keys, the event's `params` giving
+-- defaults) reach the tree as one table after the roles, which is also the
+-- event's blackboard: every role's leaves may read and write it (inst.board).
+-- A list is passed on as positional arguments, as before.
+local function named(params) return next(params) ~= nil and params[1] == nil end
 
 local Scheduler = {}
 Scheduler.__index = Scheduler
@@ -51,7 +59,7 @@ function behavior.scheduler(world, options)
   if type(hz) ~= "number" or hz <= 0 then error("adapt.scheduler: hz must be a positive number", 2) end
   local s = setmetatable({
     world = world, period = 1 / hz, behind = 0, ticks = 0,
-    processes = {}, order = {}, events = {}, trace = options.trace and {} or nil,
+    processes = {}, order = {}, events = {}, ended = {}, commands = {}, trace = options.trace and {} or nil,
     pending = options.trace and {} or nil, -- the runners' shared sink for this tick's statuses
     sleep = options.sleep ~= false,
   }, Scheduler)
@@ -67,10 +75,28 @@ end
 local function clock_of(s) return s.clock end
 local function random_of(s) return function() return s.world:random() end end
 
-local function report(s, what, message)
+-- A failure, said on stderr and kept: s.errors lists them all; with the
+-- instance, each cast member's failure shows in the overlay until that
+-- member's next event succeeds (Scheduler:failure).
+local function report(s, what, message, inst)
   io.stderr:write(("adapt: %s failed: %s\n"):format(what, message))
   s.errors = s.errors or {}
   s.errors[#s.errors + 1] = what .. ": " .. message
+  if inst then
+    s.failures = s.failures or {}
+    for _, a in ipairs(inst.cast) do s.failures[a.name] = what .. ": " .. message end
+  end
+end
+
+--- The last failure of an event the character took part in, since its last
+-- event succeeded (nil when none): "event 'x' at path: why".
+function Scheduler:failure(character)
+  return self.failures and self.failures[character.name]
+end
+
+function Scheduler:succeeded(inst)
+  if not self.failures then return end
+  for _, a in ipairs(inst.cast) do self.failures[a.name] = nil end
 end
 
 -- A character's process, made on first use.
@@ -87,7 +113,7 @@ end
 
 local function new_personal_runner(s, p)
   if not p.personal then p.runner = nil; return end
-  local ok, tree = pcall(p.personal, p.actor)
+  local ok, tree = pcall(p.personal, p.actor, p.params)
   if not ok or not bt.is_node(tree) then
     report(s, "personal tree of '" .. p.name .. "'", ok and "the function did not return a node" or tostring(tree))
     p.runner = nil
@@ -96,10 +122,14 @@ local function new_personal_runner(s, p)
   p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep })
 end
 
---- Gives a character its personal tree: a function of its actor that
--- returns a node (called afresh each time the tree starts), or a node.
-function Scheduler:set_personal(character, tree)
+--- Gives a character its personal tree: a function of its actor (and of
+-- `params`, a table handed to it each time) that returns a node (called
+-- afresh each time the tree starts), or a node.
+function Scheduler:set_personal(character, tree, params)
+  if type(params) == "string" then params = nil end -- require's second result: set_personal(c, require "x")
+  if params ~= nil and type(params) ~= "table" then error("set_personal: params must be a table", 2) end
   local p = self:process(character)
+  p.params = params
   local source = tree
   if bt.is_node(tree) then
     local node = tree
@@ -200,7 +230,24 @@ function Scheduler:start(event, cast, params, options)
   if type(cast) ~= "table" or #cast ~= #event.roles then
     error(("start '%s': give %d cast members (%s)"):format(event.name, #event.roles, table.concat(event.roles, ", ")), 2)
   end
-  local inst = { event = event, cast = {}, params = params or {}, options = options or {}, state = "waiting" }
+  params = params or {}
+  if type(params) ~= "table" then error(("start '%s': parameters are a table"):format(event.name), 2) end
+  local inst = { event = event, cast = {}, params = params, options = options or {}, state = "waiting" }
+  if event.params or named(params) then -- by name: defaults, unknown names refused, one blackboard
+    local board = {}
+    for k, v in pairs(event.params or {}) do board[k] = v end
+    for k, v in pairs(params) do
+      if type(k) ~= "string" then error(("start '%s': give parameters by name or by position, not both"):format(event.name), 2) end
+      if event.params and event.params[k] == nil then
+        local known = {}
+        for name in pairs(event.params) do known[#known + 1] = name end
+        table.sort(known)
+        error(("start '%s': no parameter '%s' (it has %s)"):format(event.name, k, table.concat(known, ", ")), 2)
+      end
+      board[k] = v
+    end
+    inst.board = board
+  end
   local seen = {}
   for i, c in ipairs(cast) do
     local a = (type(c) == "table" and c.character) and c or actor.new(c)
@@ -217,7 +264,7 @@ end
 function Scheduler:admit(inst)
   for _, a in ipairs(inst.cast) do
     local p = self:process(a.character)
-    local current = p.owner and p.owner.event.priority or 0
+    local current = p.owner and p.owner ~= inst and p.owner.event.priority or 0
     if inst.event.priority <= current then
       local why = ("'%s' is in '%s' (priority %g, this event has %g)"):format(a.name, p.owner.event.name, current, inst.event.priority)
       if inst.options.queue then inst.state, inst.why = "queued", why else inst.state, inst.why = "refused", why end
@@ -226,22 +273,64 @@ function Scheduler:admit(inst)
   end
   for _, a in ipairs(inst.cast) do
     local p = self:process(a.character)
-    if p.owner then p.owner.preempted_by = inst; self:stop(p.owner) end
+    local other = p.owner
+    if other and other ~= inst then self:preempt(other, inst) end
     p.owner = inst
   end
   inst.state, inst.why = "waiting", nil
   return true
 end
 
+-- What taking part of an event's cast does to it (its on_preempt): it ends
+-- ("terminate"), ends and queues again ("requeue"), or is put on hold and
+-- goes on later ("resume": suspending, suspended, then running again).
+function Scheduler:preempt(other, by)
+  other.preempted_by = by
+  local how = other.event.on_preempt
+  if how == "resume" and (other.state == "running" or other.state == "suspending" or other.state == "suspended") then
+    if other.state == "running" then other.state = "suspending" end
+  elseif how ~= "terminate" and other.state == "waiting" then
+    other.state = "queued" -- not started yet: it starts once its cast is free
+  else
+    if how == "requeue" then other.requeue = true end
+    self:stop(other)
+  end
+end
+
+-- A suspended event goes on once each of its cast is free again (no other
+-- event owns it; a personal tree that started meanwhile winds down first).
+local function try_resume(s, inst)
+  for _, a in ipairs(inst.cast) do
+    local p = s:process(a.character)
+    if p.owner and p.owner ~= inst then return false end
+  end
+  local all = true
+  for _, a in ipairs(inst.cast) do
+    local p = s:process(a.character)
+    p.owner = inst
+    if p.runner then
+      if p.runner:terminate() then p.runner = nil else all = false end
+    end
+  end
+  if not all then return false end
+  inst.runner:resume()
+  inst.state = "running"
+  inst.resumed = (inst.resumed or 0) + 1
+  return true
+end
+
 --- Ends a running or waiting event gracefully (over as many ticks as it takes).
 function Scheduler:stop(inst)
-  if inst.state == "running" or inst.state == "waiting" then inst.state = "terminating" end
+  if inst.state == "running" or inst.state == "waiting" or inst.state == "suspending" or inst.state == "suspended" then
+    inst.state = "terminating"
+  end
   if inst.state == "queued" then inst.state = "terminated" end
 end
 
 local function finished(state) return state == "success" or state == "failure" or state == "terminated" or state == "refused" end
 
 local function release(s, inst)
+  s.ended[#s.ended + 1] = inst -- for the triggers on what ends (after =)
   for _, a in ipairs(inst.cast) do
     local p = s:process(a.character)
     if p.owner == inst then
@@ -260,7 +349,7 @@ local function ready(s, inst)
       if p.runner:terminate() then p.runner = nil else all = false end
     end
     for _, other in ipairs(s.events) do
-      if other ~= inst and not finished(other.state) and other.state ~= "queued" then
+      if other ~= inst and not finished(other.state) and other.state ~= "queued" and other.state ~= "suspended" then
         for _, b in ipairs(other.cast) do if b == a then all = false end end
       end
     end
@@ -271,7 +360,8 @@ end
 local function begin(s, inst)
   local args = {}
   for i, a in ipairs(inst.cast) do args[i] = a end
-  for _, v in ipairs(inst.params) do args[#args + 1] = v end
+  if inst.board then args[#args + 1] = inst.board
+  else for _, v in ipairs(inst.params) do args[#args + 1] = v end end
   local ok, tree = pcall(inst.event.tree, table.unpack(args))
   if not ok or not bt.is_node(tree) then
     inst.state, inst.why = "failure", ok and "the tree function did not return a node" or tostring(tree)
@@ -284,6 +374,8 @@ local function begin(s, inst)
 end
 
 -- ---- triggers ------------------------------------------------------------------
+
+local check_sight
 
 local function inside(region, c)
   local x, _, z = c:position()
@@ -300,18 +392,35 @@ end
 --   at = t (seconds of simulation), every = t (seconds)
 --   when = function(world) -> boolean (starts on each false-to-true change)
 --   collision = true: a prop hit a character
--- cast = function(character_or_nil, world) -> cast list, params list (default:
--- the character that crossed or was hit, no parameters; time and predicate
--- triggers must give one). options = { queue = true } queues when not eligible.
+--   after = an event or an instance, outcome = "success" | "failure" | "end"
+--           (default): when one ends so (default cast: its cast and parameters)
+--   command = "name": when adapt.command("name") is called (the console, a key)
+--   sees = { who =, what =, fov =, range = }: when who starts to see what
+-- cast = function(character_or_nil, world, info) -> cast list, params (default:
+-- the character that crossed or was hit, no parameters; time, predicate and
+-- command triggers must give one). info: { instance = the one that ended },
+-- { seer =, seen = }, { prop =, thrower = } for a collision, { command = }.
+-- options = { queue = true } queues when not eligible.
 -- Returns the trigger; trigger.started lists the instances it started.
 function Scheduler:trigger(def)
   if type(def) ~= "table" or getmetatable(def.event) ~= Event then error("trigger: give { event = an adapt.event, ... }", 2) end
   local kinds = (def.region and 1 or 0) + (def.at and 1 or 0) + (def.every and 1 or 0) + (def.when and 1 or 0) + (def.collision and 1 or 0)
-  if kinds ~= 1 then error("trigger: give exactly one of region, at, every, when, collision", 2) end
+    + (def.after and 1 or 0) + (def.command and 1 or 0) + (def.sees and 1 or 0)
+  if kinds ~= 1 then error("trigger: give exactly one of region, at, every, when, collision, after, command, sees", 2) end
+  if def.after then
+    if getmetatable(def.after) ~= Event and not (type(def.after) == "table" and getmetatable(def.after.event) == Event) then
+      error("trigger: after = an event or an event instance", 2)
+    end
+    local outcome = def.outcome or "end"
+    if outcome ~= "success" and outcome ~= "failure" and outcome ~= "end" then error("trigger: outcome is \"success\", \"failure\" or \"end\"", 2) end
+  end
+  if def.command ~= nil and type(def.command) ~= "string" then error("trigger: command = a name", 2) end
   if def.region and not (def.region.radius or (def.region.min and def.region.max)) then
     error("trigger: a region is { center =, radius = } or { min = {x, z}, max = {x, z} }", 2)
   end
-  if (def.at or def.every or def.when) and type(def.cast) ~= "function" then error("trigger: time and predicate triggers need a cast function", 2) end
+  if (def.at or def.every or def.when or def.command) and type(def.cast) ~= "function" then
+    error("trigger: time, predicate and command triggers need a cast function", 2)
+  end
   if def.every and not (type(def.every) == "number" and def.every > 0) then error("trigger: every must be a positive number of seconds", 2) end
   local t = { def = def, started = {}, inside = {}, next_time = def.at or def.every, was = false, hits = {} }
   self.triggers = self.triggers or {}
@@ -319,24 +428,103 @@ function Scheduler:trigger(def)
   return t
 end
 
-local function fire(s, t, character)
+local function fire(s, t, character, info)
   local cast, params
   if t.def.cast then
-    local ok, a, b = pcall(t.def.cast, character, s.world)
+    local ok, a, b = pcall(t.def.cast, character, s.world, info)
     if not ok then report(s, "trigger of '" .. t.def.event.name .. "'", tostring(a)); return end
     cast, params = a, b
+  elseif info and info.instance then
+    cast, params = {}, info.instance.board or info.instance.params -- after an event: its cast, its parameters
+    for i, a in ipairs(info.instance.cast) do cast[i] = a end
   else
     cast = { character }
+  end
+  if #cast ~= #t.def.event.roles then
+    report(s, "trigger of '" .. t.def.event.name .. "'", ("its cast has %d members, the event %d roles"):format(#cast, #t.def.event.roles))
+    return
   end
   local inst = s:start(t.def.event, cast, params or {}, t.def.options)
   t.started[#t.started + 1] = inst
 end
 
+-- Whether a finished instance is what an after-trigger waits for.
+local function ended_as(def, inst)
+  local what = def.after
+  if getmetatable(what) == Event then
+    if inst.event ~= what then return false end
+  elseif inst ~= what then
+    return false
+  end
+  local outcome = def.outcome or "end"
+  if outcome == "end" then return inst.state ~= "refused" end
+  return inst.state == outcome
+end
+
+--- Fires the triggers with `command = name` (a console line, a key):
+-- adapt.command(name) reaches every scheduler. Returns how many fired.
+function Scheduler:command(name)
+  local n = 0
+  for _, t in ipairs(self.triggers or {}) do
+    if t.def.command == name then fire(self, t, nil, { command = name }); n = n + 1 end
+  end
+  return n
+end
+
+function behavior.command(name)
+  local n = 0
+  for s in pairs(schedulers) do n = n + s:command(name) end
+  return n
+end
+
+-- A sight trigger: def.sees = { who = character or list, what = character,
+-- list or function(world) -> list, fov =, range = }: fires for each (who,
+-- what) pair when who starts to see what (c:can_see), with the info
+-- { seer = who, seen = what }; the default cast is { who, what }.
+local function as_list(v, world)
+  if type(v) == "function" then v = v(world) end
+  if type(v) == "userdata" then return { v } end
+  if type(v) == "table" and v.character then return { v.character } end
+  local out = {}
+  for i, x in ipairs(v or {}) do out[i] = type(x) == "table" and x.character or x end
+  return out
+end
+
+check_sight = function(s, t)
+  local d = t.def.sees
+  t.seen = t.seen or {}
+  for _, who in ipairs(as_list(d.who, s.world)) do
+    for _, what in ipairs(as_list(d.what, s.world)) do
+      if who ~= what and who:exists() and what:exists() then
+        local key = who.name .. "\0" .. what.name
+        local now = who:can_see(what, d) and true or false
+        if now and not t.seen[key] then
+          if t.def.cast then fire(s, t, who, { seer = who, seen = what })
+          else
+            local inst = s:start(t.def.event, { who, what }, {}, t.def.options)
+            t.started[#t.started + 1] = inst
+          end
+        end
+        t.seen[key] = now
+      end
+    end
+  end
+end
+
 local function check_triggers(s)
   local now = s.world:time()
+  local ended = s.ended
+  s.ended = {}
   for _, t in ipairs(s.triggers or {}) do
     local d = t.def
-    if d.region then
+    if d.after then
+      for _, inst in ipairs(ended) do
+        if ended_as(d, inst) then fire(s, t, nil, { instance = inst }) end
+      end
+    elseif d.command then -- fired by Scheduler:command
+    elseif d.sees then
+      check_sight(s, t)
+    elseif d.region then
       for _, c in ipairs(s.world:characters()) do
         local key = c.name
         local is_in = inside(d.region, c)
@@ -382,7 +570,17 @@ function Scheduler:tick()
       local status = inst.runner:tick()
       if status ~= "running" then
         inst.state = status
-        if inst.runner.error then inst.why = inst.runner.error; report(self, "event '" .. inst.event.name .. "'", inst.why) end
+        local runner = inst.runner
+        if runner.error then
+          inst.why = runner.error
+          report(self, "event '" .. inst.event.name .. "'", inst.why, inst)
+        elseif status == "failure" then -- the leaf that failed it says why, and where
+          local last = runner.last_failure or { path = runner.name, why = "failed" }
+          inst.why, inst.failed_at = last.why, last.path
+          report(self, "event '" .. inst.event.name .. "' at " .. last.path, last.why, inst)
+        else
+          self:succeeded(inst)
+        end
         release(self, inst)
       end
     elseif inst.state == "terminating" then
@@ -393,9 +591,17 @@ function Scheduler:tick()
         else
           inst.state = "terminated"
           release(self, inst)
+          if inst.requeue then -- again from the start, once the cast is free
+            inst.requeued_as = self:start(inst.event, inst.cast, inst.board or inst.params, { queue = true })
+          end
         end
       end
+    elseif inst.state == "suspending" then
+      if inst.runner:suspend() then inst.state = "suspended" end
     end
+  end
+  for _, inst in ipairs(self.events) do
+    if inst.state == "suspended" then try_resume(self, inst) end
   end
   -- drop finished events from the active list (the instances keep their state)
   local active = {}

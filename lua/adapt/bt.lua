@@ -12,8 +12,10 @@
 -- Every node instance obeys the same two calls, so termination reaches the
 -- leaves through any nesting. Leaves run as coroutines: `coroutine.yield()`
 -- (or `bt.yield()`) means "still running", returning true or nothing means
--- success, returning false means failure. A Lua error anywhere fails the whole
--- tree with a message naming the node path and file:line; runner.error keeps it.
+-- success, returning false means failure (`return false, "why"` says why:
+-- runner.last_failure keeps {path, why} of the latest failing leaf). A Lua
+-- error anywhere fails the whole tree with a message naming the node path
+-- and file:line; runner.error keeps it.
 --
 -- Sleeping: a running node may say when it next needs a tick. A wait knows
 -- its end; a leaf says it with `bt.sleep(seconds)` (yield, and do not resume
@@ -151,19 +153,21 @@ local resume, create = coroutine.resume, coroutine.create
 local Leaf = kind("leaf")
 function Leaf:init() self.live = false end
 function Leaf:tick()
-  local ok, what, result
+  local ok, what, result, reason
   local n, co = self.node, self.co
   self.watch = nil
   if not co then
     local run = n.run
     co = create(function(...) return FINISHED, run(...) end)
     self.co, self.live = co, true
-    ok, what, result = resume(co, table.unpack(n.args, 1, n.args.n))
+    self.runner.live[self] = true
+    ok, what, result, reason = resume(co, table.unpack(n.args, 1, n.args.n))
   else
-    ok, what, result = resume(co)
+    ok, what, result, reason = resume(co)
   end
   if not ok then
     self.live = false
+    self.runner.live[self] = nil
     self.runner:fail(self.path, what, co)
     return FAILURE
   end
@@ -178,14 +182,19 @@ function Leaf:tick()
     return RUNNING, type(what) == "number" and what > 0 and runner.now + what - 1e-9 or nil
   end
   self.co, self.live = nil, false
-  return result == false and FAILURE or SUCCESS
+  self.runner.live[self] = nil
+  if result == false then -- a leaf fails with false and, if it says, why
+    self.runner.last_failure = { path = self.path, why = reason ~= nil and tostring(reason) or "failed" }
+    return FAILURE
+  end
+  return SUCCESS
 end
 function Leaf:terminate()
   local n = self.node
-  if not self.live or not n.stop then self.live = false; return true end
+  if not self.live or not n.stop then self.live = false; self.runner.live[self] = nil; return true end
   local ok, done = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
-  if not ok then self.runner:fail(self.path .. " (stopping)", done); self.live = false; return true end
-  if done ~= false then self.live = false; return true end
+  if not ok then self.runner:fail(self.path .. " (stopping)", done); self.live = false; self.runner.live[self] = nil; return true end
+  if done ~= false then self.live = false; self.runner.live[self] = nil; return true end
   return false
 end
 
@@ -630,6 +639,7 @@ function bt.runner(tree, options)
     -- finished one is not kept for this), and each path's last result
     instances = setmetatable({}, { __mode = "v" }),
     final = {},
+    live = {}, -- the leaves whose coroutine is under way (for suspend)
   }, Runner)
   r.root = make(tree, r, r.name .. "/" .. (tree.label or tree.display or tree.kind))
   return r
@@ -676,6 +686,38 @@ function Runner:tick()
   if terminate_one(self.root) then self.status = FAILURE end
   return self.status == RUNNING and RUNNING or FAILURE
 end
+
+--- Puts a running tree on hold: every leaf under way is stopped (its stop
+-- called, over as many ticks as it takes) and will start again from its
+-- beginning, while the composites keep their place (a sequence its step, a
+-- loop its count). True once every leaf has stopped; call it every tick
+-- until then, and don't tick the tree while it is suspended. runner:resume()
+-- lets it go on where it was.
+function Runner:suspend()
+  if self.status ~= RUNNING then return true end
+  self.suspended = true
+  local all = true
+  for leaf in pairs(self.live) do
+    local n = leaf.node
+    local done = true
+    if n.stop then
+      local ok, d = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
+      if not ok then self:fail(leaf.path .. " (suspending)", d) else done = d ~= false end
+    end
+    if done then
+      self.live[leaf] = nil
+      leaf.co, leaf.live, leaf.watch = nil, false, nil
+      leaf.last = "suspended"
+      local inst = leaf
+      while inst do inst.wake = nil; inst = inst.parent end -- tick the way down to it on resume
+    else
+      all = false
+    end
+  end
+  return all
+end
+
+function Runner:resume() self.suspended = false end
 
 --- Asks the tree to stop; true once it has (the status is then "terminated",
 -- or "failure" after an error). Call it every tick until it returns true.

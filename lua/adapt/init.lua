@@ -48,6 +48,7 @@ local behavior = require "adapt.behavior"
 adapt.actor = actor.new
 adapt.event = behavior.event
 adapt.scheduler = behavior.scheduler
+adapt.command = behavior.command -- fires every scheduler's triggers with command = name
 adapt.bt = require "adapt.bt"
 local objects = require "adapt.objects"
 adapt.smart_object = objects.smart_object

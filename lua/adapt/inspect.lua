@@ -32,11 +32,12 @@ function inspect.text(world, selected)
   local scheds = behavior.schedulers()
   lines[#lines + 1] = ("t = %.2f s   characters (Tab: next):"):format(world:time())
   for i, c in ipairs(characters) do
-    local doing = "-"
+    local doing, failure = "-", nil
     for _, s in ipairs(scheds) do
-      if s.world == world then doing = s:doing(c) end
+      if s.world == world then doing, failure = s:doing(c), s:failure(c) or failure end
     end
     lines[#lines + 1] = ("%s %-12s %s"):format(i == index and ">" or " ", c.name, doing)
+    if failure then lines[#lines + 1] = ("  %-12s FAILED %s"):format("", failure) end
     local said = bml.speech(c)
     if said then lines[#lines + 1] = ("  %-12s says: \"%s\""):format("", said) end
     if c:flag("footsteps") > 0.5 then

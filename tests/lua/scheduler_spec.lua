@@ -1,0 +1,155 @@
+-- The scheduler's features for stories: failures that are seen (the failing
+-- leaf's reason is the instance's why, on stderr with the node path, in the
+-- overlay until the next success), triggers on what ends and on commands,
+-- parameters by name with a blackboard, personal trees with parameters, and
+-- what an interruption does (terminate, resume where it was, requeue).
+local adapt = require "adapt"
+local bt = require "adapt.bt"
+local inspect = require "adapt.inspect"
+
+-- A leaf that counts its starts in log[name] and takes `seconds`.
+local function step(log, name, seconds)
+  return bt.leaf {
+    name = name,
+    run = function()
+      log[name] = (log[name] or 0) + 1
+      bt.sleep(seconds)
+      return true
+    end,
+  }
+end
+
+local function stderr_of(fn)
+  local real = io.stderr
+  local lines = {}
+  io.stderr = { write = function(_, ...) for _, s in ipairs { ... } do lines[#lines + 1] = s end end }
+  local ok, err = pcall(fn)
+  io.stderr = real
+  assert(ok, err)
+  return table.concat(lines)
+end
+
+describe("the scheduler", function()
+  local world, director, ada, bo
+  before_each(function()
+    world = adapt.world{ seed = 1 }
+    director = adapt.scheduler(world)
+    ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    bo = world:spawn{ name = "bo", at = { 1.5, 0, 0 } }
+  end)
+
+  it("says why an event failed, where, and keeps it in the overlay until the next success", function()
+    local e = adapt.event{ name = "greet", roles = { "a" }, tree = function(a) return bt.sequence { a:gesture "wave", a:gesture "wavee" } end }
+    local inst
+    local err = stderr_of(function()
+      inst = director:start(e, { ada })
+      world:run{ seconds = 4 }
+    end)
+    assert.are.equal("failure", inst.state)
+    assert.matches("no clip named 'wavee'", inst.why)
+    assert.matches("greet/sequence/2:gesture wavee", inst.failed_at)
+    assert.matches("adapt: event 'greet' at greet/sequence/2:gesture wavee failed: .*wavee", err)
+    assert.matches("ada .*\n%s+FAILED event 'greet' at greet/sequence/2:gesture wavee: .*wavee", inspect.text(world))
+    local ok = adapt.event{ name = "wave", roles = { "a" }, tree = function(a) return a:gesture "wave" end }
+    director:start(ok, { ada })
+    world:run{ seconds = 3 }
+    assert.is_nil(inspect.text(world):match("FAILED"))
+  end)
+
+  it("starts events after others end: on success, on failure, or at any end", function()
+    local log = {}
+    local first = adapt.event{ name = "first", roles = { "a" }, tree = function(a) return step(log, "first", 0.5) end }
+    local bad = adapt.event{ name = "bad", roles = { "a" }, tree = function() return bt.fail() end }
+    local next_one = adapt.event{ name = "next", roles = { "a" }, tree = function(a) return step(log, "next", 0.2) end }
+    local consoled = adapt.event{ name = "consoled", roles = { "a" }, tree = function(a) return step(log, "consoled", 0.2) end }
+    local any = adapt.event{ name = "any", roles = { "a" }, tree = function(a) return step(log, "any", 0.1) end }
+    local inst = director:start(first, { ada })
+    local t1 = director:trigger{ event = next_one, after = inst, outcome = "success" }
+    director:trigger{ event = consoled, after = bad, outcome = "failure", cast = function(_, _, info) return { info.instance.cast[1] } end }
+    director:trigger{ event = any, after = bad, options = { queue = true } } -- "end"; after consoled
+    world:run{ seconds = 1 }
+    assert.are.equal(1, log.next)
+    assert.are.equal("success", t1.started[1].state)
+    assert.is_nil(log.consoled)
+    director:start(bad, { bo })
+    world:run{ seconds = 1 }
+    assert.are.equal(1, log.consoled)
+    assert.are.equal(1, log.any)
+    -- a second first does not fire the trigger made for the first instance
+    director:start(first, { ada })
+    world:run{ seconds = 1 }
+    assert.are.equal(1, log.next)
+    assert.has_error(function() director:trigger{ event = any, after = "first" } end, "trigger: after = an event or an event instance")
+  end)
+
+  it("starts or interrupts events on a command (the console, a key)", function()
+    local log = {}
+    local long = adapt.event{ name = "long", roles = { "a" }, priority = 1, tree = function(a) return step(log, "long", 30) end }
+    local urgent = adapt.event{ name = "urgent", roles = { "a" }, priority = 2, tree = function(a) return step(log, "urgent", 0.2) end }
+    local inst = director:start(long, { ada })
+    director:trigger{ event = urgent, command = "now", cast = function() return { ada } end }
+    world:run{ seconds = 0.5 }
+    assert.are.equal(1, adapt.command("now"))
+    world:run{ seconds = 0.5 }
+    assert.are.equal(1, log.urgent)
+    assert.are.equal("terminated", inst.state)
+    assert.are.equal(0, adapt.command("nothing here"))
+  end)
+
+  it("takes parameters by name, with defaults, one blackboard for every role", function()
+    local heard
+    local chat = adapt.event{
+      name = "chat", roles = { "a", "b" }, params = { topic = "weather", turns = 2 },
+      tree = function(a, b, p)
+        return bt.sequence {
+          bt.leaf(function() p.said = a.name .. " on " .. p.topic end),
+          bt.leaf(function() heard = b.name .. " heard: " .. p.said .. " x" .. p.turns end),
+        }
+      end,
+    }
+    local inst = director:start(chat, { ada, bo }, { topic = "ducks" })
+    world:run{ seconds = 0.2 }
+    assert.are.equal("success", inst.state)
+    assert.are.equal("bo heard: ada on ducks x2", heard)
+    assert.are.equal("ada on ducks", inst.board.said)
+    assert.has_error(function() director:start(chat, { ada, bo }, { topik = "x" }) end, "start 'chat': no parameter 'topik' (it has topic, turns)")
+    -- personal trees take parameters too
+    local seen
+    director:set_personal(bo, function(me, p) return bt.leaf(function() seen = p.mood end) end, { mood = "cheerful" })
+    world:run{ seconds = 0.2 }
+    assert.are.equal("cheerful", seen)
+  end)
+
+  it("resumes an interrupted event where it was, or requeues it from the start", function()
+    for _, how in ipairs { "resume", "requeue", "terminate" } do
+      local log = {}
+      local story = adapt.event{
+        name = "story", roles = { "a" }, priority = 1, on_preempt = how,
+        tree = function(a) return bt.sequence { step(log, "one", 0.5), step(log, "two", 1.0), step(log, "three", 0.3) } end,
+      }
+      local ball = adapt.event{ name = "ball", roles = { "a" }, priority = 2, tree = function(a) return step(log, "ball", 0.5) end }
+      local inst = director:start(story, { ada })
+      world:run{ seconds = 0.9 } -- into "two"
+      assert.are.equal(1, log.two)
+      local b = director:start(ball, { ada })
+      world:run{ seconds = 0.2 }
+      if how == "resume" then assert.are.equal("suspended", inst.state) end
+      world:run{ seconds = 3 }
+      assert.are.equal("success", b.state)
+      if how == "resume" then
+        assert.are.equal("success", inst.state)
+        assert.are.same({ one = 1, two = 2, three = 1, ball = 1 }, log) -- "two" again from its start, "one" not
+        assert.are.equal(1, inst.resumed)
+      elseif how == "requeue" then
+        assert.are.equal("terminated", inst.state)
+        assert.are.equal("success", inst.requeued_as.state)
+        assert.are.same({ one = 2, two = 2, three = 1, ball = 1 }, log) -- from the start
+      else
+        assert.are.equal("terminated", inst.state)
+        assert.are.same({ one = 1, two = 1, ball = 1 }, log)
+      end
+    end
+    assert.has_error(function() adapt.event{ name = "x", roles = { "a" }, on_preempt = "pause", tree = function() end } end,
+      'adapt.event \'x\': on_preempt is "terminate" (the default), "resume" or "requeue"')
+  end)
+end)
