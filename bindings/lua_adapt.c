@@ -65,7 +65,7 @@ static const luaL_Reg character_methods[] = {
   {"clip_duration", l_char_clip_duration}, {"clip_syncs", l_char_clip_syncs}, {"exists", l_char_exists}, {"clock", l_char_clock},
   {"reach_for", l_body_reach_for}, {"gaze_at", l_body_gaze_at}, {"go_to", l_body_go_to}, {"face", l_body_face},
   {"gesture", l_body_gesture}, {"head", l_body_head}, {"gaze_influence", l_body_gaze_influence}, {"play", l_body_play}, {"stop", l_body_stop},
-  {"sit_down", l_body_sit_down}, {"stand_up", l_body_stand_up}, {"body", l_body_state}, {"can_reach", l_body_can_reach},
+  {"sit_down", l_body_sit_down}, {"stand_up", l_body_stand_up}, {"body", l_body_state}, {"can_reach", l_body_can_reach}, {"can_see", l_body_can_see},
   {"seat_offset", l_body_seat_offset},
   {"follow_footsteps", l_steps_follow}, {"feet", l_steps_feet}, {"gait_limits", l_steps_limits}, {"plan_footsteps", l_steps_plan},
   {"attach", l_body_attach}, {"hand_to", l_body_hand_to}, {"drop", l_body_drop}, {"held", l_body_held},

@@ -85,6 +85,7 @@ int l_body_sit_down(lua_State *L);
 int l_body_stand_up(lua_State *L);
 int l_body_state(lua_State *L);
 int l_body_can_reach(lua_State *L);
+int l_body_can_see(lua_State *L);
 int l_body_seat_offset(lua_State *L);
 int l_body_attach(lua_State *L);
 int l_body_hand_to(lua_State *L);

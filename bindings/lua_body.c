@@ -15,6 +15,7 @@
 **                 reaching, reached, gazing, reach_error, gaze_error,
 **                 reach_hand, weights = { reach, reach_l, gaze, gesture, sitting } }
 **   c:can_reach(point) -> now, step (metres to step closer), hand   c:seat_offset() -> back, height
+**   c:can_see(target [, {fov = 120, range = 50}]) -> true | false, why
 **   c:attach(prop [, joint = "hand_r"])  c:hand_to(other)  c:drop()  c:held() -> prop | nil
 ** A target is a point {x, y, z} or a Character; nil ends that task.
 */
@@ -212,6 +213,30 @@ int l_body_seat_offset(lua_State *L) {
   if (!adapt_body_seat_offset(w->world, id, &back, &height)) return adapt_lua_failf(L, "seat_offset: '%s' has no sitting clip", c->name);
   lua_pushnumber(L, back);
   lua_pushnumber(L, height);
+  return 2;
+}
+
+/* c:can_see(target [, {fov = 120, range = 50}]) -> true | false, why
+** ("behind", "too far", "blocked", "gone"): a point or a character's head,
+** from its eyes, within fov degrees of the way its head faces, nothing of
+** the environment between */
+int l_body_can_see(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_target t = adapt_lua_checktarget(L, 2, "can_see: the target");
+  float fov = 120, range = 50;
+  if (!lua_isnoneornil(L, 3)) {
+    luaL_checktype(L, 3, LUA_TTABLE);
+    fov = adapt_lua_field_number(L, 3, "fov", fov);
+    range = adapt_lua_field_number(L, 3, "range", range);
+  }
+  if (!(fov > 0 && fov <= 360) || !(range > 0)) return luaL_error(L, "can_see: fov is 0..360 degrees and range positive");
+  const char *why = NULL;
+  bool seen = t.kind != ADAPT_TARGET_NONE && adapt_body_can_see(w->world, id, t, fov, range, &why);
+  lua_pushboolean(L, seen);
+  if (seen) return 1;
+  lua_pushstring(L, why ? why : "nothing to see");
   return 2;
 }
 

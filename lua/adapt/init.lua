@@ -54,6 +54,7 @@ local objects = require "adapt.objects"
 adapt.smart_object = objects.smart_object
 adapt.chair = objects.chair
 adapt.theater = objects.theater
+adapt.interest = objects.interest -- an object of interest (c:visible lists those it sees)
 --- BML blocks on characters (c:bml(xml)), their lexicon and feedback.
 adapt.bml = require "adapt.bml"
 

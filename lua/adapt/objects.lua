@@ -241,4 +241,61 @@ function objects.theater(def)
   return chairs
 end
 
+-- ---- things worth looking at, and what a character sees ----------------------
+
+--- An object of interest: a named point in the scene characters notice and
+-- look at (a fountain, a poster): a smart object with no affordances whose
+-- `interest` is true. def: name, at, world (optional: a marker is drawn).
+function objects.interest(def)
+  if type(def) ~= "table" or type(def.name) ~= "string" or type(def.at) ~= "table" then
+    error("adapt.interest: give { name =, at = {x, y, z} }", 2)
+  end
+  local o = objects.smart_object { name = def.name, at = def.at, affordances = {} }
+  o.interest, o.world = true, def.world
+  if def.world then
+    local x, y, z = o.at[1], o.at[2], o.at[3]
+    def.world:draw_line({ x - 0.15, y, z }, { x + 0.15, y, z }, { 1, 0.85, 0.2 })
+    def.world:draw_line({ x, y - 0.15, z }, { x, y + 0.15, z }, { 1, 0.85, 0.2 })
+  end
+  return o
+end
+
+--- What a character sees now (c:can_see on each): the other characters and
+-- the objects of interest, nearest first. `filter`: nil (everything),
+-- "characters", "objects", or a function(thing) -> boolean; options as
+-- c:can_see takes ({ fov =, range = }).
+function objects.visible(c, filter, options)
+  if filter ~= nil and filter ~= "characters" and filter ~= "objects" and type(filter) ~= "function" then
+    error("visible: filter is nil, \"characters\", \"objects\" or a function", 2)
+  end
+  local x, _, z = c:position()
+  local seen = {}
+  local function consider(thing, target, tx, tz)
+    if type(filter) == "function" and not filter(thing) then return end
+    if c:can_see(target, options) then seen[#seen + 1] = { thing = thing, d = (tx - x) ^ 2 + (tz - z) ^ 2 } end
+  end
+  if filter ~= "objects" then
+    for _, o in ipairs(c.world:characters()) do
+      if o ~= c then
+        local ox, _, oz = o:position()
+        consider(o, o, ox, oz)
+      end
+    end
+  end
+  if filter ~= "characters" then
+    local names = {}
+    for name, o in pairs(named) do
+      if o.interest and (not o.world or o.world == c.world) then names[#names + 1] = name end
+    end
+    table.sort(names) -- a fixed order, so equal distances sort the same every run
+    for _, name in ipairs(names) do local o = named[name]; consider(o, o.at, o.at[1], o.at[3]) end
+  end
+  table.sort(seen, function(a, b) return a.d < b.d end)
+  local out = {}
+  for i, s in ipairs(seen) do out[i] = s.thing end
+  return out
+end
+
+require("adapt.core").add_character_method("visible", objects.visible)
+
 return objects

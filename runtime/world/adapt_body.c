@@ -431,3 +431,53 @@ bool adapt_body_plan_footsteps(adapt_world *w, adapt_character_id id, adapt_vec3
   if (!adapt_footplan(&r, out, cap, res)) { adapt_error_set(err, ADAPT_ERR_INVALID, "'%s': %s", c->name, res->why); return false; }
   return true;
 }
+
+/* ---- sight -------------------------------------------------------------------- */
+
+static int head_of(const adapt_skeleton *s) {
+  int head = -1;
+  for (int j = 0; j < s->joint_count; j++)
+    if (s->parts[j] == ADAPT_PART_HEAD) head = j;
+  return head;
+}
+
+/* Eyes (world) and the way they face (unit, world). */
+static void eyes_of(const adapt_character *c, adapt_vec3 *eye, adapt_vec3 *forward) {
+  adapt_xform root = adapt_character_root(c);
+  const adapt_skeleton *s = c->model->skeleton;
+  int head = head_of(s);
+  *forward = adapt_v3(sinf(c->heading), 0, cosf(c->heading));
+  if (head < 0) { *eye = adapt_v3(c->position.x, c->position.y + 1.6f, c->position.z); return; }
+  /* the head's rest forward is the character's +Z; carry it by how the head turned since rest */
+  adapt_xform rest[ADAPT_MAX_JOINTS];
+  adapt_l2m_job l2m = {s, s->rest, rest, NULL};
+  adapt_l2m_run(&l2m);
+  adapt_quat turn = adapt_q_mul(c->model_pose[head].r, adapt_q_conj(rest[head].r));
+  *forward = adapt_v3_normalize(adapt_q_rotate(root.r, adapt_q_rotate(turn, adapt_v3(0, 0, 1))));
+  *eye = adapt_v3_add(adapt_xform_point(root, c->model_pose[head].t), adapt_v3(0, 0.06f, 0));
+}
+
+bool adapt_body_can_see(const adapt_world *w, adapt_character_id id, adapt_target t, float fov, float range, const char **why) {
+  const char *none;
+  if (!why) why = &none;
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) { *why = "gone"; return false; }
+  adapt_vec3 p = t.point;
+  if (t.kind == ADAPT_TARGET_CHARACTER) {
+    const adapt_character *o = adapt_world_character_const(w, t.character);
+    if (!o || o == c) { *why = "gone"; return false; }
+    adapt_vec3 f;
+    eyes_of(o, &p, &f);
+  } else if (t.kind != ADAPT_TARGET_POINT) {
+    *why = "gone";
+    return false;
+  }
+  adapt_vec3 eye, forward;
+  eyes_of(c, &eye, &forward);
+  adapt_vec3 d = adapt_v3_sub(p, eye);
+  float dist = adapt_v3_length(d);
+  if (dist > range) { *why = "too far"; return false; }
+  if (dist > 1e-4f && adapt_v3_dot(d, forward) < dist * cosf(0.5f * fov * ADAPT_PI / 180.0f)) { *why = "behind"; return false; }
+  if (adapt_world_segment_blocked(w, eye, p, NULL)) { *why = "blocked"; return false; }
+  return true;
+}

@@ -126,6 +126,14 @@ bool adapt_body_query(const adapt_world *w, adapt_character_id id, adapt_body_st
 ** (params.idle, default "sit_idle"); false when there is none. A chair's
 ** sit point is its seat centre moved forward by back. */
 bool adapt_body_seat_offset(const adapt_world *w, adapt_character_id id, float *back, float *height);
+/* Sight: whether the character's eyes (its last joint tagged head, a
+** little above it; else 1.6 m over its root) see the target (a point, or
+** another character's head) within fov_degrees of the way its head faces
+** (its heading without a head) and range metres, with nothing of the
+** environment in between. *why (when not NULL, on false) says which:
+** "behind" (outside the field of view), "too far", "blocked", "gone". */
+bool adapt_body_can_see(const adapt_world *w, adapt_character_id id, adapt_target target, float fov_degrees, float range, const char **why);
+
 /* Whether a point is within the arm's span of either shoulder (world). */
 bool adapt_body_can_reach(const adapt_world *w, adapt_character_id id, adapt_vec3 point);
 /* How far the point is beyond the nearer arm's span (metres; <= 0: within

@@ -172,3 +172,42 @@ bool adapt_world_ground_height(const adapt_world *cw, float x, float z, float y,
   if (found) *height = best;
   return found;
 }
+
+bool adapt_world_segment_blocked(const adapt_world *cw, adapt_vec3 a, adapt_vec3 b, float *tout) {
+  adapt_world *w = (adapt_world *)cw; /* the cache is not part of the world's observable state */
+  world_ground *g = &w->ground;
+  if (!g->count) return false;
+  if (g->built_from != g->count) build_cache(w);
+  adapt_vec3 d = adapt_v3_sub(b, a);
+  float len = adapt_v3_length(d);
+  if (len < 1e-6f) return false;
+  float margin = 0.01f / len, best = INFINITY;
+  float lo[3] = {fminf(a.x, b.x), fminf(a.y, b.y), fminf(a.z, b.z)}, hi[3] = {fmaxf(a.x, b.x), fmaxf(a.y, b.y), fmaxf(a.z, b.z)};
+  for (int i = 0; i < g->tri_count; i++) {
+    const float *v = &g->tris[i * 9];
+    /* the triangle's box against the segment's first (most are far away) */
+    bool apart = false;
+    for (int k = 0; k < 3 && !apart; k++) {
+      float mn = fminf(v[k], fminf(v[3 + k], v[6 + k])), mx = fmaxf(v[k], fmaxf(v[3 + k], v[6 + k]));
+      apart = mx < lo[k] || mn > hi[k];
+    }
+    if (apart) continue;
+    /* Moller-Trumbore */
+    adapt_vec3 p0 = adapt_v3(v[0], v[1], v[2]), e1 = adapt_v3(v[3] - v[0], v[4] - v[1], v[5] - v[2]), e2 = adapt_v3(v[6] - v[0], v[7] - v[1], v[8] - v[2]);
+    adapt_vec3 h = adapt_v3_cross(d, e2);
+    float det = adapt_v3_dot(e1, h);
+    if (fabsf(det) < 1e-12f) continue;
+    float inv = 1.0f / det;
+    adapt_vec3 s = adapt_v3_sub(a, p0);
+    float u = adapt_v3_dot(s, h) * inv;
+    if (u < 0 || u > 1) continue;
+    adapt_vec3 q = adapt_v3_cross(s, e1);
+    float vv = adapt_v3_dot(d, q) * inv;
+    if (vv < 0 || u + vv > 1) continue;
+    float t = adapt_v3_dot(e2, q) * inv;
+    if (t > margin && t < 1 - margin && t < best) best = t;
+  }
+  if (best == INFINITY) return false;
+  if (tout) *tout = best;
+  return true;
+}

@@ -31,6 +31,10 @@ const adapt_environment_item *adapt_world_environment(const adapt_world *world, 
 /* Height of the environment under (x, z): the highest surface at or below
 ** y + 0.5 m. False where there is none (or no environment). */
 bool adapt_world_ground_height(const adapt_world *world, float x, float z, float y, float *height);
+/* Whether the segment a-b crosses the environment (a wall, a pillar, the
+** ground between); *t, when not NULL, gets the first crossing's fraction of
+** the way from a. The ends themselves (within 1 cm) do not count. */
+bool adapt_world_segment_blocked(const adapt_world *world, adapt_vec3 a, adapt_vec3 b, float *t);
 
 /* Every environment triangle in world space: *verts (3 floats a vertex) and
 ** *tris (3 indices a triangle), malloc'd for the caller to free. False with

@@ -79,7 +79,7 @@ local never = {
   World = { "find", "characters", "despawn", "step", "run", "on_step", "time", "frame", "dt", "random", "stats",
             "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "profile", "close" },
   Character = { "position", "set_position", "heading", "set_heading", "velocity", "set_velocity", "joints", "clips",
-                "exists", "clock", "body", "can_reach", "held", "stop_moving", "nav_status", "has_arrived",
+                "exists", "clock", "body", "can_reach", "can_see", "held", "stop_moving", "nav_status", "has_arrived",
                 "flag", "events", "on", "stats", "graph", "graph_state" },
 }
 
