@@ -62,7 +62,7 @@ static const luaL_Reg character_methods[] = {
   {"position", l_char_position}, {"set_position", l_char_set_position}, {"heading", l_char_heading},
   {"set_heading", l_char_set_heading}, {"velocity", l_char_velocity}, {"set_velocity", l_char_set_velocity},
   {"joint_position", l_char_joint_position}, {"joints", l_char_joints}, {"clips", l_char_clips},
-  {"clip_duration", l_char_clip_duration}, {"clip_syncs", l_char_clip_syncs}, {"exists", l_char_exists}, {"clock", l_char_clock},
+  {"clip_duration", l_char_clip_duration}, {"clip_syncs", l_char_clip_syncs}, {"clip_speed", l_char_clip_speed}, {"exists", l_char_exists}, {"clock", l_char_clock},
   {"reach_for", l_body_reach_for}, {"gaze_at", l_body_gaze_at}, {"go_to", l_body_go_to}, {"face", l_body_face},
   {"gesture", l_body_gesture}, {"head", l_body_head}, {"gaze_influence", l_body_gaze_influence}, {"play", l_body_play}, {"stop", l_body_stop},
   {"sit_down", l_body_sit_down}, {"stand_up", l_body_stand_up}, {"body", l_body_state}, {"can_reach", l_body_can_reach}, {"can_see", l_body_can_see},

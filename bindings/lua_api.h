@@ -54,6 +54,7 @@ int l_char_joints(lua_State *L);
 int l_char_clips(lua_State *L);
 int l_char_clip_duration(lua_State *L);
 int l_char_clip_syncs(lua_State *L);
+int l_char_clip_speed(lua_State *L);
 int l_char_exists(lua_State *L);
 int l_char_clock(lua_State *L);
 

@@ -123,6 +123,17 @@ int l_char_clip_duration(lua_State *L) {
   return 1;
 }
 
+/* c:clip_speed(name) -> metres per second its analysis gives the clip's
+** travel (a gait's speed: "walk", "jog", "run"), or nil and a message */
+int l_char_clip_speed(lua_State *L) {
+  adapt_character *c = adapt_lua_checkcharacter(L, 1, NULL, NULL);
+  const char *name = luaL_checkstring(L, 2);
+  int k = adapt_model_find_clip_index(c->model, name);
+  if (k < 0 || !c->model->analysis) return adapt_lua_failf(L, "clip_speed: '%s' has no clip named '%s'", c->name, name);
+  lua_pushnumber(L, c->model->analysis[k].speed);
+  return 1;
+}
+
 /* c:clip_syncs(name) -> { start =, ready =, strokeStart =, stroke =, strokeEnd =,
 ** relax =, end = } seconds into the clip (core/adapt_analysis.h: the gesture
 ** phases), or nil and a message for an unknown clip */

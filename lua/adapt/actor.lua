@@ -50,6 +50,22 @@ local function target_of(t)
   return t
 end
 
+-- A gait's speed: a clip name ("walk", "jog", "run": its analysed speed) or
+-- metres per second; nil when not given. Raises for an unknown gait.
+local function speed_of(c, gait)
+  if gait == nil or type(gait) == "number" then return gait end
+  local v, why = c:clip_speed(gait)
+  if not v then error(why, 3) end
+  return v
+end
+
+local function flat_distance(a, b)
+  local ax, _, az = a:position()
+  local bx, _, bz
+  if type(b) == "userdata" then bx, _, bz = b:position() else bx, bz = b[1], b[3] end
+  return math.sqrt((ax - bx) ^ 2 + (az - bz) ^ 2)
+end
+
 -- Asleep until the feet are off their footprints' walk (the flag footsteps drops).
 local function until_stepped(c)
   local function stepping() return c:flag("footsteps") end
@@ -58,8 +74,9 @@ local function until_stepped(c)
 end
 
 --- Walks to a point or an actor (stopping 1 m short); success on arrival.
--- With options.footsteps, to a point on planned footprints (c:go_to with
--- footsteps = true; options.surface as c:plan_footsteps takes it).
+-- options.gait: "walk", "jog", "run" (that clip's speed) or metres per
+-- second. With options.footsteps, to a point on planned footprints (c:go_to
+-- with footsteps = true; options.surface as c:plan_footsteps takes it).
 function Actor:go_to(target, options)
   local c = self.character
   return bt.leaf {
@@ -76,12 +93,100 @@ function Actor:go_to(target, options)
       c:face(nil)         -- and face the way it walks
       local ok, why = c:go_to(target_of(target))
       if not ok then return failed(self, why) end
+      if options and options.gait then -- "walk", "jog", "run" or m/s
+        ok, why = c:set_speed(speed_of(c, options.gait))
+        if not ok then return failed(self, why) end
+      end
       local function status() return (c:nav_status()) end
       while true do
         local status_now, reason = c:nav_status()
         if status_now == "arrived" then return true end
         if status_now == "failed" or status_now == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
         bt.watch(status) -- asleep while it stays "moving"
+      end
+    end,
+    stop = function() c:stop_moving(); return true end,
+  }
+end
+
+--- Chases a character, heading for where it will be (its position plus its
+-- velocity over the time it takes to get there, up to 1.5 s ahead), at
+-- options.gait ("run" by default; "walk", "jog" or m/s): success within
+-- options.distance (1.2 m); failure when it gets options.give_up metres
+-- away (15) or after options.timeout seconds (30). Needs navigation.
+function Actor:pursue(target, options)
+  local c = self.character
+  options = options or {}
+  local reach, give_up, timeout = options.distance or 1.2, options.give_up or 15, options.timeout or 30
+  return bt.leaf {
+    name = "pursue",
+    run = function()
+      local t = target_of(target)
+      local speed = speed_of(c, options.gait or "run")
+      c:set_velocity(nil)
+      c:face(nil)
+      local ok, why = c:set_speed(speed)
+      if not ok then return failed(self, why) end
+      local started, aim = now(c), nil
+      while true do
+        if not t:exists() then return failed(self, "pursue: the target is gone") end
+        local d = flat_distance(c, t)
+        if d <= reach then c:stop_moving(); return true end
+        if d >= give_up then c:stop_moving(); return failed(self, ("pursue: '%s' got away (%.1f m)"):format(t.name, d)) end
+        if now(c) - started > timeout then c:stop_moving(); return failed(self, ("pursue: still %.1f m from '%s' after %g s"):format(d, t.name, timeout)) end
+        local x, y, z = t:position()
+        local vx, _, vz = t:velocity()
+        local ahead = math.min(1.5, d / speed)
+        local px, pz = x + vx * ahead, z + vz * ahead
+        if not aim or (aim[1] - px) ^ 2 + (aim[3] - pz) ^ 2 > 0.25 then -- a new aim point when it moved half a metre
+          aim = { px, y, pz }
+          ok, why = c:go_to(aim)
+          if not ok then return failed(self, why) end
+        end
+        bt.yield()
+      end
+    end,
+    stop = function() c:stop_moving(); return true end,
+  }
+end
+
+--- Runs away from a character (or a point) until options.until_distance
+-- metres (10) from it, at options.gait ("run"): each half second it heads
+-- for a point 6 m further along the line from the threat through itself
+-- (the nearest walkable one). Failure when cornered (no ground gained for
+-- 3 s) or after options.timeout seconds (30).
+function Actor:flee(from, options)
+  local c = self.character
+  options = options or {}
+  local far, timeout = options.until_distance or 10, options.timeout or 30
+  return bt.leaf {
+    name = "flee",
+    run = function()
+      local threat = target_of(from)
+      local speed = speed_of(c, options.gait or "run")
+      c:set_velocity(nil)
+      c:face(nil)
+      local ok, why = c:set_speed(speed)
+      if not ok then return failed(self, why) end
+      local started, last_aim, best, best_time = now(c), -1, 0, now(c)
+      while true do
+        local d = flat_distance(c, threat)
+        if d >= far then c:stop_moving(); return true end
+        if d > best + 0.2 then best, best_time = d, now(c) end
+        if now(c) - best_time > 3 then c:stop_moving(); return failed(self, ("flee: cornered %.1f m from it"):format(d)) end
+        if now(c) - started > timeout then c:stop_moving(); return failed(self, ("flee: only %.1f m away after %g s"):format(d, timeout)) end
+        if now(c) - last_aim >= 0.5 then
+          last_aim = now(c)
+          local x, y, z = c:position()
+          local tx, tz
+          if type(threat) == "userdata" then tx, _, tz = threat:position() else tx, tz = threat[1], threat[3] end
+          local dx, dz = x - tx, z - tz
+          local n = math.sqrt(dx * dx + dz * dz)
+          if n < 1e-3 then dx, dz, n = math.sin(c:heading()), math.cos(c:heading()), 1 end
+          ok, why = c:go_to({ x + dx / n * 6, y, z + dz / n * 6 }, { snap = true })
+          if not ok then return failed(self, why) end
+        end
+        bt.yield()
       end
     end,
     stop = function() c:stop_moving(); return true end,

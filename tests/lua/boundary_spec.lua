@@ -42,6 +42,7 @@ local expected = {
     joint_position = function(c) return c:joint_position("tail") end,
     clip_duration = function(c) return c:clip_duration("moonwalk") end,
     clip_syncs = function(c) return c:clip_syncs("moonwalk") end,
+    clip_speed = function(c) return c:clip_speed("moonwalk") end,
     reach_for = function(c) return c.world:spawn{ name = "m1", graph = minimal }:reach_for{ 0, 1, 1 } end, -- no reach node
     gaze_at = function(c) return c.world:spawn{ name = "m2", graph = minimal }:gaze_at{ 0, 1, 1 } end,
     go_to = function(c) return c:go_to{ 1, 0, 1 } end, -- no navigation
