@@ -38,7 +38,7 @@ static const luaL_Reg world_methods[] = {
   {"build_navmesh", l_nav_build_navmesh}, {"use_local_navigation", l_nav_use_local}, {"navigation", l_nav_navigation},
   {"find_path", l_nav_find_path}, {"random_point", l_nav_random_point},
   {"add_obstacle", l_nav_add_obstacle}, {"remove_obstacle", l_nav_remove_obstacle},
-  {"throw", l_props_throw}, {"place", l_props_place}, {"prop", l_props_prop}, {"remove_prop", l_props_remove},
+  {"throw", l_props_throw}, {"throw_at", l_props_throw_at}, {"hits", l_props_hits}, {"place", l_props_place}, {"prop", l_props_prop}, {"remove_prop", l_props_remove},
   {"derive_graph", l_graph_derive}, {"check_graph", l_graph_check},
   {"register_filter", l_choreo_register_filter}, {"register_choreographer", l_choreo_register_choreographer},
   {"close", l_world_gc}, {NULL, NULL},

@@ -117,6 +117,8 @@ int l_nav_has_arrived(lua_State *L);
 
 /* lua_props.c -- world/adapt_props.h */
 int l_props_throw(lua_State *L);
+int l_props_throw_at(lua_State *L);
+int l_props_hits(lua_State *L);
 int l_props_place(lua_State *L);
 int l_props_prop(lua_State *L);
 int l_props_remove(lua_State *L);

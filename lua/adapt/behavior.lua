@@ -542,16 +542,10 @@ local function check_triggers(s)
       if not ok then report(s, "trigger predicate of '" .. d.event.name .. "'", tostring(v)); v = false end
       if v and not t.was then fire(s, t, nil) end
       t.was = v and true or false
-    elseif d.collision then
-      for _, c in ipairs(s.world:characters()) do
-        if not t.hits[c.name] then
-          t.hits[c.name] = { count = 0 }
-          local counter = t.hits[c.name]
-          c:on("prop_hit", function() counter.count = counter.count + 1 end)
-        end
-        local h = t.hits[c.name]
-        if h.count > 0 then h.count = 0; fire(s, t, c) end
-      end
+    elseif d.collision then -- the world's hit log since the last look: prop, hit character, thrower
+      local hits, total = s.world:hits(t.since or 0)
+      t.since = total
+      for _, h in ipairs(hits) do fire(s, t, h.character, { prop = h.prop, thrower = h.thrower }) end
     end
   end
 end

@@ -13,6 +13,11 @@ static world_prop *prop_of(const adapt_world *w, adapt_prop_id id) {
 }
 
 adapt_prop_id adapt_world_throw(adapt_world *w, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass, adapt_error *err) {
+  return adapt_world_throw_by(w, from, velocity, radius, mass, 0, err);
+}
+
+adapt_prop_id adapt_world_throw_by(adapt_world *w, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass,
+                                   adapt_character_id thrower, adapt_error *err) {
   if (!isfinite(from.x + from.y + from.z + velocity.x + velocity.y + velocity.z) || !(radius > 0) || !(mass > 0) ||
       !isfinite(radius) || !isfinite(mass)) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "throw: position and velocity must be finite, radius and mass positive");
@@ -23,11 +28,48 @@ adapt_prop_id adapt_world_throw(adapt_world *w, adapt_vec3 from, adapt_vec3 velo
     if (p->alive) continue;
     p->alive = true;
     p->generation = adapt_handle_next_generation(p->generation);
-    p->p = (adapt_prop){from, velocity, radius, mass, 5.0f, 0, -1};
+    p->p = (adapt_prop){from, velocity, radius, mass, 5.0f, 0, -1, thrower};
     return adapt_handle_make(i, p->generation);
   }
   adapt_error_set(err, ADAPT_ERR_INVALID, "throw: more than %d props in flight", ADAPT_MAX_PROPS);
   return 0;
+}
+
+#define GRAVITY 9.81f
+
+adapt_prop_id adapt_world_throw_at(adapt_world *w, adapt_vec3 from, adapt_vec3 target, adapt_vec3 tv, float speed, float radius, float mass,
+                                   adapt_character_id thrower, adapt_vec3 *velocity, adapt_error *err) {
+  if (!isfinite(from.x + from.y + from.z + target.x + target.y + target.z + tv.x + tv.y + tv.z) || !(speed > 0) || !isfinite(speed)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "throw_at: positions must be finite and the speed positive");
+    return 0;
+  }
+  adapt_vec3 aim = target, v = {0, 0, 0};
+  for (int pass = 0; pass < 4; pass++) { /* aim where the target will be when the prop gets there */
+    float dx = aim.x - from.x, dz = aim.z - from.z, h = sqrtf(dx * dx + dz * dz), dy = aim.y - from.y;
+    float v2 = speed * speed, disc = v2 * v2 - GRAVITY * (GRAVITY * h * h + 2 * dy * v2);
+    if (disc < 0) {
+      /* the least speed that reaches it: v^2 = g (dy + sqrt(dy^2 + h^2)) */
+      adapt_error_set(err, ADAPT_ERR_INVALID, "throw_at: out of reach at %.1f m/s (%.1f m away, %.1f m up: it needs %.1f m/s)", speed, h, dy,
+                      sqrtf(GRAVITY * (dy + sqrtf(dy * dy + h * h))));
+      return 0;
+    }
+    float angle = h > 1e-4f ? atanf((v2 - sqrtf(disc)) / (GRAVITY * h)) : (dy >= 0 ? ADAPT_PI / 2 : -ADAPT_PI / 2); /* the lower arc */
+    float horizontal = speed * cosf(angle);
+    v = adapt_v3(h > 1e-4f ? dx / h * horizontal : 0, speed * sinf(angle), h > 1e-4f ? dz / h * horizontal : 0);
+    float flight = h > 1e-4f ? h / horizontal : 0;
+    aim = adapt_v3_add(target, adapt_v3_scale(tv, flight));
+  }
+  if (velocity) *velocity = v;
+  return adapt_world_throw_by(w, from, v, radius, mass, thrower, err);
+}
+
+int adapt_world_hits(const adapt_world *w, int since, adapt_hit *out, int cap, int *count) {
+  int first = since > w->hit_total - ADAPT_MAX_HITS ? since : w->hit_total - ADAPT_MAX_HITS;
+  if (first < 0) first = 0;
+  int n = 0;
+  for (int k = first; k < w->hit_total && n < cap; k++) out[n++] = w->hits[k % ADAPT_MAX_HITS];
+  if (count) *count = n;
+  return w->hit_total;
 }
 
 adapt_prop_id adapt_world_place(adapt_world *w, adapt_vec3 at, float radius, float mass, adapt_error *err) {
@@ -101,10 +143,11 @@ void world_props_follow(adapt_world *w) {
 
 /* A free prop meeting a character's capsule: the hit goes to the nodes that
 ** take "hit", and the prop bounces off. */
-static void strike(adapt_world *w, adapt_prop *p) {
+static void strike(adapt_world *w, adapt_prop_id id, adapt_prop *p) {
   for (int k = 0; k < w->slot_count; k++) {
     adapt_character *c = &w->slots[k].c;
     if (!w->slots[k].alive) continue;
+    if (p->thrower && adapt_world_character(w, p->thrower) == c) continue; /* it leaves its thrower's hand */
     /* the capsule's axis: a vertical segment over the root */
     float y = fminf(fmaxf(p->position.y, c->position.y + 0.3f), c->position.y + 1.6f);
     adapt_vec3 axis = adapt_v3(c->position.x, y, c->position.z), d = adapt_v3_sub(p->position, axis);
@@ -118,6 +161,8 @@ static void strike(adapt_world *w, adapt_prop *p) {
     adapt_message m = {"hit", 2, args};
     adapt_coord_send(c->coord, NULL, &m, NULL); /* characters with no node taking hits just stop the ball */
     adapt_coord_raise_event(c->coord, "prop_hit", NULL);
+    w->hits[w->hit_total % ADAPT_MAX_HITS] = (adapt_hit){id, world_id_of(w, &w->slots[k]), p->thrower, w->time};
+    w->hit_total++;
     /* bounce off: reflect the approach, lose half */
     float vn = adapt_v3_dot(rel, n);
     p->velocity = adapt_v3_add(p->velocity, adapt_v3_scale(n, -1.5f * vn));
@@ -141,6 +186,6 @@ void world_props_fly(adapt_world *w) {
       p->velocity.x *= 0.8f;
       p->velocity.z *= 0.8f;
     }
-    if (adapt_v3_length(p->velocity) >= 2.0f) strike(w, p); /* a prop at rest or rolling strikes nobody */
+    if (adapt_v3_length(p->velocity) >= 2.0f) strike(w, adapt_handle_make(i, w->props[i].generation), p); /* a prop at rest or rolling strikes nobody */
   }
 }

@@ -28,10 +28,34 @@ typedef struct adapt_prop {
   float radius, mass, life;      /* m, kg, seconds left (INFINITY: placed or held) */
   adapt_character_id holder;     /* 0: free */
   int joint;                     /* the holder's joint */
+  adapt_character_id thrower;    /* who threw it (0: nobody said) */
 } adapt_prop;
+
+/* A prop meeting a character: the world keeps the last ADAPT_MAX_HITS. */
+typedef struct adapt_hit {
+  adapt_prop_id prop;
+  adapt_character_id character, thrower;
+  double time;                   /* seconds of simulation */
+} adapt_hit;
+#define ADAPT_MAX_HITS 64
+
+/* The hits after the first `since` of the world's life (since = the total an
+** earlier call returned): up to cap into out, oldest first (older ones than
+** the last ADAPT_MAX_HITS are gone); returns the total so far. */
+int adapt_world_hits(const adapt_world *world, int since, adapt_hit *out, int cap, int *count);
 
 /* 0 with err for non-finite numbers, a radius or mass <= 0, or a full pool. */
 adapt_prop_id adapt_world_throw(adapt_world *world, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass, adapt_error *err);
+/* The same, saying who threw it (the thrower's capsule never stops it). */
+adapt_prop_id adapt_world_throw_by(adapt_world *world, adapt_vec3 from, adapt_vec3 velocity, float radius, float mass,
+                                   adapt_character_id thrower, adapt_error *err);
+/* Throws at `speed` m/s from `from` so the prop falls through `target` (the
+** lower of the two arcs), leading a target that moves at target_velocity by
+** the flight time; *velocity (when not NULL) gets the launch velocity. 0 with
+** err when the target is out of reach at that speed (the message gives the
+** least speed that reaches it). */
+adapt_prop_id adapt_world_throw_at(adapt_world *world, adapt_vec3 from, adapt_vec3 target, adapt_vec3 target_velocity, float speed,
+                                   float radius, float mass, adapt_character_id thrower, adapt_vec3 *velocity, adapt_error *err);
 /* A prop at rest at `at` (it falls to the ground if above it). */
 adapt_prop_id adapt_world_place(adapt_world *world, adapt_vec3 at, float radius, float mass, adapt_error *err);
 bool adapt_world_remove_prop(adapt_world *world, adapt_prop_id prop);

@@ -49,6 +49,8 @@ typedef struct world_prop {
 } world_prop;
 
 struct adapt_world {
+  adapt_hit hits[ADAPT_MAX_HITS];   /* a ring: hit number k at hits[k % ADAPT_MAX_HITS] (adapt_props.c) */
+  int hit_total;
   double dt, time;
   int64_t frame;
   uint64_t rng[4];

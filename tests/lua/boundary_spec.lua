@@ -22,6 +22,7 @@ local expected = {
       for _ = 1, 64 do assert(w:throw{ from = { 0, 5, 0 }, velocity = { 0, 0, 0 } }) end
       return w:throw{ from = { 0, 5, 0 }, velocity = { 0, 0, 0 } } -- the pool is full
     end,
+    throw_at = function(w) return w:throw_at{ from = { 0, 1, 0 }, target = { 80, 0, 0 }, speed = 5 } end, -- out of reach
     place = function(w)
       for _ = 1, 64 do assert(w:place{ at = { 0, 0, 0 } }) end
       return w:place{ at = { 0, 0, 0 } }
@@ -78,7 +79,7 @@ local expected = {
 -- Methods that cannot fail (queries, settings): nil from a query means "none".
 local never = {
   World = { "find", "characters", "despawn", "step", "run", "on_step", "time", "frame", "dt", "random", "stats",
-            "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "profile", "close" },
+            "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "profile", "close", "hits" },
   Character = { "position", "set_position", "heading", "set_heading", "velocity", "set_velocity", "joints", "clips",
                 "exists", "clock", "body", "can_reach", "can_see", "held", "stop_moving", "nav_status", "has_arrived",
                 "flag", "events", "on", "stats", "graph", "graph_state" },
