@@ -102,7 +102,7 @@ int l_world_tostring(lua_State *L) {
   return 1;
 }
 
-/* world:spawn{ name=, model=, at=, heading=, graph= table | file } -> Character | nil, message */
+/* world:spawn{ name=, model=, at=, heading=, scale = 1, graph= table | file } -> Character | nil, message */
 int l_world_spawn(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
@@ -117,6 +117,9 @@ int l_world_spawn(lua_State *L) {
   if (!lua_isnil(L, -1)) d.position = adapt_lua_checkvec3(L, lua_gettop(L), "spawn: 'at'");
   lua_getfield(L, 2, "heading");
   d.heading = adapt_lua_optfinite(L, -1, 0);
+  lua_getfield(L, 2, "scale");
+  d.scale = adapt_lua_optfinite(L, -1, 1);
+  if (!(d.scale >= 0.05f && d.scale <= 20.0f)) return luaL_error(L, "spawn: 'scale' must be between 0.05 and 20 (a child: 0.6)");
   cJSON *doc = NULL;
   char source[300], key[64];
   if (lua_getfield(L, 2, "graph") == LUA_TTABLE) {

@@ -56,6 +56,12 @@ void adapt_model_destroy(adapt_model *model);
 /* Clip by name, or NULL. */
 const adapt_clip *adapt_model_find_clip(const adapt_model *model, const char *name);
 int adapt_model_find_clip_index(const adapt_model *model, const char *name);
+/* A copy of m `scale` times its size (0.6: a child of an adult's rig): the
+** skeleton's rest translations, the clips' translation keys, the meshes and
+** the inverse bind matrices scaled alike, body-part tags kept, every clip
+** analysed again (so gaits travel `scale` times as fast). NULL with err for
+** a scale outside 0.05..20 or out of memory. */
+adapt_model *adapt_model_scaled(const adapt_model *m, float scale, adapt_error *err);
 /* Total triangles over all meshes. */
 int adapt_model_triangle_count(const adapt_model *model);
 

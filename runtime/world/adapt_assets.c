@@ -74,6 +74,26 @@ const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adap
   return m;
 }
 
+const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *name, float scale, adapt_error *err) {
+  if (scale == 1.0f) return adapt_world_load_model(w, name, err);
+  const adapt_model *base = adapt_world_load_model(w, name, err);
+  if (!base) return NULL;
+  world_assets *a = &w->assets;
+  char key[sizeof a->models[0].path];
+  snprintf(key, sizeof key, "%.480s@%g", base->path, (double)scale);
+  for (int i = 0; i < a->model_count; i++)
+    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
+  if (a->model_count == WORLD_MAX_MODELS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
+    return NULL;
+  }
+  adapt_model *m = adapt_model_scaled(base, scale, err);
+  if (!m) return NULL;
+  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
+  a->models[a->model_count++].model = m;
+  return m;
+}
+
 adapt_registry *adapt_world_registry(adapt_world *w) { return &w->assets.registry; }
 
 adapt_graph *adapt_world_load_graph(adapt_world *w, const adapt_model *m, const char *graph, const cJSON *doc,

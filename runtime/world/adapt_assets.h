@@ -20,6 +20,9 @@
 bool adapt_world_resolve_asset(const adapt_world *world, const char *name, char *out, size_t cap, adapt_error *err);
 /* Loads (once) and returns a model; NULL with err on failure. */
 const adapt_model *adapt_world_load_model(adapt_world *world, const char *name, adapt_error *err);
+/* The model `scale` times its size (core/adapt_model.h's adapt_model_scaled),
+** made once per world and scale; scale 1 is the model itself. */
+const adapt_model *adapt_world_load_model_scaled(adapt_world *world, const char *name, float scale, adapt_error *err);
 
 /* The node types graphs may use; add your own before spawning. */
 adapt_registry *adapt_world_registry(adapt_world *world);

@@ -163,6 +163,12 @@ static bool ensure_agent(adapt_world *w, adapt_character *c, adapt_error *err) {
   if (c->agent >= 0) return true;
   adapt_nav_agent_desc d = {0};
   d.position = c->position;
+  /* a character walks at its own walk's pace and is as wide and tall as it
+     is (a child at 0.6 its parent's size: 0.84 m/s, 0.18 m, 1.1 m) */
+  int walk = adapt_model_find_clip_index(c->model, "walk");
+  if (walk >= 0 && c->model->analysis && c->model->analysis[walk].speed > 0.1f) d.max_speed = c->model->analysis[walk].speed;
+  float height = c->model->bounds_max.y - c->model->bounds_min.y;
+  if (height > 0.3f && height < 1.6f) { d.height = height; d.radius = 0.3f * height / 1.8f; }
   c->agent = adapt_nav_add_agent(w->nav, &d, err);
   if (c->agent < 0) {
     char msg[ADAPT_ERROR_MAX];

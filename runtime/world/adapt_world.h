@@ -50,6 +50,7 @@ typedef struct adapt_character_desc {
   const cJSON *graph_doc;
   const char *graph_source;
   const char *graph_key;    /* identity of graph_doc for sharing; NULL: graph_source */
+  float scale;              /* its size against the model's (0: 1; 0.6 a child): gaits, reach and steps scale too */
 } adapt_character_desc;
 
 adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err);

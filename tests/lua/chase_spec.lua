@@ -64,6 +64,40 @@ describe("chases", function()
     assert.is_true(z > 0) -- away from the threat
   end)
 
+  it("spawns a child at 0.6 the size, slower in every gait, feet still planted", function()
+    local world = adapt.world{ seed = 6 }
+    world:use_local_navigation()
+    local adult = world:spawn{ name = "adult", at = { -2, 0, 0 } }
+    local child = world:spawn{ name = "child", at = { 2, 0, 0 }, scale = 0.6 }
+    world:run{ seconds = 0.3 }
+    local _, ah = adult:joint_position("head")
+    local _, ch = child:joint_position("head")
+    assert.is_true(math.abs(ch / ah - 0.6) < 0.01)
+    for _, gait in ipairs { "walk", "jog", "run" } do
+      assert.is_true(math.abs(child:clip_speed(gait) / adult:clip_speed(gait) - 0.6) < 0.01)
+    end
+    -- walking: it goes at its own walk's pace, and a planted foot stays put
+    assert(child:go_to{ 2, 0, 8 })
+    local fastest, slide, planted = 0, 0, nil
+    for _ = 1, 60 * 11 do
+      world:step()
+      local _, _, vz = child:velocity()
+      fastest = math.max(fastest, vz)
+      local x, y, z = child:joint_position("foot_l")
+      if y < 0.6 * 0.08 + 0.01 then
+        planted = planted or { x, z }
+        slide = math.max(slide, math.sqrt((x - planted[1]) ^ 2 + (z - planted[2]) ^ 2))
+      else
+        planted = nil
+      end
+    end
+    print(("\nchild: head %.2f m (adult %.2f), fastest %.2f m/s, planted foot slid %.1f mm"):format(ch, ah, fastest, slide * 1000))
+    assert.is_true(math.abs(fastest - child:clip_speed("walk")) < 0.1)
+    assert.is_true(slide < 0.02)
+    assert.are.equal("arrived", (child:nav_status()))
+    assert.has_error(function() world:spawn{ name = "ant", scale = 0 } end, "spawn: 'scale' must be between 0.05 and 20 (a child: 0.6)")
+  end)
+
   it("walks, jogs or runs by name", function()
     local world = adapt.world{ seed = 5 }
     world:use_local_navigation()
