@@ -13,6 +13,7 @@ local function conversation_of(size)
   for i = 1, size do roles[i] = "talker" .. i end
   return event {
     name = ("conversation of %d"):format(size), roles = roles, priority = 0.5,
+    on_preempt = "resume", -- interrupted, it goes on where it was (regrouping first)
     tree = function(...)
       local talkers = { ... }
       local place, options = talkers[size + 1], talkers[size + 2] or {}
@@ -39,8 +40,20 @@ local function conversation_of(size)
         }
       end
 
+      -- back in the circle before each turn (after an interruption they may be far)
+      local radius = size == 2 and 0.6 or 1.2 / (2 * math.sin(math.pi / size))
+      local function gathered()
+        local c = type(place) == "function" and place() or place
+        for _, t in ipairs(talkers) do
+          local x, _, z = t.character:position()
+          if (x - c[1]) ^ 2 + (z - c[3]) ^ 2 > (radius + 0.5) ^ 2 then return false end
+        end
+        return true
+      end
+      local regroup = bt.selector { bt.condition(gathered), actor.formation(talkers, place) }
+
       local function turn(me, gesture)
-        return bt.sequence { bt.leaf(function() speaker = me; return true end), me:gesture(gesture) }
+        return bt.sequence { regroup, bt.leaf(function() speaker = me; return true end), me:gesture(gesture) }
       end
 
       local turns, listeners = {}, {}

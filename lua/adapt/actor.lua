@@ -153,8 +153,8 @@ end
 --- Runs away from a character (or a point) until options.until_distance
 -- metres (10) from it, at options.gait ("run"): each half second it heads
 -- for a point 6 m further along the line from the threat through itself
--- (the nearest walkable one). Failure when cornered (no ground gained for
--- 3 s) or after options.timeout seconds (30).
+-- (the nearest walkable one). Failure when cornered (not a metre further
+-- on in 3 s) or after options.timeout seconds (30).
 function Actor:flee(from, options)
   local c = self.character
   options = options or {}
@@ -168,12 +168,15 @@ function Actor:flee(from, options)
       c:face(nil)
       local ok, why = c:set_speed(speed)
       if not ok then return failed(self, why) end
-      local started, last_aim, best, best_time = now(c), -1, 0, now(c)
+      local started, last_aim = now(c), -1
+      local sx, _, sz = c:position()
+      local moved_at = now(c) -- the last time it got a metre further on
       while true do
         local d = flat_distance(c, threat)
         if d >= far then c:stop_moving(); return true end
-        if d > best + 0.2 then best, best_time = d, now(c) end
-        if now(c) - best_time > 3 then c:stop_moving(); return failed(self, ("flee: cornered %.1f m from it"):format(d)) end
+        local x, _, z = c:position()
+        if (x - sx) ^ 2 + (z - sz) ^ 2 > 1 then sx, sz, moved_at = x, z, now(c) end
+        if now(c) - moved_at > 3 then c:stop_moving(); return failed(self, ("flee: cornered %.1f m from it"):format(d)) end
         if now(c) - started > timeout then c:stop_moving(); return failed(self, ("flee: only %.1f m away after %g s"):format(d, timeout)) end
         if now(c) - last_aim >= 0.5 then
           last_aim = now(c)

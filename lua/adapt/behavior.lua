@@ -396,11 +396,13 @@ end
 --           (default): when one ends so (default cast: its cast and parameters)
 --   command = "name": when adapt.command("name") is called (the console, a key)
 --   sees = { who =, what =, fov =, range = }: when who starts to see what
--- cast = function(character_or_nil, world, info) -> cast list, params (default:
+-- cast = function(character_or_nil, world, info) -> cast list, params, or nil
+-- for "not now" (a sight trigger asks again while it still sees) (default:
 -- the character that crossed or was hit, no parameters; time, predicate and
 -- command triggers must give one). info: { instance = the one that ended },
 -- { seer =, seen = }, { prop =, thrower = } for a collision, { command = }.
--- options = { queue = true } queues when not eligible.
+-- options = { queue = true } queues when not eligible; once = true: the
+-- trigger starts one instance at most.
 -- Returns the trigger; trigger.started lists the instances it started.
 function Scheduler:trigger(def)
   if type(def) ~= "table" or getmetatable(def.event) ~= Event then error("trigger: give { event = an adapt.event, ... }", 2) end
@@ -429,10 +431,12 @@ function Scheduler:trigger(def)
 end
 
 local function fire(s, t, character, info)
+  if t.def.once and t.started[1] then return false end -- spent
   local cast, params
   if t.def.cast then
     local ok, a, b = pcall(t.def.cast, character, s.world, info)
     if not ok then report(s, "trigger of '" .. t.def.event.name .. "'", tostring(a)); return end
+    if a == nil then return false end -- not now (a sight trigger asks again while it still sees)
     cast, params = a, b
   elseif info and info.instance then
     cast, params = {}, info.instance.board or info.instance.params -- after an event: its cast, its parameters
@@ -446,6 +450,7 @@ local function fire(s, t, character, info)
   end
   local inst = s:start(t.def.event, cast, params or {}, t.def.options)
   t.started[#t.started + 1] = inst
+  return true
 end
 
 -- Whether a finished instance is what an after-trigger waits for.
@@ -498,14 +503,16 @@ check_sight = function(s, t)
       if who ~= what and who:exists() and what:exists() then
         local key = who.name .. "\0" .. what.name
         local now = who:can_see(what, d) and true or false
+        local started = t.seen[key]
         if now and not t.seen[key] then
-          if t.def.cast then fire(s, t, who, { seer = who, seen = what })
+          if t.def.cast then started = fire(s, t, who, { seer = who, seen = what })
           else
             local inst = s:start(t.def.event, { who, what }, {}, t.def.options)
             t.started[#t.started + 1] = inst
+            started = true
           end
         end
-        t.seen[key] = now
+        t.seen[key] = now and started
       end
     end
   end

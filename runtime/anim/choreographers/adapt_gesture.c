@@ -11,7 +11,7 @@ typedef struct gesture {
   int clip;             /* playing, -1 none */
   float time, fade, speed;
   char weight[ADAPT_NAME_MAX];
-  bool fading;
+  bool fading, loop;     /* loop: held until stop (play's loop given as true) */
 } gesture;
 
 static const char *const gesture_commands[] = {"play", "stop", NULL};
@@ -59,6 +59,7 @@ static bool gesture_message(void *state, adapt_choreo_context *ctx, const adapt_
     return false;
   }
   g->clip = k;
+  g->loop = loop && m->argc >= 2; /* only when asked: play(name) alone plays once */
   g->speed = speed;
   g->time = (float)from;
   g->fading = false;
@@ -74,13 +75,14 @@ static void gesture_update(void *state, adapt_choreo_context *ctx, const adapt_x
   if (g->clip < 0) return; /* holds its last pose while the weight fades */
   const adapt_clip *clip = ctx->model->clips[g->clip];
   g->time += ctx->dt * g->speed;
+  if (g->loop && g->time >= clip->duration && clip->duration > 0) g->time = fmodf(g->time, clip->duration);
   adapt_choreo_set_flag(ctx, "gesture_time", g->time);
-  if (!g->fading && g->time >= clip->duration - g->fade) {
+  if (!g->loop && !g->fading && g->time >= clip->duration - g->fade) {
     g->fading = true;
     adapt_choreo_set_weight(ctx, g->weight, 0, g->speed / g->fade);
   }
   float t = g->time < clip->duration ? g->time : clip->duration;
-  adapt_sample_job job = {clip, ctx->skeleton, t, false, true, ctx->scratch};
+  adapt_sample_job job = {clip, ctx->skeleton, t, g->loop, true, ctx->scratch};
   adapt_sample_run(&job);
   for (int k = 0; k < ctx->shadow->covered_count; k++) out[k] = ctx->scratch[ctx->shadow->joints[k]];
   if (g->time >= clip->duration) {

@@ -1,12 +1,13 @@
 /*
-** adapt_gesture.h -- the "gesture" generator: upper-body clips played once.
+** adapt_gesture.h -- the "gesture" generator: upper-body clips, played once
+** or held.
 **
 ** Its default shadow is the upper body (arms, hands, head and the spine above
 ** its first joint), so it never overrides sitting or walking legs.
 ** play(name [, loop [, speed [, from]]]) starts a clip at time `from`
 ** (seconds, default 0) playing `speed` times as fast (0.1..10, default 1: a
-** time warp); it plays once whatever loop says (the argument is there so
-** that play means the same to every node)
+** time warp); it plays once unless loop is given as true, when it repeats
+** (a phone held to the ear) until stop, which fades it out
 ** and raises the node's weight (params.weight, default "gesture") to 1 over
 ** params.fade seconds of clip time (default 0.3); the weight fades back out
 ** over the clip's last fade seconds, so the
