@@ -65,7 +65,7 @@ function story.make(seed)
   local given = director:trigger{ event = hand_over, at = 1,
     cast = function() beat("Ben hands Ann the phone"); return { cast.ben, cast.ann }, { prop = phone } end }
   -- 2. once she has it, the call: she wanders and looks about
-  director:trigger{ event = phone_call, after = hand_over, outcome = "success",
+  story.call = director:trigger{ event = phone_call, after = hand_over, outcome = "success",
     cast = function(_, _, info)
       if info.instance ~= given.started[1] then return nil end
       beat("Ann takes the call"); return { cast.ann }, { seconds = 16, around = 3 }
@@ -82,7 +82,7 @@ function story.make(seed)
       beat("Ann spots Carl and Dana")
       return { cast.ann, cast.carl, cast.dana }, { { (x1 + x2) / 2, 0, (z1 + z2) / 2 }, { turns = 14 } }
     end }
-  story.talk = talk
+  story.talk, story.given, story.returned = talk, given, returned
   -- 5. a while into the conversation the boy throws a ball at Carl ...
   local throw = adapt.event{ name = "throw", roles = { "thrower" }, priority = 0.8, params = { at = false },
     tree = function(thrower, p)
@@ -106,10 +106,10 @@ function story.make(seed)
       return t and t.state == "running" and world:time() > (story.talk_began or math.huge) + 4
     end, cast = function() return { cast.kid }, { at = adapt.actor(cast.carl) } end }
   -- ... and as he throws, a crowd starts across the square for the theater
-  director:trigger{ event = go_to_theater[#cast.crowd], once = true, after = throw,
+  story.crowd = director:trigger{ event = go_to_theater[#cast.crowd], once = true, after = throw,
     cast = function() beat("the crowd sets off for the theater"); return cast.crowd, { chairs = chairs, entrance = { 5.9, 0, 9.5 } } end }
   -- 6. the ball hits: the boy runs, the three chase him
-  director:trigger{ event = flee, collision = true, once = true, cast = function(hit, _, info)
+  story.flee = director:trigger{ event = flee, collision = true, once = true, cast = function(hit, _, info)
       if hit ~= cast.carl or info.thrower ~= cast.kid then return nil end
       beat("the ball hits Carl; the boy runs"); return { cast.kid }, { from = cast.carl, far = 16 }
     end }

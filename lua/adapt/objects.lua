@@ -99,7 +99,9 @@ function Object:use(name, actor)
     run = function()
       local ok, tree = pcall(make, object, actor)
       if not ok then error(tree, 0) end
-      runner = bt.runner(tree, { name = object.name .. ":" .. name, clock = function() return actor.character:clock() end })
+      local c = actor.character -- its clock and its world's seeded random numbers (not math.random: runs repeat)
+      runner = bt.runner(tree, { name = object.name .. ":" .. name, clock = function() return c:clock() end,
+                                 random = function() return c.world:random() end })
       while true do
         local s = runner:tick()
         if runner.error then error(runner.error, 0) end
@@ -243,16 +245,22 @@ end
 
 -- ---- things worth looking at, and what a character sees ----------------------
 
---- An object of interest: a named point in the scene characters notice and
--- look at (a fountain, a poster): a smart object with no affordances whose
--- `interest` is true. def: name, at, world (optional: a marker is drawn).
+-- Each world's objects of interest, held while the world lives (the
+-- registry of names is weak: a scene need not keep them itself).
+local interests = setmetatable({}, { __mode = "k" })
+
+--- An object of interest: a named point in a world's scene characters
+-- notice and look at (a fountain, a poster): a smart object with no
+-- affordances whose `interest` is true; a marker is drawn. def: name, at, world.
 function objects.interest(def)
-  if type(def) ~= "table" or type(def.name) ~= "string" or type(def.at) ~= "table" then
-    error("adapt.interest: give { name =, at = {x, y, z} }", 2)
+  if type(def) ~= "table" or type(def.name) ~= "string" or type(def.at) ~= "table" or type(def.world) ~= "userdata" then
+    error("adapt.interest: give { name =, at = {x, y, z}, world = }", 2)
   end
   local o = objects.smart_object { name = def.name, at = def.at, affordances = {} }
   o.interest, o.world = true, def.world
-  if def.world then
+  interests[def.world] = interests[def.world] or {}
+  table.insert(interests[def.world], o)
+  do
     local x, y, z = o.at[1], o.at[2], o.at[3]
     def.world:draw_line({ x - 0.15, y, z }, { x + 0.15, y, z }, { 1, 0.85, 0.2 })
     def.world:draw_line({ x, y - 0.15, z }, { x, y + 0.15, z }, { 1, 0.85, 0.2 })
@@ -283,12 +291,7 @@ function objects.visible(c, filter, options)
     end
   end
   if filter ~= "characters" then
-    local names = {}
-    for name, o in pairs(named) do
-      if o.interest and (not o.world or o.world == c.world) then names[#names + 1] = name end
-    end
-    table.sort(names) -- a fixed order, so equal distances sort the same every run
-    for _, name in ipairs(names) do local o = named[name]; consider(o, o.at, o.at[1], o.at[3]) end
+    for _, o in ipairs(interests[c.world] or {}) do consider(o, o.at, o.at[1], o.at[3]) end -- in the order they were made
   end
   table.sort(seen, function(a, b) return a.d < b.d end)
   local out = {}
