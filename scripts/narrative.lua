@@ -11,7 +11,8 @@
 -- it stopped.
 --
 -- Every beat is an event from events/, started by a trigger: a time, the
--- end of another event, a sight, a collision. Run it with
+-- end of another event, a sight, a collision, a key (1: the boy throws
+-- now). Run it with
 -- `adapt run scripts/narrative.lua` (a window when there is a display; the
 -- camera follows the action) or headless; `story` below is what the test
 -- (tests/lua/narrative_spec.lua) reads.
@@ -105,6 +106,12 @@ function story.make(seed)
       local t = talk.started[1]
       return t and t.state == "running" and world:time() > (story.talk_began or math.huge) + 4
     end, cast = function() return { cast.kid }, { at = adapt.actor(cast.carl) } end }
+  -- (or now: key 1 in the window, or adapt.command("1") at the console)
+  director:trigger{ event = throw, once = true, command = "1", cast = function()
+      local t = talk.started[1]
+      if not (t and t.state == "running") or throwing.started[1] then return nil end
+      return { cast.kid }, { at = adapt.actor(cast.carl) }
+    end }
   -- ... and as he throws, a crowd starts across the square for the theater
   story.crowd = director:trigger{ event = go_to_theater[#cast.crowd], once = true, after = throw,
     cast = function() beat("the crowd sets off for the theater"); return cast.crowd, { chairs = chairs, entrance = { 5.9, 0, 9.5 } } end }
@@ -148,7 +155,7 @@ function story.follow_camera()
     if not cx then cx, cz = x, z end
     local k = 1 - math.exp(-world:dt() / 0.8)
     cx, cz = cx + (x - cx) * k, cz + (z - cz) * k
-    eye = { cx - 7, 4.5, cz - 9 }
+    eye = { cx + 6, 3.6, cz - 7.5 }
     world:camera{ eye = eye, target = { cx, 0.8, cz } }
   end)
 end

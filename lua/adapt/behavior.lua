@@ -157,7 +157,7 @@ function Scheduler:reloaded(_, old, new)
   for _, p in ipairs(self.order) do
     if p.source ~= nil and p.source == old then
       if type(new) == "function" or bt.is_node(new) then
-        self:set_personal(p.actor.character, new)
+        self:set_personal(p.actor.character, new, p.params) -- with the parameters it had
       end
     end
   end

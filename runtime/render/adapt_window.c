@@ -69,6 +69,9 @@ static void on_key(GLFWwindow *h, int key, int scancode, int action, int mods) {
     case GLFW_KEY_N: push_key(w, ADAPT_KEY_N); break;
     case GLFW_KEY_TAB: push_key(w, ADAPT_KEY_TAB); break;
     case GLFW_KEY_I: push_key(w, ADAPT_KEY_I); break;
+    case GLFW_KEY_1: case GLFW_KEY_2: case GLFW_KEY_3: case GLFW_KEY_4: case GLFW_KEY_5:
+    case GLFW_KEY_6: case GLFW_KEY_7: case GLFW_KEY_8: case GLFW_KEY_9:
+      push_key(w, (adapt_key)(ADAPT_KEY_1 + (key - GLFW_KEY_1))); break;
     default: break;
   }
 }

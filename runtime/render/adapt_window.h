@@ -13,7 +13,8 @@ typedef struct adapt_window adapt_window;
 
 typedef enum adapt_key {
   ADAPT_KEY_NONE = 0, ADAPT_KEY_SPACE, ADAPT_KEY_PERIOD, ADAPT_KEY_ESCAPE, ADAPT_KEY_R, ADAPT_KEY_S, ADAPT_KEY_TAB,
-  ADAPT_KEY_C, ADAPT_KEY_F, ADAPT_KEY_N, ADAPT_KEY_I
+  ADAPT_KEY_C, ADAPT_KEY_F, ADAPT_KEY_N, ADAPT_KEY_I,
+  ADAPT_KEY_1, ADAPT_KEY_2, ADAPT_KEY_3, ADAPT_KEY_4, ADAPT_KEY_5, ADAPT_KEY_6, ADAPT_KEY_7, ADAPT_KEY_8, ADAPT_KEY_9
 } adapt_key;
 
 typedef struct adapt_window_input {

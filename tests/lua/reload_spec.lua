@@ -36,7 +36,33 @@ return event {
 ]]):format(on_reload and ('on_reload = "' .. on_reload .. '",') or "", v)
 end
 
+-- one that takes parameters: it records its mood and version
+local function personal_with_params(v)
+  return ([[
+local bt = require "adapt.bt"
+return function(me, p)
+  return bt.loop(bt.leaf(function() SEEN[me.name] = p.mood .. " v%d" end))
+end
+]]):format(v)
+end
+
 describe("hot reload", function()
+  before_each(function() _G.SEEN, _G.BEATS = {}, {} end)
+
+  it("reloads a personal tree that takes parameters, with the parameters it had", function()
+    write("events.moody", personal_with_params(1))
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local director = adapt.scheduler(world)
+    director:set_personal(ada, (require "events.moody"), { mood = "calm" })
+    world:run{ seconds = 0.2 }
+    assert.are.equal("calm v1", _G.SEEN.ada)
+    write("events.moody", personal_with_params(2))
+    assert(adapt.reload("events.moody"))
+    world:run{ seconds = 0.3 }
+    assert.are.equal("calm v2", _G.SEEN.ada)
+  end)
+
   before_each(function() _G.SEEN, _G.BEATS = {}, {} end)
 
   it("runs a rewritten personal tree within a few steps, keeping the world", function()

@@ -61,6 +61,16 @@ footsteps_scene)
   echo "$out" | grep -Eq "along the beam: ([0-9]+) of \1 footprints landed" || fail "the beam was not walked: $out"
   echo "$out" | grep -q "adapt: wrote $tmp/footsteps_000[0-9]*.png" || fail "no frame: $out"
   ;;
+narrative_scene)
+  for run in a b; do
+    "$adapt" run "$root/scripts/narrative.lua" --no-render --trace "$tmp/$run.jsonl" > "$tmp/$run.txt" 2>&1 || fail "run $run: exit status $?: $(tail -5 "$tmp/$run.txt")"
+  done
+  cmp -s "$tmp/a.jsonl" "$tmp/b.jsonl" || fail "two runs of the story, different traces"
+  for beat in "Ben hands Ann the phone" "Ann takes the call" "hands the phone back" "Ann spots Carl and Dana" \
+              "the ball hits Carl" "the three give chase" "the boy gets away" "in the crowd seated"; do
+    grep -q "$beat" "$tmp/a.txt" || fail "no '$beat' in the story: $(cat "$tmp/a.txt")"
+  done
+  ;;
 conversation_scene)
   out=$("$adapt" run "$root/scripts/conversation.lua" --headless --out "$tmp" --size 320x180 --quiet) || fail "exit status $?"
   echo "$out" | grep -q "conversation: success" || fail "the conversation did not succeed: $out"

@@ -159,6 +159,23 @@ static bool write_frame(host *h, adapt_lua_world *w) {
   return true;
 }
 
+/* Keys 1..9: adapt.command("1".."9"), which fires the triggers given
+** command = that name (a scene's own interruptions, started by hand). */
+static void key_command(lua_State *L, int digit) {
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "loaded");
+  lua_getfield(L, -1, "adapt");
+  if (lua_istable(L, -1)) {
+    lua_getfield(L, -1, "command");
+    char name[2] = {(char)('0' + digit), 0};
+    lua_pushstring(L, name);
+    if (lua_isfunction(L, -2) && lua_pcall(L, 1, 1, 0) == LUA_OK) fprintf(stderr, "adapt: key %d: %d trigger%s fired\n", digit, (int)lua_tointeger(L, -1), lua_tointeger(L, -1) == 1 ? "" : "s");
+    else if (lua_isstring(L, -1)) fprintf(stderr, "adapt: key %d: %s\n", digit, lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 3);
+}
+
 static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
   adapt_window_input in;
   adapt_window_poll(h->window, &in);
@@ -174,6 +191,10 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
       case ADAPT_KEY_I: h->overlay = !h->overlay; break;
       case ADAPT_KEY_TAB: h->selected++; break;
       case ADAPT_KEY_C: adapt_world_track_contributions(w->world, !adapt_world_tracking_contributions(w->world)); break;
+      case ADAPT_KEY_1: case ADAPT_KEY_2: case ADAPT_KEY_3: case ADAPT_KEY_4: case ADAPT_KEY_5:
+      case ADAPT_KEY_6: case ADAPT_KEY_7: case ADAPT_KEY_8: case ADAPT_KEY_9:
+        if (h->L) key_command(h->L, 1 + (int)(in.keys[i] - ADAPT_KEY_1));
+        break;
       default: break;
     }
   }
