@@ -8,7 +8,7 @@
 **   c:go_to(point | character | nil [, {snap = true, distance = 1}])   nil: stop
 **   c:go_to(point, {footsteps = true, surface =, radius =})  on planned footprints (lua_footsteps.c)
 **       (a character is a moving target: c follows it, stopping `distance` away)
-**   c:gesture(name | nil [, {speed = 1, from = 0}])  c:head("nod" | "shake" | "tilt" | nil [, {amount, repeats, duration}])
+**   c:gesture(name | nil [, {speed = 1, from = 0, loop = false}])  c:head("nod" | "shake" | "tilt" | nil [, {amount, repeats, duration}])
 **   c:gaze_influence("eyes" | "neck" | "head" | "shoulder" | "waist" | "whole")  c:play(clip [, {loop = true, speed = 1}])  c:stop()
 **   c:sit_down()  c:stand_up()
 **   c:body() -> { moving, has_arrived, nav_failed, is_sitting, is_gesturing,
@@ -99,10 +99,13 @@ int l_body_gesture(lua_State *L) {
   const char *name = lua_isnoneornil(L, 2) ? NULL : luaL_checkstring(L, 2);
   adapt_error err;
   bool ok;
-  if (name && !lua_isnoneornil(L, 3)) { /* {speed =, from =} */
+  if (name && !lua_isnoneornil(L, 3)) { /* {speed =, from =, loop =} */
     luaL_checktype(L, 3, LUA_TTABLE);
     float speed = adapt_lua_field_number(L, 3, "speed", 1), from = adapt_lua_field_number(L, 3, "from", 0);
-    ok = adapt_body_gesture_at(w->world, id, name, speed, from, &err);
+    lua_getfield(L, 3, "loop");
+    bool loop = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    ok = adapt_body_gesture_at(w->world, id, name, speed, from, loop, &err);
   } else ok = adapt_body_gesture(w->world, id, name, &err);
   if (!ok) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);

@@ -20,7 +20,7 @@ return event {
       run = function()
         local phone = c:held()
         if phone then c:attach(phone, "hand_r") end
-        c:send("gesture", "play", "phone_at_ear", true)
+        c:gesture("phone_at_ear", { loop = true })
         while true do bt.sleep(60) end
       end,
       stop = function() c:gesture(nil); return c:flag("is_gesturing") < 0.5 end,

@@ -130,10 +130,10 @@ bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name,
   return send(c, "gesture", "play", 2, v, err);
 }
 
-bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *name, float speed, float from, adapt_error *err) {
+bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *name, float speed, float from, bool loop, adapt_error *err) {
   adapt_character *c = body_of(w, id, "gesture", err);
   if (!c) return false;
-  adapt_value v[4] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = false}},
+  adapt_value v[4] = {{ADAPT_VALUE_STRING, {.string = name}}, {ADAPT_VALUE_BOOL, {.boolean = loop}},
                       {ADAPT_VALUE_NUMBER, {.number = speed}}, {ADAPT_VALUE_NUMBER, {.number = from}}};
   return send(c, "gesture", "play", 4, v, err);
 }

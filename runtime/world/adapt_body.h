@@ -44,9 +44,10 @@ bool adapt_body_go_to(adapt_world *w, adapt_character_id id, adapt_target target
 bool adapt_body_face(adapt_world *w, adapt_character_id id, adapt_target target, adapt_error *err);
 bool adapt_body_face_heading(adapt_world *w, adapt_character_id id, float heading, adapt_error *err);
 /* An upper-body clip for its duration; NULL stops the current one.
-** gesture_at: played speed times as fast (0.1..10) from clip time `from`. */
+** gesture_at: played speed times as fast (0.1..10) from clip time `from`,
+** and with loop held (repeating: a phone at the ear) until stopped. */
 bool adapt_body_gesture(adapt_world *w, adapt_character_id id, const char *name, adapt_error *err);
-bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *name, float speed, float from, adapt_error *err);
+bool adapt_body_gesture_at(adapt_world *w, adapt_character_id id, const char *name, float speed, float from, bool loop, adapt_error *err);
 /* How much of the body a gaze turns: "eyes", "neck", "head" (the head
 ** alone), "shoulder", "waist", "whole" (the default). */
 bool adapt_body_gaze_influence(adapt_world *w, adapt_character_id id, const char *level, adapt_error *err);
