@@ -455,8 +455,12 @@ function Actor:gesture(name)
         if first then bt.yield(); first = false
         else bt.watch(playing_now, math.max(0, started + length + 1 - now(c))) end
         local playing = c:flag("is_gesturing") > 0.5
-        if playing then seen = true elseif seen then return true end
-        if now(c) - started > length + 1 then return true end
+        if playing then seen = true end
+        if (seen and not playing) or now(c) - started > length + 1 then
+          self.played = self.played or {} -- what it has played, for scene tests (adapt.testing)
+          self.played[#self.played + 1] = name
+          return true
+        end
       end
     end,
     stop = function()

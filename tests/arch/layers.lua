@@ -76,7 +76,8 @@ end
 
 -- Lua: a module may require only modules of a lower rank.
 local rank = { ["adapt.core"] = 0, ["adapt.bt"] = 1, ["adapt.reload"] = 1, ["adapt.actor"] = 2, ["adapt.event"] = 2,
-               ["adapt.behavior"] = 3, ["adapt.objects"] = 4, ["adapt.bml"] = 5, ["adapt.inspect"] = 6, ["adapt"] = 7 }
+               ["adapt.behavior"] = 3, ["adapt.objects"] = 4, ["adapt.bml"] = 5, ["adapt.inspect"] = 6, ["adapt"] = 7,
+               ["adapt.testing"] = 8 }
 for _, path in ipairs(files_under("lua/adapt", "%.lua$")) do
   local name = "adapt." .. path:match("([%w_]+)%.lua$")
   if name == "adapt.init" then name = "adapt" end

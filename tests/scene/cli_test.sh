@@ -71,6 +71,28 @@ narrative_scene)
     grep -q "$beat" "$tmp/a.txt" || fail "no '$beat' in the story: $(cat "$tmp/a.txt")"
   done
   ;;
+adapt_test)
+  cat > "$tmp/meeting_spec.lua" <<'SPEC'
+local testing = require "adapt.testing"
+local expect = testing.expect
+local conversation = require "events.conversation"
+describe("a meeting", function()
+  it("has the two talk", function()
+    local world, cast = testing.scene{ cast = { "ann", "bob" } }
+    expect(testing.director(world):start(conversation, { cast.ann, cast.bob }, { { 0, 0, 2 } })):to_succeed_within(40)
+  end)
+  it("has bob somewhere he never goes", function()
+    local _, cast = testing.scene{ cast = { "bob" } }
+    expect(cast.bob):to_reach({ 9, 0, 9 }, 0.3, 1)
+  end)
+end)
+SPEC
+  out=$(cd "$tmp" && "$adapt" test meeting_spec.lua 2>&1) && fail "a failing expectation passed: $out"
+  echo "$out" | grep -q "1 success / 1 failure" || fail "expected one success and one failure: $out"
+  echo "$out" | grep -q "'bob' did not come within 0.30 m of (9.00, 9.00) in 1 s" || fail "no account of the failure: $out"
+  "$adapt" test 2> "$tmp/usage.txt" && fail "adapt test with no file succeeded"
+  grep -q "usage: adapt test" "$tmp/usage.txt" || fail "no usage: $(cat "$tmp/usage.txt")"
+  ;;
 conversation_scene)
   out=$("$adapt" run "$root/scripts/conversation.lua" --headless --out "$tmp" --size 320x180 --quiet) || fail "exit status $?"
   echo "$out" | grep -q "conversation: success" || fail "the conversation did not succeed: $out"

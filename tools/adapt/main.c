@@ -1,9 +1,11 @@
 /*
 ** main.c -- the `adapt` command.
 */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "bench.h"
 
@@ -13,6 +15,9 @@ int batch_main(const char *self, int argc, char **argv);
 
 #ifndef ADAPT_VERSION
 #define ADAPT_VERSION "0"
+#endif
+#ifndef ADAPT_CORE_DIR
+#define ADAPT_CORE_DIR "build/bindings"
 #endif
 
 static const char usage[] =
@@ -24,6 +29,8 @@ static const char usage[] =
   "                                   run a BML block on the default scene (headless unless a\n"
   "                                   display exists), printing its feedback\n"
   "  adapt bench NAME | --list        run a benchmark\n"
+  "  adapt test FILE_spec.lua...      run scene tests (busted, with adapt, adapt.testing,\n"
+  "                                   events/ and scripts/ on the paths); busted's options pass on\n"
   "  adapt --help | --version\n"
   "\n"
   "run options:\n"
@@ -179,6 +186,33 @@ static int cmd_run_with(int argc, char **argv, const run_options *base) {
   return host_run(&o);
 }
 
+/* adapt test FILE...: busted with the paths a scene test needs -- the
+** runtime's Lua (adapt, adapt.testing), the source tree (events.*,
+** scripts.*), the test's own folder, and the built core module. */
+static int cmd_test(int argc, char **argv) {
+  if (argc < 1 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
+    fputs("usage: adapt test FILE_spec.lua... [busted options]\n"
+          "  runs busted on the files with adapt, adapt.testing, events/ and scripts/ on the Lua paths\n", argc < 1 ? stderr : stdout);
+    return argc < 1 ? 2 : 0;
+  }
+  static char lpath[4096], cpath[1024];
+  snprintf(lpath, sizeof lpath, "--lpath=%s/?.lua;%s/?/init.lua;%s/?.lua;./?.lua", ADAPT_LUA_DIR, ADAPT_LUA_DIR, ADAPT_SOURCE_DIR);
+  snprintf(cpath, sizeof cpath, "--cpath=%s/?.so", ADAPT_CORE_DIR);
+  char **args = calloc((size_t)argc + 5, sizeof *args);
+  if (!args) return bad("out of memory", NULL);
+  int n = 0;
+  args[n++] = "busted";
+  args[n++] = lpath;
+  args[n++] = cpath;
+  args[n++] = "--output=utfTerminal";
+  for (int i = 0; i < argc; i++) args[n++] = argv[i];
+  args[n] = NULL;
+  execvp("busted", args);
+  fprintf(stderr, "adapt test: cannot run busted (%s): install it (Debian: lua-busted)\n", strerror(errno));
+  free(args);
+  return 2;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) { fputs(usage, stderr); return 2; }
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) { fputs(usage, stdout); return 0; }
@@ -188,6 +222,7 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "bml") == 0) return cmd_bml(argc - 2, argv + 2);
   if (strcmp(argv[1], "graph") == 0) return graph_main(argc - 2, argv + 2);
   if (strcmp(argv[1], "batch") == 0) return batch_main(argv[0], argc - 2, argv + 2);
+  if (strcmp(argv[1], "test") == 0) return cmd_test(argc - 2, argv + 2);
   if (strstr(argv[1], ".lua")) return cmd_run(argc - 1, argv + 1); /* adapt FILE.lua */
   return bad("unknown command", argv[1]);
 }

@@ -5,6 +5,7 @@ adapt_sources = files('main.c', 'host.c', 'bench.c', 'graph_cmd.c', 'bench_nav.c
 adapt_c_args = ['-DADAPT_VERSION="' + meson.project_version() + '"',
   '-DADAPT_LUA_DIR="' + src_root / 'lua' + '"',
   '-DADAPT_SOURCE_DIR="' + src_root + '"',
+  '-DADAPT_CORE_DIR="' + build_root / 'bindings' + '"',
   '-DADAPT_ASSETS_BUILD_DIR="' + assets_build_dir + '"',
   '-DADAPT_ASSET_DIRS="' + assets_build_dir + ':' + assets_source_dir + '"',
   '-DADAPT_SOURCE_ASSETS_DIR="' + assets_source_dir + '"']
