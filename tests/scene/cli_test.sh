@@ -71,6 +71,18 @@ narrative_scene)
     grep -q "$beat" "$tmp/a.txt" || fail "no '$beat' in the story: $(cat "$tmp/a.txt")"
   done
   ;;
+realtime_console)
+  start=$(date +%s.%N)
+  out=$(printf 'pause()\nstep(2)\nworld:frame()\n' | "$adapt" run "$root/scripts/demo.lua" --headless --no-render --frames 60 --console --quiet 2>&1) || fail "exit status $?: $out"
+  took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+  echo "$out" | grep -qx "paused" || fail "pause() did not answer: $out"
+  echo "$out" | grep -qx "stepping 2" || fail "step(2) did not answer: $out"
+  echo "$out" | grep -q "the console closed while paused; the scene goes on" || fail "no word when the console closed: $out"
+  # 60 steps of 1/60 s in real time take a second at least (a lower bound: a slow machine only takes longer)
+  awk -v t="$took" 'BEGIN { exit !(t >= 0.9) }' || fail "60 real-time steps took only $took s"
+  start=$(date +%s.%N)
+  "$adapt" run "$root/scripts/demo.lua" --headless --no-render --frames 60 --console --no-realtime --quiet < /dev/null > /dev/null 2>&1 || fail "--no-realtime: exit status $?"
+  ;;
 adapt_test)
   cat > "$tmp/meeting_spec.lua" <<'SPEC'
 local testing = require "adapt.testing"

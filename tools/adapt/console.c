@@ -166,6 +166,12 @@ void console_poll(console *c, lua_State *L, int world_index) {
   }
 }
 
+bool console_alive(const console *c) {
+  if (c->in.fd >= 0 || c->listen_fd >= 0) return true;
+  for (int i = 0; i < MAX_CLIENTS; i++) if (c->clients[i].fd >= 0) return true;
+  return false;
+}
+
 void console_close(console *c) {
   if (!c) return;
   if (c->listen_fd >= 0) close(c->listen_fd);

@@ -19,6 +19,8 @@ console *console_open(int port, bool quiet);
 /* Reads whatever is waiting (never blocks) and evaluates complete lines;
 ** world_index is the world's stack index. */
 void console_poll(console *c, lua_State *L, int world_index);
+/* Whether anyone can still type into it (stdin open, or a TCP port). */
+bool console_alive(const console *c);
 void console_close(console *c);
 
 #endif

@@ -58,6 +58,8 @@ typedef struct host {
   long long last_written;   /* frame of the last PNG, -1 none */
   char stem[128];           /* script name without folder and .lua */
   bool paused, single_step, manual_camera, skeletons_key, navigation_key, failed;
+  long long steps_allowed;     /* step(n) at the console while paused: steps left to take */
+  bool realtime;               /* simulation time kept to the wall clock (windows; --realtime; consoles) */
   bool reload_requested;       /* key R: reload every watched module between steps */
   console *console;            /* --console, or NULL */
   lua_State *L;                /* the scene's state, for the inspector */
@@ -183,6 +185,7 @@ static void handle_input(host *h, adapt_lua_world *w, bool *quit) {
     switch (in.keys[i]) {
       case ADAPT_KEY_ESCAPE: *quit = true; break;
       case ADAPT_KEY_SPACE: h->paused = !h->paused; h->wall_start = now_seconds(); h->sim_start = adapt_world_time(w->world); break;
+
       case ADAPT_KEY_PERIOD: if (h->paused) h->single_step = true; break;
       case ADAPT_KEY_S: h->skeletons_key = !h->skeletons_key; break;
       case ADAPT_KEY_N: h->navigation_key = !h->navigation_key; break;
@@ -233,14 +236,76 @@ static void reload_all(lua_State *L) {
   lua_pop(L, 3);
 }
 
-static bool after_step(void *ud, lua_State *L, adapt_lua_world *w) {
-  host *h = ud;
-  h->frames++;
-  if (h->reload_requested) { h->reload_requested = false; reload_all(L); }
+static void poll_console(host *h, lua_State *L) {
   if (h->console && adapt_lua_push_current_world(L)) {
     console_poll(h->console, L, -1);
     lua_pop(L, 1);
   }
+}
+
+/* Console controls: pause(), resume(), step(n = 1) (while paused: n more
+** steps, then paused again). The host is the upvalue. */
+static int l_host_pause(lua_State *L) {
+  host *h = lua_touserdata(L, lua_upvalueindex(1));
+  h->paused = true;
+  h->steps_allowed = 0;
+  lua_pushliteral(L, "paused");
+  return 1;
+}
+static int l_host_resume(lua_State *L) {
+  host *h = lua_touserdata(L, lua_upvalueindex(1));
+  h->paused = false;
+  h->wall_start = now_seconds(); /* real time from here */
+  h->sim_start = -1;
+  lua_pushliteral(L, "running");
+  return 1;
+}
+static int l_host_step(lua_State *L) {
+  host *h = lua_touserdata(L, lua_upvalueindex(1));
+  lua_Integer n = luaL_optinteger(L, 1, 1);
+  luaL_argcheck(L, n >= 1, 1, "step: a number of steps >= 1");
+  h->paused = true;
+  h->steps_allowed += n;
+  lua_pushfstring(L, "stepping %I", (LUA_INTEGER)n);
+  return 1;
+}
+
+static void register_controls(host *h, lua_State *L) {
+  static const struct { const char *name; lua_CFunction f; } fns[] = {{"pause", l_host_pause}, {"resume", l_host_resume}, {"step", l_host_step}};
+  for (size_t i = 0; i < sizeof fns / sizeof fns[0]; i++) {
+    lua_pushlightuserdata(L, h);
+    lua_pushcclosure(L, fns[i].f, 1);
+    lua_setglobal(L, fns[i].name);
+  }
+}
+
+/* Keeps simulation time from running ahead of the wall clock. */
+static void keep_real_time(host *h, adapt_lua_world *w) {
+  double now = adapt_world_time(w->world);
+  if (h->sim_start < 0) h->sim_start = now;
+  double ahead = (now - h->sim_start) - (now_seconds() - h->wall_start);
+  if (ahead > 0 && ahead < 1.0) usleep((useconds_t)(ahead * 1e6));
+}
+
+/* While paused (headless: by the console): listen, and let step(n) through. */
+static void wait_while_paused(host *h, lua_State *L) {
+  while (h->paused && h->steps_allowed == 0 && h->console) {
+    poll_console(h, L);
+    if (!console_alive(h->console)) { /* nobody left to say resume() */
+      fprintf(stderr, "adapt: the console closed while paused; the scene goes on\n");
+      h->paused = false;
+      break;
+    }
+    usleep(16000);
+  }
+  if (h->steps_allowed > 0) h->steps_allowed--;
+}
+
+static bool after_step(void *ud, lua_State *L, adapt_lua_world *w) {
+  host *h = ud;
+  h->frames++;
+  if (h->reload_requested) { h->reload_requested = false; reload_all(L); }
+  poll_console(h, L);
   if (h->trace) {
     adapt_error err;
     if (!adapt_trace_frame(h->trace, w->world, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h->failed = true; return false; }
@@ -258,18 +323,20 @@ static bool after_step(void *ud, lua_State *L, adapt_lua_world *w) {
     if (h->opt->every > 0 && h->frames % h->opt->every == 0) write_frame(h, w);
     adapt_window_swap(h->window);
     /* paused: keep drawing and listening until resumed, stepped or closed */
-    while (h->paused && !h->single_step && !quit) {
+    while (h->paused && !h->single_step && h->steps_allowed == 0 && !quit) {
       handle_input(h, w, &quit);
+      poll_console(h, L);
       draw(h, w);
       adapt_window_swap(h->window);
       usleep(16000);
     }
+    if (h->steps_allowed > 0) h->steps_allowed--;
     h->single_step = false;
     if (quit) return false;
-    /* real-time pacing: simulation time never runs ahead of the wall clock */
-    double ahead = (adapt_world_time(w->world) - h->sim_start) - (now_seconds() - h->wall_start);
-    if (ahead > 0 && ahead < 1.0) usleep((useconds_t)(ahead * 1e6));
+    if (h->realtime) keep_real_time(h, w);
   } else {
+    wait_while_paused(h, L);
+    if (h->realtime) keep_real_time(h, w);
     if (h->opt->every > 0 && h->frames % h->opt->every == 0 && !write_frame(h, w)) return false;
     if (h->progress && (h->frames % 10 == 0)) {
       if (h->budget > 0) fprintf(stderr, "\r\033[Kframe %lld/%lld (%d%%)", h->frames, h->budget, (int)(100 * h->frames / h->budget));
@@ -429,8 +496,12 @@ int host_run(const run_options *opt) {
     return 2;
   }  if (h.trace) adapt_trace_set_graph(h.trace, opt->trace_graph);
 
-  h.progress = headless && !opt->quiet && isatty(2);
+  h.progress = headless && !opt->quiet && isatty(2) && !opt->console;
   h.wall_start = now_seconds();
+  h.sim_start = -1;
+  /* real time: always in a window; headless with a console (someone types
+     into it) unless --no-realtime; or when asked */
+  h.realtime = opt->realtime > 0 || (opt->realtime == 0 && (h.window != NULL || opt->console));
   if (!opt->quiet)
     fprintf(stderr, "adapt: %s %s (%s, %dx%d)\n", opt->no_render ? "no-render" : headless ? "headless" : "window", script,
             h.renderer ? adapt_renderer_name(h.renderer) : "no renderer", h.width, h.height);
@@ -447,6 +518,7 @@ int host_run(const run_options *opt) {
   h.lua.seed_override = opt->seed;
   h.lua.threads_override = (int)opt->threads;
   adapt_lua_set_host(L, &h.lua);
+  register_controls(&h, L);
   /* arg table, as lua.c makes it */
   lua_createtable(L, opt->script_argc, 1);
   lua_pushstring(L, script);

@@ -24,6 +24,7 @@ typedef struct run_options {
   bool trace_graph;         /* each character's weights and updated/bypassed nodes */
   bool quiet;
   bool console;             /* --console: Lua from stdin (and console_port) between steps */
+  int realtime;             /* 1 --realtime, -1 --no-realtime, 0: real time in a window or with a console */
   int console_port;         /* 0: stdin only */
   bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */

@@ -49,6 +49,9 @@ static const char usage[] =
   "  --quiet              no progress or informational lines\n"
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
+  "  --realtime           keep simulation time to the wall clock (the default in a window or\n"
+  "                       with a console; --no-realtime runs as fast as it can); the console's\n"
+  "                       pause(), step(n) and resume() stop and step the scene\n"
   "  --overlay            draw the inspector (trees, graph, reload errors) over the frames\n"
   "  --trees PREFIX       at the end, every active behavior tree to PREFIX.json and PREFIX.dot\n"
   "  --summary FILE.json  at the end, the run's outcome (status, frames, times) and the\n"
@@ -128,6 +131,8 @@ static int cmd_run_with(int argc, char **argv, const run_options *base) {
     else if (strcmp(a, "--trace-graph") == 0) o.trace_graph = 1;
     else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
     else if (strcmp(a, "--console") == 0) o.console = 1;
+    else if (strcmp(a, "--realtime") == 0) o.realtime = 1;
+    else if (strcmp(a, "--no-realtime") == 0) o.realtime = -1;
     else if (strcmp(a, "--overlay") == 0) o.overlay = 1;
     else if (strcmp(a, "--console-port") == 0) {
       long long port;
