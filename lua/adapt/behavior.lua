@@ -136,6 +136,16 @@ function Scheduler:set_personal(character, tree, params)
     tree = function() return node end
   end
   if type(tree) ~= "function" then error("set_personal: give a function of the actor or a node", 2) end
+  if type(source) == "function" and not reload.is_module_value(source) then
+    -- made inside a watched module (a factory's closure): editing that file cannot reach it
+    local info = debug.getinfo(source, "S")
+    local file = info.source:sub(1, 1) == "@" and info.source:sub(2) or nil
+    local module = file and reload.module_of_file(file)
+    if module then
+      io.stderr:write(("adapt: the personal tree of '%s' is a function made in %s:%d, not module '%s' itself; it will not be hot-reloaded (give set_personal the module's own function)\n")
+        :format(p.name, file, info.linedefined, module))
+    end
+  end
   p.source = source
   p.personal = tree
   p.stopping = p.runner ~= nil and not p.owner -- the old one winds down first
@@ -147,6 +157,13 @@ end
 -- restart with the new one.
 function Scheduler:reloaded(_, old, new)
   if getmetatable(new) == Event then
+    -- instances that a Lua error ended start again, same cast and parameters, now their file is fixed
+    local still = {}
+    for _, inst in ipairs(self.crashed or {}) do
+      if inst.event == new then inst.restarted_as = self:start(new, inst.cast, inst.board or inst.params, { queue = true })
+      else still[#still + 1] = inst end
+    end
+    self.crashed = still
     for _, inst in ipairs(self.events) do
       if inst.event == new and (new.on_reload or "restart") == "restart" and (inst.state == "running" or inst.state == "waiting") then
         inst.restart = true
@@ -575,6 +592,8 @@ function Scheduler:tick()
         if runner.error then
           inst.why = runner.error
           report(self, "event '" .. inst.event.name .. "'", inst.why, inst)
+          self.crashed = self.crashed or {}
+          self.crashed[#self.crashed + 1] = inst -- restarted when its file is fixed (reloaded)
         elseif status == "failure" then -- the leaf that failed it says why, and where
           local last = runner.last_failure or { path = runner.name, why = "failed" }
           inst.why, inst.failed_at = last.why, last.path

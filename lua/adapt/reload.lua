@@ -130,6 +130,16 @@ function reload.poll()
   return reload.changed()
 end
 
+--- The watched module a file belongs to, if any (its name), and whether
+-- `value` is that module's own value (what a reload replaces).
+function reload.module_of_file(file)
+  for _, name in ipairs(order) do if watched[name].file == file then return name end end
+end
+function reload.is_module_value(value)
+  for _, name in ipairs(order) do if package.loaded[name] == value then return true end end
+  return false
+end
+
 --- "inotify" or "polling": how changes are noticed.
 function reload.method() return inotify and "inotify" or "polling" end
 

@@ -49,6 +49,52 @@ end
 describe("hot reload", function()
   before_each(function() _G.SEEN, _G.BEATS = {}, {} end)
 
+  it("warns once about a personal tree it cannot replace, naming the character and the file", function()
+    write("events.factory", [[
+local bt = require "adapt.bt"
+return { make = function(v) return function(me) return bt.loop(bt.leaf(function() SEEN[me.name] = v end)) end end }
+]])
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local director = adapt.scheduler(world)
+    local lines = {}
+    local real = io.stderr
+    io.stderr = { write = function(_, s) lines[#lines + 1] = s end }
+    director:set_personal(ada, require("events.factory").make(1))
+    director:set_personal(ada, function(me) return bt.succeed() end) -- made here, in the spec: not a watched file, no word
+    io.stderr = real
+    assert.are.equal(1, #lines)
+    assert.matches("the personal tree of 'ada' is a function made in .*events/factory%.lua:2, not module 'events%.factory' itself; it will not be hot%-reloaded", lines[1])
+  end)
+
+  it("restarts an event that a Lua error ended, once its file is fixed", function()
+    write("events.crashy", [[
+local bt = require "adapt.bt"
+local event = require "adapt.event"
+return event { name = "crashy", roles = { "who" }, tree = function(who) return bt.leaf(function() BEATS[#BEATS + 1] = 1 + nil end) end }
+]])
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local director = adapt.scheduler(world)
+    local real = io.stderr
+    io.stderr = { write = function() end }
+    local inst = director:start(require "events.crashy", { ada })
+    world:run{ seconds = 0.2 }
+    io.stderr = real
+    assert.are.equal("failure", inst.state)
+    assert.matches("attempt to perform arithmetic", inst.why)
+    write("events.crashy", [[
+local bt = require "adapt.bt"
+local event = require "adapt.event"
+return event { name = "crashy", roles = { "who" }, tree = function(who) return bt.leaf(function() BEATS[#BEATS + 1] = "fixed" end) end }
+]])
+    assert(adapt.reload("events.crashy"))
+    world:run{ seconds = 0.2 }
+    assert.is_truthy(inst.restarted_as)
+    assert.are.equal("success", inst.restarted_as.state)
+    assert.are.same({ "fixed" }, _G.BEATS)
+  end)
+
   it("reloads a personal tree that takes parameters, with the parameters it had", function()
     write("events.moody", personal_with_params(1))
     local world = adapt.world{}
