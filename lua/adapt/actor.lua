@@ -702,4 +702,16 @@ function Actor:face_each_other(other, centre, options)
   end, options)
 end
 
+-- Every leaf an actor makes says whose it is (snapshots, the overlay, the
+-- DOT export show "gesture wave (ann)"); node paths stay as they were.
+for k, f in pairs(Actor) do
+  if type(f) == "function" and not k:match("^__") then
+    Actor[k] = function(self, ...)
+      local n = f(self, ...)
+      if type(n) == "table" and n.kind == "leaf" and n.who == nil then n.who = self.name end
+      return n
+    end
+  end
+end
+
 return actor

@@ -565,13 +565,14 @@ local function children_of(n)
   return {}
 end
 
---- The tree as nested tables { name, kind, path, status, children }, each
--- node with its latest status ("idle" for nodes that have not run).
+--- The tree as nested tables { name, kind, path, status, children, who },
+-- each node with its latest status ("idle" for nodes that have not run);
+-- who: the actor a leaf acts for (Actor leaves say), else nil.
 function bt.snapshot(runner)
   local function walk(n, path)
     local inst = runner.instances[path]
     local status = inst and inst.last or runner.final[path] or "idle"
-    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = status, children = {} }
+    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = status, children = {}, who = n.who }
     for _, c in ipairs(children_of(n)) do out.children[#out.children + 1] = walk(c[1], child_path(path, c[1], c[2])) end
     if #out.children == 0 then out.children = nil end -- leaves
     return out
@@ -594,7 +595,7 @@ function bt.dot(snapshots)
     local function walk(s)
       id = id + 1
       local me = "n" .. id
-      lines[#lines + 1] = ("    %s [label=%s, fillcolor=\"%s\"];"):format(me, quote(s.name .. "\n" .. s.status), colours[s.status] or "#ffffff")
+      lines[#lines + 1] = ("    %s [label=%s, fillcolor=\"%s\"];"):format(me, quote(s.name .. (s.who and (" (" .. s.who .. ")") or "") .. "\n" .. s.status), colours[s.status] or "#ffffff")
       for _, c in ipairs(s.children or {}) do
         local child = walk(c)
         lines[#lines + 1] = ("    %s -> %s;"):format(me, child)

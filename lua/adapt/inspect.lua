@@ -12,12 +12,13 @@ local bml = require "adapt.bml"
 local inspect = {}
 
 local function tree_lines(snap, depth, out)
-  out[#out + 1] = ("%s%s  %s"):format(("  "):rep(depth), snap.name, snap.status)
+  out[#out + 1] = ("%s%s%s  %s"):format(("  "):rep(depth), snap.name, snap.who and (" (" .. snap.who .. ")") or "", snap.status)
   for _, c in ipairs(snap.children or {}) do tree_lines(c, depth + 1, out) end
   return out
 end
 
---- The overlay for `world`, character number `selected` (1-based, wraps).
+--- The overlay for `world`, character number `selected` (1-based, wraps)
+-- or the character of that name.
 function inspect.text(world, selected)
   local lines = {}
   local status = reload.status()
@@ -27,7 +28,11 @@ function inspect.text(world, selected)
     lines[#lines + 1] = "no characters"
     return table.concat(lines, "\n")
   end
-  local index = ((selected or 1) - 1) % #characters + 1
+  local index
+  if type(selected) == "string" then -- by name (adapt run --inspect NAME); the first when there is none
+    for i, c in ipairs(characters) do if c.name == selected then index = i end end
+  end
+  index = index or ((type(selected) == "number" and selected or 1) - 1) % #characters + 1
   local chosen = characters[index]
   local scheds = behavior.schedulers()
   lines[#lines + 1] = ("t = %.2f s   characters (Tab: next):"):format(world:time())

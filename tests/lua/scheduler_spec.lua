@@ -50,6 +50,13 @@ describe("the scheduler", function()
     assert.matches("greet/sequence/2:gesture wavee", inst.failed_at)
     assert.matches("adapt: event 'greet' at greet/sequence/2:gesture wavee failed: .*wavee", err)
     assert.matches("ada .*\n%s+FAILED event 'greet' at greet/sequence/2:gesture wavee: .*wavee", inspect.text(world))
+    -- the overlay by name (adapt run --inspect bo), its leaves naming their actor
+    local talk = adapt.event{ name = "talk", roles = { "a" }, tree = function(a) return a:gesture "G1" end }
+    director:start(talk, { bo })
+    world:run{ seconds = 0.2 }
+    local text = inspect.text(world, "bo")
+    assert.matches("> bo ", text)
+    assert.matches("gesture G1 %(bo%)  running", text)
     local ok = adapt.event{ name = "wave", roles = { "a" }, tree = function(a) return a:gesture "wave" end }
     director:start(ok, { ada })
     world:run{ seconds = 3 }

@@ -119,7 +119,8 @@ static void draw(host *h, adapt_lua_world *w) {
     if (lua_pcall(L, 1, 1, 0) == LUA_OK) {
       lua_getfield(L, -1, "text");
       if (adapt_lua_push_current_world(L)) {
-        lua_pushinteger(L, h->selected);
+        if (h->opt->inspect_name && h->selected == 1) lua_pushstring(L, h->opt->inspect_name); /* until Tab moves on */
+        else lua_pushinteger(L, h->selected);
         if (lua_pcall(L, 2, 1, 0) == LUA_OK && lua_isstring(L, -1))
           adapt_renderer_text(h->renderer, 12, 12, 1.5f, lua_tostring(L, -1), adapt_v3(0.08f, 0.08f, 0.1f));
         else if (lua_isstring(L, -1))

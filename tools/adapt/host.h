@@ -27,6 +27,7 @@ typedef struct run_options {
   int realtime;             /* 1 --realtime, -1 --no-realtime, 0: real time in a window or with a console */
   int console_port;         /* 0: stdin only */
   bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
+  const char *inspect_name; /* --inspect NAME: the overlay inspects that character (implies --overlay) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */
   const char *summary_path; /* --summary FILE.json: the run's outcome and the script's `summary` */
   const char *script_args[4]; /* arg[1..script_argc] for the script (adapt bml: the file, the character) */

@@ -49,6 +49,7 @@ static const char usage[] =
   "  --quiet              no progress or informational lines\n"
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
+  "  --inspect NAME       the inspector overlay on every frame, showing that character\n"
   "  --realtime           keep simulation time to the wall clock (the default in a window or\n"
   "                       with a console; --no-realtime runs as fast as it can); the console's\n"
   "                       pause(), step(n) and resume() stop and step the scene\n"
@@ -167,6 +168,11 @@ static int cmd_run_with(int argc, char **argv, const run_options *base) {
       if (!v) return bad("--out needs a folder", NULL);
       o.out_dir = v;
       o.out_given = 1;
+      i++;
+    } else if (strcmp(a, "--inspect") == 0) {
+      if (!v) return bad("--inspect needs a character's name", NULL);
+      o.inspect_name = v;
+      o.overlay = 1;
       i++;
     } else if (strcmp(a, "--trees") == 0) {
       if (!v) return bad("--trees needs a file prefix", NULL);
