@@ -64,6 +64,10 @@ test('lua-specs', lua54,
 
 cli_checks = ['demo_headless', 'default_script', 'every', 'determinism', 'missing_script', 'missing_asset',
               'lua_error', 'usage', 'bench', 'bench_plot', 'batch', 'no_display', 'no_render', 'run_help', 'window', 'graph', 'procedural_scene', 'behavior_trace', 'theater_scene', 'footsteps_scene', 'narrative_scene', 'adapt_test', 'realtime_console', 'conversation_scene', 'console', 'console_socket', 'trees', 'trace_graph', 'overlay', 'bml']
+# every chapter of docs/tutorial runs as its page says (the tutorial cannot rot)
+test('tutorial', find_program('scene/tutorial_test.sh'), args : [adapt_exe.full_path()],
+  suite : 'scene', depends : builtin_assets, timeout : 300, env : test_env)
+
 foreach check : cli_checks
   test('cli-' + check, find_program('scene/cli_test.sh'), args : [adapt_exe.full_path(), check],
     suite : 'scene', depends : builtin_assets, timeout : 300,
