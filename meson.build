@@ -25,6 +25,10 @@ recast_dep = declare_dependency(dependencies : [
   cxx.find_library('DetourTileCache')],
   include_directories : include_directories('/usr/include/recastnavigation'))
 cmocka_dep = dependency('cmocka', required : get_option('tests'))
+# libcivetweb-dev (no pkg-config file): the embeddable HTTP server of the
+# browser inspector (adapt run --inspect-port), chosen for being small, in C,
+# in Debian, and serving from its own threads without taking over main()
+civetweb_dep = declare_dependency(dependencies : [cc.find_library('civetweb'), dependency('threads')])
 
 src_root = meson.current_source_dir()
 build_root = meson.current_build_dir()
@@ -35,7 +39,7 @@ subdir('bindings')
 subdir('tools')
 adapt_exe = executable('adapt', adapt_sources,
   c_args : adapt_c_args, cpp_args : adapt_c_args,
-  dependencies : [adapt_lua_dep, lua_dep, adapt_render_dep, adapt_steer_dep, adapt_measure_dep, recast_dep, cjson_dep],
+  dependencies : [adapt_lua_dep, lua_dep, adapt_render_dep, adapt_steer_dep, adapt_measure_dep, recast_dep, cjson_dep, civetweb_dep],
   include_directories : include_directories('tools'),
   install : true)
 if get_option('tests')

@@ -63,13 +63,19 @@ test('lua-specs', lua54,
   workdir : src_root, suite : 'lua', depends : [adapt_core_module, builtin_assets], timeout : 300, env : lua_env)
 
 cli_checks = ['demo_headless', 'default_script', 'every', 'determinism', 'missing_script', 'missing_asset',
-              'lua_error', 'usage', 'bench', 'bench_plot', 'batch', 'no_display', 'no_render', 'run_help', 'window', 'graph', 'procedural_scene', 'behavior_trace', 'theater_scene', 'footsteps_scene', 'narrative_scene', 'adapt_test', 'realtime_console', 'conversation_scene', 'console', 'console_socket', 'trees', 'trace_graph', 'overlay', 'bml']
+              'lua_error', 'usage', 'bench', 'bench_plot', 'batch', 'no_display', 'no_render', 'run_help', 'window', 'graph', 'procedural_scene', 'behavior_trace', 'theater_scene', 'footsteps_scene', 'narrative_scene', 'adapt_test', 'realtime_console', 'inspector', 'conversation_scene', 'console', 'console_socket', 'trees', 'trace_graph', 'overlay', 'bml']
 # every chapter of docs/tutorial runs as its page says (the tutorial cannot rot)
+# (its last chapter runs busted through adapt test: stock lua5.4, hence lua_env)
 test('tutorial', find_program('scene/tutorial_test.sh'), args : [adapt_exe.full_path()],
-  suite : 'scene', depends : builtin_assets, timeout : 300, env : test_env)
+  suite : 'scene', depends : [builtin_assets, adapt_core_module], timeout : 300, env : lua_env)
 
 foreach check : cli_checks
+  env = test_env
+  if check == 'window'
+    env = window_env
+  elif check == 'adapt_test' # runs busted: stock lua5.4
+    env = lua_env
+  endif
   test('cli-' + check, find_program('scene/cli_test.sh'), args : [adapt_exe.full_path(), check],
-    suite : 'scene', depends : builtin_assets, timeout : 300,
-    env : check == 'window' ? window_env : test_env)
+    suite : 'scene', depends : [builtin_assets, adapt_core_module], timeout : 300, env : env)
 endforeach

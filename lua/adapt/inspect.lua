@@ -77,4 +77,63 @@ function inspect.text(world, selected)
   return table.concat(lines, "\n")
 end
 
+-- ---- the live inspector's data (adapt run --inspect-port) --------------------
+
+-- Each world's event instances seen so far, with the times their states
+-- changed: { inst, name, cast, history = { {t, state}, ... } } (the last 60).
+local timelines = setmetatable({}, { __mode = "k" })
+
+local function timeline(world, now)
+  local tl = timelines[world]
+  if not tl then tl = { list = {}, by = {} }; timelines[world] = tl end
+  for _, s in ipairs(behavior.schedulers()) do
+    if s.world == world then
+      for _, inst in ipairs(s.events) do
+        if not tl.by[inst] then
+          local cast = {}
+          for i, a in ipairs(inst.cast) do cast[i] = a.name end
+          local entry = { inst = inst, name = inst.event.name, cast = cast, history = {} }
+          tl.by[inst] = entry
+          tl.list[#tl.list + 1] = entry
+          if #tl.list > 60 then tl.by[table.remove(tl.list, 1).inst] = nil end
+        end
+      end
+    end
+  end
+  local out = {}
+  for i, e in ipairs(tl.list) do
+    local last = e.history[#e.history]
+    if not last or last.state ~= e.inst.state then e.history[#e.history + 1] = { t = now, state = e.inst.state } end
+    out[i] = { name = e.name, cast = e.cast, state = e.inst.state, why = e.inst.why, history = e.history }
+  end
+  return out
+end
+
+--- Everything the browser inspector shows, as a table for JSON: the time,
+-- the last reload error, every character (where, what it does, its last
+-- failure, its graph's weights and the nodes updated and bypassed), every
+-- tree with its nodes' statuses, and the events with their state changes.
+function inspect.state(world)
+  local now = world:time()
+  local out = { t = now, frame = world:frame(), reload_error = reload.status().error, characters = {}, trees = {} }
+  local scheds = behavior.schedulers()
+  for i, c in ipairs(world:characters()) do
+    local x, y, z = c:position()
+    local doing, failure = "idle", nil
+    for _, s in ipairs(scheds) do
+      if s.world == world then doing, failure = s:doing(c), s:failure(c) or failure end
+    end
+    local g = c:graph_state()
+    out.characters[i] = { name = c.name, x = x, y = y, z = z, heading = c:heading(), doing = doing, failure = failure,
+                          says = bml.speech(c), weights = g.weights, updated = g.updated, bypassed = g.bypassed }
+  end
+  for _, s in ipairs(scheds) do
+    if s.world == world then
+      for _, t in ipairs(s:snapshot()) do out.trees[#out.trees + 1] = t end
+    end
+  end
+  out.events = timeline(world, now)
+  return out
+end
+
 return inspect

@@ -83,6 +83,24 @@ realtime_console)
   start=$(date +%s.%N)
   "$adapt" run "$root/scripts/demo.lua" --headless --no-render --frames 60 --console --no-realtime --quiet < /dev/null > /dev/null 2>&1 || fail "--no-realtime: exit status $?"
   ;;
+inspector)
+  command -v chromium > /dev/null || { echo "SKIP: no chromium (Debian's chromium package) to look at the inspector with"; exit 77; }
+  port=$((21000 + $$ % 20000))
+  "$adapt" run "$root/scripts/conversation.lua" --no-render --inspect-port "$port" --seconds 30 --quiet > "$tmp/run.txt" 2>&1 &
+  pid=$!
+  sleep 6 # into the conversation's race: the gazes run while they take turns
+  # a console line over POST /eval (bash has /dev/tcp)
+  answer=$(PORT=$port bash -c 'exec 3<>"/dev/tcp/127.0.0.1/$PORT" || exit 1
+    body="#world:characters() + 0.5"
+    printf "POST /eval HTTP/1.1\r\nHost: x\r\nContent-Length: %d\r\nConnection: close\r\n\r\n%s" "${#body}" "$body" >&3
+    cat <&3') || { kill $pid 2>/dev/null; fail "no answer on /eval: $(cat "$tmp/run.txt")"; }
+  echo "$answer" | grep -q "^3.5" || { kill $pid 2>/dev/null; fail "POST /eval answered: $answer"; }
+  timeout 60 chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=2000 --dump-dom "http://127.0.0.1:$port/" > "$tmp/dom.html" 2> "$tmp/chromium.txt"
+  kill $pid 2>/dev/null
+  grep -q 'data-path="conversation/sequence/2:race/1:gaze_at" data-status="running"' "$tmp/dom.html" ||
+    fail "the page does not show the conversation's gaze running: $(grep -o 'data-path="[^"]*" data-status="[^"]*"' "$tmp/dom.html" | head -5) $(tail -3 "$tmp/chromium.txt")"
+  grep -q 'gaze_at (alice)' "$tmp/dom.html" || fail "the leaf does not name its actor"
+  ;;
 adapt_test)
   cat > "$tmp/meeting_spec.lua" <<'SPEC'
 local testing = require "adapt.testing"

@@ -77,6 +77,13 @@ static void reply(int fd, const char *s) {
 
 /* Evaluates one line; the answer (values or the error) goes to out_fd. */
 static void evaluate(lua_State *L, int world_index, const char *line, int out_fd) {
+  char *answer = console_evaluate(L, world_index, line);
+  if (answer) reply(out_fd, answer);
+  free(answer);
+}
+
+char *console_evaluate(lua_State *L, int world_index, const char *line) {
+  world_index = lua_absindex(L, world_index);
   int top = lua_gettop(L);
   lua_pushvalue(L, world_index);
   lua_setglobal(L, "world");
@@ -90,7 +97,7 @@ static void evaluate(lua_State *L, int world_index, const char *line, int out_fd
     lua_pop(L, 1);
   }
   char *expr = malloc(strlen(line) + 8);
-  if (!expr) return;
+  if (!expr) return NULL;
   sprintf(expr, "return %s", line);
   int status = luaL_loadbuffer(L, expr, strlen(expr), "=console");
   free(expr);
@@ -115,8 +122,9 @@ static void evaluate(lua_State *L, int world_index, const char *line, int out_fd
     }
   }
   luaL_pushresult(&b);
-  reply(out_fd, lua_tostring(L, -1));
+  char *answer = strdup(lua_tostring(L, -1));
   lua_settop(L, top);
+  return answer;
 }
 
 /* Reads what is there; false at end of input (the source is closed). */

@@ -19,6 +19,10 @@ console *console_open(int port, bool quiet);
 /* Reads whatever is waiting (never blocks) and evaluates complete lines;
 ** world_index is the world's stack index. */
 void console_poll(console *c, lua_State *L, int world_index);
+/* Evaluates one line in the scene (the world at world_index as `world`, the
+** module as `adapt`): the values, tab-separated, or "error: ...", with a
+** newline; malloc'd (NULL when out of memory). */
+char *console_evaluate(lua_State *L, int world_index, const char *line);
 /* Whether anyone can still type into it (stdin open, or a TCP port). */
 bool console_alive(const console *c);
 void console_close(console *c);

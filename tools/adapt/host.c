@@ -29,6 +29,7 @@
 #include "render/adapt_render.h"
 #include "world/adapt_trace.h"
 #include "console.h"
+#include "inspector.h"
 #include "render/adapt_window.h"
 
 #ifndef ADAPT_LUA_DIR
@@ -62,6 +63,8 @@ typedef struct host {
   bool realtime;               /* simulation time kept to the wall clock (windows; --realtime; consoles) */
   bool reload_requested;       /* key R: reload every watched module between steps */
   console *console;            /* --console, or NULL */
+  inspector *inspector;        /* --inspect-port, or NULL */
+  bool inspector_warned;
   lua_State *L;                /* the scene's state, for the inspector */
   bool overlay;                /* the inspector overlay is on */
   int selected;                /* the inspected character, 1-based */
@@ -237,11 +240,42 @@ static void reload_all(lua_State *L) {
   lua_pop(L, 3);
 }
 
+/* The browser inspector between steps: the scene's state for GET /state
+** (10 times a second of simulation), and the lines POST /eval sent. */
+static void serve_inspector(host *h, lua_State *L) {
+  if (!h->inspector || !adapt_lua_push_current_world(L)) return;
+  int world = lua_gettop(L);
+  if (h->frames % 6 == 0 || h->frames <= 1) {
+    if (luaL_dostring(L, "local inspect, core = require 'adapt.inspect', require 'adapt.core'\n"
+                         "return function(w) return core.json(inspect.state(w)) end") == LUA_OK) {
+      lua_pushvalue(L, world);
+      if (lua_pcall(L, 1, 1, 0) == LUA_OK) {
+        size_t n;
+        const char *json = lua_tolstring(L, -1, &n);
+        if (json) inspector_publish(h->inspector, json, n);
+      } else if (!h->inspector_warned) {
+        fprintf(stderr, "adapt: inspector: %s\n", lua_tostring(L, -1));
+        h->inspector_warned = true;
+      }
+    }
+    lua_settop(L, world);
+  }
+  char *line;
+  while ((line = inspector_take_line(h->inspector))) {
+    char *answer = console_evaluate(L, world, line);
+    inspector_answer(h->inspector, answer ? answer : "error: out of memory\n");
+    free(answer);
+    free(line);
+  }
+  lua_settop(L, world - 1);
+}
+
 static void poll_console(host *h, lua_State *L) {
   if (h->console && adapt_lua_push_current_world(L)) {
     console_poll(h->console, L, -1);
     lua_pop(L, 1);
   }
+  serve_inspector(h, L);
 }
 
 /* Console controls: pause(), resume(), step(n = 1) (while paused: n more
@@ -290,9 +324,9 @@ static void keep_real_time(host *h, adapt_lua_world *w) {
 
 /* While paused (headless: by the console): listen, and let step(n) through. */
 static void wait_while_paused(host *h, lua_State *L) {
-  while (h->paused && h->steps_allowed == 0 && h->console) {
+  while (h->paused && h->steps_allowed == 0 && (h->console || h->inspector)) {
     poll_console(h, L);
-    if (!console_alive(h->console)) { /* nobody left to say resume() */
+    if (!h->inspector && !console_alive(h->console)) { /* nobody left to say resume() */
       fprintf(stderr, "adapt: the console closed while paused; the scene goes on\n");
       h->paused = false;
       break;
@@ -502,12 +536,14 @@ int host_run(const run_options *opt) {
   h.sim_start = -1;
   /* real time: always in a window; headless with a console (someone types
      into it) unless --no-realtime; or when asked */
-  h.realtime = opt->realtime > 0 || (opt->realtime == 0 && (h.window != NULL || opt->console));
+  h.realtime = opt->realtime > 0 || (opt->realtime == 0 && (h.window != NULL || opt->console || opt->inspect_port));
   if (!opt->quiet)
     fprintf(stderr, "adapt: %s %s (%s, %dx%d)\n", opt->no_render ? "no-render" : headless ? "headless" : "window", script,
             h.renderer ? adapt_renderer_name(h.renderer) : "no renderer", h.width, h.height);
 
   if (opt->console && !(h.console = console_open(opt->console_port, opt->quiet))) return 2;
+  if (opt->inspect_port && !(h.inspector = inspector_open(opt->inspect_port, ADAPT_SOURCE_DIR "/tools/adapt/inspector/index.html", opt->quiet)))
+    return 2;
   lua_State *L = luaL_newstate();
   h.L = L;
   h.overlay = opt->overlay;

@@ -26,6 +26,7 @@ typedef struct run_options {
   bool console;             /* --console: Lua from stdin (and console_port) between steps */
   int realtime;             /* 1 --realtime, -1 --no-realtime, 0: real time in a window or with a console */
   int console_port;         /* 0: stdin only */
+  int inspect_port;         /* --inspect-port P: the browser inspector on 127.0.0.1:P (0: none) */
   bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
   const char *inspect_name; /* --inspect NAME: the overlay inspects that character (implies --overlay) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */

@@ -50,6 +50,8 @@ static const char usage[] =
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
   "  --inspect NAME       the inspector overlay on every frame, showing that character\n"
+  "  --inspect-port P     the live inspector in a browser at http://127.0.0.1:P/ (trees, graph\n"
+  "                       weights, events, a console line; real time)\n"
   "  --realtime           keep simulation time to the wall clock (the default in a window or\n"
   "                       with a console; --no-realtime runs as fast as it can); the console's\n"
   "                       pause(), step(n) and resume() stop and step the scene\n"
@@ -168,6 +170,11 @@ static int cmd_run_with(int argc, char **argv, const run_options *base) {
       if (!v) return bad("--out needs a folder", NULL);
       o.out_dir = v;
       o.out_given = 1;
+      i++;
+    } else if (strcmp(a, "--inspect-port") == 0) {
+      long long port;
+      if (!v || !parse_long(v, &port) || port < 1 || port > 65535) return bad("--inspect-port needs a port 1..65535, got", v ? v : "nothing");
+      o.inspect_port = (int)port;
       i++;
     } else if (strcmp(a, "--inspect") == 0) {
       if (!v) return bad("--inspect needs a character's name", NULL);
