@@ -182,4 +182,20 @@ function Expectation:to_have_played(name, seconds)
   return self
 end
 
+--- expect(director):to_have_run(pattern, status): the scheduler's trace
+-- (testing.director keeps one) has a node whose path matches `pattern` (a
+-- Lua pattern) reported with `status` (default "success") -- the trace of
+-- node statuses, for what no other expectation names.
+function Expectation:to_have_run(pattern, status)
+  local s = self.subject
+  if type(s) ~= "table" or not s.trace then error("to_have_run: expect(a traced scheduler: testing.director(world))", 2) end
+  status = status or "success"
+  for _, r in ipairs(s.trace) do
+    if r.status == status and r.path:match(pattern) then return self end
+  end
+  local seen = {}
+  for i = math.max(1, #s.trace - 9), #s.trace do seen[#seen + 1] = s.trace[i].path .. " " .. s.trace[i].status end
+  fail(("no node matching '%s' reported %s (the last ones: %s)"):format(pattern, status, table.concat(seen, "; ")), {})
+end
+
 return testing

@@ -15,6 +15,8 @@ describe("adapt.testing", function()
     local talk = director:start(conversation, { cast.ann, cast.bob }, { { 1, 0, 2 } })
     expect(talk):to_succeed_within(40)
     expect(cast.ann):to_have_played("G1")
+    expect(director):to_have_run("conversation/sequence/1:sequence", "success") -- the formation
+    assert.has_error(function() expect(director):to_have_run("no such node") end)
     expect(cast.bob):to_reach({ 1, 0, 2 }, 1.0, 1)
     local chair = adapt.chair{ name = "test chair", at = { 4, 0, 3 }, heading = 0, world = world }
     local sit = adapt.event{ name = "sit", roles = { "who" }, tree = function(who) return chair:use("sit", who) end }

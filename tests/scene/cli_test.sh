@@ -141,6 +141,13 @@ run_help)
   grep -q "adapt run" "$tmp/out" || fail "no usage: $(cat "$tmp/out")"
   "$adapt" run "$root/scripts/demo.lua" --no-render --frames 2 --trace "$tmp/not/yet/there/t.jsonl" > /dev/null 2>&1 || fail "--trace into a new folder: exit $?"
   [ "$(wc -l < "$tmp/not/yet/there/t.jsonl")" -eq 2 ] || fail "no trace in the new folder"
+  "$adapt" run "$root/scripts/demo.lua" --no-render --frames 2 --summary "$tmp/a/b/s.json" --trees "$tmp/c/d/t" --quiet > /dev/null 2>&1 ||
+    fail "--summary and --trees into new folders: exit $?"
+  [ -s "$tmp/a/b/s.json" ] && [ -s "$tmp/c/d/t.json" ] || fail "no summary or trees in the new folders"
+  for sub in run graph bench batch bml test; do # --help on every subcommand: usage on stdout, status 0
+    "$adapt" $sub --help > "$tmp/help" 2>&1 || fail "adapt $sub --help: exit $?: $(cat "$tmp/help")"
+    grep -q "usage" "$tmp/help" || fail "adapt $sub --help printed no usage: $(cat "$tmp/help")"
+  done
   ;;
 console_socket)
   port=$((20000 + $$ % 20000))

@@ -385,8 +385,9 @@ static const bench_entry benches[] = {
 static const int bench_count = (int)(sizeof benches / sizeof benches[0]);
 
 int bench_main(int argc, char **argv) {
-  if (argc < 1 || strcmp(argv[0], "--list") == 0 || strcmp(argv[0], "-l") == 0) {
+  if (argc < 1 || strcmp(argv[0], "--list") == 0 || strcmp(argv[0], "-l") == 0 || strcmp(argv[0], "--help") == 0 || strcmp(argv[0], "-h") == 0) {
     if (argc < 1) fprintf(stderr, "usage: adapt bench NAME | --list\n");
+    else if (argv[0][1] == 'h' || argv[0][2] == 'h') printf("usage: adapt bench NAME [its options] | --list\n");
     for (int i = 0; i < bench_count; i++) printf("%-12s %s\n", benches[i].name, benches[i].summary);
     return argc < 1 ? 2 : 0;
   }

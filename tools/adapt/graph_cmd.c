@@ -37,6 +37,7 @@ int graph_main(int argc, char **argv) {
   const char *file = NULL, *model_name = NULL;
   bool order = false, derive = false, dot = false;
   for (int i = 0; i < argc; i++) {
+    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) { fputs(usage, stdout); return 0; }
     if (strcmp(argv[i], "--order") == 0) order = true;
     else if (strcmp(argv[i], "--derive") == 0) derive = true;
     else if (strcmp(argv[i], "--dot") == 0) dot = true;

@@ -516,9 +516,12 @@ int host_run(const run_options *opt) {
     return 3;
   }
   h.pixels = malloc((size_t)h.width * h.height * 4);
-  if (opt->trace_path && strcmp(opt->trace_path, "-") != 0 && strrchr(opt->trace_path, '/')) { /* its folder, as --out makes its own */
+  /* every output path's folder, as --out makes its own: the trace, the summary, the trees */
+  const char *outputs[3] = {opt->trace_path, opt->summary_path, opt->trees_prefix};
+  for (int k = 0; k < 3; k++) {
+    if (!outputs[k] || strcmp(outputs[k], "-") == 0 || !strrchr(outputs[k], '/')) continue;
     char dir[1024];
-    snprintf(dir, sizeof dir, "%s", opt->trace_path);
+    snprintf(dir, sizeof dir, "%s", outputs[k]);
     *strrchr(dir, '/') = '\0';
     if (dir[0] && !ensure_dir(dir)) fprintf(stderr, "adapt: cannot create %s: %s\n", dir, strerror(errno));
   }

@@ -92,6 +92,12 @@ static int cmd_bml(int argc, char **argv) {
   run_options o;
   memset(&o, 0, sizeof o);
   o.bml = true;
+  if (argc >= 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
+    fputs("usage: adapt bml FILE.xml [--character NAME] [run options]\n"
+          "  runs a BML block on the default scene's plaza (headless unless a display exists),\n"
+          "  printing its feedback; the run options are adapt run's (adapt run --help)\n", stdout);
+    return 0;
+  }
   if (argc < 1 || argv[0][0] == '-') return bad("bml needs a BML file first", NULL);
   const char *file = argv[0], *character = "ada";
   char **rest = malloc(sizeof(char *) * (size_t)(argc + 1));
