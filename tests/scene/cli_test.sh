@@ -315,7 +315,8 @@ LUA
   "$adapt" batch "$tmp/walk.lua" --seeds two 2> /dev/null; [ $? -eq 2 ] || fail "bad seeds should exit 2"
   "$adapt" batch "$tmp/nope.lua" --seeds 1 2> "$tmp/err"; [ $? -eq 2 ] || fail "a missing scene should exit 2"
   grep -q "cannot read scene" "$tmp/err" || fail "no clear message: $(cat "$tmp/err")"
-  "$adapt" run "$tmp/walk.lua" --no-render --quiet --frames 2 --summary "$tmp/no/such/s.json" 2> "$tmp/err"; [ $? -eq 2 ] || fail "an unwritable summary should exit 2"
+  : > "$tmp/a_file" # a folder cannot be made under a file
+  "$adapt" run "$tmp/walk.lua" --no-render --quiet --frames 2 --summary "$tmp/a_file/s.json" 2> "$tmp/err"; [ $? -eq 2 ] || fail "an unwritable summary should exit 2"
   grep -q "cannot write the summary" "$tmp/err" || fail "no clear summary message: $(cat "$tmp/err")"
   mkdir "$tmp/empty"; "$adapt" batch --collect "$tmp/empty" > /dev/null 2>&1; [ $? -eq 1 ] || fail "collecting nothing should exit 1"
   ;;
