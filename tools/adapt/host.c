@@ -246,8 +246,16 @@ static void serve_inspector(host *h, lua_State *L) {
   if (!h->inspector || !adapt_lua_push_current_world(L)) return;
   int world = lua_gettop(L);
   if (h->frames % 6 == 0 || h->frames <= 1) {
-    if (luaL_dostring(L, "local inspect, core = require 'adapt.inspect', require 'adapt.core'\n"
-                         "return function(w) return core.json(inspect.state(w)) end") == LUA_OK) {
+    /* the function that makes the JSON, compiled once and kept in the registry */
+    if (lua_getfield(L, LUA_REGISTRYINDEX, "adapt.inspector_state") != LUA_TFUNCTION) {
+      lua_pop(L, 1);
+      if (luaL_dostring(L, "local inspect, core = require 'adapt.inspect', require 'adapt.core'\n"
+                           "return function(w) return core.json(inspect.state(w)) end") == LUA_OK) {
+        lua_pushvalue(L, -1);
+        lua_setfield(L, LUA_REGISTRYINDEX, "adapt.inspector_state");
+      }
+    }
+    if (lua_isfunction(L, -1)) {
       lua_pushvalue(L, world);
       if (lua_pcall(L, 1, 1, 0) == LUA_OK) {
         size_t n;
