@@ -67,5 +67,22 @@ bool adapt_lua_world_step(lua_State *L, int world_index);
 ** traceback on the stack and returns the status.
 */
 int adapt_lua_pcall(lua_State *L, int nargs, int nresults);
+/* A call into Lua from the runtime (an on_step callback, an event handler, a
+** Lua choreographer or filter, a console line), under the instruction
+** budget (an instruction-count hook, as Redis bounds its scripts): past it,
+** "budget exceeded in WHAT" is raised in that call. Nested guarded calls
+** share the outer one's budget. Returns the lua_pcall status (the message,
+** with its traceback, on the stack). */
+#define ADAPT_LUA_DEFAULT_BUDGET 50000000LL
+int adapt_lua_guarded(lua_State *L, int nargs, int nresults, const char *what);
+/* Instructions each guarded call may take (<= 0: no budget). */
+void adapt_lua_set_budget(lua_State *L, long long instructions);
+long long adapt_lua_budget(lua_State *L);
+/* After a guarded call: true when it succeeded; else the error on the stack
+** is contained -- printed in full the first time WHAT fails, then counted --
+** and popped, and false is returned. */
+bool adapt_lua_contain(lua_State *L, int status, const char *what);
+/* Pushes the last contained errors: { {what =, message =}, ... }, oldest first. */
+int adapt_lua_push_contained(lua_State *L);
 
 #endif

@@ -80,7 +80,18 @@ static const luaL_Reg character_methods[] = {
 
 static int l_add_character_method(lua_State *L);
 
+/* core.lua_budget([instructions]) -> the budget of each call into Lua from
+** the runtime (sets it when given; <= 0: none) */
+static int l_lua_budget(lua_State *L) {
+  if (!lua_isnoneornil(L, 1)) adapt_lua_set_budget(L, (long long)luaL_checkinteger(L, 1));
+  lua_pushinteger(L, (lua_Integer)adapt_lua_budget(L));
+  return 1;
+}
+
+static int l_contained(lua_State *L) { return adapt_lua_push_contained(L); }
+
 static const luaL_Reg module_functions[] = {
+  {"lua_budget", l_lua_budget}, {"contained", l_contained},
   {"world", l_world_new}, {"bml_parse", l_bml_parse}, {"bml_head_syncs", l_bml_head_syncs}, {"add_character_method", l_add_character_method}, {"asset_dirs", l_assets_dirs}, {"json", l_json_encode},
   {"file_stamp", l_watch_file_stamp}, {"wall_clock", l_watch_wall_clock}, {"watcher", l_watch_watcher},
   {NULL, NULL},

@@ -51,9 +51,10 @@ static void lua_filter_update(void *state, adapt_choreo_context *ctx, const adap
   lua_pushstring(L, ctx->node);
   lua_pushvalue(L, -3); /* keep the pose table after the call */
   lua_insert(L, top + 1);
-  if (adapt_lua_pcall(L, 3, 0) != LUA_OK) {
-    fprintf(stderr, "adapt: filter '%s' (node '%s') failed and now passes the pose through: %s\n", f->name, ctx->node,
-            lua_tostring(L, -1));
+  char what[ADAPT_NAME_MAX * 2 + 32];
+  snprintf(what, sizeof what, "filter '%s' (node '%s')", f->name, ctx->node);
+  if (!adapt_lua_contain(L, adapt_lua_guarded(L, 3, 0, what), what)) {
+    fprintf(stderr, "adapt: filter '%s' (node '%s') now passes the pose through\n", f->name, ctx->node);
     f->failed = true;
     lua_settop(L, top);
     return;
@@ -128,8 +129,10 @@ static void lua_choreo_update(void *state, adapt_choreo_context *ctx, const adap
   lua_setfield(L, -2, "joints");
   lua_pushvalue(L, pose_idx);
   lua_insert(L, top + 1); /* keep the pose after the call */
-  if (adapt_lua_pcall(L, 2, 0) != LUA_OK) {
-    fprintf(stderr, "adapt: choreographer '%s' (node '%s') failed and now holds its pose: %s\n", f->name, ctx->node, lua_tostring(L, -1));
+  char what[ADAPT_NAME_MAX * 2 + 32];
+  snprintf(what, sizeof what, "choreographer '%s' (node '%s')", f->name, ctx->node);
+  if (!adapt_lua_contain(L, adapt_lua_guarded(L, 2, 0, what), what)) {
+    fprintf(stderr, "adapt: choreographer '%s' (node '%s') now holds its pose\n", f->name, ctx->node);
     f->failed = true;
     lua_settop(L, top);
     return;

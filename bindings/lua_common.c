@@ -3,6 +3,7 @@
 ** host hook, shared by every binding file.
 */
 #include <math.h>
+#include <stdio.h>
 #include <stdarg.h>
 #include <string.h>
 
@@ -55,6 +56,98 @@ int adapt_lua_pcall(lua_State *L, int nargs, int nresults) {
   int status = lua_pcall(L, nargs, nresults, base);
   lua_remove(L, base);
   return status;
+}
+
+/* ---- budgets and contained errors ---- */
+
+typedef struct budget {
+  long long per_call, left;  /* instructions each call may take; left in this one */
+  const char *what;          /* the call under way, for the message */
+  int depth;                 /* guarded calls under way (nested ones share the first's budget) */
+  int errors;                /* contained errors so far */
+} budget;
+
+static const char *const BUDGET_KEY = "adapt.budget";
+#define BUDGET_STRIDE 1000   /* the hook runs every this many instructions */
+
+static budget *budget_of(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, BUDGET_KEY);
+  budget *b = lua_touserdata(L, -1);
+  lua_pop(L, 1);
+  if (!b) {
+    b = lua_newuserdatauv(L, sizeof *b, 0);
+    memset(b, 0, sizeof *b);
+    b->per_call = ADAPT_LUA_DEFAULT_BUDGET;
+    lua_setfield(L, LUA_REGISTRYINDEX, BUDGET_KEY);
+  }
+  return b;
+}
+
+static void budget_hook(lua_State *L, lua_Debug *ar) {
+  (void)ar;
+  budget *b = budget_of(L);
+  if (b->depth == 0 || b->per_call <= 0) return; /* a coroutine made under a budget, running outside one */
+  if ((b->left -= BUDGET_STRIDE) > 0) return;
+  b->left = b->per_call; /* the caller may finish what it was doing */
+  luaL_error(L, "budget exceeded in %s (%I instructions; adapt run --lua-budget)", b->what ? b->what : "a call into Lua", (LUA_INTEGER)b->per_call);
+}
+
+void adapt_lua_set_budget(lua_State *L, long long instructions) { budget_of(L)->per_call = instructions; }
+long long adapt_lua_budget(lua_State *L) { return budget_of(L)->per_call; }
+
+int adapt_lua_guarded(lua_State *L, int nargs, int nresults, const char *what) {
+  budget *b = budget_of(L);
+  bool outer = b->depth == 0;
+  const char *was = b->what;
+  if (outer) {
+    b->left = b->per_call;
+    b->what = what;
+    if (b->per_call > 0) lua_sethook(L, budget_hook, LUA_MASKCOUNT, BUDGET_STRIDE);
+  }
+  b->depth++;
+  int status = adapt_lua_pcall(L, nargs, nresults);
+  b->depth--;
+  if (outer) {
+    lua_sethook(L, NULL, 0, 0);
+    b->what = was;
+  }
+  return status;
+}
+
+bool adapt_lua_contain(lua_State *L, int status, const char *what) {
+  if (status == LUA_OK) return true;
+  budget *b = budget_of(L);
+  b->errors++;
+  /* the first time in full (with its traceback), then a count every hundred */
+  lua_getfield(L, LUA_REGISTRYINDEX, "adapt.reported");
+  if (!lua_istable(L, -1)) { lua_pop(L, 1); lua_newtable(L); lua_pushvalue(L, -1); lua_setfield(L, LUA_REGISTRYINDEX, "adapt.reported"); }
+  lua_Integer seen = (lua_getfield(L, -1, what), lua_tointeger(L, -1));
+  lua_pop(L, 1);
+  lua_pushinteger(L, seen + 1);
+  lua_setfield(L, -2, what);
+  lua_pop(L, 1);
+  const char *msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "?";
+  if (seen == 0) fprintf(stderr, "adapt: %s failed (the scene goes on): %s\n", what, msg);
+  else if ((seen + 1) % 100 == 0) fprintf(stderr, "adapt: %s has failed %lld times\n", what, (long long)(seen + 1));
+  /* the last 32, for adapt.contained() (tests, the inspector) */
+  lua_getfield(L, LUA_REGISTRYINDEX, "adapt.contained");
+  if (!lua_istable(L, -1)) { lua_pop(L, 1); lua_newtable(L); lua_pushvalue(L, -1); lua_setfield(L, LUA_REGISTRYINDEX, "adapt.contained"); }
+  lua_Integer n = (lua_Integer)lua_rawlen(L, -1);
+  if (n >= 32) { /* drop the oldest */
+    for (lua_Integer i = 1; i < n; i++) { lua_rawgeti(L, -1, i + 1); lua_rawseti(L, -2, i); }
+    lua_pushnil(L); lua_rawseti(L, -2, n); n--;
+  }
+  lua_createtable(L, 0, 2);
+  lua_pushstring(L, what); lua_setfield(L, -2, "what");
+  lua_pushvalue(L, -3); lua_setfield(L, -2, "message");
+  lua_rawseti(L, -2, n + 1);
+  lua_pop(L, 2); /* the list, the message */
+  return false;
+}
+
+int adapt_lua_push_contained(lua_State *L) {
+  if (lua_getfield(L, LUA_REGISTRYINDEX, "adapt.contained") != LUA_TTABLE) { lua_pop(L, 1); lua_newtable(L); }
+  return 1;
 }
 
 adapt_lua_host *adapt_lua_get_host(lua_State *L) {

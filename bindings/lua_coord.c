@@ -9,6 +9,8 @@
 */
 #include <string.h>
 
+#include <stdio.h>
+
 #include "lua_api.h"
 
 /* Reads Lua values at [from, to] into message arguments. */
@@ -245,7 +247,9 @@ void adapt_lua_dispatch_events(lua_State *L, int wi) {
             adapt_lua_pushcharacter(L, wi, id);
             lua_pushstring(L, e.name);
             lua_pushstring(L, e.node);
-            lua_call(L, 3, 0);
+            char what[ADAPT_NAME_MAX * 2 + 32];
+            snprintf(what, sizeof what, "the '%s' handler of '%s'", e.name, c->name);
+            adapt_lua_contain(L, adapt_lua_guarded(L, 3, 0, what), what);
           }
         }
         lua_pop(L, 1);

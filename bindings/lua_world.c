@@ -5,6 +5,7 @@
 ** lua_adapt.c.
 */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -197,7 +198,12 @@ bool adapt_lua_world_step(lua_State *L, int world_index) {
     lua_rawgeti(L, -1, i);
     lua_pushvalue(L, wi);
     lua_pushnumber(L, adapt_world_time(w->world));
-    lua_call(L, 2, 0);
+    lua_Debug ar; /* named by where it was written: "on_step callback (scene.lua:12)" */
+    char what[LUA_IDSIZE + 48];
+    lua_pushvalue(L, -3);
+    if (lua_getinfo(L, ">S", &ar)) snprintf(what, sizeof what, "on_step callback (%s:%d)", ar.short_src, ar.linedefined);
+    else snprintf(what, sizeof what, "on_step callback %d", i);
+    adapt_lua_contain(L, adapt_lua_guarded(L, 2, 0, what), what); /* an error is reported, and the scene goes on */
     if (!w->world) luaL_error(L, "the world was closed by an on_step callback");
   }
   lua_pop(L, 1);

@@ -26,6 +26,16 @@ function adapt.reload(name)
   return reload.changed()
 end
 
+--- The instruction budget of each call the runtime makes into Lua (on_step
+-- callbacks, event handlers, Lua choreographers and filters, console lines;
+-- a behavior tick runs inside on_step): past it, "budget exceeded in ..."
+-- is raised in that call and the scene goes on. Sets it when given (<= 0:
+-- none); returns it. Default 50 million (adapt run --lua-budget).
+adapt.lua_budget = core.lua_budget
+--- The last 32 errors contained in calls into Lua (on_step callbacks, event
+-- handlers, console lines...): { {what =, message =}, ... }, oldest first.
+adapt.contained = core.contained
+
 --- Seconds of wall time (monotonic), for measuring.
 adapt.wall_clock = core.wall_clock
 

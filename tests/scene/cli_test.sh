@@ -101,6 +101,29 @@ inspector)
     fail "the page does not show the conversation's gaze running: $(grep -o 'data-path="[^"]*" data-status="[^"]*"' "$tmp/dom.html" | head -5) $(tail -3 "$tmp/chromium.txt")"
   grep -q 'gaze_at (alice)' "$tmp/dom.html" || fail "the leaf does not name its actor"
   ;;
+lua_budget)
+  cat > "$tmp/runaway.lua" <<'LUA'
+local adapt = require "adapt"
+local world = adapt.world{}
+world:spawn{ name = "ann" }
+local ticks = 0
+world:on_step(function() if world:frame() == 5 then while true do end end end)
+world:on_step(function() ticks = ticks + 1 end)
+world:on_step(function() if world:frame() == 10 then local bomb = {} for i = 1, 1e9 do bomb[i] = ("x"):rep(100) .. i end end end)
+world:run{ frames = 30 }
+print("ticks " .. ticks)
+LUA
+  out=$("$adapt" run "$tmp/runaway.lua" --no-render --quiet --lua-budget 30000000 --lua-memory 48 2>&1) || fail "exit status $?: $out"
+  echo "$out" | grep -q "on_step callback (.*runaway.lua:5) failed (the scene goes on): budget exceeded" || fail "no budget: $out"
+  echo "$out" | grep -q "on_step callback (.*runaway.lua:7) failed (the scene goes on): not enough memory" || fail "no memory limit: $out"
+  echo "$out" | grep -qx "ticks 30" || fail "the scene did not go on: $out"
+  out=$(printf 'while true do end\n1 + 1\n' | "$adapt" run "$root/scripts/demo.lua" --no-render --frames 20 --console --no-realtime --quiet --lua-budget 100000 2>&1) ||
+    fail "console: exit status $?: $out"
+  echo "$out" | grep -q "error: .*budget exceeded in a console line" || fail "a runaway console line did not end: $out"
+  echo "$out" | grep -qx "2" || fail "the console did not go on: $out"
+  "$adapt" run "$tmp/runaway.lua" --lua-budget 12 2> "$tmp/err" && fail "--lua-budget 12 accepted"
+  grep -q "lua-budget needs" "$tmp/err" || fail "no message for a bad --lua-budget: $(cat "$tmp/err")"
+  ;;
 adapt_test)
   cat > "$tmp/meeting_spec.lua" <<'SPEC'
 local testing = require "adapt.testing"

@@ -17,6 +17,8 @@
 
 #include <lauxlib.h>
 
+#include "adapt_lua.h"
+
 #define MAX_CLIENTS 4
 #define LINE_MAX_BYTES 8192
 
@@ -105,7 +107,7 @@ char *console_evaluate(lua_State *L, int world_index, const char *line) {
     lua_pop(L, 1);
     status = luaL_loadbuffer(L, line, strlen(line), "=console");
   }
-  if (status == LUA_OK) status = lua_pcall(L, 0, LUA_MULTRET, 0);
+  if (status == LUA_OK) status = adapt_lua_guarded(L, 0, LUA_MULTRET, "a console line"); /* a runaway line ends, the scene goes on */
   int n = lua_gettop(L) - top; /* results, or the error message */
   luaL_Buffer b;
   luaL_buffinit(L, &b); /* may push a slot: the values are addressed from top */

@@ -64,6 +64,7 @@ typedef struct host {
   bool reload_requested;       /* key R: reload every watched module between steps */
   console *console;            /* --console, or NULL */
   inspector *inspector;        /* --inspect-port, or NULL */
+  size_t memory_limit, memory_used; /* --lua-memory: the Lua heap's ceiling (0: none) and use */
   bool inspector_warned;
   lua_State *L;                /* the scene's state, for the inspector */
   bool overlay;                /* the inspector overlay is on */
@@ -276,6 +277,18 @@ static void serve_inspector(host *h, lua_State *L) {
     free(line);
   }
   lua_settop(L, world - 1);
+}
+
+/* The Lua heap with a ceiling (--lua-memory): an allocation past it fails,
+** which Lua raises as "not enough memory" in the call that asked. */
+static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize) {
+  host *h = ud;
+  size_t old = ptr ? osize : 0;
+  if (nsize == 0) { free(ptr); h->memory_used -= old; return NULL; }
+  if (nsize > old && h->memory_used + (nsize - old) > h->memory_limit) return NULL;
+  void *p = realloc(ptr, nsize);
+  if (p) h->memory_used = h->memory_used - old + nsize;
+  return p;
 }
 
 static void poll_console(host *h, lua_State *L) {
@@ -555,7 +568,10 @@ int host_run(const run_options *opt) {
   if (opt->console && !(h.console = console_open(opt->console_port, opt->quiet))) return 2;
   if (opt->inspect_port && !(h.inspector = inspector_open(opt->inspect_port, ADAPT_SOURCE_DIR "/tools/adapt/inspector/index.html", opt->quiet)))
     return 2;
-  lua_State *L = luaL_newstate();
+  h.memory_limit = opt->lua_memory_mb > 0 ? (size_t)opt->lua_memory_mb << 20 : 0;
+  lua_State *L = h.memory_limit ? lua_newstate(limited_alloc, &h) : luaL_newstate();
+  if (!L) { fprintf(stderr, "adapt: cannot make a Lua state\n"); return 2; }
+  if (h.memory_limit) lua_setwarnf(L, NULL, NULL);
   h.L = L;
   h.overlay = opt->overlay;
   h.selected = 1;
@@ -567,6 +583,7 @@ int host_run(const run_options *opt) {
   h.lua.threads_override = (int)opt->threads;
   adapt_lua_set_host(L, &h.lua);
   register_controls(&h, L);
+  if (opt->lua_budget) adapt_lua_set_budget(L, opt->lua_budget < 0 ? 0 : opt->lua_budget);
   /* arg table, as lua.c makes it */
   lua_createtable(L, opt->script_argc, 1);
   lua_pushstring(L, script);

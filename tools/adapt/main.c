@@ -50,6 +50,10 @@ static const char usage[] =
   "  --console            evaluate Lua lines from stdin in the running scene\n"
   "  --console-port P     also from editors over 127.0.0.1:P (implies --console)\n"
   "  --inspect NAME       the inspector overlay on every frame, showing that character\n"
+  "  --lua-budget N       instructions each call into Lua may take (default 50000000): a\n"
+  "                       runaway callback, leaf or console line fails alone, the scene goes on\n"
+  "  --lua-memory MB      the scene's Lua heap at most: past it, the call that asked fails\n"
+  "                       with \"not enough memory\" and the scene goes on\n"
   "  --inspect-port P     the live inspector in a browser at http://127.0.0.1:P/ (trees, graph\n"
   "                       weights, events, a console line; real time)\n"
   "  --realtime           keep simulation time to the wall clock (the default in a window or\n"
@@ -176,6 +180,12 @@ static int cmd_run_with(int argc, char **argv, const run_options *base) {
       if (!v) return bad("--out needs a folder", NULL);
       o.out_dir = v;
       o.out_given = 1;
+      i++;
+    } else if (strcmp(a, "--lua-budget") == 0) {
+      if (!v || !parse_long(v, &o.lua_budget) || o.lua_budget < 1000) return bad("--lua-budget needs a count of instructions >= 1000, got", v ? v : "nothing");
+      i++;
+    } else if (strcmp(a, "--lua-memory") == 0) {
+      if (!v || !parse_long(v, &o.lua_memory_mb) || o.lua_memory_mb < 1 || o.lua_memory_mb > 1 << 20) return bad("--lua-memory needs megabytes 1..1048576, got", v ? v : "nothing");
       i++;
     } else if (strcmp(a, "--inspect-port") == 0) {
       long long port;
