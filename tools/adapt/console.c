@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <lauxlib.h>
@@ -22,17 +23,41 @@
 #define MAX_CLIENTS 4
 #define LINE_MAX_BYTES 8192
 
+#define IDLE_SECONDS 300     /* a TCP client silent this long is let go */
+
 typedef struct source {
   int fd;                     /* -1: closed */
   char buf[LINE_MAX_BYTES];
   size_t len;
+  bool trusted;               /* stdin is the terminal's user; a TCP client must send the token first */
+  bool skipping;              /* the rest of an over-long line is dropped, up to its newline */
+  time_t last;                /* when it last sent something */
 } source;
 
 struct console {
   source in;                  /* stdin */
   int listen_fd;              /* -1: none */
   source clients[MAX_CLIENTS];
+  char token[33];             /* hex; a TCP client's first line */
+  char token_path[512];
 };
+
+/* A random token (hex) from the kernel, written where only this user can read it. */
+static bool make_token(console *c, int port) {
+  unsigned char raw[16];
+  int fd = open("/dev/urandom", O_RDONLY);
+  if (fd < 0 || read(fd, raw, sizeof raw) != (ssize_t)sizeof raw) { if (fd >= 0) close(fd); return false; }
+  close(fd);
+  for (int i = 0; i < 16; i++) snprintf(c->token + 2 * i, 3, "%02x", raw[i]);
+  const char *dir = getenv("XDG_RUNTIME_DIR");
+  snprintf(c->token_path, sizeof c->token_path, "%s/adapt-console-%d.token", dir && *dir ? dir : "/tmp", port);
+  unlink(c->token_path);
+  fd = open(c->token_path, O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) return false;
+  bool ok = write(fd, c->token, 32) == 32 && write(fd, "\n", 1) == 1;
+  close(fd);
+  return ok;
+}
 
 static void set_nonblocking(int fd) { fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK); }
 
@@ -59,7 +84,16 @@ console *console_open(int port, bool quiet) {
     }
     set_nonblocking(fd);
     c->listen_fd = fd;
+    if (!make_token(c, port)) {
+      fprintf(stderr, "adapt: console: cannot write its token file %s: %s\n", c->token_path, strerror(errno));
+      close(fd);
+      free(c);
+      return NULL;
+    }
+    /* said even with --quiet: without it nobody can connect */
+    fprintf(stderr, "adapt: console token %s (also in %s, readable by you only); send it as the first line\n", c->token, c->token_path);
   }
+  c->in.trusted = true;
   if (!quiet) {
     if (port > 0) fprintf(stderr, "adapt: console on stdin and 127.0.0.1:%d (one Lua chunk per line; `world` is the scene, `adapt` the module)\n", port);
     else fprintf(stderr, "adapt: console on stdin (one Lua chunk per line; `world` is the scene, `adapt` the module)\n");
@@ -129,34 +163,64 @@ char *console_evaluate(lua_State *L, int world_index, const char *line) {
   return answer;
 }
 
-/* Reads what is there; false at end of input (the source is closed). */
-static bool drain(source *s, lua_State *L, int world_index, int out_fd) {
+/* One complete line: the token first from a TCP client, a NUL refused,
+** else evaluated. False when the source must be closed (a wrong token). */
+static bool take_line(console *c, source *s, lua_State *L, int world_index, const char *line, size_t len, int out_fd) {
+  if (memchr(line, '\0', len)) { reply(out_fd, "error: the line has a NUL byte in it; nothing was run\n"); return true; }
+  if (!s->trusted) {
+    if (strcmp(line, c->token) != 0) {
+      reply(out_fd, "error: send the console token first (printed when the scene started, and in its token file)\n");
+      return false;
+    }
+    s->trusted = true;
+    reply(out_fd, "ok\n");
+    return true;
+  }
+  if (*line) evaluate(L, world_index, line, out_fd);
+  return true;
+}
+
+/* Reads what is there; false at end of input, or when the client is let go. */
+static bool drain(console *c, source *s, lua_State *L, int world_index, int out_fd) {
   for (;;) {
     struct pollfd p = {s->fd, POLLIN, 0};
-    if (poll(&p, 1, 0) <= 0 || !(p.revents & (POLLIN | POLLHUP))) return true;
+    if (poll(&p, 1, 0) <= 0 || !(p.revents & (POLLIN | POLLHUP))) {
+      if (!s->trusted || s != &c->in) {
+        if (s != &c->in && time(NULL) - s->last > IDLE_SECONDS) { reply(out_fd, "error: idle too long; bye\n"); return false; }
+      }
+      return true;
+    }
     ssize_t k = read(s->fd, s->buf + s->len, sizeof s->buf - 1 - s->len);
     if (k < 0 && (errno == EAGAIN || errno == EINTR)) return true;
     if (k <= 0) { /* end of input: evaluate a last unterminated line */
-      if (s->len > 0) { s->buf[s->len] = '\0'; evaluate(L, world_index, s->buf, out_fd); s->len = 0; }
+      if (s->len > 0 && !s->skipping) { s->buf[s->len] = '\0'; take_line(c, s, L, world_index, s->buf, s->len, out_fd); }
+      s->len = 0;
       return false;
     }
+    s->last = time(NULL);
     s->len += (size_t)k;
     char *start = s->buf, *nl;
     while ((nl = memchr(start, '\n', s->len - (size_t)(start - s->buf)))) {
+      size_t n = (size_t)(nl - start);
       *nl = '\0';
-      if (nl > start && nl[-1] == '\r') nl[-1] = '\0';
-      if (*start) evaluate(L, world_index, start, out_fd);
+      if (nl > start && nl[-1] == '\r') { nl[-1] = '\0'; n--; }
+      if (s->skipping) s->skipping = false; /* the end of the line that was too long: dropped */
+      else if (!take_line(c, s, L, world_index, start, n, out_fd)) return false;
       start = nl + 1;
     }
     s->len -= (size_t)(start - s->buf);
     memmove(s->buf, start, s->len);
-    if (s->len >= sizeof s->buf - 1) { reply(out_fd, "error: line too long (8 KiB at most)\n"); s->len = 0; }
+    if (s->len >= sizeof s->buf - 1) { /* too long: all of it is dropped, none of it run */
+      if (!s->skipping) reply(out_fd, "error: line too long (8 KiB at most); nothing of it was run\n");
+      s->skipping = true;
+      s->len = 0;
+    }
   }
 }
 
 void console_poll(console *c, lua_State *L, int world_index) {
   world_index = lua_absindex(L, world_index);
-  if (c->in.fd >= 0 && !drain(&c->in, L, world_index, STDOUT_FILENO)) c->in.fd = -1;
+  if (c->in.fd >= 0 && !drain(c, &c->in, L, world_index, STDOUT_FILENO)) c->in.fd = -1;
   fflush(stdout);
   if (c->listen_fd >= 0) {
     int fd;
@@ -165,11 +229,10 @@ void console_poll(console *c, lua_State *L, int world_index) {
       for (int i = 0; i < MAX_CLIENTS && slot < 0; i++) if (c->clients[i].fd < 0) slot = i;
       if (slot < 0) { reply(fd, "error: too many console clients\n"); close(fd); continue; }
       set_nonblocking(fd);
-      c->clients[slot].fd = fd;
-      c->clients[slot].len = 0;
+      c->clients[slot] = (source){.fd = fd, .len = 0, .trusted = false, .skipping = false, .last = time(NULL)};
     }
     for (int i = 0; i < MAX_CLIENTS; i++)
-      if (c->clients[i].fd >= 0 && !drain(&c->clients[i], L, world_index, c->clients[i].fd)) {
+      if (c->clients[i].fd >= 0 && !drain(c, &c->clients[i], L, world_index, c->clients[i].fd)) {
         close(c->clients[i].fd);
         c->clients[i].fd = -1;
       }
@@ -184,6 +247,7 @@ bool console_alive(const console *c) {
 
 void console_close(console *c) {
   if (!c) return;
+  if (c->token_path[0]) unlink(c->token_path);
   if (c->listen_fd >= 0) close(c->listen_fd);
   for (int i = 0; i < MAX_CLIENTS; i++) if (c->clients[i].fd >= 0) close(c->clients[i].fd);
   free(c);
