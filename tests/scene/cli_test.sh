@@ -124,6 +124,33 @@ LUA
   "$adapt" run "$tmp/runaway.lua" --lua-budget 12 2> "$tmp/err" && fail "--lua-budget 12 accepted"
   grep -q "lua-budget needs" "$tmp/err" || fail "no message for a bad --lua-budget: $(cat "$tmp/err")"
   ;;
+sandbox)
+  mkdir -p "$tmp/out"
+  cat > "$tmp/probe.lua" <<'LUA'
+local adapt = require "adapt"
+local world = adapt.world{}
+print("execute", os.execute == nil, "popen", io.popen == nil, "loadlib", package.loadlib == nil)
+local f, why = io.open(OUTSIDE, "w")
+print("outside", f == nil, why)
+local g = assert(io.open(INSIDE, "w")); g:write("ok"); g:close()
+print("inside", io.open(INSIDE):read("a"))
+local bin = string.dump(function() return 1 end)
+print("binary", load(bin) == nil, select(2, load(bin)))
+print("text", load("return 41 + 1")())
+print("remove", os.remove(OUTSIDE) == nil)
+LUA
+  sed -i "1i OUTSIDE = '$tmp/escaped.txt'; INSIDE = '$tmp/out/made.txt'" "$tmp/probe.lua"
+  out=$("$adapt" run "$tmp/probe.lua" --no-render --sandbox --out "$tmp/out" --quiet 2>&1) || fail "exit status $?: $out"
+  echo "$out" | grep -q "execute	true	popen	true	loadlib	true" || fail "dangerous functions left: $out"
+  echo "$out" | grep -q "outside	true	sandbox: writing '.*escaped.txt' is outside" || fail "a write outside --out was let through: $out"
+  [ ! -e "$tmp/escaped.txt" ] || fail "the file outside --out was made"
+  echo "$out" | grep -qx "inside	ok" || fail "a write inside --out failed: $out"
+  echo "$out" | grep -q "binary	true	.*binary chunk" || fail "a binary chunk was loaded: $out"
+  echo "$out" | grep -qx "text	42" || fail "text chunks no longer load: $out"
+  echo "$out" | grep -qx "remove	true" || fail "os.remove outside --out: $out"
+  # without --sandbox the same probe may do all of it
+  "$adapt" run "$tmp/probe.lua" --no-render --out "$tmp/out" --quiet 2>&1 | grep -q "execute	false" || fail "os.execute missing without --sandbox"
+  ;;
 adapt_test)
   cat > "$tmp/meeting_spec.lua" <<'SPEC'
 local testing = require "adapt.testing"

@@ -279,6 +279,96 @@ static void serve_inspector(host *h, lua_State *L) {
   lua_settop(L, world - 1);
 }
 
+/* ---- --sandbox ----------------------------------------------------------------
+** No os.execute, io.popen, package.loadlib or C modules from files; load,
+** loadfile and dofile read text only (no binary chunks); io.open, os.remove
+** and os.rename write only under the --out folder. */
+
+static char sandbox_root[4096]; /* the --out folder, resolved */
+
+/* Whether path names something inside the --out folder (its folder resolved). */
+static bool sandbox_inside(const char *path) {
+  char dir[4096], real[4096];
+  snprintf(dir, sizeof dir, "%s", path);
+  char *slash = strrchr(dir, '/');
+  if (slash) { if (slash == dir) slash[1] = '\0'; else *slash = '\0'; } else snprintf(dir, sizeof dir, ".");
+  if (!realpath(dir, real)) return false;
+  size_t n = strlen(sandbox_root);
+  return strncmp(real, sandbox_root, n) == 0 && (real[n] == '\0' || real[n] == '/');
+}
+
+static int sandbox_refuse(lua_State *L, const char *what, const char *path) {
+  luaL_pushfail(L);
+  lua_pushfstring(L, "sandbox: %s '%s' is outside %s (adapt run --sandbox writes under --out only)", what, path, sandbox_root);
+  return 2;
+}
+
+static int l_sandbox_open(lua_State *L) { /* io.open(path, mode) */
+  const char *path = luaL_checkstring(L, 1), *mode = luaL_optstring(L, 2, "r");
+  if (strpbrk(mode, "wa+") && !sandbox_inside(path)) return sandbox_refuse(L, "writing", path);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+static int l_sandbox_remove(lua_State *L) { /* os.remove and os.rename: both paths inside */
+  int n = lua_gettop(L);
+  for (int i = 1; i <= n && i <= 2; i++)
+    if (!sandbox_inside(luaL_checkstring(L, i))) return sandbox_refuse(L, "changing", lua_tostring(L, i));
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, n, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+static int l_sandbox_text_only(lua_State *L) { /* load/loadfile/dofile with mode "t" */
+  int n = lua_gettop(L), mode_arg = (int)lua_tointeger(L, lua_upvalueindex(2));
+  if (mode_arg > 0) {
+    while (lua_gettop(L) < mode_arg) lua_pushnil(L);
+    lua_pushliteral(L, "t");
+    lua_replace(L, mode_arg);
+    n = lua_gettop(L);
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, n, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+static void wrap(lua_State *L, const char *lib, const char *name, lua_CFunction f, int mode_arg) {
+  if (lib) lua_getglobal(L, lib); else lua_pushglobaltable(L);
+  lua_getfield(L, -1, name);
+  if (mode_arg >= 0) { lua_pushinteger(L, mode_arg); lua_pushcclosure(L, f, 2); } else lua_pushcclosure(L, f, 1);
+  lua_setfield(L, -2, name);
+  lua_pop(L, 1);
+}
+
+static bool sandbox(lua_State *L, const char *out_dir) {
+  if (!ensure_dir(out_dir) || !realpath(out_dir, sandbox_root)) { fprintf(stderr, "adapt: --sandbox: cannot use %s: %s\n", out_dir, strerror(errno)); return false; }
+  static const char *const gone[][2] = {{"os", "execute"}, {"io", "popen"}, {"package", "loadlib"}, {"os", "exit"}};
+  for (size_t i = 0; i < sizeof gone / sizeof gone[0]; i++) {
+    lua_getglobal(L, gone[i][0]);
+    lua_pushnil(L);
+    lua_setfield(L, -2, gone[i][1]);
+    lua_pop(L, 1);
+  }
+  /* C modules from files: only the preloaded ones (adapt.core is built in) */
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "searchers");
+  lua_pushnil(L); lua_rawseti(L, -2, 4);
+  lua_pushnil(L); lua_rawseti(L, -2, 3);
+  lua_pop(L, 2);
+  wrap(L, "io", "open", l_sandbox_open, -1);
+  wrap(L, "os", "remove", l_sandbox_remove, -1);
+  wrap(L, "os", "rename", l_sandbox_remove, -1);
+  wrap(L, NULL, "load", l_sandbox_text_only, 3);
+  wrap(L, NULL, "loadfile", l_sandbox_text_only, 2);
+  /* dofile through the text-only loadfile */
+  return luaL_dostring(L, "local loadfile = loadfile\n"
+                          "dofile = function(f) local chunk = assert(loadfile(f)); return chunk() end") == LUA_OK;
+}
+
 /* The Lua heap with a ceiling (--lua-memory): an allocation past it fails,
 ** which Lua raises as "not enough memory" in the call that asked. */
 static void *limited_alloc(void *ud, void *ptr, size_t osize, size_t nsize) {
@@ -583,6 +673,7 @@ int host_run(const run_options *opt) {
   h.lua.threads_override = (int)opt->threads;
   adapt_lua_set_host(L, &h.lua);
   register_controls(&h, L);
+  if (opt->sandbox && !sandbox(L, opt->out_dir ? opt->out_dir : "out")) { lua_close(L); return 2; }
   if (opt->lua_budget) adapt_lua_set_budget(L, opt->lua_budget < 0 ? 0 : opt->lua_budget);
   /* arg table, as lua.c makes it */
   lua_createtable(L, opt->script_argc, 1);

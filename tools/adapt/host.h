@@ -29,6 +29,7 @@ typedef struct run_options {
   int inspect_port;         /* --inspect-port P: the browser inspector on 127.0.0.1:P (0: none) */
   long long lua_budget;     /* --lua-budget N: instructions per call into Lua (0: the default; < 0: none) */
   long long lua_memory_mb;  /* --lua-memory MB: the scene's Lua heap at most (0: no limit) */
+  bool sandbox;             /* --sandbox: no processes, C libraries or binary chunks; writes under out_dir only */
   bool overlay;             /* --overlay: the inspector over every frame (key I toggles) */
   const char *inspect_name; /* --inspect NAME: the overlay inspects that character (implies --overlay) */
   const char *trees_prefix; /* --trees PREFIX: behavior trees to PREFIX.json/.dot at the end */

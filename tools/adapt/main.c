@@ -52,6 +52,8 @@ static const char usage[] =
   "  --inspect NAME       the inspector overlay on every frame, showing that character\n"
   "  --lua-budget N       instructions each call into Lua may take (default 50000000): a\n"
   "                       runaway callback, leaf or console line fails alone, the scene goes on\n"
+  "  --sandbox            the scene, its reloads and the console without os.execute, io.popen,\n"
+  "                       package.loadlib, C modules or binary chunks, writing under --out only\n"
   "  --lua-memory MB      the scene's Lua heap at most: past it, the call that asked fails\n"
   "                       with \"not enough memory\" and the scene goes on\n"
   "  --inspect-port P     the live inspector in a browser at http://127.0.0.1:P/ (trees, graph\n"
@@ -145,6 +147,7 @@ static int cmd_run_with(int argc, char **argv, const run_options *base) {
     else if (strcmp(a, "--quiet") == 0) o.quiet = 1;
     else if (strcmp(a, "--console") == 0) o.console = 1;
     else if (strcmp(a, "--realtime") == 0) o.realtime = 1;
+    else if (strcmp(a, "--sandbox") == 0) o.sandbox = 1;
     else if (strcmp(a, "--no-realtime") == 0) o.realtime = -1;
     else if (strcmp(a, "--overlay") == 0) o.overlay = 1;
     else if (strcmp(a, "--console-port") == 0) {
