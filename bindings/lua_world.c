@@ -89,8 +89,18 @@ int l_world_new(lua_State *L) {
 }
 
 /* __gc, __close and close(): idempotent */
+/* Structural changes (close, spawn, despawn, a nested step) while the world
+** is stepping -- from a Lua choreographer or filter, which run inside the
+** step -- are refused: the step holds pointers into the characters. They are
+** fine between steps: in on_step callbacks, handlers, trees, the console. */
+static void not_while_stepping(lua_State *L, const adapt_lua_world *w, const char *what) {
+  if (w->running)
+    luaL_error(L, "%s: not during a step (a Lua choreographer or filter is running); do it between steps, in an on_step callback", what);
+}
+
 int l_world_gc(lua_State *L) {
   adapt_lua_world *w = luaL_checkudata(L, 1, ADAPT_WORLD_MT);
+  not_while_stepping(L, w, "world:close()");
   adapt_world_destroy(w->world);
   w->world = NULL;
   return 0;
@@ -106,6 +116,7 @@ int l_world_tostring(lua_State *L) {
 /* world:spawn{ name=, model=, at=, heading=, scale = 1, graph= table | file } -> Character | nil, message */
 int l_world_spawn(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  not_while_stepping(L, w, "world:spawn");
   luaL_checktype(L, 2, LUA_TTABLE);
   adapt_character_desc d;
   memset(&d, 0, sizeof d);
@@ -169,7 +180,7 @@ int l_world_characters(lua_State *L) {
 }
 
 int l_world_despawn(lua_State *L) {
-  adapt_lua_checkworld(L, 1);
+  not_while_stepping(L, adapt_lua_checkworld(L, 1), "world:despawn");
   adapt_lua_world *w;
   adapt_character_id id;
   adapt_lua_checkcharacter(L, 2, &w, &id);
@@ -186,6 +197,7 @@ int l_world_despawn(lua_State *L) {
 bool adapt_lua_world_step(lua_State *L, int world_index) {
   int wi = lua_absindex(L, world_index);
   adapt_lua_world *w = adapt_lua_checkworld(L, wi);
+  not_while_stepping(L, w, "world:step");
   lua_State *outer = w->running;
   w->running = L;
   adapt_world_step(w->world);

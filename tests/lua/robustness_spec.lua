@@ -54,3 +54,34 @@ describe("numbers from users", function()
     assert.matches("speed", why)
   end)
 end)
+
+describe("a step Lua cannot pull the floor from under", function()
+  -- a Lua filter runs inside the step: closing the world, spawning,
+  -- despawning or stepping again from there is refused (the filter fails
+  -- and passes the pose through); the same between steps is fine
+  for _, case in ipairs {
+    { "close", function(w) w:close() end, "world:close%(%): not during a step" },
+    { "despawn", function(w) w:despawn(w:find("ann")) end, "world:despawn: not during a step" },
+    { "spawn", function(w) for i = 1, 50 do w:spawn{ name = "new" .. i } end end, "world:spawn: not during a step" },
+    { "step", function(w) w:step() end, "world:step: not during a step" },
+  } do
+    it("refuses " .. case[1] .. " from inside a step", function()
+      local world = adapt.world{}
+      local before = #adapt.contained()
+      assert(world:register_filter("meddle_" .. case[1], function() case[2](world) end))
+      local graph = { output = "m", nodes = { { name = "loco", choreographer = "locomotion" },
+                                            { name = "m", filter = "meddle_" .. case[1], input = "loco" } } }
+      local ann = assert(world:spawn{ name = "ann", graph = graph })
+      world:run{ frames = 3 }
+      assert.is_true(ann:exists())
+      assert.are.equal(3, world:frame())
+      local all = adapt.contained()
+      assert.is_true(#all > before)
+      assert.matches(case[3], all[#all].message)
+      -- between steps it is allowed
+      world:on_step(function() if world:frame() == 4 then world:spawn{ name = "later" } end end)
+      world:run{ frames = 2 }
+      assert.is_truthy(world:find("later"))
+    end)
+  end
+end)
