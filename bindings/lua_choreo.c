@@ -59,6 +59,9 @@ static void lua_filter_update(void *state, adapt_choreo_context *ctx, const adap
     lua_settop(L, top);
     return;
   }
+  /* read every joint first: a bad one (not 7 numbers, or not finite: a NaN
+     would poison everything blended after it) leaves the pose as it came */
+  adapt_xform got[ADAPT_MAX_JOINTS];
   for (int j = 0; j < J; j++) {
     float v[7];
     lua_rawgeti(L, top + 1, j + 1);
@@ -67,18 +70,20 @@ static void lua_filter_update(void *state, adapt_choreo_context *ctx, const adap
       lua_rawgeti(L, -1, k + 1);
       int isnum;
       v[k] = (float)lua_tonumberx(L, -1, &isnum);
-      ok = isnum;
+      ok = isnum && isfinite(v[k]);
       lua_pop(L, 1);
     }
     lua_pop(L, 1);
     if (!ok) {
-      fprintf(stderr, "adapt: filter '%s' (node '%s') left joint %d not a list of 7 numbers; the pose passes through\n", f->name, ctx->node, j + 1);
+      fprintf(stderr, "adapt: filter '%s' (node '%s') left joint %d not 7 finite numbers; the pose passes through\n", f->name, ctx->node, j + 1);
       f->failed = true;
-      break;
+      lua_settop(L, top);
+      return;
     }
-    out[j].t = adapt_v3(v[0], v[1], v[2]);
-    out[j].r = adapt_q_normalize(adapt_q(v[3], v[4], v[5], v[6]));
+    got[j].t = adapt_v3(v[0], v[1], v[2]);
+    got[j].r = adapt_q_normalize(adapt_q(v[3], v[4], v[5], v[6]));
   }
+  memcpy(out, got, sizeof(adapt_xform) * (size_t)J);
   lua_settop(L, top);
 }
 

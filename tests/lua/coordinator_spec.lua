@@ -177,6 +177,24 @@ describe("graphs authored in Lua", function()
     assert.is_true(math.abs(hx - hand_early[1]) > 1e-3 or select(3, ref:position()) > 0.3)
   end)
 
+  it("refuse a Lua filter's non-finite numbers whole, passing the pose through", function()
+    -- a NaN in one joint, after the filter changed others: nothing of it lands
+    world:register_filter("nan", function(pose)
+      pose[1][2] = pose[1][2] + 0.5       -- the root raised: must not land either
+      pose[#pose][1] = 0 / 0
+    end)
+    local walk = { name = "locomotion", choreographer = "clip_player", params = { clip = "walk" } }
+    local c = world:spawn{ name = "c", graph = { output = "f", nodes = { walk, { name = "f", filter = "nan", input = "locomotion" } } } }
+    local ref = world:spawn{ name = "ref", graph = { output = "locomotion", nodes = { walk } } }
+    for _ = 1, 5 do world:step() end
+    for _, joint in ipairs { "hips", "head", "foot_r" } do
+      local x, y, z = c:joint_position(joint)
+      local rx, ry, rz = ref:joint_position(joint)
+      assert.is_true(x == x and y == y and z == z, joint .. " is NaN")
+      assert.is_true(math.abs(x - rx) + math.abs(y - ry) + math.abs(z - rz) < 1e-5, joint .. " differs")
+    end
+  end)
+
   it("derive the chain of blends from specificity (the paper's Figure 5)", function()
     local g = world:derive_graph({
       { name = "reach", choreographer = "passthrough", shadow = { below = "clavicle_r" } },
