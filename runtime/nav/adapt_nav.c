@@ -310,7 +310,7 @@ bool adapt_nav_random_point(adapt_nav *n, adapt_vec3 center, float radius, doubl
 static adapt_obstacle_id obstacle_handle(adapt_nav *n, int backend, adapt_error *err) {
   if (backend < 0) return 0;
   int i = 0;
-  while (i < n->obstacle_count && n->obstacles[i].alive) i++;
+  while (i < n->obstacle_count && (n->obstacles[i].alive || !adapt_handle_slot_reusable(n->obstacles[i].generation))) i++;
   if (i == n->obstacle_count) {
     if (n->obstacle_count == ADAPT_HANDLE_MAX_INDEX) goto full;
     if (n->obstacle_count == n->obstacle_cap) {

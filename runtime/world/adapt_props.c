@@ -25,13 +25,13 @@ adapt_prop_id adapt_world_throw_by(adapt_world *w, adapt_vec3 from, adapt_vec3 v
   }
   for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
     world_prop *p = &w->props[i];
-    if (p->alive) continue;
+    if (p->alive || !adapt_handle_slot_reusable(p->generation)) continue;
     p->alive = true;
     p->generation = adapt_handle_next_generation(p->generation);
     p->p = (adapt_prop){from, velocity, radius, mass, 5.0f, 0, -1, thrower};
     return adapt_handle_make(i, p->generation);
   }
-  adapt_error_set(err, ADAPT_ERR_INVALID, "throw: more than %d props in flight", ADAPT_MAX_PROPS);
+  adapt_error_set(err, ADAPT_ERR_INVALID, "throw: more than %d props in flight (or every free slot used 65535 times)", ADAPT_MAX_PROPS);
   return 0;
 }
 

@@ -110,8 +110,11 @@ adapt_character_id adapt_world_find(const adapt_world *w, const char *name) {
 /* A free slot (reused or new), or NULL with err. */
 static world_slot *take_slot(adapt_world *w, adapt_error *err) {
   for (int i = 0; i < w->slot_count; i++)
-    if (!w->slots[i].alive) return &w->slots[i];
-  if (w->slot_count == ADAPT_HANDLE_MAX_INDEX) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: too many characters"); return NULL; }
+    if (!w->slots[i].alive && adapt_handle_slot_reusable(w->slots[i].generation)) return &w->slots[i];
+  if (w->slot_count == ADAPT_HANDLE_MAX_INDEX) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "spawn: too many characters (%d slots, each usable 65535 times)", ADAPT_HANDLE_MAX_INDEX);
+    return NULL;
+  }
   if (w->slot_count == w->slot_cap) {
     int cap = w->slot_cap ? w->slot_cap * 2 : 16;
     world_slot *ns = realloc(w->slots, sizeof(world_slot) * (size_t)cap);

@@ -7,6 +7,7 @@
 
 #include "world/adapt_trace.h"
 #include "world/adapt_body.h"
+#include "world/adapt_props.h"
 #include "world/adapt_world.h"
 #include "test_util.h"
 
@@ -47,6 +48,25 @@ static void handles_detect_stale_ids(void **state) {
   assert_int_equal(ids[1], c);
   assert_null(adapt_world_character(w, 0));
   assert_null(adapt_world_character(w, 0xffffffffu));
+  adapt_world_destroy(w);
+}
+
+/* A slot used 65535 times is spent: its handles never come round again, so
+** the first handle into it stays stale for ever (it used to name the object
+** made 65535 uses later). */
+static void handles_never_wrap(void **state) {
+  (void)state;
+  adapt_world *w = make(1);
+  adapt_error err;
+  adapt_prop_id first = adapt_world_place(w, adapt_v3(0, 0, 0), 0.1f, 1.0f, &err);
+  assert_int_not_equal(first, 0);
+  assert_true(adapt_world_remove_prop(w, first));
+  for (int i = 0; i < 70000; i++) {
+    adapt_prop_id p = adapt_world_place(w, adapt_v3(0, 0, 0), 0.1f, 1.0f, &err);
+    if (p == first) fail_msg("use %d of the slot gave back the first handle", i + 2);
+    assert_null(adapt_world_prop(w, first));
+    assert_true(adapt_world_remove_prop(w, p));
+  }
   adapt_world_destroy(w);
 }
 
@@ -176,6 +196,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(threads_change_nothing),
     cmocka_unit_test(handles_detect_stale_ids),
+    cmocka_unit_test(handles_never_wrap),
     cmocka_unit_test(spawn_errors),
     cmocka_unit_test(walk_root_motion_follows_heading),
     cmocka_unit_test(rng_is_seeded),
