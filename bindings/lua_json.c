@@ -70,6 +70,7 @@ static cJSON *convert(lua_State *L, int idx, int depth, char *path, size_t cap, 
       return NULL;
   }
   if (depth > 32) { snprintf(err, errcap, "%s: nested too deeply (a cycle?)", path); return NULL; }
+  if (!lua_checkstack(L, 4)) { snprintf(err, errcap, "%s: no room on the Lua stack", path); return NULL; }
   size_t base = strlen(path);
   int n;
   cJSON *out;
@@ -111,6 +112,7 @@ cJSON *adapt_lua_to_json(lua_State *L, int idx, char *err, size_t errcap) {
 }
 
 void adapt_lua_push_json(lua_State *L, const cJSON *v) {
+  luaL_checkstack(L, 3, "json: nested too deeply"); /* cJSON stops at 1000 levels */
   if (cJSON_IsArray(v)) {
     lua_createtable(L, cJSON_GetArraySize(v), 0);
     int i = 1;

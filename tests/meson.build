@@ -42,6 +42,11 @@ foreach name, deps : c_tests
   test(name, exe, suite : 'c', depends : builtin_assets, timeout : 120, env : test_env)
 endforeach
 
+# hostile input: generated files for every loader (tests/robustness)
+robustness_exe = executable('test_hostile_loaders', 'robustness/loaders.c',
+  c_args : test_args, include_directories : test_inc, dependencies : [adapt_dep, cmocka_dep])
+test('hostile-loaders', robustness_exe, suite : 'robustness', depends : builtin_assets, timeout : 300, env : test_env)
+
 xvfb_run = find_program('xvfb-run', required : false)
 window_exe = executable('test_window', 'c/test_window.c',
   c_args : test_args, include_directories : test_inc,

@@ -113,6 +113,11 @@ adapt_bvh *adapt_bvh_load(const char *path, adapt_error *err) {
   float frames = 0, ft = 0;
   ok = ok && number(&r, &frames) && expect(&r, "Frame") && expect(&r, "Time:") && number(&r, &ft);
   if (ok && (frames < 1 || !(ft > 0) || !(ft <= 1))) ok = bad(&r, "Frames must be >= 1 and Frame Time between 0 and 1 s", NULL);
+  /* each value takes at least two bytes of text: a count the rest of the
+  ** file cannot hold is refused before anything is allocated for it */
+  double room = (double)(strlen(r.p) / 2 + 1);
+  if (ok && (frames != floorf(frames) || (double)frames * (b->channel_count ? b->channel_count : 1) > room))
+    ok = bad(&r, "Frames is not a whole number the rest of the file can hold", NULL);
   if (ok) {
     b->frame_count = (int)frames;
     b->frame_time = ft;

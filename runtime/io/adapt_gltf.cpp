@@ -21,7 +21,10 @@
 */
 #include <tiny_gltf.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -30,6 +33,7 @@
 #include <vector>
 
 extern "C" {
+#include "core/adapt_checked.h"
 #include "core/adapt_model.h"
 #include "io/adapt_gltf.h"
 }
@@ -48,60 +52,118 @@ bool no_images(tinygltf::Image *, const int, std::string *, std::string *, int, 
   return true;
 }
 
+/* The most elements one accessor may have: vertex, index and key counts are
+** int in the runtime, and no character needs more. */
+constexpr size_t MAX_ELEMENTS = (size_t)1 << 24;
+
+/* Where an accessor's elements are, every number checked before anything is
+** allocated or read: indices in range, offset + size and count x stride
+** without overflow, the view inside its buffer, the elements inside the view.
+** An accessor without a bufferView is all zeros; it may not have more
+** elements than `zero_cap` (the most any accessor with data in this file
+** could have), so a tiny file cannot ask for gigabytes of zeros. */
+struct span {
+  const unsigned char *base; /* NULL: all zeros */
+  size_t count, stride;
+  int csize, comps, type;
+  bool normalized;
+};
+
+span accessor_span(const tinygltf::Model &m, int index, size_t zero_cap, const char *what) {
+  if (index < 0 || index >= (int)m.accessors.size())
+    fail(std::string(what) + ": accessor " + std::to_string(index) + " is out of range (the file has " + std::to_string(m.accessors.size()) + ")");
+  const tinygltf::Accessor &a = m.accessors[index];
+  const std::string acc = std::string(what) + ": accessor " + std::to_string(index);
+  span sp = {nullptr, a.count, 0, tinygltf::GetComponentSizeInBytes((uint32_t)a.componentType),
+             tinygltf::GetNumComponentsInType((uint32_t)a.type), a.componentType, a.normalized};
+  if (sp.csize <= 0 || sp.comps <= 0) fail(acc + " has an unknown type or component type");
+  if (a.sparse.isSparse) fail(acc + ": sparse accessors are not supported");
+  if (a.count > MAX_ELEMENTS) fail(acc + " has " + std::to_string(a.count) + " elements, more than " + std::to_string(MAX_ELEMENTS));
+  if (a.bufferView < 0) {
+    if (a.count > zero_cap)
+      fail(acc + " has " + std::to_string(a.count) + " elements and no data, more than any accessor with data in the file (" + std::to_string(zero_cap) + ")");
+    return sp;
+  }
+  if (a.bufferView >= (int)m.bufferViews.size()) fail(acc + ": bufferView " + std::to_string(a.bufferView) + " is out of range");
+  const tinygltf::BufferView &v = m.bufferViews[a.bufferView];
+  if (v.buffer < 0 || v.buffer >= (int)m.buffers.size()) fail(acc + ": buffer " + std::to_string(v.buffer) + " is out of range");
+  const tinygltf::Buffer &b = m.buffers[v.buffer];
+  int stride = a.ByteStride(v);
+  if (stride <= 0) fail(acc + ": bad byteStride");
+  sp.stride = (size_t)stride;
+  size_t view_end, start, last, end;
+  if (!adapt_size_add(v.byteOffset, v.byteLength, &view_end) || view_end > b.data.size())
+    fail(acc + ": bufferView " + std::to_string(a.bufferView) + " ends past the end of its buffer");
+  if (!adapt_size_add(v.byteOffset, a.byteOffset, &start) || a.byteOffset > v.byteLength)
+    fail(acc + ": byteOffset " + std::to_string(a.byteOffset) + " is past the end of its bufferView");
+  if (a.count > 0) {
+    if (!adapt_size_mul_add(sp.stride, a.count - 1, start, &last) ||
+        !adapt_size_mul_add((size_t)sp.csize, (size_t)sp.comps, last, &end) || end > view_end)
+      fail(acc + " (" + std::to_string(a.count) + " elements) reads past the end of its buffer");
+  }
+  sp.base = b.data.data() + start;
+  return sp;
+}
+
+/* The largest element count an accessor with data could have in `m`: each
+** element takes at least a byte of its view. */
+size_t zero_cap_of(const tinygltf::Model &m) {
+  size_t cap = 0;
+  for (const tinygltf::Accessor &a : m.accessors)
+    if (a.bufferView >= 0 && a.bufferView < (int)m.bufferViews.size())
+      cap = std::max(cap, std::min(a.count, m.bufferViews[a.bufferView].byteLength));
+  return cap;
+}
+
 /* Reads accessor `index` as floats, `want` components each (the accessor's
 ** own component count must equal it), applying normalization for integer
-** types. Bounds-checked. */
-std::vector<float> read_floats(const tinygltf::Model &m, int index, int want, const char *what) {
-  if (index < 0 || index >= (int)m.accessors.size()) fail(std::string(what) + ": accessor index out of range");
-  const tinygltf::Accessor &a = m.accessors[index];
-  int comps = tinygltf::GetNumComponentsInType((uint32_t)a.type);
-  if (comps != want)
-    fail(std::string(what) + ": accessor " + std::to_string(index) + " has " + std::to_string(comps) +
+** types. Bounds-checked before it allocates. */
+std::vector<float> read_floats(const tinygltf::Model &m, int index, int want, size_t zero_cap, const char *what) {
+  span sp = accessor_span(m, index, zero_cap, what);
+  if (sp.comps != want)
+    fail(std::string(what) + ": accessor " + std::to_string(index) + " has " + std::to_string(sp.comps) +
          " components, expected " + std::to_string(want));
-  if (a.sparse.isSparse) fail(std::string(what) + ": sparse accessors are not supported");
-  std::vector<float> out((size_t)a.count * (size_t)comps, 0.0f);
-  if (a.bufferView < 0) return out; /* all zeros, as the spec says */
-  if (a.bufferView >= (int)m.bufferViews.size()) fail(std::string(what) + ": bufferView index out of range");
-  const tinygltf::BufferView &v = m.bufferViews[a.bufferView];
-  if (v.buffer < 0 || v.buffer >= (int)m.buffers.size()) fail(std::string(what) + ": buffer index out of range");
-  const tinygltf::Buffer &b = m.buffers[v.buffer];
-  int csize = tinygltf::GetComponentSizeInBytes((uint32_t)a.componentType);
-  int stride = a.ByteStride(v);
-  if (csize <= 0 || stride <= 0) fail(std::string(what) + ": bad component type or stride");
-  size_t start = v.byteOffset + a.byteOffset;
-  if (a.count > 0) {
-    size_t end = start + (size_t)stride * (a.count - 1) + (size_t)csize * comps;
-    if (end > v.byteOffset + v.byteLength || end > b.data.size())
-      fail(std::string(what) + ": accessor " + std::to_string(index) + " reads past the end of its buffer");
-  }
-  const unsigned char *base = b.data.data() + start;
-  for (size_t i = 0; i < a.count; i++) {
-    const unsigned char *e = base + i * (size_t)stride;
-    for (int c = 0; c < comps; c++) {
-      const unsigned char *p = e + c * csize;
+  std::vector<float> out(sp.count * (size_t)sp.comps, 0.0f);
+  if (!sp.base) return out; /* all zeros, as the spec says */
+  for (size_t i = 0; i < sp.count; i++) {
+    const unsigned char *e = sp.base + i * sp.stride;
+    for (int c = 0; c < sp.comps; c++) {
+      const unsigned char *p = e + c * sp.csize;
       float f = 0;
-      switch (a.componentType) {
+      switch (sp.type) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&f, p, 4); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: f = *p; if (a.normalized) f /= 255.0f; break;
-        case TINYGLTF_COMPONENT_TYPE_BYTE: f = (float)(int8_t)*p; if (a.normalized) f = std::max(f / 127.0f, -1.0f); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); f = u; if (a.normalized) f /= 65535.0f; } break;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p, 2); f = s; if (a.normalized) f = std::max(f / 32767.0f, -1.0f); } break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: f = *p; if (sp.normalized) f /= 255.0f; break;
+        case TINYGLTF_COMPONENT_TYPE_BYTE: f = (float)(int8_t)*p; if (sp.normalized) f = std::max(f / 127.0f, -1.0f); break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t u; std::memcpy(&u, p, 2); f = u; if (sp.normalized) f /= 65535.0f; } break;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t s; std::memcpy(&s, p, 2); f = s; if (sp.normalized) f = std::max(f / 32767.0f, -1.0f); } break;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); f = (float)u; } break;
-        default: fail(std::string(what) + ": unsupported component type " + std::to_string(a.componentType));
+        default: fail(std::string(what) + ": unsupported component type " + std::to_string(sp.type));
       }
       if (!std::isfinite(f)) fail(std::string(what) + ": accessor " + std::to_string(index) + " holds a non-finite value");
-      out[i * comps + c] = f;
+      out[i * sp.comps + c] = f;
     }
   }
   return out;
 }
 
-std::vector<uint32_t> read_indices(const tinygltf::Model &m, int index, size_t vertex_count, const char *what) {
-  std::vector<float> f = read_floats(m, index, 1, what); /* u8/u16/u32 are exact in float up to 2^24 */
-  std::vector<uint32_t> out(f.size());
-  for (size_t i = 0; i < f.size(); i++) {
-    if (f[i] < 0 || (size_t)f[i] >= vertex_count) fail(std::string(what) + ": index " + std::to_string((long)f[i]) + " is past the vertex count");
-    out[i] = (uint32_t)f[i];
+/* Reads a scalar unsigned-integer accessor exactly (a u32 index above 2^24
+** would not survive a float), each value checked against vertex_count. */
+std::vector<uint32_t> read_indices(const tinygltf::Model &m, int index, size_t vertex_count, size_t zero_cap, const char *what) {
+  span sp = accessor_span(m, index, zero_cap, what);
+  if (sp.comps != 1) fail(std::string(what) + ": accessor " + std::to_string(index) + " is not SCALAR");
+  std::vector<uint32_t> out(sp.count, 0);
+  if (!sp.base) { if (sp.count && !vertex_count) fail(std::string(what) + ": index 0 is past the vertex count"); return out; }
+  for (size_t i = 0; i < sp.count; i++) {
+    const unsigned char *p = sp.base + i * sp.stride;
+    uint32_t u;
+    switch (sp.type) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: u = *p; break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t h; std::memcpy(&h, p, 2); u = h; } break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&u, p, 4); break;
+      default: fail(std::string(what) + ": accessor " + std::to_string(index) + " is not unsigned byte, short or int");
+    }
+    if (u >= vertex_count) fail(std::string(what) + ": index " + std::to_string(u) + " is past the vertex count (" + std::to_string(vertex_count) + ")");
+    out[i] = u;
   }
   return out;
 }
@@ -127,11 +189,15 @@ struct loader {
   std::vector<int> node_to_joint;     /* per node, skeleton index or -1 */
   std::vector<int> joint_node;        /* per joint, node index */
   adapt_model *out;
+  size_t zero_cap;                    /* see accessor_span */
 
-  explicit loader(const tinygltf::Model &model, const char *path, adapt_model *o) : m(model), file(path), out(o) {}
+  explicit loader(const tinygltf::Model &model, const char *path, adapt_model *o)
+      : m(model), file(path), out(o), zero_cap(zero_cap_of(model)) {}
 
   std::string where(const std::string &s) const { return file + ": " + s; }
 
+  /* Parents, a cycle check and global matrices, each linear in the nodes
+  ** and without recursion (a 100k-node chain is a valid file). */
   void build_hierarchy() {
     size_t n = m.nodes.size();
     parent.assign(n, -1);
@@ -141,28 +207,32 @@ struct loader {
         if (parent[c] != -1 || c == (int)i) fail(where("node " + std::to_string(c) + " has more than one parent"));
         parent[c] = (int)i;
       }
-    /* a cycle would make every walk to the root endless */
+    /* a cycle would make every walk to the root endless: each node has one
+    ** parent, so walking up from every node once, marking the walk, finds
+    ** one (0 unseen, 1 on this walk, 2 known to reach a root) */
+    std::vector<char> state(n, 0);
+    std::vector<int> walk;
     for (size_t i = 0; i < n; i++) {
-      size_t steps = 0;
-      for (int p = (int)i; p >= 0; p = parent[p])
-        if (++steps > n) fail(where("the node hierarchy has a cycle through node " + std::to_string(i)));
+      walk.clear();
+      int p = (int)i;
+      while (p >= 0 && state[p] == 0) { state[p] = 1; walk.push_back(p); p = parent[p]; }
+      if (p >= 0 && state[p] == 1) fail(where("the node hierarchy has a cycle through node " + std::to_string(p)));
+      for (int k : walk) state[k] = 2;
     }
     global.assign(n, std::vector<float>(16));
     std::vector<char> done(n, 0);
-    for (size_t i = 0; i < n; i++) compute_global((int)i, done);
-  }
-
-  void compute_global(int i, std::vector<char> &done) {
-    if (done[i]) return;
-    float local[16];
-    node_local_matrix(m.nodes[i], local);
-    if (parent[i] >= 0) {
-      compute_global(parent[i], done);
-      adapt_m4_mul(global[i].data(), global[parent[i]].data(), local);
-    } else {
-      std::memcpy(global[i].data(), local, sizeof local);
+    for (size_t i = 0; i < n; i++) {
+      walk.clear(); /* up to the first node whose matrix is known, then down */
+      for (int q = (int)i; q >= 0 && !done[q]; q = parent[q]) walk.push_back(q);
+      for (size_t k = walk.size(); k-- > 0;) {
+        int q = walk[k];
+        float local[16];
+        node_local_matrix(m.nodes[q], local);
+        if (parent[q] >= 0) adapt_m4_mul(global[q].data(), global[parent[q]].data(), local);
+        else std::memcpy(global[q].data(), local, sizeof local);
+        done[q] = 1;
+      }
     }
-    done[i] = 1;
   }
 
   void build_skeleton() {
@@ -173,14 +243,21 @@ struct loader {
         if (j < 0 || j >= (int)n) fail(where("skin '" + s.name + "' names joint node " + std::to_string(j) + ", out of range"));
         in[j] = 1;
       }
-    /* include the nodes between two joints so the hierarchy is connected */
+    /* include the nodes between two joints so the hierarchy is connected;
+    ** a node found to have no joint above it is remembered, so the walks
+    ** stay linear (nothing above it can become included later) */
+    std::vector<char> none_above(n, 0);
+    std::vector<int> chain;
     for (size_t i = 0; i < n; i++) {
       if (!in[i]) continue;
-      std::vector<int> chain;
-      for (int p = parent[i]; p >= 0; p = parent[p]) {
+      chain.clear();
+      int p = parent[i];
+      for (; p >= 0; p = parent[p]) {
         if (in[p]) { for (int c : chain) in[c] = 1; break; }
+        if (none_above[p]) break;
         chain.push_back(p);
       }
+      if (p < 0 || none_above[p]) for (int c : chain) none_above[c] = 1;
     }
     /* depth-first from the included nodes whose parent is not included */
     node_to_joint.assign(n, -1);
@@ -190,6 +267,7 @@ struct loader {
     std::vector<int> parents;
     for (int r : roots) visit(r, -1, in, parents);
     int count = (int)joint_node.size();
+    if (count == 0) fail(where("the file's skins name no joints"));
     if (count > ADAPT_MAX_JOINTS) fail(where("the skeleton has " + std::to_string(count) + " joints, more than " + std::to_string(ADAPT_MAX_JOINTS)));
 
     std::vector<std::string> names(count);
@@ -224,13 +302,20 @@ struct loader {
     if (!out->skeleton) fail(where(e.message));
   }
 
-  void visit(int node, int parent_joint, const std::vector<char> &in, std::vector<int> &parents) {
-    int j = (int)joint_node.size();
-    joint_node.push_back(node);
-    parents.push_back(parent_joint);
-    node_to_joint[node] = j;
-    for (int c : m.nodes[node].children)
-      if (in[c]) visit(c, j, in, parents);
+  /* Depth-first, children in file order, with a stack of its own. */
+  void visit(int root, int root_parent, const std::vector<char> &in, std::vector<int> &parents) {
+    std::vector<std::pair<int, int>> stack{{root, root_parent}};
+    while (!stack.empty()) {
+      auto [node, parent_joint] = stack.back();
+      stack.pop_back();
+      int j = (int)joint_node.size();
+      joint_node.push_back(node);
+      parents.push_back(parent_joint);
+      node_to_joint[node] = j;
+      const std::vector<int> &ch = m.nodes[node].children;
+      for (size_t k = ch.size(); k-- > 0;)
+        if (in[ch[k]]) stack.push_back({ch[k], j});
+    }
   }
 
   void build_skins() {
@@ -246,7 +331,7 @@ struct loader {
       if (!o.joints || !o.inverse_bind) fail("out of memory");
       std::vector<float> ibm;
       if (skin.inverseBindMatrices >= 0) {
-        ibm = read_floats(m, skin.inverseBindMatrices, 16, "skin inverseBindMatrices");
+        ibm = read_floats(m, skin.inverseBindMatrices, 16, zero_cap, "skin inverseBindMatrices");
         if (ibm.size() < skin.joints.size() * 16) fail(where("skin '" + skin.name + "' has fewer inverse bind matrices than joints"));
       }
       for (size_t k = 0; k < skin.joints.size(); k++) {
@@ -280,8 +365,8 @@ struct loader {
         else if (smp.interpolation == "STEP") interp = ADAPT_INTERP_STEP;
         else if (smp.interpolation == "CUBICSPLINE") interp = ADAPT_INTERP_CUBIC;
         else fail(where("animation '" + name + "': unknown interpolation '" + smp.interpolation + "'"));
-        times.push_back(read_floats(m, smp.input, 1, "animation input"));
-        values.push_back(read_floats(m, smp.output, tr ? 3 : 4, "animation output"));
+        times.push_back(read_floats(m, smp.input, 1, zero_cap, "animation input"));
+        values.push_back(read_floats(m, smp.output, tr ? 3 : 4, zero_cap, "animation output"));
         size_t keys = times.back().size(), per = (size_t)(interp == ADAPT_INTERP_CUBIC ? 3 : 1);
         if (keys == 0) fail(where("animation '" + name + "': a sampler has no keys"));
         if (values.back().size() != keys * per * (tr ? 3 : 4))
@@ -343,17 +428,22 @@ struct loader {
   }
 
   void fill_primitive(const tinygltf::Primitive &prim, const tinygltf::Node &node, int node_index, adapt_mesh &o) {
-    auto attr = [&](const char *name) { auto it = prim.attributes.find(name); return it == prim.attributes.end() ? -1 : it->second; };
+    auto attr = [&](const char *name) {
+      auto it = prim.attributes.find(name);
+      if (it == prim.attributes.end()) return -1;
+      if (it->second < 0) fail(where("mesh '" + std::string(o.name) + "': attribute " + name + " names accessor " + std::to_string(it->second)));
+      return it->second;
+    };
     int ipos = attr("POSITION");
     if (ipos < 0) fail(where("mesh '" + std::string(o.name) + "' has a primitive without POSITION"));
-    std::vector<float> pos = read_floats(m, ipos, 3, "POSITION");
+    std::vector<float> pos = read_floats(m, ipos, 3, zero_cap, "POSITION");
     size_t nv = pos.size() / 3;
     std::vector<float> nrm, col, jnt, wgt;
-    if (attr("NORMAL") >= 0) nrm = read_floats(m, attr("NORMAL"), 3, "NORMAL");
+    if (attr("NORMAL") >= 0) nrm = read_floats(m, attr("NORMAL"), 3, zero_cap, "NORMAL");
     if (attr("COLOR_0") >= 0) {
       int a = attr("COLOR_0");
-      int comps = tinygltf::GetNumComponentsInType((uint32_t)m.accessors[a].type);
-      col = read_floats(m, a, comps == 3 ? 3 : 4, "COLOR_0");
+      int comps = accessor_span(m, a, zero_cap, "COLOR_0").comps;
+      col = read_floats(m, a, comps == 3 ? 3 : 4, zero_cap, "COLOR_0");
       if (comps == 3) { /* widen to RGBA */
         std::vector<float> c4(nv * 4, 1.0f);
         for (size_t i = 0; i < nv && i * 3 + 2 < col.size(); i++) for (int k = 0; k < 3; k++) c4[i * 4 + k] = col[i * 3 + k];
@@ -364,8 +454,8 @@ struct loader {
     if (skinned) {
       if (attr("JOINTS_0") < 0 || attr("WEIGHTS_0") < 0) { skinned = false; o.skin = -1; }
       else {
-        jnt = read_floats(m, attr("JOINTS_0"), 4, "JOINTS_0");
-        wgt = read_floats(m, attr("WEIGHTS_0"), 4, "WEIGHTS_0");
+        jnt = read_floats(m, attr("JOINTS_0"), 4, zero_cap, "JOINTS_0");
+        wgt = read_floats(m, attr("WEIGHTS_0"), 4, zero_cap, "WEIGHTS_0");
       }
     }
     if ((!nrm.empty() && nrm.size() != nv * 3) || (!col.empty() && col.size() != nv * 4) ||
@@ -377,7 +467,7 @@ struct loader {
       if (f.size() == 4) for (int k = 0; k < 4; k++) base[k] = (float)f[k];
     }
     std::vector<uint32_t> idx;
-    if (prim.indices >= 0) idx = read_indices(m, prim.indices, nv, "indices");
+    if (prim.indices >= 0) idx = read_indices(m, prim.indices, nv, zero_cap, "indices");
     else { idx.resize(nv); for (size_t i = 0; i < nv; i++) idx[i] = (uint32_t)i; }
     idx.resize(idx.size() / 3 * 3);
 
@@ -429,6 +519,56 @@ struct loader {
   }
 };
 
+/* Where a model's files may come from: its buffers and images resolve inside
+** the model's own folder or one of the extra roots (the world's asset
+** folders, which the user named), never elsewhere: a URI such as
+** ../../etc/hostname is refused. Only regular files are read (a FIFO would
+** block the loader for ever), and nothing is written. */
+struct confinement {
+  std::vector<std::string> roots; /* real paths, each ending in '/' */
+};
+
+std::string real_path(const char *p) {
+  char *r = realpath(p, nullptr);
+  if (!r) return "";
+  std::string s(r);
+  std::free(r);
+  return s;
+}
+
+bool fs_exists(const std::string &path, void *) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+std::string fs_expand(const std::string &path, void *) { return path; } /* no ~ or $VAR expansion */
+
+bool fs_read(std::vector<unsigned char> *out, std::string *err, const std::string &path, void *user) {
+  const confinement *c = (const confinement *)user;
+  std::string real = real_path(path.c_str());
+  if (real.empty()) { *err = "cannot open file"; return false; }
+  bool inside = false;
+  for (const std::string &root : c->roots) inside = inside || real.compare(0, root.size(), root) == 0;
+  if (!inside) { *err = "refused: " + real + " is outside the model's folder (add its folder to the world's assets to allow it)"; return false; }
+  struct stat st;
+  if (stat(real.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) { *err = "not a regular file"; return false; }
+  std::FILE *f = std::fopen(real.c_str(), "rb");
+  if (!f) { *err = "cannot open file"; return false; }
+  out->clear();
+  unsigned char chunk[65536];
+  size_t got;
+  while ((got = std::fread(chunk, 1, sizeof chunk, f)) > 0) out->insert(out->end(), chunk, chunk + got);
+  bool ok = !std::ferror(f);
+  std::fclose(f);
+  if (!ok) *err = "read error";
+  return ok;
+}
+
+bool fs_write(std::string *err, const std::string &, const std::vector<unsigned char> &, void *) {
+  *err = "the loader writes nothing";
+  return false;
+}
+
 bool ends_with(const std::string &s, const char *suffix) {
   size_t n = std::strlen(suffix);
   if (s.size() < n) return false;
@@ -438,16 +578,28 @@ bool ends_with(const std::string &s, const char *suffix) {
 } // namespace
 
 extern "C" adapt_model *adapt_model_load(const char *path, adapt_error *err) {
+  return adapt_model_load_within(path, nullptr, 0, err);
+}
+
+extern "C" adapt_model *adapt_model_load_within(const char *path, const char *const *roots, int root_count, adapt_error *err) {
   adapt_model *out = nullptr;
   ADAPT_EDGE_TRY
   try {
     if (!path || !*path) { adapt_error_set(err, ADAPT_ERR_INVALID, "model: no path given"); return nullptr; }
-    std::FILE *probe = std::fopen(path, "rb");
-    if (!probe) { adapt_error_set(err, ADAPT_ERR_IO, "%s: cannot open file", path); return nullptr; }
-    std::fclose(probe);
+    struct stat st;
+    if (stat(path, &st) != 0) { adapt_error_set(err, ADAPT_ERR_IO, "%s: cannot open file", path); return nullptr; }
+    if (!S_ISREG(st.st_mode)) { adapt_error_set(err, ADAPT_ERR_IO, "%s: not a regular file", path); return nullptr; }
+    confinement conf;
+    std::string real = real_path(path);
+    conf.roots.push_back(real.substr(0, real.rfind('/') + 1));
+    for (int i = 0; i < root_count; i++) {
+      std::string r = roots && roots[i] ? real_path(roots[i]) : "";
+      if (!r.empty()) conf.roots.push_back(r.back() == '/' ? r : r + "/");
+    }
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(no_images, nullptr);
+    gltf.SetFsCallbacks(tinygltf::FsCallbacks{fs_exists, fs_expand, fs_read, fs_write, &conf});
     std::string e, w;
     std::string p(path);
     bool ok;

@@ -13,7 +13,13 @@
 
 #include "core/adapt_model.h"
 
-/* NULL with err naming the file and what was wrong. */
+/* NULL with err naming the file and what was wrong. Every count and offset
+** in the file is checked before anything is allocated for it; hierarchy
+** walks are iterative and linear. Buffer and image URIs must resolve inside
+** the model's own folder; only regular files are read. */
 adapt_model *adapt_model_load(const char *path, adapt_error *err);
+/* As adapt_model_load, with URIs also allowed inside `roots` (root_count
+** folders; a world passes its asset folders). */
+adapt_model *adapt_model_load_within(const char *path, const char *const *roots, int root_count, adapt_error *err);
 
 #endif

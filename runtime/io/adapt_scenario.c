@@ -5,7 +5,9 @@
 
 #include <errno.h>
 #include <expat.h>
+#include <limits.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -101,10 +103,17 @@ void adapt_steer_free(adapt_steer_scenario *s) {
 
 /* ---- SteerSuite XML ------------------------------------------------------- */
 
+/* Limits on what a file may ask for (SteerSuite's own cases nest 5 deep and
+** hold at most a few thousand agents); past them the file is refused with
+** the line and the element, before any of it is built. */
 #define MAX_DEPTH 16
+#define MAX_REGION_COUNT 20000  /* numAgents / numObstacles of one region */
+#define MAX_TOTAL_AGENTS 100000
 
 typedef struct xml_state {
   adapt_scenario_builder b;
+  XML_Parser parser;
+  unsigned long error_line;
   char path[MAX_DEPTH][32];
   int depth;
   char text[128];
@@ -119,8 +128,19 @@ typedef struct xml_state {
   char error[256];
 } xml_state;
 
+/* Stops the parse with a message (the first one wins). */
+static void refuse(xml_state *x, const char *fmt, ...) {
+  if (x->error[0]) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(x->error, sizeof x->error, fmt, ap);
+  va_end(ap);
+  x->error_line = (unsigned long)XML_GetCurrentLineNumber(x->parser);
+  XML_StopParser(x->parser, XML_FALSE);
+}
+
 static bool in(const xml_state *x, const char *name) {
-  for (int i = 0; i < x->depth; i++)
+  for (int i = 0; i < x->depth && i < MAX_DEPTH; i++)
     if (!strcmp(x->path[i], name)) return true;
   return false;
 }
@@ -137,7 +157,9 @@ static void XMLCALL on_start(void *ud, const XML_Char *name, const XML_Char **at
   (void)attrs;
   xml_state *x = ud;
   const char *local = strrchr(name, ' ') ? strrchr(name, ' ') + 1 : name; /* namespace-free */
-  if (x->depth < MAX_DEPTH) snprintf(x->path[x->depth], sizeof x->path[0], "%s", local);
+  if (x->error[0]) return;
+  if (x->depth >= MAX_DEPTH) { refuse(x, "<%.40s> is nested more than %d elements deep", local, MAX_DEPTH); return; }
+  snprintf(x->path[x->depth], sizeof x->path[0], "%s", local);
   x->depth++;
   x->text_len = 0;
   x->text[0] = '\0';
@@ -155,8 +177,10 @@ static void XMLCALL on_text(void *ud, const XML_Char *s, int len) {
 static void XMLCALL on_end(void *ud, const XML_Char *name) {
   xml_state *x = ud;
   const char *local = strrchr(name, ' ') ? strrchr(name, ' ') + 1 : name;
+  if (x->error[0]) return;
   x->depth--;
   float f = (float)atof(x->text);
+  if (!isfinite(f)) { refuse(x, "<%.40s> holds '%.40s', not a finite number", local, x->text); return; }
   bool region = in(x, "regionBounds") || in(x, "worldBounds") || in(x, "goalRegionBounds");
   /* leaves */
   if (!strcmp(local, "x")) x->v[0] = f;
@@ -172,7 +196,16 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
   else if (!strcmp(local, "desiredSpeed")) x->speed = f;
   else if (!strcmp(local, "height")) x->height = f;
   else if (!strcmp(local, "thetaY")) x->theta = f * ADAPT_PI / 180.0f;
-  else if (!strcmp(local, "numAgents") || !strcmp(local, "numObstacles")) x->num = atoi(x->text);
+  else if (!strcmp(local, "numAgents") || !strcmp(local, "numObstacles")) {
+    char *end;
+    long long v = strtoll(x->text, &end, 10);
+    while (*end == ' ' || *end == '\n' || *end == '\t' || *end == '\r') end++;
+    if (end == x->text || *end || v < 0 || v > MAX_REGION_COUNT) {
+      refuse(x, "<%s> is '%.40s': a count from 0 to %d", local, x->text, MAX_REGION_COUNT);
+      return;
+    }
+    x->num = (int)v;
+  }
   else if (!strcmp(local, "random") && in(x, "targetLocation")) x->random_target = !strcmp(x->text, "true");
   else if (!strcmp(local, "position") && !in(x, "suggestedCameraView")) x->position = adapt_v3(x->v[0], x->v[1], x->v[2]);
   else if (!strcmp(local, "size")) x->size = adapt_v3(x->v[0], x->v[1], x->v[2]);
@@ -202,6 +235,8 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     adapt_vec3 goal = x->random_target ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, false) : x->target;
     adapt_scenario_add_agent(&x->b, x->position, goal, x->radius, x->speed);
   }
+  else if (!strcmp(local, "agentRegion") && x->b.s->agent_count + x->num > MAX_TOTAL_AGENTS)
+    refuse(x, "<agentRegion> would make %d agents, more than %d", x->b.s->agent_count + x->num, MAX_TOTAL_AGENTS);
   else if (!strcmp(local, "agentRegion")) {
     float rx0 = x->xmin, rx1 = x->xmax, rz0 = x->zmin, rz1 = x->zmax; /* the region's own bounds were read last */
     adapt_vec3 target = x->target;
@@ -244,11 +279,13 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
   out->bounds_min = adapt_v3(-100, 0, -100);
   out->bounds_max = adapt_v3(100, 0, 100);
   XML_Parser p = XML_ParserCreateNS(NULL, ' ');
+  x->parser = p;
   XML_SetUserData(p, x);
   XML_SetElementHandler(p, on_start, on_end);
   XML_SetCharacterDataHandler(p, on_text);
-  bool ok = XML_Parse(p, text, (int)n, 1) == XML_STATUS_OK;
-  if (!ok)
+  bool ok = n <= INT_MAX && XML_Parse(p, text, (int)n, 1) == XML_STATUS_OK;
+  if (x->error[0]) { ok = false; adapt_error_set(err, ADAPT_ERR_FORMAT, "%s:%lu: %s", path, x->error_line, x->error); }
+  else if (!ok)
     adapt_error_set(err, ADAPT_ERR_FORMAT, "%s:%lu: %s", path, (unsigned long)XML_GetCurrentLineNumber(p), XML_ErrorString(XML_GetErrorCode(p)));
   else if (x->b.failed) { ok = false; adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path); }
   else if (out->agent_count == 0 && out->ignored) { ok = false; adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "%s: the test case only has agent emitters, which are not supported", path); }

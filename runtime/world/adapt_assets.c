@@ -67,7 +67,9 @@ const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adap
     adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
     return NULL;
   }
-  adapt_model *m = adapt_model_load(path, err);
+  const char *roots[ADAPT_MAX_ASSET_PATHS];
+  for (int i = 0; i < a->path_count; i++) roots[i] = a->paths[i];
+  adapt_model *m = adapt_model_load_within(path, roots, a->path_count, err);
   if (!m) return NULL;
   snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", path);
   a->models[a->model_count++].model = m;
