@@ -13,18 +13,21 @@
 #include "lua_api.h"
 
 /* core.file_stamp(path) -> a string that changes when the file does
-   (modification time in ns and size), or nil when it cannot be read */
+   (modification time in ns and size), or nil and why not: "missing" (it was
+   deleted or moved away) or "not a regular file" (a FIFO or a folder, which
+   reading would block on or fail) */
 int l_watch_file_stamp(lua_State *L) {
   struct stat st;
-  if (stat(luaL_checkstring(L, 1), &st) != 0) { lua_pushnil(L); return 1; }
+  if (stat(luaL_checkstring(L, 1), &st) != 0) { lua_pushnil(L); lua_pushstring(L, "missing"); return 2; }
+  if (!S_ISREG(st.st_mode)) { lua_pushnil(L); lua_pushstring(L, "not a regular file"); return 2; }
   lua_pushfstring(L, "%I.%I:%I", (lua_Integer)st.st_mtim.tv_sec, (lua_Integer)st.st_mtim.tv_nsec, (lua_Integer)st.st_size);
   return 1;
 }
 
 /* ---- file watching (inotify) -------------------------------------------------
 ** core.watcher() -> a Watcher, or nil when inotify is unavailable (the caller
-** polls instead). w:add(dir) watches a folder for files written, created or
-** moved in (editors often save by renaming); w:changed() -> the paths of the
+** polls instead). w:add(dir) watches a folder for files written, created,
+** moved in (editors often save by renaming), deleted or moved away; w:changed() -> the paths of the
 ** files that changed since the last call, or nil for none (never blocks). */
 #define ADAPT_WATCHER_MT "adapt.Watcher"
 #define WATCH_MAX 64
@@ -45,7 +48,7 @@ static int l_watcher_add(lua_State *L) {
   const char *dir = luaL_checkstring(L, 2);
   for (int i = 0; i < w->count; i++) if (strcmp(w->dir[i], dir) == 0) { lua_pushboolean(L, 1); return 1; }
   if (w->fd < 0 || w->count >= WATCH_MAX) { lua_pushboolean(L, 0); return 1; }
-  int wd = inotify_add_watch(w->fd, dir, IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE);
+  int wd = inotify_add_watch(w->fd, dir, IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_DELETE | IN_MOVED_FROM);
   if (wd < 0) { lua_pushboolean(L, 0); return 1; }
   w->wd[w->count] = wd;
   snprintf(w->dir[w->count], sizeof w->dir[0], "%s", dir);

@@ -15,7 +15,11 @@
 --     cast and parameters, unless the event says `on_reload = "finish"`;
 --   * a module returning a personal tree function: characters whose personal
 --     tree it is restart it with the new function at the next tick;
---   * the world (positions, props, sitting, smart-object state) is untouched.
+--   * the world (positions, props, sitting, smart-object state) is untouched;
+--   * a watched file that is deleted (or becomes something other than a
+--     regular file, such as a FIFO, which reading would block on) is reported
+--     once on stderr and in `adapt.reload_status().error`; the loaded version
+--     stays, and the file is picked up again when it comes back.
 -- The scene script itself is not re-run (it would spawn its cast again).
 -- @module adapt.reload
 local core = require "adapt.core"
@@ -72,7 +76,9 @@ end
 function reload.module(name)
   local w = watched[name]
   if not w then return nil, ("'%s' is not a module this scene loaded from a file"):format(tostring(name)) end
-  w.stamp = core.file_stamp(w.file)
+  local stamp, why = core.file_stamp(w.file)
+  if not stamp then return fail(name, w.file .. ": " .. (why == "missing" and "the file is gone" or why)) end
+  w.stamp = stamp
   local chunk, err = loadfile(w.file)
   if not chunk then return fail(name, err) end
   local ok, value = pcall(chunk, name, w.file)
@@ -99,8 +105,13 @@ function reload.changed()
   local n = 0
   for _, name in ipairs(order) do
     local w = watched[name]
-    local stamp = core.file_stamp(w.file)
-    if stamp and stamp ~= w.stamp then
+    local stamp, why = core.file_stamp(w.file)
+    if not stamp then
+      if w.stamp then -- once, until the file is back
+        w.stamp = nil
+        fail(name, w.file .. ": " .. (why == "missing" and "the file was deleted" or why))
+      end
+    elseif stamp ~= w.stamp then
       if reload.module(name) then n = n + 1 end
       w.stamp = stamp -- a broken file is not retried until it changes again
     end

@@ -199,4 +199,28 @@ return event { name = "crashy", roles = { "who" }, tree = function(who) return b
     assert.are.equal("g v2", _G.BEATS[#_G.BEATS])
     assert.are.equal(restart_event, require "events.beat_restart") -- the same table, updated in place
   end)
+
+  it("reports a deleted or FIFO watched file once, keeps the loaded version, and picks the file up again", function()
+    local reload = require "adapt.reload"
+    write("events.vanishing", "return { version = 1 }")
+    assert.are.equal(1, require("events.vanishing").version)
+    local file = dir .. "/events/vanishing.lua"
+    os.remove(file)
+    reload.changed()
+    assert.matches("vanishing.lua: the file was deleted", adapt.reload_status().error)
+    adapt.reload_status().error = nil
+    reload.changed() -- once, not every poll
+    assert.is_nil(adapt.reload_status().error)
+    assert.are.equal(1, require("events.vanishing").version)
+    -- a FIFO in its place would block a reader for ever: refused at once
+    assert(os.execute("mkfifo '" .. file .. "'"))
+    reload.changed()
+    local ok, err = adapt.reload("events.vanishing")
+    assert.is_nil(ok)
+    assert.matches("not a regular file", err)
+    os.remove(file)
+    write("events.vanishing", "return { version = 2 }")
+    reload.changed()
+    assert.are.equal(2, require("events.vanishing").version)
+  end)
 end)
