@@ -185,6 +185,13 @@ console)
   echo "$out" | grep -q "^error: console:1: attempt to call a nil value (global 'nosuch')" || fail "no error line: $out"
   echo "$out" | grep -q "adapt: wrote" || fail "the scene did not go on after the error: $out"
   echo "$out" | grep -qx "3.1415926535898" || fail "adapt is not defined in the console: $out"
+  # a line that steps the world while more lines wait (the console was re-entered
+  # from the step and read the buffer it was walking), then world:close() with a
+  # trace on (the host traced a closed world): the run stops with a word
+  out=$(printf 'world:step(); world:step()\nworld:close()\nprint(world:time())\n' |
+        "$adapt" run "$root/scripts/demo.lua" --headless --frames 30 --console --quiet --out "$tmp" --trace "$tmp/closed.jsonl" 2>&1) ||
+    fail "closing the world from the console: exit status $?: $out"
+  echo "$out" | grep -q "the world was closed from the console; the run stops" || fail "no word about the closed world: $out"
   ;;
 run_help)
   "$adapt" run --help > "$tmp/out" || fail "exit status $?"

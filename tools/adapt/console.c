@@ -40,6 +40,7 @@ struct console {
   source clients[MAX_CLIENTS];
   char token[33];             /* hex; a TCP client's first line */
   char token_path[512];
+  bool polling;               /* inside console_poll: a line being evaluated */
 };
 
 /* A random token (hex) from the kernel, written where only this user can read it. */
@@ -180,6 +181,8 @@ static bool take_line(console *c, source *s, lua_State *L, int world_index, cons
   return true;
 }
 
+static void console_poll_sources(console *c, lua_State *L, int world_index);
+
 /* Reads what is there; false at end of input, or when the client is let go. */
 static bool drain(console *c, source *s, lua_State *L, int world_index, int out_fd) {
   for (;;) {
@@ -219,6 +222,16 @@ static bool drain(console *c, source *s, lua_State *L, int world_index, int out_
 }
 
 void console_poll(console *c, lua_State *L, int world_index) {
+  /* A line that steps the world (world:step(), world:run{}) comes back here
+  ** from the step's end; the lines after it wait for that line to finish
+  ** (re-entering would read the buffer the outer call is walking). */
+  if (c->polling) return;
+  c->polling = true;
+  console_poll_sources(c, L, world_index);
+  c->polling = false;
+}
+
+static void console_poll_sources(console *c, lua_State *L, int world_index) {
   world_index = lua_absindex(L, world_index);
   if (c->in.fd >= 0 && !drain(c, &c->in, L, world_index, STDOUT_FILENO)) c->in.fd = -1;
   fflush(stdout);

@@ -452,6 +452,10 @@ static bool after_step(void *ud, lua_State *L, adapt_lua_world *w) {
   h->frames++;
   if (h->reload_requested) { h->reload_requested = false; reload_all(L); }
   poll_console(h, L);
+  if (!w->world) { /* world:close() typed at the console: nothing left to trace or draw */
+    fprintf(stderr, "adapt: the world was closed from the console; the run stops\n");
+    return false;
+  }
   if (h->trace) {
     adapt_error err;
     if (!adapt_trace_frame(h->trace, w->world, &err)) { fprintf(stderr, "adapt: %s\n", err.message); h->failed = true; return false; }
