@@ -75,16 +75,32 @@ end
 local function clock_of(s) return s.clock end
 local function random_of(s) return function() return s.world:random() end end
 
--- A failure, said on stderr and kept: s.errors lists them all; with the
+-- A failure, said on stderr and kept: s.errors lists the last 100 distinct
+-- ones (a repeat is counted in s.repeats, not said again); with the
 -- instance, each cast member's failure shows in the overlay until that
 -- member's next event succeeds (Scheduler:failure).
+local MAX_ERRORS = 100
 local function report(s, what, message, inst)
-  io.stderr:write(("adapt: %s failed: %s\n"):format(what, message))
-  s.errors = s.errors or {}
-  s.errors[#s.errors + 1] = what .. ": " .. message
+  local line = what .. ": " .. message
+  -- the same failure again (a predicate or a personal tree that fails every
+  -- tick) is counted, not said again: in full once, then at 10, 100, 1000...
+  if not s.repeats or s.repeat_keys > 1000 then s.repeats, s.repeat_keys = {}, 0 end
+  if not s.repeats[line] then s.repeat_keys = s.repeat_keys + 1 end
+  local n = (s.repeats[line] or 0) + 1
+  s.repeats[line] = n
+  if n == 1 then
+    io.stderr:write(("adapt: %s failed: %s\n"):format(what, message))
+    s.errors = s.errors or {}
+    s.errors[#s.errors + 1] = line
+    if #s.errors > MAX_ERRORS then table.remove(s.errors, 1) end
+  else
+    local p = 10
+    while p < n do p = p * 10 end
+    if p == n then io.stderr:write(("adapt: %s failed again (%d times so far): %s\n"):format(what, n, message)) end
+  end
   if inst then
     s.failures = s.failures or {}
-    for _, a in ipairs(inst.cast) do s.failures[a.name] = what .. ": " .. message end
+    for _, a in ipairs(inst.cast) do s.failures[a.name] = line end
   end
 end
 

@@ -334,6 +334,20 @@ describe("triggers", function()
     end }
   end
 
+  it("a predicate or personal tree that fails every tick is said once and counted, not flooded", function()
+    local world = adapt.world{}
+    local ada = world:spawn{ name = "ada" }
+    local director = adapt.scheduler(world)
+    director:trigger{ event = marker({}, "never"), when = function() error("no such door") end, cast = function() return { ada }, {} end }
+    director:set_personal(ada, function() error("bad tree") end)
+    world:run{ seconds = 3 }
+    assert.are.equal(2, #director.errors)
+    local counts = {}
+    for line, n in pairs(director.repeats) do counts[#counts + 1] = n; assert.is_truthy(line:match("no such door") or line:match("bad tree")) end
+    table.sort(counts)
+    assert.is_true(counts[1] >= 60, "each failure repeats every tick: " .. counts[1])
+  end)
+
   it("start events on regions, times, predicates and collisions, with the cast they choose", function()
     local world = adapt.world{}
     local ada = world:spawn{ name = "ada", at = { -3, 0, 0 } }
