@@ -45,3 +45,4 @@ adapt_exe = executable('adapt', adapt_sources,
 if get_option('tests')
   subdir('tests')
 endif
+subdir('tools/fuzz')

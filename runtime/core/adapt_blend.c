@@ -31,9 +31,14 @@ typedef int32_t v4i __attribute__((vector_size(16)));
 
 static inline v4 load4(const float *p) { v4 v; memcpy(&v, p, sizeof v); return v; }
 /* the sum of the lanes, in every lane */
+#if defined(__clang__) /* the same lanes, in Clang's spelling */
+#define SHUFFLE4(v, a, b, c, d) __builtin_shufflevector((v), (v), a, b, c, d)
+#else
+#define SHUFFLE4(v, a, b, c, d) __builtin_shuffle((v), (v4i){a, b, c, d})
+#endif
 static inline v4 splat_sum(v4 v) {
-  v += __builtin_shuffle(v, (v4i){2, 3, 0, 1});
-  return v + __builtin_shuffle(v, (v4i){1, 0, 3, 2});
+  v += SHUFFLE4(v, 2, 3, 0, 1);
+  return v + SHUFFLE4(v, 1, 0, 3, 2);
 }
 
 /* The kernel body; with N a compile-time constant the input loop unrolls. */

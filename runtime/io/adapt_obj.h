@@ -5,6 +5,8 @@
 #ifndef ADAPT_OBJ_H
 #define ADAPT_OBJ_H
 
+#include <stdbool.h>
+
 #include "core/adapt_status.h"
 
 typedef struct adapt_triangles {

@@ -14,7 +14,7 @@
 
 adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, uint64_t seed) {
   memset(out, 0, sizeof *out);
-  return (adapt_scenario_builder){out, 0, 0, seed * 2654435761u + 1, false};
+  return (adapt_scenario_builder){out, 0, 0, seed * 2654435761u + 1, false, 0, false};
 }
 
 double adapt_scenario_random(adapt_scenario_builder *b) {
@@ -78,12 +78,16 @@ adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float 
   adapt_vec3 p = adapt_v3(0, 0, 0);
   for (int tries = 0; tries < 200; tries++) {
     p = adapt_v3(x0 + (float)adapt_scenario_random(b) * (x1 - x0), 0, z0 + (float)adapt_scenario_random(b) * (z1 - z0));
+    if (b->crowded) break;
     bool ok = true;
-    for (int i = 0; ok && i < b->s->obstacle_count; i++) ok = adapt_scenario_obstacle_sdf(&b->s->obstacles[i], p.x, p.z) > gap;
-    for (int i = 0; ok && starts && i < b->s->agent_count; i++) {
-      adapt_vec3 q = b->s->agents[i].start;
+    int i = 0, k = 0;
+    for (; ok && i < b->s->obstacle_count; i++) ok = adapt_scenario_obstacle_sdf(&b->s->obstacles[i], p.x, p.z) > gap;
+    for (; ok && starts && k < b->s->agent_count; k++) {
+      adapt_vec3 q = b->s->agents[k].start;
       ok = (p.x - q.x) * (p.x - q.x) + (p.z - q.z) * (p.z - q.z) > 4 * gap * gap;
     }
+    b->work += 4 * i + k + 1; /* a box's distance costs about four of a start's */
+    if (b->work > ADAPT_SCENARIO_WORK) { b->crowded = true; break; }
     if (ok) break;
   }
   return p;
@@ -108,7 +112,9 @@ void adapt_steer_free(adapt_steer_scenario *s) {
 ** the line and the element, before any of it is built. */
 #define MAX_DEPTH 16
 #define MAX_REGION_COUNT 20000  /* numAgents / numObstacles of one region */
-#define MAX_TOTAL_AGENTS 100000
+#define MAX_TOTAL_AGENTS 30000   /* placing n apart costs up to n^2/2 checks */
+/* (and placing agents and obstacles in regions has a work budget:
+** ADAPT_SCENARIO_WORK in adapt_scenario.h) */
 
 typedef struct xml_state {
   adapt_scenario_builder b;
@@ -288,6 +294,11 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
   else if (!ok)
     adapt_error_set(err, ADAPT_ERR_FORMAT, "%s:%lu: %s", path, (unsigned long)XML_GetCurrentLineNumber(p), XML_ErrorString(XML_GetErrorCode(p)));
   else if (x->b.failed) { ok = false; adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path); }
+  else if (x->b.crowded) {
+    ok = false;
+    adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: its agent and obstacle regions are too full to place everything apart (%d agents, %d obstacles placed)",
+                    path, out->agent_count, out->obstacle_count);
+  }
   else if (out->agent_count == 0 && out->ignored) { ok = false; adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "%s: the test case only has agent emitters, which are not supported", path); }
   else if (out->agent_count == 0) { ok = false; adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: the test case has no agents", path); }
   XML_ParserFree(p);

@@ -45,8 +45,14 @@ typedef struct adapt_scenario_builder {
   adapt_steer_scenario *s;
   int agent_cap, obstacle_cap;
   uint64_t rng;
-  bool failed;
+  bool failed;          /* out of memory */
+  int64_t work;         /* clearance checks made by free_point so far */
+  bool crowded;         /* free_point ran out of ADAPT_SCENARIO_WORK: regions too full */
 } adapt_scenario_builder;
+
+/* The most clearance checks free_point makes for one scenario (about a
+** second or two); past it, it gives up (crowded) and the loader refuses the file. */
+#define ADAPT_SCENARIO_WORK 500000000
 
 /* A builder filling out (cleared first) with a generator seeded by seed. */
 adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, uint64_t seed);
@@ -56,7 +62,8 @@ void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt
 void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float height, float yaw);
 void adapt_scenario_add_circle(adapt_scenario_builder *b, adapt_vec3 center, float radius, float height);
 /* A random point in [x0,x1]x[z0,z1] clear of obstacles by gap (and, when
-** starts, of the agents' starts by twice gap); the last try after 200. */
+** starts, of the agents' starts by twice gap); the last try after 200, and
+** only one try once the work budget is spent (b->crowded). */
 adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float gap, bool starts);
 void adapt_scenario_set_bounds(adapt_steer_scenario *s, float x0, float x1, float z0, float z1);
 /* Signed distance from (x, z) to an obstacle's outline (negative inside). */

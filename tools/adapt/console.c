@@ -19,18 +19,16 @@
 #include <lauxlib.h>
 
 #include "adapt_lua.h"
+#include "console_lines.h"
 
 #define MAX_CLIENTS 4
-#define LINE_MAX_BYTES 8192
 
 #define IDLE_SECONDS 300     /* a TCP client silent this long is let go */
 
 typedef struct source {
   int fd;                     /* -1: closed */
-  char buf[LINE_MAX_BYTES];
-  size_t len;
+  console_lines lines;
   bool trusted;               /* stdin is the terminal's user; a TCP client must send the token first */
-  bool skipping;              /* the rest of an over-long line is dropped, up to its newline */
   time_t last;                /* when it last sent something */
 } source;
 
@@ -183,41 +181,41 @@ static bool take_line(console *c, source *s, lua_State *L, int world_index, cons
 
 static void console_poll_sources(console *c, lua_State *L, int world_index);
 
+typedef struct reading {
+  console *c;
+  source *s;
+  lua_State *L;
+  int world_index, out_fd;
+} reading;
+
+static bool on_line(void *ud, const char *line, size_t len) {
+  reading *r = ud;
+  return take_line(r->c, r->s, r->L, r->world_index, line, len, r->out_fd);
+}
+
+static void on_too_long(void *ud) {
+  reading *r = ud;
+  reply(r->out_fd, "error: line too long (8 KiB at most); nothing of it was run\n");
+}
+
 /* Reads what is there; false at end of input, or when the client is let go. */
 static bool drain(console *c, source *s, lua_State *L, int world_index, int out_fd) {
+  reading r = {c, s, L, world_index, out_fd};
   for (;;) {
     struct pollfd p = {s->fd, POLLIN, 0};
     if (poll(&p, 1, 0) <= 0 || !(p.revents & (POLLIN | POLLHUP))) {
-      if (!s->trusted || s != &c->in) {
-        if (s != &c->in && time(NULL) - s->last > IDLE_SECONDS) { reply(out_fd, "error: idle too long; bye\n"); return false; }
-      }
+      if (s != &c->in && time(NULL) - s->last > IDLE_SECONDS) { reply(out_fd, "error: idle too long; bye\n"); return false; }
       return true;
     }
-    ssize_t k = read(s->fd, s->buf + s->len, sizeof s->buf - 1 - s->len);
+    char chunk[4096];
+    ssize_t k = read(s->fd, chunk, sizeof chunk);
     if (k < 0 && (errno == EAGAIN || errno == EINTR)) return true;
     if (k <= 0) { /* end of input: evaluate a last unterminated line */
-      if (s->len > 0 && !s->skipping) { s->buf[s->len] = '\0'; take_line(c, s, L, world_index, s->buf, s->len, out_fd); }
-      s->len = 0;
+      console_lines_finish(&s->lines, on_line, &r);
       return false;
     }
     s->last = time(NULL);
-    s->len += (size_t)k;
-    char *start = s->buf, *nl;
-    while ((nl = memchr(start, '\n', s->len - (size_t)(start - s->buf)))) {
-      size_t n = (size_t)(nl - start);
-      *nl = '\0';
-      if (nl > start && nl[-1] == '\r') { nl[-1] = '\0'; n--; }
-      if (s->skipping) s->skipping = false; /* the end of the line that was too long: dropped */
-      else if (!take_line(c, s, L, world_index, start, n, out_fd)) return false;
-      start = nl + 1;
-    }
-    s->len -= (size_t)(start - s->buf);
-    memmove(s->buf, start, s->len);
-    if (s->len >= sizeof s->buf - 1) { /* too long: all of it is dropped, none of it run */
-      if (!s->skipping) reply(out_fd, "error: line too long (8 KiB at most); nothing of it was run\n");
-      s->skipping = true;
-      s->len = 0;
-    }
+    if (!console_lines_feed(&s->lines, chunk, (size_t)k, on_line, on_too_long, &r)) return false;
   }
 }
 
@@ -242,7 +240,7 @@ static void console_poll_sources(console *c, lua_State *L, int world_index) {
       for (int i = 0; i < MAX_CLIENTS && slot < 0; i++) if (c->clients[i].fd < 0) slot = i;
       if (slot < 0) { reply(fd, "error: too many console clients\n"); close(fd); continue; }
       set_nonblocking(fd);
-      c->clients[slot] = (source){.fd = fd, .len = 0, .trusted = false, .skipping = false, .last = time(NULL)};
+      c->clients[slot] = (source){.fd = fd, .trusted = false, .last = time(NULL)};
     }
     for (int i = 0; i < MAX_CLIENTS; i++)
       if (c->clients[i].fd >= 0 && !drain(c, &c->clients[i], L, world_index, c->clients[i].fd)) {
