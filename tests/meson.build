@@ -66,6 +66,11 @@ test('lua-specs', lua54,
   args : [busted.full_path(), '--lpath=' + src_root / 'lua' / '?.lua;' + src_root / 'lua' / '?/init.lua',
           '--cpath=' + build_root / 'bindings' / '?.so', '--output=utfTerminal', src_root / 'tests' / 'lua'],
   workdir : src_root, suite : 'lua', depends : [adapt_core_module, builtin_assets], timeout : 300, env : lua_env)
+# hostile input at the Lua boundary: numbers, steps pulled from under, budgets
+test('hostile-lua', lua54,
+  args : [busted.full_path(), '--lpath=' + src_root / 'lua' / '?.lua;' + src_root / 'lua' / '?/init.lua',
+          '--cpath=' + build_root / 'bindings' / '?.so', '--output=utfTerminal', src_root / 'tests' / 'robustness'],
+  workdir : src_root, suite : 'robustness', depends : [adapt_core_module, builtin_assets], timeout : 300, env : lua_env)
 
 cli_checks = ['demo_headless', 'default_script', 'every', 'determinism', 'missing_script', 'missing_asset',
               'lua_error', 'usage', 'bench', 'bench_plot', 'batch', 'no_display', 'no_render', 'run_help', 'window', 'graph', 'procedural_scene', 'behavior_trace', 'theater_scene', 'footsteps_scene', 'narrative_scene', 'adapt_test', 'realtime_console', 'inspector', 'lua_budget', 'sandbox', 'conversation_scene', 'console', 'console_socket', 'trees', 'trace_graph', 'overlay', 'bml']
