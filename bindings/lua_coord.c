@@ -228,35 +228,50 @@ int l_coord_graph_state(lua_State *L) {
   return 1;
 }
 
+/* Handlers may do anything a scene may do between steps: despawn the
+** character, spawn others (which can move the character array), register
+** more handlers, close the world. So no pointer into the world is held
+** across a handler call: the characters with handlers are listed first, each
+** character is looked up again after every call, and a closed world ends the
+** dispatch. */
 void adapt_lua_dispatch_events(lua_State *L, int wi) {
   adapt_lua_world *w = adapt_lua_checkworld(L, wi);
   lua_getiuservalue(L, wi, ADAPT_WORLD_UV_HANDLERS);
   int handlers = lua_gettop(L);
+  lua_newtable(L); /* the ids, before any handler can add to the table */
+  int ids = lua_gettop(L), count = 0;
   lua_pushnil(L);
   while (lua_next(L, handlers)) {
-    adapt_character_id id = (adapt_character_id)lua_tointeger(L, -2);
+    lua_pop(L, 1);
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, ids, ++count);
+  }
+  for (int k = 1; k <= count && w->world; k++) {
+    lua_rawgeti(L, ids, k);
+    adapt_character_id id = (adapt_character_id)lua_tointeger(L, -1);
+    lua_gettable(L, handlers); /* its handlers: name -> {fn...} */
     adapt_character *c = adapt_world_character(w->world, id);
     adapt_coord_event e;
-    while (c && adapt_coord_pop_event(c->coord, &e)) {
+    while (c && lua_istable(L, -1) && adapt_coord_pop_event(c->coord, &e)) {
+      char what[ADAPT_NAME_MAX * 2 + 32];
+      snprintf(what, sizeof what, "the '%s' handler of '%s'", e.name, c->name);
       const char *keys[2] = {e.name, "*"};
-      for (int k = 0; k < 2; k++) {
-        if (lua_getfield(L, -1, keys[k]) == LUA_TTABLE) {
+      for (int j = 0; j < 2 && w->world; j++) {
+        if (lua_getfield(L, -1, keys[j]) == LUA_TTABLE) {
           int n = (int)luaL_len(L, -1);
-          for (int i = 1; i <= n; i++) {
+          for (int i = 1; i <= n && w->world; i++) {
             lua_rawgeti(L, -1, i);
             adapt_lua_pushcharacter(L, wi, id);
             lua_pushstring(L, e.name);
             lua_pushstring(L, e.node);
-            char what[ADAPT_NAME_MAX * 2 + 32];
-            snprintf(what, sizeof what, "the '%s' handler of '%s'", e.name, c->name);
             adapt_lua_contain(L, adapt_lua_guarded(L, 3, 0, what), what);
           }
         }
         lua_pop(L, 1);
       }
-      c = adapt_world_character(w->world, id); /* a handler may despawn it */
+      c = w->world ? adapt_world_character(w->world, id) : NULL; /* a handler may despawn it, or close the world */
     }
     lua_pop(L, 1);
   }
-  lua_pop(L, 1);
+  lua_pop(L, 2);
 }

@@ -203,6 +203,7 @@ bool adapt_lua_world_step(lua_State *L, int world_index) {
   adapt_world_step(w->world);
   w->running = outer;
   adapt_lua_dispatch_events(L, wi);
+  if (!w->world) luaL_error(L, "the world was closed by an event handler");
   /* on_step callbacks: fn(world, time) */
   lua_getiuservalue(L, wi, ADAPT_WORLD_UV_ON_STEP);
   int n = (int)luaL_len(L, -1);

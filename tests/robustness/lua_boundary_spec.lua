@@ -85,3 +85,49 @@ describe("a step Lua cannot pull the floor from under", function()
     end)
   end
 end)
+
+describe("event handlers that change the world", function()
+  -- handlers run between steps, so they may do what a scene may; the
+  -- dispatch holds no pointer into the world across a handler call
+  local function gesturing()
+    local world = adapt.world{}
+    local ann = world:spawn{ name = "ann" }
+    ann:gesture("wave")
+    return world, ann
+  end
+
+  it("closing the world ends the step with a message", function()
+    local world, ann = gesturing()
+    ann:on("done_animation", function() world:close() end)
+    ann:on("done_animation", function() error("not reached: the world is closed") end)
+    assert.has_error(function() world:run{ seconds = 4 } end, "the world was closed by an event handler")
+    assert.has_error(function() world:time() end)
+  end)
+
+  it("despawning the character whose event it is", function()
+    local world, ann = gesturing()
+    local calls = 0
+    ann:on("done_animation", function() calls = calls + 1; world:despawn(ann) end)
+    ann:on("done_animation", function() calls = calls + 1 end)
+    world:run{ seconds = 4 }
+    assert.is_false(ann:exists())
+    assert.are.equal(2, calls) -- the event was raised: every handler hears it
+  end)
+
+  it("spawning many, with handlers of their own, from a handler", function()
+    local world, ann = gesturing()
+    local heard = 0
+    ann:on("done_animation", function()
+      for i = 1, 60 do -- the character array grows (it moves)
+        local c = world:spawn{ name = "new" .. i, at = { i, 0, 0 } }
+        c:on("done_animation", function() heard = heard + 1 end)
+        c:gesture("wave")
+      end
+    end)
+    ann:on("done_animation", function() heard = heard + 1 end)
+    world:run{ seconds = 8 }
+    assert.are.equal(61, heard)
+    assert.are.equal(61, #world:characters())
+  end)
+end)
+
