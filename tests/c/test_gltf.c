@@ -155,24 +155,10 @@ static void simple_skin_keys(void **state) {
 
 /* ---- malformed files ------------------------------------------------------ */
 
-static char tmpdir[256];
-
-static int setup_tmp(void **state) {
-  (void)state;
-  snprintf(tmpdir, sizeof tmpdir, "/tmp/adapt-test-gltf-XXXXXX");
-  return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static int teardown_tmp(void **state) {
-  (void)state;
-  char cmd[300];
-  snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-  return system(cmd) == 0 ? 0 : -1;
-}
 
 static const char *write_tmp(const char *name, const void *data, size_t len) {
   static char path[512];
-  snprintf(path, sizeof path, "%s/%s", tmpdir, name);
+  snprintf(path, sizeof path, "%s/%s", test_tmpdir, name);
   FILE *f = fopen(path, "wb");
   assert_non_null(f);
   fwrite(data, 1, len, f);
@@ -247,7 +233,7 @@ int main(void) {
     cmocka_unit_test(builtin_plaza_is_static),
     cmocka_unit_test(thirdparty_rigs),
     cmocka_unit_test(simple_skin_keys),
-    cmocka_unit_test_setup_teardown(malformed_files_fail_cleanly, setup_tmp, teardown_tmp),
+    cmocka_unit_test_setup_teardown(malformed_files_fail_cleanly, test_tmpdir_setup, test_tmpdir_teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -6,6 +6,8 @@
 
 #include <math.h>
 #include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -30,6 +32,23 @@
     assert_near(a__.x, s__ * b__.x, tol); assert_near(a__.y, s__ * b__.y, tol);      \
     assert_near(a__.z, s__ * b__.z, tol); assert_near(a__.w, s__ * b__.w, tol);      \
   } while (0)
+
+/* A scratch folder per test (cmocka setup/teardown): test_tmpdir holds its
+** path; teardown removes it and everything in it. */
+static char test_tmpdir[256];
+
+static inline int test_tmpdir_setup(void **state) {
+  (void)state;
+  snprintf(test_tmpdir, sizeof test_tmpdir, "/tmp/adapt-test-XXXXXX");
+  return mkdtemp(test_tmpdir) ? 0 : -1;
+}
+
+static inline int test_tmpdir_teardown(void **state) {
+  (void)state;
+  char cmd[300];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", test_tmpdir);
+  return system(cmd) == 0 ? 0 : -1;
+}
 
 #ifndef ADAPT_THIRDPARTY_DIR
 #define ADAPT_THIRDPARTY_DIR "../shared/thirdparty"

@@ -29,26 +29,12 @@
 #define MAX_SECONDS 20.0
 #define MAX_GROWTH_MB 400
 
-static char tmpdir[256];
-
-static int setup_tmp(void **state) {
-  (void)state;
-  snprintf(tmpdir, sizeof tmpdir, "/tmp/adapt_hostile_XXXXXX");
-  return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static int teardown_tmp(void **state) {
-  (void)state;
-  char cmd[300];
-  snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-  return system(cmd) == 0 ? 0 : -1;
-}
 
 static const char *tmp_path(const char *name) {
   static char path[4][512];
   static int next;
   char *p = path[next++ % 4];
-  snprintf(p, sizeof path[0], "%s/%s", tmpdir, name);
+  snprintf(p, sizeof path[0], "%s/%s", test_tmpdir, name);
   return p;
 }
 
@@ -222,7 +208,7 @@ static void gltf_hierarchies(void **state) {
 static void gltf_files_outside(void **state) {
   (void)state;
   char dir[600];
-  snprintf(dir, sizeof dir, "%s/model", tmpdir);
+  snprintf(dir, sizeof dir, "%s/model", test_tmpdir);
   assert_int_equal(mkdir(dir, 0700), 0);
   const char *secret = write_file("secret.bin", "0123456789abcdef0123456789abcdef0123");
   (void)secret;
@@ -242,12 +228,12 @@ static void gltf_files_outside(void **state) {
            "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":36,\"uri\":\"%s/secret.bin\"}],"
            "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
            "\"accessors\":[" POSITION_ACCESSOR "],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],"
-           "\"nodes\":[{\"mesh\":0}]}", tmpdir);
+           "\"nodes\":[{\"mesh\":0}]}", test_tmpdir);
   path = write_file("model/abs.gltf", abs_doc);
   assert_null(adapt_model_load(path, &err));
   if (!strstr(err.message, "secret.bin")) fail_msg("expected the refusal to name the URI: %s", err.message);
   /* a folder the user allows */
-  const char *roots[1] = {tmpdir};
+  const char *roots[1] = {test_tmpdir};
   path = tmp_path("model/up.gltf");
   m = adapt_model_load_within(path, roots, 1, &err);
   if (!m) fail_msg("a buffer in an allowed folder should load: %s", err.message);
@@ -387,14 +373,14 @@ static void obj_indices(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test_setup_teardown(gltf_arithmetic, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(gltf_indices, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(gltf_hierarchies, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(gltf_files_outside, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(bvh_numbers, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(steersuite_limits, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(graph_depth, setup_tmp, teardown_tmp),
-    cmocka_unit_test_setup_teardown(obj_indices, setup_tmp, teardown_tmp),
+    cmocka_unit_test_setup_teardown(gltf_arithmetic, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(gltf_indices, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(gltf_hierarchies, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(gltf_files_outside, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(bvh_numbers, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(steersuite_limits, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(graph_depth, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(obj_indices, test_tmpdir_setup, test_tmpdir_teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
