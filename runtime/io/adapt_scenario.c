@@ -94,8 +94,8 @@ adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float 
 }
 
 void adapt_scenario_set_bounds(adapt_steer_scenario *s, float x0, float x1, float z0, float z1) {
-  s->bounds_min = adapt_v3(x0, 0, z0);
-  s->bounds_max = adapt_v3(x1, 0, z1);
+  s->bounds_min = adapt_v3(fminf(x0, x1), 0, fminf(z0, z1));
+  s->bounds_max = adapt_v3(fmaxf(x0, x1), 0, fmaxf(z0, z1));
 }
 
 void adapt_steer_free(adapt_steer_scenario *s) {
@@ -220,11 +220,9 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     x->target = adapt_v3((x->xmin + x->xmax) / 2, 0, (x->zmin + x->zmax) / 2);
     x->have_target = true;
   }
-  else if (!strcmp(local, "worldBounds")) {
-    x->b.s->bounds_min = adapt_v3(x->xmin, 0, x->zmin);
-    x->b.s->bounds_max = adapt_v3(x->xmax, 0, x->zmax);
-  }
-  else if (!strcmp(local, "name") && in(x, "header") && x->depth == 2) snprintf(x->b.s->name, sizeof x->b.s->name, "%.63s", x->text);
+  else if (!strcmp(local, "worldBounds")) /* in either order: some files give min > max */
+    adapt_scenario_set_bounds(x->b.s, x->xmin, x->xmax, x->zmin, x->zmax);
+  else if (!strcmp(local, "name") && in(x, "header") && x->depth == 2) snprintf(x->b.s->title, sizeof x->b.s->title, "%.63s", x->text);
   /* whole elements */
   else if (!strcmp(local, "obstacle") && !region) adapt_scenario_add_box(&x->b, x->xmin, x->xmax, x->zmin, x->zmax, x->ymax - x->ymin, 0);
   else if (!strcmp(local, "circleObstacle")) adapt_scenario_add_circle(&x->b, x->position, x->radius, x->height);
@@ -282,6 +280,8 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
   x->b.rng = seed * 2654435761u + 1;
   const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
   snprintf(out->name, sizeof out->name, "%s", base);
+  size_t blen = strlen(out->name);
+  if (blen > 4 && !strcmp(out->name + blen - 4, ".xml")) out->name[blen - 4] = '\0'; /* results say the file */
   out->bounds_min = adapt_v3(-100, 0, -100);
   out->bounds_max = adapt_v3(100, 0, 100);
   XML_Parser p = XML_ParserCreateNS(NULL, ' ');

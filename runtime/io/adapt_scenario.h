@@ -32,7 +32,8 @@ typedef struct adapt_steer_obstacle {
 } adapt_steer_obstacle;
 
 typedef struct adapt_steer_scenario {
-  char name[64];
+  char name[64];            /* what results are labelled with: a file's own name (XML names repeat across files) */
+  char title[64];           /* a SteerSuite file's <header><name>, else empty */
   adapt_vec3 bounds_min, bounds_max;
   int agent_count, obstacle_count;
   adapt_steer_agent *agents;
@@ -65,6 +66,7 @@ void adapt_scenario_add_circle(adapt_scenario_builder *b, adapt_vec3 center, flo
 ** starts, of the agents' starts by twice gap); the last try after 200, and
 ** only one try once the work budget is spent (b->crowded). */
 adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float gap, bool starts);
+/* The world's bounds, the corners in either order. */
 void adapt_scenario_set_bounds(adapt_steer_scenario *s, float x0, float x1, float z0, float z1);
 /* Signed distance from (x, z) to an obstacle's outline (negative inside). */
 float adapt_scenario_obstacle_sdf(const adapt_steer_obstacle *o, float x, float z);

@@ -65,6 +65,16 @@ static void steersuite_contents(void **state) {
   assert_true(adapt_steer_load_steersuite(SUITE "/concentric-circles.xml", 1, &s, &err)); /* XML declaration after a comment */
   assert_int_equal(s.agent_count, 20);
   adapt_steer_free(&s);
+  /* named by the file (XML names repeat across files); bounds in either order */
+  assert_true(adapt_steer_load_steersuite(SUITE "/more/circle-10.xml", 1, &s, &err));
+  assert_string_equal(s.name, "circle-10");
+  assert_true(s.title[0] != '\0');
+  assert_vec3_near(s.bounds_min, -200, 0, -200, 1e-5); /* the file says xmin -100, xmax -200 */
+  assert_vec3_near(s.bounds_max, -100, 0, -100, 1e-5);
+  adapt_steer_metrics m;
+  assert_true(adapt_steer_run(&s, "detour", 1.0f / 60.0f, &m, &err));
+  if (m.arrived < m.agents / 2) fail_msg("circle-10 on Detour: %d of %d arrived (the ground missed the agents)", m.arrived, m.agents);
+  adapt_steer_free(&s);
 }
 
 static void bad_xml_names_its_line(void **state) {

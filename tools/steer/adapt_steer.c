@@ -97,7 +97,15 @@ static bool scenario_triangles(const adapt_steer_scenario *s, float **verts, int
   int v = 0, t = 0;
 #define V(X, Y, Z) ((*verts)[v * 3] = (X), (*verts)[v * 3 + 1] = (Y), (*verts)[v * 3 + 2] = (Z), v++)
 #define T(A, B, C) ((*tris)[t * 3] = (A), (*tris)[t * 3 + 1] = (B), (*tris)[t * 3 + 2] = (C), t++)
-  float x0 = s->bounds_min.x - 2, x1 = s->bounds_max.x + 2, z0 = s->bounds_min.z - 2, z1 = s->bounds_max.z + 2;
+  /* the ground: the world's bounds, grown to every start and goal (some
+  ** files' bounds miss the agents: circle-10's are [-200, -100]^2) */
+  float x0 = s->bounds_min.x, x1 = s->bounds_max.x, z0 = s->bounds_min.z, z1 = s->bounds_max.z;
+  for (int i = 0; i < s->agent_count; i++) {
+    const adapt_steer_agent *a = &s->agents[i];
+    x0 = fminf(x0, fminf(a->start.x, a->goal.x)); x1 = fmaxf(x1, fmaxf(a->start.x, a->goal.x));
+    z0 = fminf(z0, fminf(a->start.z, a->goal.z)); z1 = fmaxf(z1, fmaxf(a->start.z, a->goal.z));
+  }
+  x0 -= 2; x1 += 2; z0 -= 2; z1 += 2;
   V(x0, 0, z0); V(x0, 0, z1); V(x1, 0, z1); V(x1, 0, z0);
   T(0, 1, 2); T(0, 2, 3);
   for (int i = 0; i < s->obstacle_count; i++) {
