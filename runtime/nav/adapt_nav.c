@@ -13,6 +13,7 @@
 #define STUCK_SECONDS 15.0f    /* no progress for this long fails the goal (crowds are slow, not stuck) */
 #define STUCK_DISTANCE 0.1f    /* ... progress means getting this much closer */
 #define FOLLOW_REPLAN 0.25f    /* seconds between re-targetings of a moving target */
+#define FOLLOW_TOLERANCE 0.25f /* a follower within its distance + this has arrived */
 #define STALL_SECONDS 2.0f     /* this long under STALL_SPEED of its top speed: a standoff */
 #define STALL_SPEED 0.15f
 #define YIELD_SECONDS 1.5f     /* ... then one of the pair slows down this long */
@@ -194,14 +195,20 @@ void adapt_nav_teleport(adapt_nav *n, int agent, adapt_vec3 p) {
 }
 
 void adapt_nav_step(adapt_nav *n, float dt) {
-  /* moving targets: re-target every FOLLOW_REPLAN seconds */
+  /* moving targets: re-target every FOLLOW_REPLAN seconds. The goal is the
+     point just outside the target's body on the follower's side, not the
+     target itself: that point is free, where the target's own body
+     holds every planner and avoidance off (Detour stalled 2 m short of a
+     standing character). Replanning does not reset the stuck rule: no
+     progress means neither closing in nor moving, for STUCK_SECONDS. */
   for (int i = 0; i < n->high; i++) {
     nav_agent *a = &n->agents[i];
     if (!a->alive || a->follow < 0) continue;
     a->replan_timer -= dt;
     adapt_vec3 target = n->vt->position(n->self, a->follow), me = n->vt->position(n->self, i);
     float d = flat_distance(me, target);
-    if (d <= a->follow_distance) {
+    float contact = a->radius + n->agents[a->follow].radius + 0.05f; /* no nearer than the two bodies allow */
+    if (d <= fmaxf(a->follow_distance, contact) + FOLLOW_TOLERANCE) {
       if (a->status == ADAPT_NAV_MOVING) n->vt->stop(n->self, i);
       a->status = ADAPT_NAV_ARRIVED;
       a->best_distance = d;
@@ -211,8 +218,19 @@ void adapt_nav_step(adapt_nav *n, float dt) {
     if (a->replan_timer <= 0 || a->status != ADAPT_NAV_MOVING) {
       a->replan_timer = FOLLOW_REPLAN;
       int follow = a->follow;
-      if (start_goal(n, i, a, target, true, NULL)) a->follow = follow;
+      bool fresh = a->status != ADAPT_NAV_MOVING;
+      float best = a->best_distance, stuck = a->stuck_timer;
+      adapt_vec3 aim = target;
+      /* just outside the target's body (or the stated distance, if nearer):
+         the approach passes through the stated distance at walking speed */
+      if (d > 1e-3f) {
+        float k = fminf(a->follow_distance, contact) / d;
+        aim = adapt_v3(target.x + (me.x - target.x) * k, target.y, target.z + (me.z - target.z) * k);
+      }
+      if (start_goal(n, i, a, aim, true, NULL) || start_goal(n, i, a, target, true, NULL)) a->follow = follow;
       else a->follow = -1;
+      if (!fresh) { a->best_distance = best; a->stuck_timer = stuck; }
+      if (fresh) a->best_distance = d;
     }
   }
   n->vt->step(n->self, dt);
@@ -248,10 +266,14 @@ void adapt_nav_step(adapt_nav *n, float dt) {
       }
       a->yields++;
     }
-    if (d < a->best_distance - STUCK_DISTANCE) { a->best_distance = d; a->stuck_timer = 0; }
+    /* progress: closer to the goal (for a follower: to the target, and a
+       follower keeping up with a target that walks away is not stuck) */
+    float dp = a->follow >= 0 ? flat_distance(p, n->vt->position(n->self, a->follow)) : d;
+    bool moving = a->follow >= 0 && sqrtf(v.x * v.x + v.z * v.z) >= STALL_SPEED * a->max_speed;
+    if (dp < a->best_distance - STUCK_DISTANCE || moving) { a->best_distance = fminf(a->best_distance, dp); a->stuck_timer = 0; }
     else if ((a->stuck_timer += dt) > STUCK_SECONDS) {
       a->status = ADAPT_NAV_FAILED;
-      a->reason = "stuck: no progress toward the goal";
+      a->reason = a->follow >= 0 ? "stuck: no progress toward the followed character" : "stuck: no progress toward the goal";
       a->follow = -1;
       n->vt->stop(n->self, i);
     }

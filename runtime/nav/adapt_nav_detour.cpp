@@ -327,10 +327,33 @@ void separate(detour &d) {
   }
 }
 
+/*
+** DetourCrowd's separation pushes an agent away from every neighbour within
+** its collision query range (12 radii), at up to separationWeight m/s, while
+** the crowd slows the agent down as it nears its goal: near anyone standing
+** at or beside the goal (a followed character, agents already arrived) the
+** push wins and the agent stops 2-4 m short for good. People close in on
+** where they are going: separation is switched off within that range of an
+** agent's goal (avoidance still steers, and separate() below still resolves
+** contact), and back on farther out.
+*/
+void arrival_separation(detour &d) {
+  const int n = d.crowd->getAgentCount();
+  for (int i = 0; i < n; i++) {
+    dtCrowdAgent *a = d.crowd->getEditableAgent(i);
+    if (!a->active || a->targetState != DT_CROWDAGENT_TARGET_VALID) continue;
+    float dx = a->targetPos[0] - a->npos[0], dz = a->targetPos[2] - a->npos[2];
+    bool near_goal = dx * dx + dz * dz < a->params.collisionQueryRange * a->params.collisionQueryRange;
+    if (near_goal) a->params.updateFlags &= (unsigned char)~DT_CROWD_SEPARATION;
+    else a->params.updateFlags |= DT_CROWD_SEPARATION;
+  }
+}
+
 void vt_step(void *self, float dt) {
   ADAPT_EDGE_TRY
   detour &d = *static_cast<detour *>(self);
   d.cache->update(dt, d.mesh);
+  arrival_separation(d);
   d.crowd->update(dt, nullptr);
   separate(d);
   ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")

@@ -136,3 +136,49 @@ describe("the mesh-free backend", function()
     assert.has_error(function() c:go_to("north") end, "go_to: the goal must be a table {x, y, z}")
   end)
 end)
+
+describe("following a standing character", function()
+  -- DetourCrowd's separation used to hold a follower 2 m short of anyone
+  -- standing at its goal, "moving" for ever (the local backend arrived)
+  for _, backend in ipairs { "detour", "local" } do
+    local function world_with(b)
+      local world = adapt.world{ scene = "plaza", seed = 3 }
+      if b == "detour" then assert(world:build_navmesh{}) else assert(world:use_local_navigation{}) end
+      return world
+    end
+
+    it("ends at the stated distance on " .. backend, function()
+      local world = world_with(backend)
+      local bob = world:spawn{ name = "bob", at = { 3, 0, 2 } }
+      for i, distance in ipairs { 1.0, 2.5 } do
+        local ann = world:spawn{ name = "ann" .. i, at = { -4, 0, -3 - i } }
+        assert.is_true(ann:go_to(bob, { distance = distance }))
+        assert.is_true(run_until(world, 20, function() return ann:has_arrived() end),
+          ("%s: still %s at %.2f m from bob"):format(backend, ann:nav_status(), flat_distance(ann, bob)))
+        local d = flat_distance(ann, bob)
+        assert.is_true(d >= 0.6 and d <= distance + 0.3, ("%s: ended %.2f m from bob, asked %.1f"):format(backend, d, distance))
+        world:despawn(ann)
+      end
+    end)
+  end
+
+  it("fails as stuck, with a reason, when someone stands in the only door", function()
+    local world = adapt.world{ scene = "plaza", seed = 3 }
+    -- a room around (-4, -4) whose one door (0.9 m, at x = -4 on its north wall) bob's friend blocks
+    for _, wall in ipairs { { { -6, 0, -4 }, { 0.3, 2, 4.3 } }, { { -2, 0, -4 }, { 0.3, 2, 4.3 } }, { { -4, 0, -6 }, { 4.3, 2, 0.3 } },
+                            { { -5.225, 0, -2 }, { 1.55, 2, 0.3 } }, { { -2.775, 0, -2 }, { 1.55, 2, 0.3 } } } do
+      world:add_block{ at = wall[1], size = wall[2] }
+    end
+    assert(world:build_navmesh{})
+    local bob = world:spawn{ name = "bob", at = { 4, 0, 3 } }
+    local guard = world:spawn{ name = "guard", at = { -4, 0, -1.95 } }
+    assert.is_true(guard:go_to{ -4, 0, -1.95 }) -- an agent of its own, standing in the door
+    local ann = world:spawn{ name = "ann", at = { -4, 0, -4.5 } }
+    assert.is_true(ann:go_to(bob))
+    run_until(world, 30, function() return ann:nav_status() ~= "moving" end)
+    local status, why = ann:nav_status()
+    assert.are.equal("failed", status, ("ann is %s at %.2f m from bob"):format(status, flat_distance(ann, bob)))
+    assert.matches("stuck: no progress toward the followed character", why)
+  end)
+end)
+
