@@ -14,7 +14,95 @@
 
 adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, uint64_t seed) {
   memset(out, 0, sizeof *out);
-  return (adapt_scenario_builder){out, 0, 0, seed * 2654435761u + 1, false, 0, false};
+  return (adapt_scenario_builder){out, 0, 0, seed * 2654435761u + 1, false, 0, false, NULL};
+}
+
+/* ---- the index: a hash grid of 2 m cells ----------------------------------
+** Each start is filed under its cell, each obstacle under every cell its
+** bounding box covers (one too big for INDEX_SPAN cells goes on a list that
+** every query reads). A query reads the cells around a point; a hash
+** collision only adds candidates, which are checked exactly, so free_point's
+** answers are those of checking everything. */
+#define INDEX_CELL 2.0f
+#define INDEX_BUCKETS 4096
+#define INDEX_SPAN 1024 /* cells: more, and the obstacle is "big" / the query reads everything */
+
+typedef struct index_list { int *item, *next, count, cap; int head[INDEX_BUCKETS]; } index_list;
+
+struct adapt_scenario_index {
+  index_list starts, obstacles;
+  int *big, big_count, big_cap;
+  int *seen, seen_cap, seen_count, stamp; /* per obstacle: the query that last read it */
+};
+
+static int cell_of(float v) { return (int)floorf(v / INDEX_CELL); }
+static int bucket(int cx, int cz) { return (int)(((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (INDEX_BUCKETS - 1)); }
+
+static bool grow(int **v, int *cap, int need) {
+  if (need <= *cap) return true;
+  int n = *cap ? *cap * 2 : 64;
+  while (n < need) n *= 2;
+  int *nv = realloc(*v, sizeof(int) * (size_t)n);
+  if (!nv) return false;
+  *v = nv;
+  *cap = n;
+  return true;
+}
+
+static bool list_add(index_list *l, int cx, int cz, int item) {
+  int cap = l->cap;
+  if (!grow(&l->item, &cap, l->count + 1)) return false;
+  int cap2 = l->cap;
+  if (!grow(&l->next, &cap2, l->count + 1)) return false;
+  l->cap = cap < cap2 ? cap : cap2;
+  int b = bucket(cx, cz);
+  l->item[l->count] = item;
+  l->next[l->count] = l->head[b];
+  l->head[b] = l->count++;
+  return true;
+}
+
+static adapt_scenario_index *index_of(adapt_scenario_builder *b) {
+  if (!b->index) {
+    b->index = calloc(1, sizeof *b->index);
+    if (!b->index) { b->failed = true; return NULL; }
+    memset(b->index->starts.head, 0xff, sizeof b->index->starts.head);
+    memset(b->index->obstacles.head, 0xff, sizeof b->index->obstacles.head);
+  }
+  return b->index;
+}
+
+static void index_start(adapt_scenario_builder *b, int agent) {
+  adapt_scenario_index *x = index_of(b);
+  adapt_vec3 p = b->s->agents[agent].start;
+  if (x && !list_add(&x->starts, cell_of(p.x), cell_of(p.z), agent)) b->failed = true;
+}
+
+static void index_obstacle(adapt_scenario_builder *b, int o) {
+  adapt_scenario_index *x = index_of(b);
+  if (!x) return;
+  const adapt_steer_obstacle *ob = &b->s->obstacles[o];
+  float c = fabsf(cosf(ob->yaw)), s = fabsf(sinf(ob->yaw));
+  float hx = ob->circle ? ob->radius : c * ob->half.x + s * ob->half.z, hz = ob->circle ? ob->radius : s * ob->half.x + c * ob->half.z;
+  int x0 = cell_of(ob->center.x - hx), x1 = cell_of(ob->center.x + hx), z0 = cell_of(ob->center.z - hz), z1 = cell_of(ob->center.z + hz);
+  if (!isfinite(hx + hz) || (double)(x1 - x0 + 1) * (double)(z1 - z0 + 1) > INDEX_SPAN) {
+    if (!grow(&x->big, &x->big_cap, x->big_count + 1)) { b->failed = true; return; }
+    x->big[x->big_count++] = o;
+    return;
+  }
+  for (int cz = z0; cz <= z1; cz++)
+    for (int cx = x0; cx <= x1; cx++)
+      if (!list_add(&x->obstacles, cx, cz, o)) { b->failed = true; return; }
+}
+
+void adapt_scenario_builder_done(adapt_scenario_builder *b) {
+  adapt_scenario_index *x = b->index;
+  if (!x) return;
+  free(x->starts.item); free(x->starts.next);
+  free(x->obstacles.item); free(x->obstacles.next);
+  free(x->big); free(x->seen);
+  free(x);
+  b->index = NULL;
 }
 
 double adapt_scenario_random(adapt_scenario_builder *b) {
@@ -35,6 +123,7 @@ void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt
   a->goal = goal;
   a->radius = radius > 0 ? radius : 0.3f;
   a->speed = speed > 0 ? speed : 1.4f;
+  index_start(b, b->s->agent_count - 1);
 }
 
 void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float height, float yaw) {
@@ -51,6 +140,7 @@ void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float
   o->half = adapt_v3(fabsf(x1 - x0) / 2, (height > 0 ? height : 1) / 2, fabsf(z1 - z0) / 2);
   o->yaw = yaw;
   o->height = height > 0 ? height : 1;
+  index_obstacle(b, b->s->obstacle_count - 1); /* a circle's box covers it: the same cells */
 }
 
 void adapt_scenario_add_circle(adapt_scenario_builder *b, adapt_vec3 c, float r, float h) {
@@ -72,21 +162,56 @@ float adapt_scenario_obstacle_sdf(const adapt_steer_obstacle *o, float x, float 
   return sqrtf(ox * ox + oz * oz) + fminf(fmaxf(qx, qz), 0.0f);
 }
 
+/* Whether p is clear of every obstacle by gap and (starts) of every start
+** by twice gap, reading the index's cells around p (everything when the
+** range is wider than INDEX_SPAN cells); counts the checks in b->work. */
+static bool clear_at(adapt_scenario_builder *b, adapt_vec3 p, float gap, bool starts) {
+  const adapt_steer_scenario *s = b->s;
+  adapt_scenario_index *x = b->index;
+  float reach = starts ? 2 * gap : gap;
+  int x0 = cell_of(p.x - reach), x1 = cell_of(p.x + reach), z0 = cell_of(p.z - reach), z1 = cell_of(p.z + reach);
+  bool everything = !x || (double)(x1 - x0 + 1) * (double)(z1 - z0 + 1) > INDEX_SPAN;
+  int64_t checks = 1;
+  bool ok = true;
+  if (everything) {
+    for (int i = 0; ok && i < s->obstacle_count; i++, checks += 4) ok = adapt_scenario_obstacle_sdf(&s->obstacles[i], p.x, p.z) > gap;
+    for (int k = 0; ok && starts && k < s->agent_count; k++, checks++) {
+      adapt_vec3 q = s->agents[k].start;
+      ok = (p.x - q.x) * (p.x - q.x) + (p.z - q.z) * (p.z - q.z) > 4 * gap * gap;
+    }
+    b->work += checks;
+    return ok;
+  }
+  if (!grow(&x->seen, &x->seen_cap, s->obstacle_count + 1)) { b->failed = true; return false; }
+  for (; x->seen_count < s->obstacle_count; x->seen_count++) x->seen[x->seen_count] = 0; /* new obstacles: not read yet */
+  x->stamp++;
+  for (int i = 0; ok && i < x->big_count; i++, checks += 4) ok = adapt_scenario_obstacle_sdf(&s->obstacles[x->big[i]], p.x, p.z) > gap;
+  for (int cz = z0; ok && cz <= z1; cz++)
+    for (int cx = x0; ok && cx <= x1; cx++) {
+      for (int e = x->obstacles.head[bucket(cx, cz)]; ok && e >= 0; e = x->obstacles.next[e]) {
+        int o = x->obstacles.item[e];
+        if (x->seen[o] == x->stamp) continue;
+        x->seen[o] = x->stamp;
+        checks += 4;
+        ok = adapt_scenario_obstacle_sdf(&s->obstacles[o], p.x, p.z) > gap;
+      }
+      for (int e = starts ? x->starts.head[bucket(cx, cz)] : -1; ok && e >= 0; e = x->starts.next[e], checks++) {
+        adapt_vec3 q = s->agents[x->starts.item[e]].start;
+        ok = (p.x - q.x) * (p.x - q.x) + (p.z - q.z) * (p.z - q.z) > 4 * gap * gap;
+      }
+    }
+  b->work += checks;
+  return ok;
+}
+
 /* A random point in [x0,x1]x[z0,z1] clear of obstacles and of earlier agents'
 ** starts by `gap`. */
 adapt_vec3 adapt_scenario_free_point(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float gap, bool starts) {
   adapt_vec3 p = adapt_v3(0, 0, 0);
   for (int tries = 0; tries < 200; tries++) {
     p = adapt_v3(x0 + (float)adapt_scenario_random(b) * (x1 - x0), 0, z0 + (float)adapt_scenario_random(b) * (z1 - z0));
-    if (b->crowded) break;
-    bool ok = true;
-    int i = 0, k = 0;
-    for (; ok && i < b->s->obstacle_count; i++) ok = adapt_scenario_obstacle_sdf(&b->s->obstacles[i], p.x, p.z) > gap;
-    for (; ok && starts && k < b->s->agent_count; k++) {
-      adapt_vec3 q = b->s->agents[k].start;
-      ok = (p.x - q.x) * (p.x - q.x) + (p.z - q.z) * (p.z - q.z) > 4 * gap * gap;
-    }
-    b->work += 4 * i + k + 1; /* a box's distance costs about four of a start's */
+    if (b->crowded || b->failed) break;
+    bool ok = clear_at(b, p, gap, starts);
     if (b->work > ADAPT_SCENARIO_WORK) { b->crowded = true; break; }
     if (ok) break;
   }
@@ -302,6 +427,7 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
   else if (out->agent_count == 0 && out->ignored) { ok = false; adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "%s: the test case only has agent emitters, which are not supported", path); }
   else if (out->agent_count == 0) { ok = false; adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: the test case has no agents", path); }
   XML_ParserFree(p);
+  adapt_scenario_builder_done(&x->b);
   free(x);
   free(text);
   out->time_limit = 120;

@@ -42,6 +42,10 @@ typedef struct adapt_steer_scenario {
   int ignored;              /* elements of the source not supported (emitters, dynamic targets) */
 } adapt_steer_scenario;
 
+/* A hash grid over the agents' starts and the obstacles, so free_point
+** looks only at what is near (private to adapt_scenario.c). */
+typedef struct adapt_scenario_index adapt_scenario_index;
+
 typedef struct adapt_scenario_builder {
   adapt_steer_scenario *s;
   int agent_cap, obstacle_cap;
@@ -49,14 +53,19 @@ typedef struct adapt_scenario_builder {
   bool failed;          /* out of memory */
   int64_t work;         /* clearance checks made by free_point so far */
   bool crowded;         /* free_point ran out of ADAPT_SCENARIO_WORK: regions too full */
+  adapt_scenario_index *index;
 } adapt_scenario_builder;
 
-/* The most clearance checks free_point makes for one scenario (about a
-** second or two); past it, it gives up (crowded) and the loader refuses the file. */
-#define ADAPT_SCENARIO_WORK 500000000
+/* The most clearance checks free_point makes for one scenario; past it, it
+** gives up (crowded) and the loader refuses the file. With the index a
+** check is a near neighbour, so only a region packed past what it can hold
+** comes near this. */
+#define ADAPT_SCENARIO_WORK 50000000
 
-/* A builder filling out (cleared first) with a generator seeded by seed. */
+/* A builder filling out (cleared first) with a generator seeded by seed;
+** adapt_scenario_builder_done frees what it kept for building (not out). */
 adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, uint64_t seed);
+void adapt_scenario_builder_done(adapt_scenario_builder *b);
 double adapt_scenario_random(adapt_scenario_builder *b);  /* [0, 1) */
 void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt_vec3 goal, float radius, float speed);
 /* A box over [x0,x1]x[z0,z1], height metres tall (<= 0: 1), turned yaw radians. */

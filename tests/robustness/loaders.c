@@ -327,6 +327,23 @@ static void steersuite_limits(void **state) {
                 "<zmin>0</zmin><zmax>10</zmax></regionBounds><initialConditions><radius>0.5</radius></initialConditions></agentRegion>",
                 "numAgents");
   steer_refused("negative.xml", "<obstacleRegion><numObstacles>-4</numObstacles></obstacleRegion>", "numObstacles");
+  /* big regions load, in bounded time: each placement used to check every
+  ** agent and obstacle before it (20,000 of each were refused as too full) */
+  bound big = begin("20,000 agents and obstacles");
+  const char *crowded =
+      "<SteerBenchTestCase xmlns=\"http://www.magix.ucla.edu/steerbench\"><obstacleRegion><numObstacles>20000</numObstacles>"
+      "<regionBounds><xmin>-150</xmin><xmax>150</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-150</zmin><zmax>0</zmax></regionBounds></obstacleRegion>"
+      "<agentRegion><numAgents>20000</numAgents><regionBounds><xmin>-150</xmin><xmax>150</xmax><ymin>0</ymin><ymax>0</ymax><zmin>0</zmin><zmax>150</zmax></regionBounds>"
+      "<initialConditions><radius>0.4</radius></initialConditions><goalSequence><seekStaticTarget><targetLocation><random>true</random></targetLocation>"
+      "</seekStaticTarget></goalSequence></agentRegion></SteerBenchTestCase>";
+  if (!adapt_steer_load_steersuite(write_file("crowded.xml", crowded), 1, &s, &err)) fail_msg("crowded regions: %s", err.message);
+  assert_int_equal(s.agent_count, 20000);
+  assert_int_equal(s.obstacle_count, 20000);
+  for (int i = 0; i < s.agent_count; i += 97) /* placed apart: clear of the obstacles */
+    for (int o = 0; o < s.obstacle_count; o++)
+      if (adapt_scenario_obstacle_sdf(&s.obstacles[o], s.agents[i].start.x, s.agents[i].start.z) <= 0.4f) fail_msg("agent %d starts inside obstacle %d", i, o);
+  adapt_steer_free(&s);
+  end(big);
   /* numbers that are not numbers */
   snprintf(body, sizeof body, AGENT, "1e39");
   steer_refused("inf.xml", body, "not a finite number");

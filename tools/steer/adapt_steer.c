@@ -83,8 +83,10 @@ bool adapt_steer_builtin(const char *name, int n, uint64_t seed, adapt_steer_sce
     out->time_limit = 90;
   } else {
     adapt_error_set(err, ADAPT_ERR_NOT_FOUND, "steer: no standard scenario named '%s' (oncoming, crossing, overtaking, doorway, doorway_two_way, bottleneck, hallway, circle, random)", name);
+    adapt_scenario_builder_done(&b);
     return false;
   }
+  adapt_scenario_builder_done(&b);
   if (b.failed) { adapt_steer_free(out); adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory"); return false; }
   return true;
 }
