@@ -53,6 +53,7 @@ static const luaL_Reg world_methods[] = {
 **               seat_offset() -> back, height | nil, message
 **   props: attach(prop [, joint]), hand_to(other), drop() -> true | nil, message;  held() -> prop | nil
 **   navigation: stop_moving()  set_speed(m/s) -> true | nil, message  nav_status() -> status, reason  has_arrived()
+**               set_nav{radius, height, max_speed, max_accel, quality, separation} -> true | nil, message  nav_settings()
 **   coordinator: send([node,] command, ...) -> n | nil, message   set_weight(name, target [, rate]),
 **               set_weight_now(name, v) -> true | nil, message   weight(name) -> now, target | nil, message
 **               flag(name)  events()  on(event, fn)  stats()  graph()  graph_state()
@@ -70,6 +71,7 @@ static const luaL_Reg character_methods[] = {
   {"follow_footsteps", l_steps_follow}, {"feet", l_steps_feet}, {"gait_limits", l_steps_limits}, {"plan_footsteps", l_steps_plan},
   {"attach", l_body_attach}, {"hand_to", l_body_hand_to}, {"drop", l_body_drop}, {"held", l_body_held},
   {"stop_moving", l_nav_stop_moving}, {"set_speed", l_nav_set_speed}, {"nav_status", l_nav_status},
+  {"set_nav", l_nav_set_nav}, {"nav_settings", l_nav_settings},
   {"has_arrived", l_nav_has_arrived},
   {"send", l_coord_send}, {"set_weight", l_coord_set_weight}, {"set_weight_now", l_coord_set_weight_now},
   {"weight", l_coord_weight}, {"flag", l_coord_flag}, {"events", l_coord_events}, {"on", l_coord_on},

@@ -15,9 +15,14 @@
 **   c:stop_moving()   c:set_speed(m_per_s) -> true | nil, message
 **   c:nav_status() -> "idle" | "moving" | "arrived" | "failed", reason
 **   c:has_arrived() -> boolean
+**   c:set_nav{ radius=, height=, max_speed=, max_accel=, quality = "low" | "medium"
+**              | "good" | "high", separation= } -> true | nil, message
+**       (also world:spawn{ nav = {...} }: kept for the agent made later)
+**   c:nav_settings() -> { radius=, height=, max_speed=, max_accel=, quality=, separation= }
 ** (c:go_to is the Body layer's, lua_body.c.)
 */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "lua_api.h"
@@ -166,6 +171,73 @@ int l_nav_set_speed(lua_State *L) {
   adapt_error err;
   if (!adapt_character_set_speed(w->world, id, (float)v, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);
+}
+
+static const char *const QUALITY[] = {"low", "medium", "good", "high", NULL};
+
+/* The table at t as settings; misuse (an unknown key, a value out of range) raises. */
+void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_nav_agent_desc *d) {
+  t = lua_absindex(L, t);
+  luaL_checktype(L, t, LUA_TTABLE);
+  memset(d, 0, sizeof *d);
+  static const char *const keys[] = {"radius", "height", "max_speed", "max_accel", "quality", "separation", NULL};
+  lua_pushnil(L);
+  while (lua_next(L, t)) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "set_nav: keys are names (radius, height, max_speed, max_accel, quality, separation)");
+    bool known = false;
+    for (int i = 0; keys[i]; i++) known = known || !strcmp(lua_tostring(L, -1), keys[i]);
+    if (!known) luaL_error(L, "set_nav: no setting '%s' (radius, height, max_speed, max_accel, quality, separation)", lua_tostring(L, -1));
+  }
+  const struct { const char *k; float *v, lo, hi; } f[] = {
+    {"radius", &d->radius, 0.05f, 5}, {"height", &d->height, 0.2f, 10}, {"max_speed", &d->max_speed, 0.01f, 50}, {"max_accel", &d->max_accel, 0.1f, 200}};
+  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+    if (lua_getfield(L, t, f[i].k) != LUA_TNIL) {
+      double v = lua_tonumber(L, -1);
+      if (!lua_isnumber(L, -1) || !(v >= f[i].lo && v <= f[i].hi)) {
+        char msg[96]; /* lua_pushfstring has no %g */
+        snprintf(msg, sizeof msg, "set_nav: %s must be a number from %g to %g", f[i].k, (double)f[i].lo, (double)f[i].hi);
+        luaL_error(L, "%s", msg);
+      }
+      *f[i].v = (float)v;
+    }
+    lua_pop(L, 1);
+  }
+  if (lua_getfield(L, t, "quality") != LUA_TNIL) d->quality = luaL_checkoption(L, -1, NULL, QUALITY) + 1;
+  lua_pop(L, 1);
+  if (lua_getfield(L, t, "separation") != LUA_TNIL) {
+    double v = lua_tonumber(L, -1);
+    if (!lua_isnumber(L, -1) || !(v >= 0 && v <= 20)) luaL_error(L, "set_nav: separation must be a number from 0 to 20");
+    d->separation = (float)v;
+    d->separation_set = true;
+  }
+  lua_pop(L, 1);
+}
+
+int l_nav_set_nav(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_nav_agent_desc d;
+  adapt_lua_check_nav_settings(L, 2, &d);
+  adapt_error err;
+  if (!adapt_character_set_nav(w->world, id, &d, &err)) return adapt_lua_fail(L, &err, "set_nav");
+  return adapt_lua_ok(L);
+}
+
+int l_nav_settings(lua_State *L) {
+  adapt_lua_world *w;
+  adapt_character_id id;
+  adapt_lua_checkcharacter(L, 1, &w, &id);
+  adapt_nav_agent_desc d;
+  adapt_character_nav_settings(w->world, id, &d);
+  lua_createtable(L, 0, 6);
+  const struct { const char *k; float v; } f[] = {{"radius", d.radius}, {"height", d.height}, {"max_speed", d.max_speed}, {"max_accel", d.max_accel}};
+  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+    if (f[i].v > 0) { lua_pushnumber(L, f[i].v); lua_setfield(L, -2, f[i].k); }
+  if (d.quality >= 1 && d.quality <= 4) { lua_pushstring(L, QUALITY[d.quality - 1]); lua_setfield(L, -2, "quality"); }
+  if (d.separation_set) { lua_pushnumber(L, d.separation); lua_setfield(L, -2, "separation"); }
+  return 1;
 }
 
 int l_nav_status(lua_State *L) {

@@ -113,7 +113,7 @@ int l_world_tostring(lua_State *L) {
   return 1;
 }
 
-/* world:spawn{ name=, model=, at=, heading=, scale = 1, graph= table | file } -> Character | nil, message */
+/* world:spawn{ name=, model=, at=, heading=, scale = 1, graph= table | file, nav = {settings} } -> Character | nil, message */
 int l_world_spawn(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
   not_while_stepping(L, w, "world:spawn");
@@ -132,6 +132,9 @@ int l_world_spawn(lua_State *L) {
   lua_getfield(L, 2, "scale");
   d.scale = adapt_lua_optfinite(L, -1, 1);
   if (!(d.scale >= 0.05f && d.scale <= 20.0f)) return luaL_error(L, "spawn: 'scale' must be between 0.05 and 20 (a child: 0.6)");
+  adapt_nav_agent_desc nav;
+  bool has_nav = lua_getfield(L, 2, "nav") != LUA_TNIL;
+  if (has_nav) adapt_lua_check_nav_settings(L, -1, &nav); /* misuse raises here, before anything is made */
   cJSON *doc = NULL;
   char source[300], key[64];
   if (lua_getfield(L, 2, "graph") == LUA_TTABLE) {
@@ -154,6 +157,10 @@ int l_world_spawn(lua_State *L) {
   adapt_character_id id = adapt_world_spawn(w->world, &d, &err);
   cJSON_Delete(doc);
   if (!id) return adapt_lua_fail(L, &err, NULL);
+  if (has_nav && !adapt_character_set_nav(w->world, id, &nav, &err)) {
+    adapt_world_despawn(w->world, id);
+    return adapt_lua_fail(L, &err, NULL);
+  }
   adapt_lua_pushcharacter(L, 1, id);
   return 1;
 }

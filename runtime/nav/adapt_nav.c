@@ -21,6 +21,7 @@
 
 typedef struct nav_agent {
   bool alive;
+  adapt_nav_agent_desc settings; /* as given, defaults filled in */
   adapt_nav_status status;
   const char *reason;
   adapt_vec3 goal;
@@ -81,18 +82,15 @@ static nav_agent *agent_of(const adapt_nav *n, int a) {
   return a >= 0 && a < n->cap && n->agents[a].alive ? &n->agents[a] : NULL;
 }
 
+static bool settled(const adapt_nav_agent_desc *desc, adapt_nav_agent_desc *out, adapt_error *err);
+
 int adapt_nav_add_agent(adapt_nav *n, const adapt_nav_agent_desc *desc, adapt_error *err) {
   int slot = -1;
   for (int i = 0; i < n->cap && slot < 0; i++)
     if (!n->agents[i].alive) slot = i;
   if (slot < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: more than %d agents", n->cap); return -1; }
-  adapt_nav_agent_desc d = *desc;
-  if (d.radius <= 0) d.radius = 0.3f;
-  if (d.height <= 0) d.height = 1.8f;
-  if (d.max_speed <= 0) d.max_speed = 1.4f;
-  if (d.max_accel <= 0) d.max_accel = 8.0f;
-  if (d.arrival_radius <= 0) d.arrival_radius = 0.35f;
-  if (d.quality <= 0 || d.quality > 3) d.quality = 3;
+  adapt_nav_agent_desc d;
+  if (!settled(desc, &d, err)) return -1;
   if (!isfinite(d.position.x) || !isfinite(d.position.y) || !isfinite(d.position.z)) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent position must be finite");
     return -1;
@@ -100,6 +98,7 @@ int adapt_nav_add_agent(adapt_nav *n, const adapt_nav_agent_desc *desc, adapt_er
   if (!n->vt->add_agent(n->self, slot, &d, err)) return -1;
   nav_agent *a = &n->agents[slot];
   memset(a, 0, sizeof *a);
+  a->settings = d;
   a->alive = true;
   if (slot + 1 > n->high) n->high = slot + 1;
   a->follow = -1;
@@ -108,6 +107,55 @@ int adapt_nav_add_agent(adapt_nav *n, const adapt_nav_agent_desc *desc, adapt_er
   a->radius = d.radius;
   n->count++;
   return slot;
+}
+
+/* desc with its defaults filled in, each field checked against its range. */
+static bool settled(const adapt_nav_agent_desc *desc, adapt_nav_agent_desc *out, adapt_error *err) {
+  adapt_nav_agent_desc d = *desc;
+  const struct { const char *name; float *v, fallback, lo, hi; } f[] = {
+    {"radius", &d.radius, 0.3f, 0.05f, 5}, {"height", &d.height, 1.8f, 0.2f, 10}, {"max_speed", &d.max_speed, 1.4f, 0.01f, 50},
+    {"max_accel", &d.max_accel, 8.0f, 0.1f, 200}, {"arrival_radius", &d.arrival_radius, 0.35f, 0.01f, 50}};
+  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+    if (*f[i].v == 0) *f[i].v = f[i].fallback;
+    if (!(*f[i].v >= f[i].lo && *f[i].v <= f[i].hi)) {
+      adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent %s %g is outside %g..%g", f[i].name, (double)*f[i].v, (double)f[i].lo, (double)f[i].hi);
+      return false;
+    }
+  }
+  if (d.quality == 0) d.quality = 4;
+  if (d.quality < 1 || d.quality > 4) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: avoidance quality %d is outside 1 (low) .. 4 (high)", d.quality);
+    return false;
+  }
+  if (d.separation_set && !(d.separation >= 0 && d.separation <= 20)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: separation %g is outside 0..20", (double)d.separation);
+    return false;
+  }
+  *out = d;
+  return true;
+}
+
+bool adapt_nav_set_agent(adapt_nav *n, int agent, const adapt_nav_agent_desc *desc, adapt_error *err) {
+  nav_agent *a = agent_of(n, agent);
+  if (!a) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: no agent %d", agent); return false; }
+  adapt_nav_agent_desc d;
+  if (!settled(desc, &d, err)) return false;
+  d.position = n->vt->position(n->self, agent);
+  d.arrival_radius = a->arrival_radius;
+  if (!n->vt->set_params(n->self, agent, &d, err)) return false;
+  a->settings = d;
+  a->max_speed = d.max_speed;
+  a->radius = d.radius;
+  a->yield_timer = 0;
+  return true;
+}
+
+bool adapt_nav_agent_settings(const adapt_nav *n, int agent, adapt_nav_agent_desc *out) {
+  const nav_agent *a = agent >= 0 && agent < n->cap && n->agents[agent].alive ? &n->agents[agent] : NULL;
+  if (!a) return false;
+  *out = a->settings;
+  out->max_speed = a->max_speed; /* set_speed changes it */
+  return true;
 }
 
 void adapt_nav_remove_agent(adapt_nav *n, int agent) {

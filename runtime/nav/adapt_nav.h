@@ -73,7 +73,11 @@ typedef struct adapt_nav_agent_desc {
   float max_speed;         /* 0: 1.4 m/s */
   float max_accel;         /* 0: 8 m/s^2 */
   float arrival_radius;    /* goal reached within this; 0: 0.35 m */
-  int quality;             /* avoidance preset 0 low .. 3 high; default (0 given) 3 */
+  int quality;             /* avoidance (RecastDemo's presets): 1 low, 2 medium, 3 good, 4 high; 0: high */
+  bool separation_set;     /* separation given (else the backend's default) */
+  float separation;        /* how hard it keeps off its neighbours, 0..20: Detour's
+                              separation weight (default 2); the local backend's
+                              push, in m/s at contact (default 0: prediction alone) */
 } adapt_nav_agent_desc;
 
 typedef enum adapt_nav_status {
@@ -82,6 +86,12 @@ typedef enum adapt_nav_status {
 
 /* Returns the agent (>= 0) or -1 with err. */
 int adapt_nav_add_agent(adapt_nav *nav, const adapt_nav_agent_desc *desc, adapt_error *err);
+/* Changes an agent's radius, height, speed, acceleration, quality and
+** separation (desc's position and arrival radius are not used; a 0 field
+** takes its default, as at add). False with err for a value out of range. */
+bool adapt_nav_set_agent(adapt_nav *nav, int agent, const adapt_nav_agent_desc *desc, adapt_error *err);
+/* The settings an agent has now (defaults filled in). */
+bool adapt_nav_agent_settings(const adapt_nav *nav, int agent, adapt_nav_agent_desc *out);
 void adapt_nav_remove_agent(adapt_nav *nav, int agent);
 
 /*

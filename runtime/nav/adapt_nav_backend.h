@@ -28,6 +28,8 @@ typedef struct adapt_nav_backend_vt {
   int (*add_cylinder)(void *self, adapt_vec3 base, float radius, float height, adapt_error *err);
   bool (*remove_obstacle)(void *self, int id);
   void (*debug_draw)(const void *self, void (*line)(void *ud, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb), void *ud);
+  /* New settings for an agent (defaults filled in, validated by the layer). */
+  bool (*set_params)(void *self, int slot, const adapt_nav_agent_desc *desc, adapt_error *err);
 } adapt_nav_backend_vt;
 
 /* Wraps a backend instance (takes ownership of self). */

@@ -161,8 +161,8 @@ void agent_params(dtCrowdAgentParams &ap, const adapt_nav_agent_desc *a) {
   ap.collisionQueryRange = a->radius * 12.0f;
   ap.pathOptimizationRange = a->radius * 30.0f;
   ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_SEPARATION;
-  ap.obstacleAvoidanceType = (unsigned char)a->quality;
-  ap.separationWeight = 2.0f;
+  ap.obstacleAvoidanceType = (unsigned char)(a->quality >= 1 && a->quality <= 4 ? a->quality - 1 : 3); /* the presets, low..high */
+  ap.separationWeight = a->separation_set ? a->separation : 2.0f;
 }
 
 bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_error *err) {
@@ -186,6 +186,20 @@ bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_err
   if (idx < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the crowd is full"); return false; }
   if ((int)d.agent_idx.size() <= slot) d.agent_idx.resize((size_t)slot + 1, -1);
   d.agent_idx[(size_t)slot] = idx;
+  return true;
+  ADAPT_EDGE_CATCH(err, "navigation", false)
+}
+
+bool vt_set_params(void *self, int slot, const adapt_nav_agent_desc *a, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  if (a->radius > d.agent_radius * 2.0f + 1e-3f) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent radius %.2f m is larger than the navmesh allows (%.2f m)", (double)a->radius, (double)(d.agent_radius * 2));
+    return false;
+  }
+  dtCrowdAgentParams ap;
+  agent_params(ap, a);
+  d.crowd->updateAgentParameters(d.agent_idx[(size_t)slot], &ap);
   return true;
   ADAPT_EDGE_CATCH(err, "navigation", false)
 }
@@ -513,7 +527,7 @@ void vt_debug_draw(const void *self, void (*line)(void *, adapt_vec3, adapt_vec3
 const adapt_nav_backend_vt detour_vt = {
   "detour", vt_destroy, vt_add_agent, vt_remove_agent, vt_set_goal, vt_stop, vt_set_speed, vt_teleport, vt_step,
   vt_position, vt_velocity, vt_find_path, vt_nearest, vt_random_point, vt_add_box, vt_add_cylinder, vt_remove_obstacle,
-  vt_debug_draw,
+  vt_debug_draw, vt_set_params,
 };
 
 detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {

@@ -21,6 +21,8 @@ typedef struct local_agent {
   bool alive, moving;
   adapt_vec3 pos, vel, goal;
   float radius, max_speed, max_accel;
+  int quality;              /* 1..4: how many velocities it weighs (rings x directions) */
+  float separation;         /* m/s of push from a neighbour at contact, fading to 0 at 3 radii */
 } local_agent;
 
 typedef struct local_obstacle {
@@ -57,6 +59,19 @@ static bool l_add_agent(void *self, int slot, const adapt_nav_agent_desc *d, ada
   a->radius = d->radius;
   a->max_speed = d->max_speed;
   a->max_accel = d->max_accel;
+  a->quality = d->quality;
+  a->separation = d->separation_set ? d->separation : 0.0f;
+  return true;
+}
+
+static bool l_set_params(void *self, int slot, const adapt_nav_agent_desc *d, adapt_error *err) {
+  (void)err;
+  local_agent *a = &((local_nav *)self)->agents[slot];
+  a->radius = d->radius;
+  a->max_speed = d->max_speed;
+  a->max_accel = d->max_accel;
+  a->quality = d->quality;
+  a->separation = d->separation_set ? d->separation : 0.0f;
   return true;
 }
 
@@ -197,6 +212,16 @@ static void l_step(void *self, float dt) {
             }
         }
     }
+    /* separation: a push away from close neighbours, on the preferred velocity */
+    if (a->separation > 0 && a->moving)
+      for (int k = 0; k < nn; k++) {
+        const local_agent *b = &n->agents[nb[k]];
+        float dx = a->pos.x - b->pos.x, dz = a->pos.z - b->pos.z, dd = sqrtf(dx * dx + dz * dz), range = 3 * (a->radius + b->radius);
+        if (dd < 1e-4f || dd > range) continue;
+        float w = a->separation * (1 - dd / range);
+        pref.x += dx / dd * w;
+        pref.z += dz / dd * w;
+      }
     /* candidates */
     adapt_vec3 cand[48];
     int nc = 0;
@@ -205,10 +230,13 @@ static void l_step(void *self, float dt) {
     cand[nc++] = adapt_v3(0, 0, 0);
     float base = atan2f(pref.z, pref.x);
     if (pref.x == 0 && pref.z == 0) base = atan2f(a->vel.z, a->vel.x);
+    /* quality (RecastDemo's four presets in spirit): rings of speeds x directions */
+    static const int rings[5] = {3, 1, 2, 3, 3}, dirs[5] = {14, 6, 10, 12, 14};
+    const int q = a->quality >= 1 && a->quality <= 4 ? a->quality : 4;
     static const float speeds[3] = {1.0f, 0.6f, 0.3f};
-    for (int s = 0; s < 3; s++)
-      for (int k = 0; k < 14 && nc < 48; k++) {
-        float ang = base + (float)((k + 1) / 2) * (k % 2 ? 1.0f : -1.0f) * (ADAPT_PI / 7.0f);
+    for (int s = 0; s < rings[q]; s++)
+      for (int k = 0; k < dirs[q] && nc < 48; k++) {
+        float ang = base + (float)((k + 1) / 2) * (k % 2 ? 1.0f : -1.0f) * (ADAPT_PI / (float)(dirs[q] / 2));
         float sp = a->max_speed * speeds[s];
         cand[nc++] = adapt_v3(cosf(ang) * sp, 0, sinf(ang) * sp);
       }
@@ -394,7 +422,7 @@ static void l_debug_draw(const void *self, void (*line)(void *, adapt_vec3, adap
 static const adapt_nav_backend_vt local_vt = {
   "local", l_destroy, l_add_agent, l_remove_agent, l_set_goal, l_stop, l_set_speed, l_teleport, l_step,
   l_position, l_velocity, l_find_path, l_nearest, l_random_point, l_add_box, l_add_cylinder, l_remove_obstacle,
-  l_debug_draw,
+  l_debug_draw, l_set_params,
 };
 
 adapt_nav *adapt_nav_make_local(const adapt_nav_local_desc *desc, adapt_error *err) {

@@ -158,6 +158,16 @@ void world_character_animate(adapt_world *w, adapt_character *c, float dt, adapt
 
 /* ---- navigation ---------------------------------------------------------------- */
 
+/* to's fields overridden by from's nonzero ones (and its separation, if set). */
+static void merge_nav(adapt_nav_agent_desc *to, const adapt_nav_agent_desc *from) {
+  if (from->radius > 0) to->radius = from->radius;
+  if (from->height > 0) to->height = from->height;
+  if (from->max_speed > 0) to->max_speed = from->max_speed;
+  if (from->max_accel > 0) to->max_accel = from->max_accel;
+  if (from->quality > 0) to->quality = from->quality;
+  if (from->separation_set) { to->separation_set = true; to->separation = from->separation; }
+}
+
 static bool ensure_agent(adapt_world *w, adapt_character *c, adapt_error *err) {
   if (!w->nav) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the world has no navigation (build_navmesh or use_local_navigation first)"); return false; }
   if (c->agent >= 0) return true;
@@ -169,6 +179,7 @@ static bool ensure_agent(adapt_world *w, adapt_character *c, adapt_error *err) {
   if (walk >= 0 && c->model->analysis && c->model->analysis[walk].speed > 0.1f) d.max_speed = c->model->analysis[walk].speed;
   float height = c->model->bounds_max.y - c->model->bounds_min.y;
   if (height > 0.3f && height < 1.6f) { d.height = height; d.radius = 0.3f * height / 1.8f; }
+  merge_nav(&d, &c->nav);
   c->agent = adapt_nav_add_agent(w->nav, &d, err);
   if (c->agent < 0) {
     char msg[ADAPT_ERROR_MAX];
@@ -204,6 +215,29 @@ bool adapt_character_set_speed(adapt_world *w, adapt_character_id id, float spee
   if (!(speed > 0) || !isfinite(speed)) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_speed: speed must be a positive number (m/s)"); return false; }
   if (!ensure_agent(w, c, err)) return false;
   adapt_nav_set_speed(w->nav, c->agent, speed);
+  return true;
+}
+
+bool adapt_character_set_nav(adapt_world *w, adapt_character_id id, const adapt_nav_agent_desc *settings, adapt_error *err) {
+  adapt_character *c = adapt_world_character(w, id);
+  if (!c) { adapt_error_set(err, ADAPT_ERR_INVALID, "set_nav: the character no longer exists"); return false; }
+  adapt_nav_agent_desc want = c->nav;
+  merge_nav(&want, settings);
+  if (c->agent >= 0 && w->nav) {
+    adapt_nav_agent_desc now;
+    adapt_nav_agent_settings(w->nav, c->agent, &now);
+    merge_nav(&now, &want);
+    if (!adapt_nav_set_agent(w->nav, c->agent, &now, err)) return false;
+  }
+  c->nav = want;
+  return true;
+}
+
+bool adapt_character_nav_settings(const adapt_world *w, adapt_character_id id, adapt_nav_agent_desc *out) {
+  const adapt_character *c = adapt_world_character_const(w, id);
+  if (!c) return false;
+  if (c->agent >= 0 && w->nav && adapt_nav_agent_settings(w->nav, c->agent, out)) return true;
+  *out = c->nav;
   return true;
 }
 

@@ -73,6 +73,9 @@ typedef struct adapt_character {
   adapt_character_id face_character;
   float face_heading;       /* radians */
   float turn_rate;          /* radians per second (default 120 degrees) */
+  adapt_nav_agent_desc nav; /* settings given by set_nav: its nonzero fields (and a
+                               separation it sets) win over what the character's
+                               size and walk suggest, now and for agents made later */
 } adapt_character;
 
 /* NULL for a stale or invalid id. */
@@ -98,6 +101,14 @@ bool adapt_character_go_to(adapt_world *world, adapt_character_id id, adapt_vec3
 bool adapt_character_follow(adapt_world *world, adapt_character_id id, adapt_character_id target, float distance, adapt_error *err);
 void adapt_character_stop_moving(adapt_world *world, adapt_character_id id);
 bool adapt_character_set_speed(adapt_world *world, adapt_character_id id, float speed, adapt_error *err);
+/* Per-character navigation settings (radius, height, max_speed, max_accel,
+** quality, separation; a zero field is left as it was): applied to its agent
+** now when it has one, and kept for the agent it gets later (so they may be
+** given before the world has navigation). False with err for a bad value. */
+bool adapt_character_set_nav(adapt_world *world, adapt_character_id id, const adapt_nav_agent_desc *settings, adapt_error *err);
+/* The settings its agent has (or will have, when it has none yet: then what
+** set_nav gave, zeros elsewhere). */
+bool adapt_character_nav_settings(const adapt_world *world, adapt_character_id id, adapt_nav_agent_desc *out);
 adapt_nav_status adapt_character_nav_status(const adapt_world *world, adapt_character_id id, const char **reason);
 /* Moves the character at velocity (m/s, world) every step from now on, or
 ** stops that when velocity is NULL; locomotion follows from the velocity.

@@ -59,6 +59,13 @@ local expected = {
     hand_to = function(c) return c:hand_to(c.world:spawn{ name = "m6", at = { 1, 0, 0 } }) end, -- holds nothing
     drop = function(c) return c:drop() end,
     set_speed = function(c) return c:set_speed(2) end, -- no navigation
+    set_nav = function() -- wider than the navmesh was built for
+      local w = adapt.world{ scene = "plaza" }
+      assert(w:build_navmesh{})
+      local big = w:spawn{ name = "big" }
+      assert(big:go_to{ 1, 0, 1 })
+      return big:set_nav{ radius = 3 }
+    end,
     send = function(c) return c:send("gaze", "play", "idle") end,
     set_weight = function(c) return c:set_weight("wobble", 1) end,
     set_weight_now = function(c) return c:set_weight_now("wobble", 1) end,
@@ -82,7 +89,7 @@ local never = {
             "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "profile", "close", "hits" },
   Character = { "position", "set_position", "heading", "set_heading", "velocity", "set_velocity", "joints", "clips",
                 "exists", "clock", "body", "can_reach", "can_see", "held", "stop_moving", "nav_status", "has_arrived",
-                "flag", "events", "on", "stats", "graph", "graph_state" },
+                "nav_settings", "flag", "events", "on", "stats", "graph", "graph_state" },
 }
 
 local function set(list) local s = {} for _, k in ipairs(list) do s[k] = true end return s end

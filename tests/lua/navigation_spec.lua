@@ -182,3 +182,53 @@ describe("following a standing character", function()
   end)
 end)
 
+describe("per-agent settings", function()
+  for _, backend in ipairs { "detour", "local" } do
+    it("a wider agent keeps its width from others, and a faster one arrives sooner, on " .. backend, function()
+      local world = adapt.world{ scene = "plaza", seed = 3 }
+      if backend == "detour" then assert(world:build_navmesh{ agent_radius = 0.5 }) else assert(world:use_local_navigation{}) end
+      -- head-on along z = 6 (clear of the pillars): the wide one takes its room
+      local wide = world:spawn{ name = "wide", at = { -7, 0, 6 }, nav = { radius = 1.0, quality = "high" } }
+      local thin = world:spawn{ name = "thin", at = { 7, 0, 6.1 } }
+      assert.is_true(wide:go_to{ 7, 0, 6 })
+      assert.is_true(thin:go_to{ -7, 0, 6 })
+      local closest = math.huge
+      run_until(world, 30, function()
+        closest = math.min(closest, flat_distance(wide, thin))
+        return wide:has_arrived() and thin:has_arrived()
+      end)
+      assert.is_true(wide:has_arrived() and thin:has_arrived(), backend .. ": " .. tostring(wide:nav_status()) .. " " .. tostring(thin:nav_status()))
+      local thin_r = thin:nav_settings().radius
+      assert.is_true(closest >= 1.0 + thin_r - 0.08, ("%s: closest %.2f m, radii 1.0 + %.2f"):format(backend, closest, thin_r))
+      -- settings given later apply to the agent it has: a runner arrives sooner
+      local t_walk, t_run
+      for _, speed in ipairs { 1.0, 3.0 } do
+        local c = world:spawn{ name = "r" .. speed, at = { -7, 0, 7.5 } }
+        assert.is_true(c:go_to{ 7, 0, 7.5 })
+        assert.is_true(c:set_nav{ max_speed = speed, max_accel = 20, separation = 0 })
+        local t0 = world:time()
+        assert.is_true(run_until(world, 30, function() return c:has_arrived() end))
+        if speed == 1.0 then t_walk = world:time() - t0 else t_run = world:time() - t0 end
+        world:despawn(c)
+      end
+      assert.is_true(t_run < t_walk * 0.5, ("%s: %.1f s at 3 m/s vs %.1f s at 1 m/s"):format(backend, t_run, t_walk))
+    end)
+  end
+
+  it("reads back what was set, and refuses what is out of range", function()
+    local world = adapt.world{}
+    local c = world:spawn{ name = "c", nav = { radius = 0.25, separation = 0.5, quality = "low" } } -- before any navigation
+    assert.are.same({ radius = 0.25, separation = 0.5, quality = "low" }, c:nav_settings())
+    world:use_local_navigation{}
+    assert.is_true(c:go_to{ 1, 0, 1 })
+    local s = c:nav_settings()
+    assert.are.equal(0.25, s.radius)
+    assert.are.equal("low", s.quality)
+    assert.has_error(function() c:set_nav{ radius = 0 } end, "set_nav: radius must be a number from 0.05 to 5")
+    assert.has_error(function() c:set_nav{ quality = "best" } end)
+    assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation)")
+    assert.has_error(function() world:spawn{ name = "d", nav = { max_speed = -1 } } end)
+    assert.is_nil(world:find("d"))
+  end)
+end)
+

@@ -23,7 +23,7 @@ extern "C" double bench_detour_raw(const adapt_nav_build_desc *desc, const adapt
   if (!adapt_nav_detour_native(nav, &d)) { adapt_nav_destroy(nav); return -1; }
   adapt_nav_agent_desc a;
   std::memset(&a, 0, sizeof a);
-  a.radius = 0.3f; a.height = 1.8f; a.max_speed = 1.4f; a.max_accel = 8.0f; a.quality = 3;
+  a.radius = 0.3f; a.height = 1.8f; a.max_speed = 1.4f; a.max_accel = 8.0f; a.quality = 4; /* high */
   dtCrowdAgentParams ap;
   adapt_nav_detour_agent_params(&ap, &a);
   for (int i = 0; i < n; i++) {

@@ -56,7 +56,7 @@ static double layer_run(const adapt_nav_build_desc *d, const adapt_vec3 *starts,
   for (int i = 0; i < n; i++) {
     adapt_nav_agent_desc a = {0};
     a.position = starts[i];
-    a.radius = 0.3f; a.max_speed = 1.4f; a.quality = 3;
+    a.radius = 0.3f; a.max_speed = 1.4f; a.quality = 4; /* high, as raw DetourCrowd's preset 3 */
     int id = adapt_nav_add_agent(nav, &a, &err);
     if (id < 0 || !adapt_nav_set_goal(nav, id, goals[i], true, &err)) { fprintf(stderr, "bench nav: %s\n", err.message); adapt_nav_destroy(nav); return -1; }
   }
