@@ -123,7 +123,17 @@ void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt
   a->goal = goal;
   a->radius = radius > 0 ? radius : 0.3f;
   a->speed = speed > 0 ? speed : 1.4f;
+  a->goal_count = 1;
+  a->goals[0] = goal;
   index_start(b, b->s->agent_count - 1);
+}
+
+bool adapt_scenario_add_goal(adapt_scenario_builder *b, adapt_vec3 goal) {
+  if (b->s->agent_count == 0) return false;
+  adapt_steer_agent *a = &b->s->agents[b->s->agent_count - 1];
+  if (a->goal_count == ADAPT_STEER_MAX_GOALS) return false;
+  a->goals[a->goal_count++] = goal;
+  return true;
 }
 
 void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float height, float yaw) {
@@ -255,6 +265,9 @@ typedef struct xml_state {
   float radius, speed, height, theta;
   adapt_vec3 position, target, size;
   bool random_target, have_target;
+  int target_count;                  /* the goal sequence read so far */
+  adapt_vec3 targets[ADAPT_STEER_MAX_GOALS];
+  bool target_random[ADAPT_STEER_MAX_GOALS];
   int num;
   char error[256];
 } xml_state;
@@ -281,6 +294,7 @@ static void reset_element(xml_state *x) {
   x->radius = 0.5f; x->speed = 1.3f; x->height = 1; x->theta = 0;
   x->position = x->target = x->size = adapt_v3(0, 0, 0);
   x->random_target = x->have_target = false;
+  x->target_count = 0;
   x->num = 0;
 }
 
@@ -303,6 +317,21 @@ static void XMLCALL on_text(void *ud, const XML_Char *s, int len) {
   xml_state *x = ud;
   for (int i = 0; i < len && x->text_len < sizeof x->text - 1; i++) x->text[x->text_len++] = s[i];
   x->text[x->text_len] = '\0';
+}
+
+/* An agent at start with the goal sequence read (random goals drawn clear
+** of the obstacles anywhere in the world, as SteerSuite does); a file with
+** no seekStaticTarget keeps the one target read (a goal region's centre). */
+static void add_agent_with_goals(xml_state *x, adapt_vec3 start) {
+  const adapt_steer_scenario *s = x->b.s;
+  int n = x->target_count ? x->target_count : 1;
+  for (int g = 0; g < n; g++) {
+    bool random = x->target_count ? x->target_random[g] : x->random_target;
+    adapt_vec3 goal = random ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, false)
+                             : x->target_count ? x->targets[g] : x->target;
+    if (g == 0) adapt_scenario_add_agent(&x->b, start, goal, x->radius, x->speed);
+    else adapt_scenario_add_goal(&x->b, goal);
+  }
 }
 
 static void XMLCALL on_end(void *ud, const XML_Char *name) {
@@ -341,6 +370,12 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
   else if (!strcmp(local, "position") && !in(x, "suggestedCameraView")) x->position = adapt_v3(x->v[0], x->v[1], x->v[2]);
   else if (!strcmp(local, "size")) x->size = adapt_v3(x->v[0], x->v[1], x->v[2]);
   else if (!strcmp(local, "targetLocation") && !x->have_target) { x->target = adapt_v3(x->v[0], x->v[1], x->v[2]); x->have_target = !x->random_target || true; }
+  else if (!strcmp(local, "seekStaticTarget")) { /* one goal of the sequence */
+    if (x->target_count == ADAPT_STEER_MAX_GOALS) { refuse(x, "<goalSequence> has more than %d goals", ADAPT_STEER_MAX_GOALS); return; }
+    x->targets[x->target_count] = adapt_v3(x->v[0], x->v[1], x->v[2]);
+    x->target_random[x->target_count++] = x->random_target;
+    x->random_target = false;
+  }
   else if (!strcmp(local, "goalRegionBounds") && !x->have_target) {
     x->target = adapt_v3((x->xmin + x->xmax) / 2, 0, (x->zmin + x->zmax) / 2);
     x->have_target = true;
@@ -360,22 +395,13 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     }
   }
   else if (!strcmp(local, "agent")) {
-    const adapt_steer_scenario *s = x->b.s;
-    adapt_vec3 goal = x->random_target ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, false) : x->target;
-    adapt_scenario_add_agent(&x->b, x->position, goal, x->radius, x->speed);
+    add_agent_with_goals(x, x->position);
   }
   else if (!strcmp(local, "agentRegion") && x->b.s->agent_count + x->num > MAX_TOTAL_AGENTS)
     refuse(x, "<agentRegion> would make %d agents, more than %d", x->b.s->agent_count + x->num, MAX_TOTAL_AGENTS);
   else if (!strcmp(local, "agentRegion")) {
     float rx0 = x->xmin, rx1 = x->xmax, rz0 = x->zmin, rz1 = x->zmax; /* the region's own bounds were read last */
-    adapt_vec3 target = x->target;
-    bool random = x->random_target;
-    const adapt_steer_scenario *s = x->b.s;
-    for (int i = 0; i < x->num; i++) {
-      adapt_vec3 p = adapt_scenario_free_point(&x->b, rx0, rx1, rz0, rz1, x->radius, true);
-      adapt_vec3 goal = random ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, false) : target;
-      adapt_scenario_add_agent(&x->b, p, goal, x->radius, x->speed);
-    }
+    for (int i = 0; i < x->num; i++) add_agent_with_goals(x, adapt_scenario_free_point(&x->b, rx0, rx1, rz0, rz1, x->radius, true));
   }
   else if (!strcmp(local, "agentEmitter") || !strcmp(local, "seekDynamicTarget") || !strcmp(local, "flowType")) x->b.s->ignored++;
   x->text_len = 0;
@@ -430,7 +456,20 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
   adapt_scenario_builder_done(&x->b);
   free(x);
   free(text);
-  out->time_limit = 120;
+  /* SteerSuite's limits are per goal and generous (1000 s); a run ends at
+  ** 3x the longest walk at the agent's own speed, plus 30 s */
+  float longest = 0;
+  for (int i = 0; ok && i < out->agent_count; i++) {
+    const adapt_steer_agent *a = &out->agents[i];
+    float walk = 0;
+    adapt_vec3 from = a->start;
+    for (int g = 0; g < a->goal_count; g++) {
+      walk += sqrtf((a->goals[g].x - from.x) * (a->goals[g].x - from.x) + (a->goals[g].z - from.z) * (a->goals[g].z - from.z));
+      from = a->goals[g];
+    }
+    longest = fmaxf(longest, walk / a->speed);
+  }
+  out->time_limit = 3 * longest + 30;
   if (!ok) adapt_steer_free(out);
   return ok;
 }

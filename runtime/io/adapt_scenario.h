@@ -19,9 +19,13 @@
 #include "core/adapt_math.h"
 #include "core/adapt_status.h"
 
+#define ADAPT_STEER_MAX_GOALS 8
+
 typedef struct adapt_steer_agent {
-  adapt_vec3 start, goal;
+  adapt_vec3 start, goal;   /* goal: the first of goals */
   float radius, speed;
+  int goal_count;           /* a goal sequence, visited in order (SteerSuite's goalSequence) */
+  adapt_vec3 goals[ADAPT_STEER_MAX_GOALS];
 } adapt_steer_agent;
 
 typedef struct adapt_steer_obstacle {
@@ -38,7 +42,8 @@ typedef struct adapt_steer_scenario {
   int agent_count, obstacle_count;
   adapt_steer_agent *agents;
   adapt_steer_obstacle *obstacles;
-  float time_limit;         /* seconds */
+  float time_limit;         /* seconds: SteerSuite files, 3x the longest walk (its legs at the
+                               agent's speed) + 30 s */
   int ignored;              /* elements of the source not supported (emitters, dynamic targets) */
 } adapt_steer_scenario;
 
@@ -68,6 +73,8 @@ adapt_scenario_builder adapt_scenario_builder_make(adapt_steer_scenario *out, ui
 void adapt_scenario_builder_done(adapt_scenario_builder *b);
 double adapt_scenario_random(adapt_scenario_builder *b);  /* [0, 1) */
 void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt_vec3 goal, float radius, float speed);
+/* Appends a goal to the last agent's sequence (false when it has ADAPT_STEER_MAX_GOALS). */
+bool adapt_scenario_add_goal(adapt_scenario_builder *b, adapt_vec3 goal);
 /* A box over [x0,x1]x[z0,z1], height metres tall (<= 0: 1), turned yaw radians. */
 void adapt_scenario_add_box(adapt_scenario_builder *b, float x0, float x1, float z0, float z1, float height, float yaw);
 void adapt_scenario_add_circle(adapt_scenario_builder *b, adapt_vec3 center, float radius, float height);

@@ -17,7 +17,7 @@
 #define STALL_SECONDS 2.0f     /* this long under STALL_SPEED of its top speed: a standoff */
 #define STALL_SPEED 0.15f
 #define YIELD_SECONDS 1.5f     /* ... then one of the pair slows down this long */
-#define YIELD_SPEED 0.2f
+#define YIELD_SPEED 0.0f
 
 typedef struct nav_agent {
   bool alive;

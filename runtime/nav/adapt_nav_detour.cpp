@@ -162,7 +162,7 @@ void agent_params(dtCrowdAgentParams &ap, const adapt_nav_agent_desc *a) {
   ap.pathOptimizationRange = a->radius * 30.0f;
   ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_SEPARATION;
   ap.obstacleAvoidanceType = (unsigned char)(a->quality >= 1 && a->quality <= 4 ? a->quality - 1 : 3); /* the presets, low..high */
-  ap.separationWeight = a->separation_set ? a->separation : 2.0f;
+  ap.separationWeight = a->separation_set ? a->separation : 0.5f;
 }
 
 bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_error *err) {

@@ -51,7 +51,7 @@ bool adapt_steer_builtin(const char *name, int n, uint64_t seed, adapt_steer_sce
     adapt_scenario_add_box(&b, -0.2f, 0.2f, 0.6f, 8, 2, 0);
     for (int i = 0; i < n; i++) adapt_scenario_add_agent(&b, adapt_scenario_free_point(&b, -10, -2, -6, 6, r + 0.1f, true), adapt_v3(8, 0, 0), r, 1.4f);
     /* all to one exit point would crowd the goal: spread the goals */
-    for (int i = 0; i < out->agent_count; i++) out->agents[i].goal = adapt_v3(6 + (float)(i % 4), 0, -3 + 2 * (float)(i / 4 % 4));
+    for (int i = 0; i < out->agent_count; i++) out->agents[i].goal = out->agents[i].goals[0] = adapt_v3(6 + (float)(i % 4), 0, -3 + 2 * (float)(i / 4 % 4));
     out->time_limit = 120;
   } else if (!strcmp(name, "hallway")) {
     if (n <= 0) n = 10;
@@ -179,10 +179,11 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   float *arrive = malloc(sizeof(float) * (size_t)n), *len = calloc((size_t)n, sizeof(float)), *energy = calloc((size_t)n, sizeof(float));
   int *hits = calloc((size_t)n, sizeof(int));
   bool *touching = calloc((size_t)n, sizeof(bool));
+  int *next = calloc((size_t)n, sizeof(int)); /* the goal each agent is on */
   adapt_vec3 *last = malloc(sizeof(adapt_vec3) * (size_t)n);
-  if (!id || !arrive || !len || !energy || !hits || !touching || !last) {
+  if (!id || !arrive || !len || !energy || !hits || !touching || !last || !next) {
     adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory");
-    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last);
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
     adapt_nav_destroy(nav);
     return false;
   }
@@ -205,12 +206,22 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     for (int i = 0; i < n; i++) {
       if (id[i] < 0) continue;
       adapt_vec3 p = adapt_nav_position(nav, id[i]), v = adapt_nav_velocity(nav, id[i]);
-      if (arrive[i] < 0) {
-        len[i] += sqrtf((p.x - last[i].x) * (p.x - last[i].x) + (p.z - last[i].z) * (p.z - last[i].z));
-        energy[i] += (v.x * v.x + v.z * v.z) * dt;
-        if (adapt_nav_status_of(nav, id[i], NULL) == ADAPT_NAV_ARRIVED) { arrive[i] = t + dt; arrived++; }
-      }
+      len[i] += sqrtf((p.x - last[i].x) * (p.x - last[i].x) + (p.z - last[i].z) * (p.z - last[i].z));
+      energy[i] += (v.x * v.x + v.z * v.z) * dt;
       last[i] = p;
+      /* SteerSuite's rule: a goal is reached within the agent's radius (or
+         when navigation says it arrived: beside a goal others hold); then
+         the next goal of its sequence, and after the last the agent leaves
+         the simulation */
+      const adapt_steer_agent *a = &s->agents[i];
+      adapt_vec3 g = a->goals[next[i]];
+      float dx = p.x - g.x, dz = p.z - g.z;
+      if (dx * dx + dz * dz >= a->radius * a->radius && adapt_nav_status_of(nav, id[i], NULL) != ADAPT_NAV_ARRIVED) continue;
+      if (++next[i] < a->goal_count) { adapt_nav_set_goal(nav, id[i], a->goals[next[i]], true, NULL); continue; }
+      arrive[i] = t + dt;
+      arrived++;
+      adapt_nav_remove_agent(nav, id[i]);
+      id[i] = -1;
     }
     /* contacts (quadratic; scenarios here are at most a few hundred agents) */
     for (int i = 0; i < n; i++) {
@@ -231,8 +242,10 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   if (getenv("ADAPT_STEER_DEBUG"))
     for (int i = 0; i < n; i++) {
       const char *why = NULL;
-      adapt_nav_status st = id[i] >= 0 ? adapt_nav_status_of(nav, id[i], &why) : ADAPT_NAV_FAILED;
-      fprintf(stderr, "agent %d: %s %s at (%.2f, %.2f) goal (%.2f, %.2f)\n", i, adapt_nav_status_name(st), why ? why : "", last[i].x, last[i].z, s->agents[i].goal.x, s->agents[i].goal.z);
+      adapt_nav_status st = id[i] >= 0 ? adapt_nav_status_of(nav, id[i], &why) : arrive[i] >= 0 ? ADAPT_NAV_ARRIVED : ADAPT_NAV_FAILED;
+      adapt_vec3 g = s->agents[i].goals[next[i] < s->agents[i].goal_count ? next[i] : s->agents[i].goal_count - 1];
+      fprintf(stderr, "agent %d: %s %s at (%.2f, %.2f) goal %d of %d (%.2f, %.2f)\n", i, adapt_nav_status_name(st), why ? why : "", last[i].x, last[i].z,
+              next[i] + 1, s->agents[i].goal_count, g.x, g.z);
     }
   m->agents = n;
   m->arrived = arrived;
@@ -246,7 +259,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   }
   m->composite = n ? (float)(score / n) : 0;
   m->wall_seconds = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
-  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last);
+  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
   adapt_nav_destroy(nav);
   return true;
 }
