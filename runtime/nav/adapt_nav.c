@@ -17,7 +17,10 @@
 #define STALL_SECONDS 2.0f     /* this long under STALL_SPEED of its top speed: a standoff */
 #define STALL_SPEED 0.15f
 #define YIELD_SECONDS 1.5f     /* ... then one of the pair slows down this long */
-#define YIELD_SPEED 0.0f
+#define YIELD_SPEED 0.2f
+#define HEADON_RANGE 2.5f      /* a stalled agent heading the other way this near is a head-on standoff */
+#define BACKOFF_DISTANCE 1.2f  /* ... and the one without right of way steps back this far */
+#define BACKOFF_SECONDS 3.0f   /* ... and waits there this long before it goes on */
 
 typedef struct nav_agent {
   bool alive;
@@ -31,6 +34,8 @@ typedef struct nav_agent {
   float best_distance, stuck_timer;
   float max_speed, radius, stall_timer, yield_timer; /* standoff breaking */
   int yields;
+  float backoff_timer;         /* > 0: stepping back out of a head-on standoff */
+  adapt_vec3 mark;             /* a follower: where its target was when it last gained on it */
 } nav_agent;
 
 typedef struct nav_obstacle {
@@ -214,6 +219,7 @@ bool adapt_nav_follow(adapt_nav *n, int agent, int target, float distance, adapt
     return false;
   }
   a->follow = target;
+  a->mark = n->vt->position(n->self, target);
   a->follow_distance = distance > 0 ? distance : 1.0f;
   a->replan_timer = 0;
   return start_goal(n, agent, a, n->vt->position(n->self, target), true, err);
@@ -240,6 +246,38 @@ void adapt_nav_teleport(adapt_nav *n, int agent, adapt_vec3 p) {
   n->vt->teleport(n->self, agent, p);
   a->status = ADAPT_NAV_IDLE;
   a->follow = -1;
+}
+
+/*
+** Head-on standoffs (two streams meeting in a door or a corridor too narrow
+** to pass, each waiting for the other, which courtesy by slowing down does
+** not undo) are broken by giving way: a stalled agent with an agent ahead of
+** it, within HEADON_RANGE, heading the other way and having right of way,
+** steps back BACKOFF_DISTANCE the way it came and waits BACKOFF_SECONDS,
+** then goes on. Right of way: fewer times given way first, then the lower
+** slot, so the side that gave way goes first the next time. True when i
+** stepped back.
+*/
+static bool give_way(adapt_nav *n, int i, nav_agent *a, adapt_vec3 p) {
+  float gx = a->goal.x - p.x, gz = a->goal.z - p.z, gl = sqrtf(gx * gx + gz * gz);
+  if (gl < 1e-3f) return false;
+  gx /= gl; gz /= gl;
+  for (int j = 0; j < n->high; j++) {
+    nav_agent *b = &n->agents[j];
+    if (j == i || !b->alive || b->status != ADAPT_NAV_MOVING || b->backoff_timer > 0) continue;
+    adapt_vec3 q = n->vt->position(n->self, j);
+    float dx = q.x - p.x, dz = q.z - p.z;
+    if (dx * dx + dz * dz > HEADON_RANGE * HEADON_RANGE || dx * gx + dz * gz <= 0) continue; /* near, and ahead */
+    float hx = b->goal.x - q.x, hz = b->goal.z - q.z, hl = sqrtf(hx * hx + hz * hz);
+    if (hl < 1e-3f || (hx * gx + hz * gz) / hl > -0.5f) continue;                         /* heading the other way */
+    if (b->yields > a->yields || (b->yields == a->yields && j > i)) continue;              /* it gives way, not i */
+    adapt_vec3 back = adapt_v3(p.x - gx * BACKOFF_DISTANCE, p.y, p.z - gz * BACKOFF_DISTANCE), used;
+    if (!n->vt->set_goal(n->self, i, back, true, &used, NULL)) return false;
+    a->backoff_timer = BACKOFF_SECONDS;
+    a->yields++;
+    return true;
+  }
+  return false;
 }
 
 void adapt_nav_step(adapt_nav *n, float dt) {
@@ -306,19 +344,37 @@ void adapt_nav_step(adapt_nav *n, float dt) {
       if (a->yield_timer > 0) { a->yield_timer = 0; n->vt->set_speed(n->self, i, a->max_speed); }
       continue;
     }
-    if (a->stall_timer > STALL_SECONDS) {
+    if (a->backoff_timer > 0 && (a->backoff_timer -= dt) <= 0) { /* waited: on again */
+      n->vt->set_goal(n->self, i, a->goal, true, &a->goal, NULL);
+      a->stuck_timer = 0;
       a->stall_timer = 0;
+    }
+    if (a->stall_timer > STALL_SECONDS && a->backoff_timer <= 0) {
+      a->stall_timer = 0;
+      if (give_way(n, i, a, p)) continue;
       if ((i + a->yields) % 2 == 0) {
         a->yield_timer = YIELD_SECONDS;
         n->vt->set_speed(n->self, i, a->max_speed * YIELD_SPEED);
       }
       a->yields++;
     }
-    /* progress: closer to the goal (for a follower: to the target, and a
-       follower keeping up with a target that walks away is not stuck) */
-    float dp = a->follow >= 0 ? flat_distance(p, n->vt->position(n->self, a->follow)) : d;
-    bool moving = a->follow >= 0 && sqrtf(v.x * v.x + v.z * v.z) >= STALL_SPEED * a->max_speed;
-    if (dp < a->best_distance - STUCK_DISTANCE || moving) { a->best_distance = fminf(a->best_distance, dp); a->stuck_timer = 0; }
+    /* progress: closer to the goal (for a follower: to the target; a target
+       that walked a metre away from where the follower last gained on it
+       starts a new measure, so keeping up with one is not being stuck, and
+       shuffling in place behind someone in a door is) */
+    float dp = d;
+    bool chase = false;
+    if (a->follow >= 0) {
+      adapt_vec3 tp = n->vt->position(n->self, a->follow);
+      dp = flat_distance(p, tp);
+      chase = flat_distance(tp, a->mark) > 1.0f;
+      if (chase) a->mark = tp;
+    }
+    if (dp < a->best_distance - STUCK_DISTANCE || chase) {
+      a->best_distance = dp;
+      if (a->follow >= 0) a->mark = n->vt->position(n->self, a->follow);
+      a->stuck_timer = 0;
+    }
     else if ((a->stuck_timer += dt) > STUCK_SECONDS) {
       a->status = ADAPT_NAV_FAILED;
       a->reason = a->follow >= 0 ? "stuck: no progress toward the followed character" : "stuck: no progress toward the goal";

@@ -96,6 +96,50 @@ static void bad_xml_names_its_line(void **state) {
   assert_int_equal(err.status, ADAPT_ERR_IO);
 }
 
+/* SteerSuite's semantics: a goal sequence visited in order, and six agents
+** arriving at one goal (the first there leaves, as in SteerSuite; the rest
+** reach it, or stand beside it when it is held). */
+static void goal_sequences_and_removal(void **state) {
+  (void)state;
+  char path[] = "/tmp/adapt-steer-seq-XXXXXX";
+  int fd = mkstemp(path);
+  assert_true(fd >= 0);
+  const char *text =
+      "<SteerBenchTestCase xmlns=\"http://www.magix.ucla.edu/steerbench\">"
+      "<header><worldBounds><xmin>-10</xmin><xmax>10</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-10</zmin><zmax>10</zmax></worldBounds></header>"
+      "<agent><initialConditions><radius>0.4</radius><position><x>-6</x><y>0</y><z>0</z></position></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>0</x><y>0</y><z>5</z></targetLocation></seekStaticTarget>"
+      "<seekStaticTarget><targetLocation><x>6</x><y>0</y><z>0</z></targetLocation></seekStaticTarget></goalSequence></agent>"
+      "<agent><initialConditions><radius>0.4</radius><position><x>-6</x><y>0</y><z>-3</z></position></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>6</x><y>0</y><z>0</z></targetLocation></seekStaticTarget></goalSequence></agent>"
+      /* five more for the same goal: each leaves it once there, so all arrive */
+      "<agentRegion><numAgents>5</numAgents><regionBounds><xmin>-9</xmin><xmax>-5</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-9</zmin><zmax>-6</zmax></regionBounds>"
+      "<initialConditions><radius>0.4</radius></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>6</x><y>0</y><z>0</z></targetLocation></seekStaticTarget></goalSequence></agentRegion>"
+      "</SteerBenchTestCase>";
+  assert_true(write(fd, text, strlen(text)) == (ssize_t)strlen(text));
+  close(fd);
+  adapt_steer_scenario s;
+  adapt_error err;
+  if (!adapt_steer_load_steersuite(path, 1, &s, &err)) fail_msg("%s", err.message);
+  unlink(path);
+  assert_int_equal(s.agents[0].goal_count, 2);
+  assert_vec3_near(s.agents[0].goals[0], 0, 0, 5, 1e-5);
+  assert_vec3_near(s.agents[0].goals[1], 6, 0, 0, 1e-5);
+  assert_int_equal(s.agents[1].goal_count, 1);
+  assert_int_equal(s.agent_count, 7);
+  assert_true(s.time_limit > 3 * (sqrtf(61) * 2) / 1.3f + 30 - 0.01); /* 3x the longest walk at 1.3 m/s + 30 s */
+  const char *backends[2] = {"detour", "local"};
+  for (int b = 0; b < 2; b++) {
+    adapt_steer_metrics m;
+    assert_true(adapt_steer_run(&s, backends[b], 1.0f / 60.0f, &m, &err));
+    print_message("%-6s goal sequence: arrived %d/%d in %.1f s, path %.1f m\n", backends[b], m.arrived, m.agents, (double)m.completion_time, (double)m.path_length);
+    assert_int_equal(m.arrived, 7);
+    assert_true(m.path_length > 2 * sqrtf(61) + 12 + 5 * 12 - 3); /* the first agent went by (0, 5) */
+  }
+  adapt_steer_free(&s);
+}
+
 static void standard_scenarios_run(void **state) {
   (void)state;
   const char *backends[2] = {"detour", "local"};
@@ -117,6 +161,18 @@ static void standard_scenarios_run(void **state) {
       adapt_steer_free(&s);
     }
   }
+  /* a head-on meeting in a 1.2 m door, two each way: one side gives way */
+  {
+    adapt_steer_scenario d;
+    adapt_error e;
+    assert_true(adapt_steer_builtin("doorway_two_way", 0, 1, &d, &e));
+    adapt_steer_metrics m;
+    assert_true(adapt_steer_run(&d, "detour", 1.0f / 60.0f, &m, &e));
+    print_message("detour doorway_two_way arrived %d/%d in %.1f s, %d collisions\n", m.arrived, m.agents, (double)m.completion_time, m.collisions);
+    assert_int_equal(m.arrived, m.agents);
+    assert_int_equal(m.collisions, 0);
+    adapt_steer_free(&d);
+  }
   adapt_steer_scenario s;
   adapt_error err;
   assert_false(adapt_steer_builtin("conga", 0, 1, &s, &err));
@@ -132,6 +188,7 @@ int main(void) {
     cmocka_unit_test(every_steersuite_case_loads),
     cmocka_unit_test(steersuite_contents),
     cmocka_unit_test(bad_xml_names_its_line),
+    cmocka_unit_test(goal_sequences_and_removal),
     cmocka_unit_test(standard_scenarios_run),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
