@@ -295,6 +295,14 @@ bench)
   "$adapt" bench --list | grep -q "^blend" || fail "bench --list lacks blend"
   "$adapt" bench --list | grep -q "^nav" || fail "bench --list lacks nav"
   "$adapt" bench steer | grep -q "^bench steer scenario=oncoming backend=detour agents=2 arrived=2 collisions=0" || fail "bench steer oncoming"
+  # the scoring table: per file, a summary line, the JSON of it all
+  tp="$root/../shared/thirdparty/steersuite-testcases"
+  if [ -f "$tp/oncoming-1.xml" ]; then
+    out=$("$adapt" bench steer --json "$tmp/steer.json" "$tp/oncoming-1.xml" "$tp/simple-emitter.xml" 2>/dev/null) || fail "bench steer files: exit $?"
+    echo "$out" | grep -q "^bench steer scenario=oncoming-1 " || fail "bench steer does not label by file: $out"
+    echo "$out" | grep -qx "bench steer files=2 all_arrived=1 collision_free=1 both=1 backend=detour" || fail "bench steer summary: $out"
+    grep -q '"scenario": "oncoming-1"' "$tmp/steer.json" && grep -q '"error": ".*agent emitters' "$tmp/steer.json" || fail "bench steer --json: $(cat "$tmp/steer.json")"
+  fi
   "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
   "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"
   ;;

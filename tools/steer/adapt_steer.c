@@ -250,13 +250,22 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   m->agents = n;
   m->arrived = arrived;
   m->completion_time = t;
-  double score = 0;
+  double score = 0, straight = 0, sum_time = 0;
   for (int i = 0; i < n; i++) {
     m->collisions += hits[i];
     m->path_length += len[i];
     m->energy += energy[i];
     score += 50.0 * hits[i] + (arrive[i] >= 0 ? arrive[i] : t) + energy[i];
+    const adapt_steer_agent *a = &s->agents[i];
+    adapt_vec3 from = a->start;
+    for (int g = 0; g < a->goal_count; g++) {
+      straight += sqrt((double)(a->goals[g].x - from.x) * (a->goals[g].x - from.x) + (double)(a->goals[g].z - from.z) * (a->goals[g].z - from.z));
+      from = a->goals[g];
+    }
+    if (arrive[i] >= 0) { sum_time += arrive[i]; m->max_time = fmaxf(m->max_time, arrive[i]); }
   }
+  m->mean_time = arrived ? (float)(sum_time / arrived) : 0;
+  m->path_ratio = straight > 1e-6 ? (float)(m->path_length / straight) : 0;
   m->composite = n ? (float)(score / n) : 0;
   m->wall_seconds = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
   free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);

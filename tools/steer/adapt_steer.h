@@ -34,6 +34,8 @@ typedef struct adapt_steer_metrics {
   float path_length;        /* total over agents */
   float energy;             /* total over agents */
   float composite;
+  float mean_time, max_time;/* over the agents that arrived: when they did */
+  float path_ratio;         /* path length over the straight-line length of the goal legs */
   double wall_seconds;      /* how long the run took */
 } adapt_steer_metrics;
 
