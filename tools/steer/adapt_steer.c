@@ -139,6 +139,46 @@ static bool scenario_triangles(const adapt_steer_scenario *s, float **verts, int
   return true;
 }
 
+/* A hash grid of items (agents, obstacles) for the contact count. */
+typedef struct grid { float cell; int *head, *next, *item, buckets, count, cap; bool failed; } grid;
+
+static int grid_cell(const grid *g, float v) { return (int)floorf(v / g->cell); }
+static int grid_bucket(const grid *g, int cx, int cz) { return (int)(((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (unsigned)(g->buckets - 1)); }
+
+static bool grid_init(grid *g, float cell, int expected) {
+  memset(g, 0, sizeof *g);
+  g->cell = cell;
+  g->buckets = 64;
+  while (g->buckets < 2 * expected) g->buckets *= 2;
+  g->head = malloc(sizeof(int) * (size_t)g->buckets);
+  if (!g->head) return false;
+  memset(g->head, 0xff, sizeof(int) * (size_t)g->buckets);
+  return true;
+}
+
+static void grid_clear(grid *g) { memset(g->head, 0xff, sizeof(int) * (size_t)g->buckets); g->count = 0; }
+
+/* Files item under every cell of [x0,x1]x[z0,z1]. */
+static void grid_add(grid *g, float x0, float z0, float x1, float z1, int item) {
+  for (int cz = grid_cell(g, z0); cz <= grid_cell(g, z1); cz++)
+    for (int cx = grid_cell(g, x0); cx <= grid_cell(g, x1); cx++) {
+      if (g->count == g->cap) {
+        int cap = g->cap ? g->cap * 2 : 256;
+        int *nn = realloc(g->next, sizeof(int) * (size_t)cap), *ni = nn ? realloc(g->item, sizeof(int) * (size_t)cap) : NULL;
+        if (nn) g->next = nn;
+        if (!nn || !ni) { g->failed = true; return; }
+        g->item = ni;
+        g->cap = cap;
+      }
+      int b = grid_bucket(g, cx, cz);
+      g->item[g->count] = item;
+      g->next[g->count] = g->head[b];
+      g->head[b] = g->count++;
+    }
+}
+
+static void grid_free(grid *g) { free(g->head); free(g->next); free(g->item); }
+
 bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float dt, adapt_steer_metrics *m, adapt_error *err) {
   memset(m, 0, sizeof *m);
   if (dt <= 0) dt = 1.0f / 60.0f;
@@ -187,6 +227,24 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     adapt_nav_destroy(nav);
     return false;
   }
+  /* agents: cells two radii wide (a contact is within one cell); obstacles:
+     filed under every cell their box, grown by the widest agent, covers */
+  grid ag, og;
+  bool grids = grid_init(&ag, 2 * max_r + 0.01f, n), ogrid = grid_init(&og, 2.0f, s->obstacle_count);
+  for (int o = 0; grids && ogrid && o < s->obstacle_count; o++) {
+    const adapt_steer_obstacle *ob = &s->obstacles[o];
+    float c = fabsf(cosf(ob->yaw)), sn = fabsf(sinf(ob->yaw));
+    float hx = (ob->circle ? ob->radius : c * ob->half.x + sn * ob->half.z) + max_r, hz = (ob->circle ? ob->radius : sn * ob->half.x + c * ob->half.z) + max_r;
+    if ((hx / 2 + 1) * (hz / 2 + 1) > 1e6f) { ogrid = false; break; } /* absurdly large: refuse below */
+    grid_add(&og, ob->center.x - hx, ob->center.z - hz, ob->center.x + hx, ob->center.z + hz, o);
+  }
+  if (!grids || !ogrid || ag.failed || og.failed) {
+    grid_free(&ag); grid_free(&og);
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory (or an obstacle too large to index)");
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
+    adapt_nav_destroy(nav);
+    return false;
+  }
   struct timespec w0, w1;
   clock_gettime(CLOCK_MONOTONIC, &w0);
   for (int i = 0; i < n; i++) {
@@ -223,16 +281,26 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
       adapt_nav_remove_agent(nav, id[i]);
       id[i] = -1;
     }
-    /* contacts (quadratic; scenarios here are at most a few hundred agents) */
+    /* contacts: agents through a hash grid refilled each step, obstacles
+       through one made at the start (a 5000-agent file was quadratic) */
+    grid_clear(&ag);
+    for (int i = 0; i < n; i++)
+      if (id[i] >= 0) grid_add(&ag, last[i].x, last[i].z, last[i].x, last[i].z, i);
     for (int i = 0; i < n; i++) {
       if (id[i] < 0) continue;
       bool now = false;
-      for (int j = 0; j < n && !now; j++) {
-        if (j == i || id[j] < 0) continue;
-        float dx = last[i].x - last[j].x, dz = last[i].z - last[j].z, r = s->agents[i].radius + s->agents[j].radius - 0.01f;
-        now = dx * dx + dz * dz < r * r;
-      }
-      for (int o = 0; o < s->obstacle_count && !now; o++) now = adapt_scenario_obstacle_sdf(&s->obstacles[o], last[i].x, last[i].z) < s->agents[i].radius - 0.01f;
+      int cx = grid_cell(&ag, last[i].x), cz = grid_cell(&ag, last[i].z);
+      for (int gz = cz - 1; gz <= cz + 1 && !now; gz++)
+        for (int gx = cx - 1; gx <= cx + 1 && !now; gx++)
+          for (int e = ag.head[grid_bucket(&ag, gx, gz)]; e >= 0 && !now; e = ag.next[e]) {
+            int j = ag.item[e];
+            if (j == i || id[j] < 0) continue;
+            float dx = last[i].x - last[j].x, dz = last[i].z - last[j].z, r = s->agents[i].radius + s->agents[j].radius - 0.01f;
+            now = dx * dx + dz * dz < r * r;
+          }
+      int ox = grid_cell(&og, last[i].x), oz = grid_cell(&og, last[i].z);
+      for (int e = og.head[grid_bucket(&og, ox, oz)]; e >= 0 && !now; e = og.next[e])
+        now = adapt_scenario_obstacle_sdf(&s->obstacles[og.item[e]], last[i].x, last[i].z) < s->agents[i].radius - 0.01f;
       if (now && !touching[i]) hits[i]++;
       if (now) m->collision_time += dt;
       touching[i] = now;
@@ -268,6 +336,8 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   m->path_ratio = straight > 1e-6 ? (float)(m->path_length / straight) : 0;
   m->composite = n ? (float)(score / n) : 0;
   m->wall_seconds = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
+  grid_free(&ag);
+  grid_free(&og);
   free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
   adapt_nav_destroy(nav);
   return true;
