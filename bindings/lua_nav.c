@@ -16,7 +16,8 @@
 **   c:nav_status() -> "idle" | "moving" | "arrived" | "failed", reason
 **   c:has_arrived() -> boolean
 **   c:set_nav{ radius=, height=, max_speed=, max_accel=, quality = "low" | "medium"
-**              | "good" | "high", separation= } -> true | nil, message
+**              | "good" | "high", separation=, on_arrival = "stay" | "make_room" }
+**       -> true | nil, message
 **       (also world:spawn{ nav = {...} }: kept for the agent made later)
 **   c:nav_settings() -> { radius=, height=, max_speed=, max_accel=, quality=, separation= }
 ** (c:go_to is the Body layer's, lua_body.c.)
@@ -174,20 +175,21 @@ int l_nav_set_speed(lua_State *L) {
 }
 
 static const char *const QUALITY[] = {"low", "medium", "good", "high", NULL};
+static const char *const ARRIVAL[] = {"stay", "make_room", NULL}; /* ADAPT_NAV_STAY, ADAPT_NAV_MAKE_ROOM */
 
 /* The table at t as settings; misuse (an unknown key, a value out of range) raises. */
 void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_nav_agent_desc *d) {
   t = lua_absindex(L, t);
   luaL_checktype(L, t, LUA_TTABLE);
   memset(d, 0, sizeof *d);
-  static const char *const keys[] = {"radius", "height", "max_speed", "max_accel", "quality", "separation", NULL};
+  static const char *const keys[] = {"radius", "height", "max_speed", "max_accel", "quality", "separation", "on_arrival", NULL};
   lua_pushnil(L);
   while (lua_next(L, t)) {
     lua_pop(L, 1);
     if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "set_nav: keys are names (radius, height, max_speed, max_accel, quality, separation)");
     bool known = false;
     for (int i = 0; keys[i]; i++) known = known || !strcmp(lua_tostring(L, -1), keys[i]);
-    if (!known) luaL_error(L, "set_nav: no setting '%s' (radius, height, max_speed, max_accel, quality, separation)", lua_tostring(L, -1));
+    if (!known) luaL_error(L, "set_nav: no setting '%s' (radius, height, max_speed, max_accel, quality, separation, on_arrival)", lua_tostring(L, -1));
   }
   const struct { const char *k; float *v, lo, hi; } f[] = {
     {"radius", &d->radius, 0.05f, 5}, {"height", &d->height, 0.2f, 10}, {"max_speed", &d->max_speed, 0.01f, 50}, {"max_accel", &d->max_accel, 0.1f, 200}};
@@ -204,6 +206,8 @@ void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_nav_agent_desc *d) 
     lua_pop(L, 1);
   }
   if (lua_getfield(L, t, "quality") != LUA_TNIL) d->quality = luaL_checkoption(L, -1, NULL, QUALITY) + 1;
+  lua_pop(L, 1);
+  if (lua_getfield(L, t, "on_arrival") != LUA_TNIL) d->on_arrival = luaL_checkoption(L, -1, NULL, ARRIVAL) + 1;
   lua_pop(L, 1);
   if (lua_getfield(L, t, "separation") != LUA_TNIL) {
     double v = lua_tonumber(L, -1);
@@ -237,6 +241,7 @@ int l_nav_settings(lua_State *L) {
     if (f[i].v > 0) { lua_pushnumber(L, f[i].v); lua_setfield(L, -2, f[i].k); }
   if (d.quality >= 1 && d.quality <= 4) { lua_pushstring(L, QUALITY[d.quality - 1]); lua_setfield(L, -2, "quality"); }
   if (d.separation_set) { lua_pushnumber(L, d.separation); lua_setfield(L, -2, "separation"); }
+  if (d.on_arrival >= 1 && d.on_arrival <= 2) { lua_pushstring(L, ARRIVAL[d.on_arrival - 1]); lua_setfield(L, -2, "on_arrival"); }
   return 1;
 }
 

@@ -36,6 +36,7 @@ typedef struct nav_agent {
   int yields;
   float backoff_timer;         /* > 0: stepping back out of a head-on standoff */
   adapt_vec3 mark;             /* a follower: where its target was when it last gained on it */
+  adapt_vec3 last_pos;         /* where it was at the last step */
 } nav_agent;
 
 typedef struct nav_obstacle {
@@ -132,6 +133,11 @@ static bool settled(const adapt_nav_agent_desc *desc, adapt_nav_agent_desc *out,
     adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: avoidance quality %d is outside 1 (low) .. 4 (high)", d.quality);
     return false;
   }
+  if (d.on_arrival == 0) d.on_arrival = ADAPT_NAV_STAY;
+  if (d.on_arrival != ADAPT_NAV_STAY && d.on_arrival != ADAPT_NAV_MAKE_ROOM) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: on_arrival %d is neither stay nor make_room", d.on_arrival);
+    return false;
+  }
   if (d.separation_set && !(d.separation >= 0 && d.separation <= 20)) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: separation %g is outside 0..20", (double)d.separation);
     return false;
@@ -194,6 +200,7 @@ static bool start_goal(adapt_nav *n, int agent, nav_agent *a, adapt_vec3 goal, b
     return false;
   }
   a->goal = used;
+  if (a->status != ADAPT_NAV_MOVING) a->last_pos = n->vt->position(n->self, agent);
   a->status = ADAPT_NAV_MOVING;
   a->reason = NULL;
   a->best_distance = flat_distance(n->vt->position(n->self, agent), used);
@@ -247,6 +254,8 @@ void adapt_nav_teleport(adapt_nav *n, int agent, adapt_vec3 p) {
   a->status = ADAPT_NAV_IDLE;
   a->follow = -1;
 }
+
+static void make_room(adapt_nav *n);
 
 /*
 ** Head-on standoffs (two streams meeting in a door or a corridor too narrow
@@ -334,8 +343,12 @@ void adapt_nav_step(adapt_nav *n, float dt) {
        are broken by courtesy: a stalled agent whose turn it is slows down
        for a moment; turns alternate by slot and by how often it yielded */
     if (a->yield_timer > 0 && (a->yield_timer -= dt) <= 0) n->vt->set_speed(n->self, i, a->max_speed);
-    adapt_vec3 v = n->vt->velocity(n->self, i);
-    if (sqrtf(v.x * v.x + v.z * v.z) < STALL_SPEED * a->max_speed && a->yield_timer <= 0) a->stall_timer += dt;
+    /* stalled: by how far it really went this step, not the backend's
+       velocity (an agent pressing on a crowd keeps a velocity while the
+       crowd's contact pass puts it back where it was) */
+    float went = flat_distance(p, a->last_pos) / dt;
+    a->last_pos = p;
+    if (went < STALL_SPEED * a->max_speed && a->yield_timer <= 0) a->stall_timer += dt;
     else a->stall_timer = 0;
     /* close to a goal that others stand on: as near as it gets is arrival */
     if (a->follow < 0 && a->stall_timer > 1.0f && d <= a->arrival_radius + 2.0f * a->radius + 0.5f) {
@@ -380,6 +393,40 @@ void adapt_nav_step(adapt_nav *n, float dt) {
       a->reason = a->follow >= 0 ? "stuck: no progress toward the followed character" : "stuck: no progress toward the goal";
       a->follow = -1;
       n->vt->stop(n->self, i);
+    }
+  }
+  make_room(n);
+}
+
+/*
+** Making room: an agent still coming to its goal (moving, within 2.5 m of
+** it, stalled half a second) finds whoever arrived and stands within
+** reach of that goal with on_arrival = make_room, and that one steps aside
+** -- across the line the other comes in on, far enough for both bodies and
+** one more -- and stands there. Only stalled agents look, so a crowd pays for this
+** only where someone waits.
+*/
+static void make_room(adapt_nav *n) {
+  for (int j = 0; j < n->high; j++) {
+    nav_agent *b = &n->agents[j];
+    if (!b->alive || b->status != ADAPT_NAV_MOVING || b->follow >= 0 || b->stall_timer < 0.5f) continue;
+    adapt_vec3 q = n->vt->position(n->self, j);
+    if (flat_distance(q, b->goal) > 2.5f) continue;
+    for (int i = 0; i < n->high; i++) {
+      nav_agent *a = &n->agents[i];
+      if (i == j || !a->alive || a->status != ADAPT_NAV_ARRIVED || a->follow >= 0 || a->settings.on_arrival != ADAPT_NAV_MAKE_ROOM) continue;
+      adapt_vec3 p = n->vt->position(n->self, i);
+      float reach = a->radius + b->radius + 0.3f, d = flat_distance(p, b->goal);
+      if (d > reach) continue;
+      /* aside: across the line the other comes in on, on the side it
+         already stands, clear of both bodies and one more */
+      float ux = b->goal.x - q.x, uz = b->goal.z - q.z, ul = sqrtf(ux * ux + uz * uz);
+      if (ul < 1e-4f) { ux = 1; uz = 0; ul = 1; }
+      ux /= ul; uz /= ul;
+      float side = (p.x - b->goal.x) * -uz + (p.z - b->goal.z) * ux >= 0 ? 1.0f : -1.0f;
+      float step = reach + 2 * a->radius;
+      adapt_vec3 aside = adapt_v3(b->goal.x - uz * side * step + ux * 0.3f, p.y, b->goal.z + ux * side * step + uz * 0.3f);
+      start_goal(n, i, a, aside, true, NULL);
     }
   }
 }

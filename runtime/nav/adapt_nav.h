@@ -66,6 +66,8 @@ adapt_nav *adapt_nav_make_local(const adapt_nav_local_desc *desc, adapt_error *e
 void adapt_nav_destroy(adapt_nav *nav);
 const char *adapt_nav_backend(const adapt_nav *nav);  /* "detour" or "local" */
 
+enum { ADAPT_NAV_STAY = 1, ADAPT_NAV_MAKE_ROOM = 2 };
+
 typedef struct adapt_nav_agent_desc {
   adapt_vec3 position;
   float radius;            /* 0: 0.3 m */
@@ -74,6 +76,9 @@ typedef struct adapt_nav_agent_desc {
   float max_accel;         /* 0: 8 m/s^2 */
   float arrival_radius;    /* goal reached within this; 0: 0.35 m */
   int quality;             /* avoidance (RecastDemo's presets): 1 low, 2 medium, 3 good, 4 high; 0: high */
+  int on_arrival;          /* 0 or ADAPT_NAV_STAY: it stands where it arrived;
+                              ADAPT_NAV_MAKE_ROOM: it steps aside for anyone
+                              still coming to a goal it stands on */
   bool separation_set;     /* separation given (else the backend's default) */
   float separation;        /* how hard it keeps off its neighbours, 0..20: Detour's
                               separation weight (default 2); the local backend's

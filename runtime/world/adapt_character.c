@@ -165,6 +165,7 @@ static void merge_nav(adapt_nav_agent_desc *to, const adapt_nav_agent_desc *from
   if (from->max_speed > 0) to->max_speed = from->max_speed;
   if (from->max_accel > 0) to->max_accel = from->max_accel;
   if (from->quality > 0) to->quality = from->quality;
+  if (from->on_arrival > 0) to->on_arrival = from->on_arrival;
   if (from->separation_set) { to->separation_set = true; to->separation = from->separation; }
 }
 

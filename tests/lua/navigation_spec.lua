@@ -226,9 +226,43 @@ describe("per-agent settings", function()
     assert.are.equal("low", s.quality)
     assert.has_error(function() c:set_nav{ radius = 0 } end, "set_nav: radius must be a number from 0.05 to 5")
     assert.has_error(function() c:set_nav{ quality = "best" } end)
-    assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation)")
+    assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation, on_arrival)")
     assert.has_error(function() world:spawn{ name = "d", nav = { max_speed = -1 } } end)
     assert.is_nil(world:find("d"))
   end)
+end)
+
+describe("arriving where others stand", function()
+  -- four characters sent to one point, one after another: with make_room
+  -- each that got there steps aside for the next, so every one of them
+  -- reaches the point itself; standing, the later ones stop beside the first
+  local function closest_approaches(backend, on_arrival)
+    local world = adapt.world{ scene = "plaza", seed = 3 }
+    if backend == "detour" then assert(world:build_navmesh{}) else assert(world:use_local_navigation{}) end
+    local goal, best, cs = { 4, 0, 6 }, {}, {}
+    for i = 1, 4 do
+      cs[i] = world:spawn{ name = "c" .. i, at = { -6, 0, 3 + i * 1.2 }, nav = { on_arrival = on_arrival } }
+      assert.is_true(cs[i]:go_to(goal))
+      best[i] = math.huge
+      run_until(world, 1.5, function() return false end) -- they set off a little apart
+    end
+    run_until(world, 30, function()
+      for i, c in ipairs(cs) do best[i] = math.min(best[i], flat_distance(c, goal)) end
+      return false
+    end)
+    for _, c in ipairs(cs) do local st, why = c:nav_status(); assert.are.equal("arrived", st, backend .. " " .. c.name .. ": " .. tostring(why)) end
+    return best
+  end
+
+  for _, backend in ipairs { "detour", "local" } do
+    it("each reaches the point when the ones there make room, on " .. backend, function()
+      local with = closest_approaches(backend, "make_room")
+      for i, d in ipairs(with) do assert.is_true(d <= 0.45, ("%s: c%d came within %.2f m of the goal"):format(backend, i, d)) end
+      if backend == "detour" then -- (the local backend's contact pass shoves the arrived aside anyway)
+        local without = closest_approaches(backend, "stay")
+        assert.is_true(math.max(table.unpack(without)) > 0.6, backend .. ": standing, the later ones could not get to the point")
+      end
+    end)
+  end
 end)
 
