@@ -6,6 +6,8 @@
 **       -> {polygons=, tiles=, seconds=} | nil, message   (from the scene when no obj)
 **   world:use_local_navigation{ time_horizon=, obstacle_horizon= } -> true | nil, message
 **   world:navigation() -> "detour" | "local" | nil
+**   world:mark_area{ name =, at = {x,y,z}, size = {w,h,d}, cost = 1 } -> true | nil, message
+**       (before build_navmesh; a character's own costs: c:set_nav{area_costs = {name = cost}})
 **   world:find_path(from, to) -> {{x,y,z}, ...} | nil, message
 **   world:random_point(center, radius) -> x, y, z | nil, message
 **   world:add_obstacle{ box = {center, half_extents [, yaw]} }     -> id | nil, message
@@ -178,18 +180,18 @@ static const char *const QUALITY[] = {"low", "medium", "good", "high", NULL};
 static const char *const ARRIVAL[] = {"stay", "make_room", NULL}; /* ADAPT_NAV_STAY, ADAPT_NAV_MAKE_ROOM */
 
 /* The table at t as settings; misuse (an unknown key, a value out of range) raises. */
-void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_nav_agent_desc *d) {
+void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_world *w, adapt_nav_agent_desc *d) {
   t = lua_absindex(L, t);
   luaL_checktype(L, t, LUA_TTABLE);
   memset(d, 0, sizeof *d);
-  static const char *const keys[] = {"radius", "height", "max_speed", "max_accel", "quality", "separation", "on_arrival", NULL};
+  static const char *const keys[] = {"radius", "height", "max_speed", "max_accel", "quality", "separation", "on_arrival", "area_costs", NULL};
   lua_pushnil(L);
   while (lua_next(L, t)) {
     lua_pop(L, 1);
     if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "set_nav: keys are names (radius, height, max_speed, max_accel, quality, separation)");
     bool known = false;
     for (int i = 0; keys[i]; i++) known = known || !strcmp(lua_tostring(L, -1), keys[i]);
-    if (!known) luaL_error(L, "set_nav: no setting '%s' (radius, height, max_speed, max_accel, quality, separation, on_arrival)", lua_tostring(L, -1));
+    if (!known) luaL_error(L, "set_nav: no setting '%s' (radius, height, max_speed, max_accel, quality, separation, on_arrival, area_costs)", lua_tostring(L, -1));
   }
   const struct { const char *k; float *v, lo, hi; } f[] = {
     {"radius", &d->radius, 0.05f, 5}, {"height", &d->height, 0.2f, 10}, {"max_speed", &d->max_speed, 0.01f, 50}, {"max_accel", &d->max_accel, 0.1f, 200}};
@@ -209,6 +211,26 @@ void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_nav_agent_desc *d) 
   lua_pop(L, 1);
   if (lua_getfield(L, t, "on_arrival") != LUA_TNIL) d->on_arrival = luaL_checkoption(L, -1, NULL, ARRIVAL) + 1;
   lua_pop(L, 1);
+  if (lua_getfield(L, t, "area_costs") != LUA_TNIL) { /* { grass = 3, road = 0.5 }: this character's own costs */
+    luaL_checktype(L, -1, LUA_TTABLE);
+    int kinds[ADAPT_NAV_MAX_AREAS];
+    float costs[ADAPT_NAV_MAX_AREAS];
+    int n = 0;
+    lua_pushnil(L);
+    while (lua_next(L, -2)) {
+      const char *name = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+      int kind = name ? adapt_world_area_kind(w, name) : 0;
+      if (!kind) luaL_error(L, "set_nav: area_costs: no area named '%s' (world:mark_area{name = ...} first)", name ? name : "?");
+      if (!lua_isnumber(L, -1)) luaL_error(L, "set_nav: area_costs.%s must be a number", name);
+      if (n < ADAPT_NAV_MAX_AREAS) { kinds[n] = kind; costs[n++] = (float)lua_tonumber(L, -1); }
+      lua_pop(L, 1);
+    }
+    adapt_error err;
+    int f = adapt_world_cost_table(w, kinds, costs, n, &err);
+    if (f < 0) luaL_error(L, "set_nav: %s", err.message);
+    d->filter = f;
+  }
+  lua_pop(L, 1);
   if (lua_getfield(L, t, "separation") != LUA_TNIL) {
     double v = lua_tonumber(L, -1);
     if (!lua_isnumber(L, -1) || !(v >= 0 && v <= 20)) luaL_error(L, "set_nav: separation must be a number from 0 to 20");
@@ -223,9 +245,27 @@ int l_nav_set_nav(lua_State *L) {
   adapt_character_id id;
   adapt_lua_checkcharacter(L, 1, &w, &id);
   adapt_nav_agent_desc d;
-  adapt_lua_check_nav_settings(L, 2, &d);
+  adapt_lua_check_nav_settings(L, 2, w->world, &d);
   adapt_error err;
   if (!adapt_character_set_nav(w->world, id, &d, &err)) return adapt_lua_fail(L, &err, "set_nav");
+  return adapt_lua_ok(L);
+}
+
+/* world:mark_area{ name =, at = {x, y, z}, size = {w, h, d}, cost = } -> true | nil, message */
+int l_nav_mark_area(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  lua_getfield(L, 2, "name");
+  const char *name = luaL_checkstring(L, -1);
+  lua_getfield(L, 2, "at");
+  adapt_vec3 at = adapt_lua_checkvec3(L, lua_gettop(L), "mark_area: 'at'");
+  lua_getfield(L, 2, "size");
+  adapt_vec3 size = adapt_lua_checkvec3(L, lua_gettop(L), "mark_area: 'size'");
+  float cost = adapt_lua_field_number(L, 2, "cost", 1);
+  adapt_vec3 min = adapt_v3(at.x - size.x / 2, at.y - 1, at.z - size.z / 2);
+  adapt_vec3 max = adapt_v3(at.x + size.x / 2, at.y + (size.y > 0 ? size.y : 2), at.z + size.z / 2);
+  adapt_error err;
+  if (!adapt_world_mark_area(w->world, name, min, max, cost, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);
 }
 

@@ -134,7 +134,7 @@ int l_world_spawn(lua_State *L) {
   if (!(d.scale >= 0.05f && d.scale <= 20.0f)) return luaL_error(L, "spawn: 'scale' must be between 0.05 and 20 (a child: 0.6)");
   adapt_nav_agent_desc nav;
   bool has_nav = lua_getfield(L, 2, "nav") != LUA_TNIL;
-  if (has_nav) adapt_lua_check_nav_settings(L, -1, &nav); /* misuse raises here, before anything is made */
+  if (has_nav) adapt_lua_check_nav_settings(L, -1, w->world, &nav); /* misuse raises here, before anything is made */
   cJSON *doc = NULL;
   char source[300], key[64];
   if (lua_getfield(L, 2, "graph") == LUA_TTABLE) {

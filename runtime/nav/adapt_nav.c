@@ -133,6 +133,10 @@ static bool settled(const adapt_nav_agent_desc *desc, adapt_nav_agent_desc *out,
     adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: avoidance quality %d is outside 1 (low) .. 4 (high)", d.quality);
     return false;
   }
+  if (d.filter < 0 || d.filter >= ADAPT_NAV_MAX_FILTERS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: cost table %d is outside 0..%d", d.filter, ADAPT_NAV_MAX_FILTERS - 1);
+    return false;
+  }
   if (d.on_arrival == 0) d.on_arrival = ADAPT_NAV_STAY;
   if (d.on_arrival != ADAPT_NAV_STAY && d.on_arrival != ADAPT_NAV_MAKE_ROOM) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: on_arrival %d is neither stay nor make_room", d.on_arrival);
@@ -159,6 +163,18 @@ bool adapt_nav_set_agent(adapt_nav *n, int agent, const adapt_nav_agent_desc *de
   a->radius = d.radius;
   a->yield_timer = 0;
   return true;
+}
+
+bool adapt_nav_set_area_cost(adapt_nav *n, int filter, int kind, float cost, adapt_error *err) {
+  if (filter < 0 || filter >= ADAPT_NAV_MAX_FILTERS || kind < 1 || kind > ADAPT_NAV_MAX_AREAS || !(cost > 0) || !isfinite(cost)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: an area cost needs a table 0..%d, a kind 1..%d and a cost > 0", ADAPT_NAV_MAX_FILTERS - 1, ADAPT_NAV_MAX_AREAS);
+    return false;
+  }
+  if (!n->vt->set_area_cost) {
+    adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "navigation: the %s backend has no areas (it steers without paths); build a navmesh", n->vt->name);
+    return false;
+  }
+  return n->vt->set_area_cost(n->self, filter, kind, cost, err);
 }
 
 bool adapt_nav_agent_settings(const adapt_nav *n, int agent, adapt_nav_agent_desc *out) {

@@ -28,6 +28,17 @@
 
 typedef struct adapt_nav adapt_nav;
 
+/* Area kinds: boxes of the ground marked when the mesh is built, whose
+** walking costs (per metre, 1 for plain ground) cost tables set; an agent
+** plans by one table (its filter; 0 is the default every agent starts with). */
+#define ADAPT_NAV_MAX_AREAS 30   /* kinds 1..30; 0 is plain ground */
+#define ADAPT_NAV_MAX_FILTERS 16
+
+typedef struct adapt_nav_area {
+  adapt_vec3 min, max;     /* world space; the walkable ground inside is marked */
+  int kind;                /* 1..ADAPT_NAV_MAX_AREAS */
+} adapt_nav_area;
+
 typedef struct adapt_nav_build_desc {
   const float *vertices;   /* x, y, z per vertex, world space */
   int vertex_count;
@@ -42,6 +53,8 @@ typedef struct adapt_nav_build_desc {
   int tile_size;           /* cells per tile side; 0: 64 */
   int max_obstacles;       /* 0: 256 */
   int max_agents;          /* 0: 1024 */
+  const adapt_nav_area *areas; /* marked on the mesh (later ones win where they overlap) */
+  int area_count;
 } adapt_nav_build_desc;
 
 typedef struct adapt_nav_build_report {
@@ -76,6 +89,7 @@ typedef struct adapt_nav_agent_desc {
   float max_accel;         /* 0: 8 m/s^2 */
   float arrival_radius;    /* goal reached within this; 0: 0.35 m */
   int quality;             /* avoidance (RecastDemo's presets): 1 low, 2 medium, 3 good, 4 high; 0: high */
+  int filter;              /* the cost table it plans by: 0 the default, 1..15 others */
   int on_arrival;          /* 0 or ADAPT_NAV_STAY: it stands where it arrived;
                               ADAPT_NAV_MAKE_ROOM: it steps aside for anyone
                               still coming to a goal it stands on */
@@ -95,6 +109,10 @@ int adapt_nav_add_agent(adapt_nav *nav, const adapt_nav_agent_desc *desc, adapt_
 ** separation (desc's position and arrival radius are not used; a 0 field
 ** takes its default, as at add). False with err for a value out of range. */
 bool adapt_nav_set_agent(adapt_nav *nav, int agent, const adapt_nav_agent_desc *desc, adapt_error *err);
+/* The cost of walking a metre of area `kind` in cost table `filter` (> 0;
+** 1 is plain ground's). False with err for a backend without areas (the
+** local one steers straight, with no paths to weigh). */
+bool adapt_nav_set_area_cost(adapt_nav *nav, int filter, int kind, float cost, adapt_error *err);
 /* The settings an agent has now (defaults filled in). */
 bool adapt_nav_agent_settings(const adapt_nav *nav, int agent, adapt_nav_agent_desc *out);
 void adapt_nav_remove_agent(adapt_nav *nav, int agent);

@@ -30,6 +30,8 @@ typedef struct adapt_nav_backend_vt {
   void (*debug_draw)(const void *self, void (*line)(void *ud, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb), void *ud);
   /* New settings for an agent (defaults filled in, validated by the layer). */
   bool (*set_params)(void *self, int slot, const adapt_nav_agent_desc *desc, adapt_error *err);
+  /* NULL when the backend has no areas. */
+  bool (*set_area_cost)(void *self, int filter, int kind, float cost, adapt_error *err);
 } adapt_nav_backend_vt;
 
 /* Wraps a backend instance (takes ownership of self). */

@@ -80,6 +80,7 @@ struct detour {
   std::vector<int> agent_idx;          /* slot -> crowd index, -1 */
   std::vector<dtObstacleRef> obstacles; /* id -> ref, 0 free */
   float agent_radius = 0.3f;
+  bool costly = false;                  /* some area costs other than 1: see vt_set_area_cost */
   ~detour() {
     dtFreeCrowd(crowd);
     dtFreeNavMeshQuery(query);
@@ -114,6 +115,12 @@ bool build_tile(detour &d, const rcConfig &cfg, const adapt_nav_build_desc &b, c
   chf = rcAllocCompactHeightfield();
   if (!chf || !rcBuildCompactHeightfield(&ctx, t.walkableHeight, t.walkableClimb, *solid, *chf)) goto done;
   if (!rcErodeWalkableArea(&ctx, t.walkableRadius, *chf)) goto done;
+  for (int k = 0; k < b.area_count; k++) { /* marked areas: their kind on the walkable spans inside */
+    float bmin[3], bmax[3];
+    set3(bmin, b.areas[k].min);
+    set3(bmax, b.areas[k].max);
+    rcMarkBoxArea(&ctx, bmin, bmax, (unsigned char)b.areas[k].kind, *chf);
+  }
   lset = rcAllocHeightfieldLayerSet();
   if (!lset || !rcBuildHeightfieldLayers(&ctx, *chf, t.borderSize, t.walkableHeight, *lset)) goto done;
   for (int i = 0; i < rcMin(lset->nlayers, MAX_LAYERS); i++) {
@@ -162,6 +169,7 @@ void agent_params(dtCrowdAgentParams &ap, const adapt_nav_agent_desc *a) {
   ap.pathOptimizationRange = a->radius * 30.0f;
   ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_SEPARATION;
   ap.obstacleAvoidanceType = (unsigned char)(a->quality >= 1 && a->quality <= 4 ? a->quality - 1 : 3); /* the presets, low..high */
+  ap.queryFilterType = (unsigned char)(a->filter >= 0 && a->filter < DT_CROWD_MAX_QUERY_FILTER_TYPE ? a->filter : 0);
   ap.separationWeight = a->separation_set ? a->separation : 0.5f;
 }
 
@@ -182,6 +190,7 @@ bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_err
   }
   dtCrowdAgentParams ap;
   agent_params(ap, a);
+  if (d.costly) ap.updateFlags &= (unsigned char)~DT_CROWD_OPTIMIZE_VIS;
   int idx = d.crowd->addAgent(nearest, &ap);
   if (idx < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: the crowd is full"); return false; }
   if ((int)d.agent_idx.size() <= slot) d.agent_idx.resize((size_t)slot + 1, -1);
@@ -199,7 +208,31 @@ bool vt_set_params(void *self, int slot, const adapt_nav_agent_desc *a, adapt_er
   }
   dtCrowdAgentParams ap;
   agent_params(ap, a);
+  if (d.costly) ap.updateFlags &= (unsigned char)~DT_CROWD_OPTIMIZE_VIS;
   d.crowd->updateAgentParameters(d.agent_idx[(size_t)slot], &ap);
+  return true;
+  ADAPT_EDGE_CATCH(err, "navigation", false)
+}
+
+/* Cost table `filter` is the crowd's query filter of that index; table 0
+** is also the one paths, nearest points and random points are asked with. */
+/* DetourCrowd shortens a corridor by raycasts (DT_CROWD_OPTIMIZE_VIS), and
+** a raycast weighs no costs: it cut straight through a costly area the path
+** had gone round. Once any area costs other than 1, corridors are only
+** shortened by the cost-aware topology pass. */
+bool vt_set_area_cost(void *self, int filter, int kind, float cost, adapt_error *err) {
+  ADAPT_EDGE_TRY
+  detour &d = *static_cast<detour *>(self);
+  if (filter >= DT_CROWD_MAX_QUERY_FILTER_TYPE) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: cost table %d is past DetourCrowd's %d", filter, DT_CROWD_MAX_QUERY_FILTER_TYPE); return false; }
+  d.crowd->getEditableFilter(filter)->setAreaCost(kind, cost);
+  if (filter == 0) d.filter.setAreaCost(kind, cost);
+  if (cost != 1.0f && !d.costly) {
+    d.costly = true;
+    for (int i = 0; i < d.crowd->getAgentCount(); i++) {
+      dtCrowdAgent *a = d.crowd->getEditableAgent(i);
+      if (a->active) a->params.updateFlags &= (unsigned char)~DT_CROWD_OPTIMIZE_VIS;
+    }
+  }
   return true;
   ADAPT_EDGE_CATCH(err, "navigation", false)
 }
@@ -527,7 +560,7 @@ void vt_debug_draw(const void *self, void (*line)(void *, adapt_vec3, adapt_vec3
 const adapt_nav_backend_vt detour_vt = {
   "detour", vt_destroy, vt_add_agent, vt_remove_agent, vt_set_goal, vt_stop, vt_set_speed, vt_teleport, vt_step,
   vt_position, vt_velocity, vt_find_path, vt_nearest, vt_random_point, vt_add_box, vt_add_cylinder, vt_remove_obstacle,
-  vt_debug_draw, vt_set_params,
+  vt_debug_draw, vt_set_params, vt_set_area_cost,
 };
 
 detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {

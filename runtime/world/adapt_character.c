@@ -166,6 +166,7 @@ static void merge_nav(adapt_nav_agent_desc *to, const adapt_nav_agent_desc *from
   if (from->max_accel > 0) to->max_accel = from->max_accel;
   if (from->quality > 0) to->quality = from->quality;
   if (from->on_arrival > 0) to->on_arrival = from->on_arrival;
+  if (from->filter > 0) to->filter = from->filter;
   if (from->separation_set) { to->separation_set = true; to->separation = from->separation; }
 }
 

@@ -336,6 +336,61 @@ static void install_nav(adapt_world *w, adapt_nav *nav) {
     if (w->slots[i].alive) w->slots[i].c.agent = -1;
   adapt_nav_destroy(w->nav);
   w->nav = nav;
+  /* the cost tables, onto a backend that has areas */
+  for (int f = 0; f < w->areas.filter_count; f++)
+    for (int k = 0; k < w->areas.kind_count; k++)
+      if (w->areas.costs[f][k] > 0) adapt_nav_set_area_cost(nav, f, k + 1, w->areas.costs[f][k], NULL);
+}
+
+int adapt_world_area_kind(const adapt_world *w, const char *name) {
+  for (int k = 0; name && k < w->areas.kind_count; k++)
+    if (!strcmp(w->areas.names[k], name)) return k + 1;
+  return 0;
+}
+
+bool adapt_world_mark_area(adapt_world *w, const char *name, adapt_vec3 min, adapt_vec3 max, float cost, adapt_error *err) {
+  world_areas *a = &w->areas;
+  if (w->nav) { adapt_error_set(err, ADAPT_ERR_INVALID, "mark_area: areas are part of the navmesh: mark them before build_navmesh"); return false; }
+  if (!name || !name[0] || strlen(name) >= sizeof a->names[0]) { adapt_error_set(err, ADAPT_ERR_INVALID, "mark_area: an area needs a name of 1..31 bytes"); return false; }
+  if (!(cost > 0) || !isfinite(cost) || cost > 1000) { adapt_error_set(err, ADAPT_ERR_INVALID, "mark_area: the cost must be a number above 0 (1 is plain ground) and at most 1000"); return false; }
+  if (!isfinite(min.x + min.y + min.z + max.x + max.y + max.z)) { adapt_error_set(err, ADAPT_ERR_INVALID, "mark_area: the box must be finite"); return false; }
+  if (a->box_count == WORLD_MAX_AREA_BOXES) { adapt_error_set(err, ADAPT_ERR_INVALID, "mark_area: more than %d boxes", WORLD_MAX_AREA_BOXES); return false; }
+  int kind = adapt_world_area_kind(w, name);
+  if (!kind) {
+    if (a->kind_count == ADAPT_NAV_MAX_AREAS) { adapt_error_set(err, ADAPT_ERR_INVALID, "mark_area: more than %d kinds of area", ADAPT_NAV_MAX_AREAS); return false; }
+    snprintf(a->names[a->kind_count], sizeof a->names[0], "%s", name);
+    kind = ++a->kind_count;
+  }
+  if (a->filter_count == 0) a->filter_count = 1;
+  a->costs[0][kind - 1] = cost;
+  adapt_nav_area *b = &a->boxes[a->box_count++];
+  b->min = adapt_v3(fminf(min.x, max.x), fminf(min.y, max.y), fminf(min.z, max.z));
+  b->max = adapt_v3(fmaxf(min.x, max.x), fmaxf(min.y, max.y), fmaxf(min.z, max.z));
+  b->kind = kind;
+  return true;
+}
+
+int adapt_world_cost_table(adapt_world *w, const int *kinds, const float *costs, int n, adapt_error *err) {
+  world_areas *a = &w->areas;
+  float want[ADAPT_NAV_MAX_AREAS];
+  for (int k = 0; k < ADAPT_NAV_MAX_AREAS; k++) want[k] = a->filter_count ? a->costs[0][k] : 0;
+  for (int i = 0; i < n; i++) {
+    if (kinds[i] < 1 || kinds[i] > a->kind_count) { adapt_error_set(err, ADAPT_ERR_INVALID, "area costs: no area kind %d", kinds[i]); return -1; }
+    if (!(costs[i] > 0) || !isfinite(costs[i]) || costs[i] > 1000) { adapt_error_set(err, ADAPT_ERR_INVALID, "area costs: a cost must be above 0 and at most 1000"); return -1; }
+    want[kinds[i] - 1] = costs[i];
+  }
+  if (a->filter_count == 0) a->filter_count = 1;
+  for (int f = 1; f < a->filter_count; f++)
+    if (!memcmp(a->costs[f], want, sizeof want)) return f;
+  if (a->filter_count == ADAPT_NAV_MAX_FILTERS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "area costs: more than %d different cost tables", ADAPT_NAV_MAX_FILTERS - 1);
+    return -1;
+  }
+  int f = a->filter_count++;
+  memcpy(a->costs[f], want, sizeof want);
+  for (int k = 0; w->nav && k < a->kind_count; k++)
+    if (want[k] > 0) adapt_nav_set_area_cost(w->nav, f, k + 1, want[k], NULL);
+  return f;
 }
 
 bool adapt_world_build_navmesh(adapt_world *w, const adapt_nav_build_desc *params, const char *obj_path,
@@ -357,6 +412,8 @@ bool adapt_world_build_navmesh(adapt_world *w, const adapt_nav_build_desc *param
     }
     d.vertices = verts; d.vertex_count = nv; d.triangles = tris; d.triangle_count = nt;
   }
+  d.areas = w->areas.boxes;
+  d.area_count = w->areas.box_count;
   adapt_nav *nav = adapt_nav_make_detour(&d, report, err);
   adapt_triangles_free(&obj);
   free(verts);

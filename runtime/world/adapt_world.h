@@ -80,6 +80,18 @@ adapt_coord_stats adapt_world_last_stats(const adapt_world *world);
 bool adapt_world_build_navmesh(adapt_world *world, const adapt_nav_build_desc *params, const char *obj_path,
                                adapt_nav_build_report *report, adapt_error *err);
 bool adapt_world_use_local_navigation(adapt_world *world, const adapt_nav_local_desc *desc, adapt_error *err);
+/* Marks the walkable ground inside [min, max] as an area of kind `name`
+** (made on its first mark; at most ADAPT_NAV_MAX_AREAS kinds), costing
+** `cost` per metre for everyone (1 is plain ground; > 1 avoided, < 1
+** preferred; a later mark's cost replaces the kind's). Part of the mesh:
+** marks must come before build_navmesh (false with err after). */
+bool adapt_world_mark_area(adapt_world *world, const char *name, adapt_vec3 min, adapt_vec3 max, float cost, adapt_error *err);
+/* The kind of a named area, 0 when there is none. */
+int adapt_world_area_kind(const adapt_world *world, const char *name);
+/* The cost table (1..15) that is the default one with n kinds' costs
+** replaced, made on first use (the same overrides give the same table);
+** -1 with err when every table is taken or a kind is unknown. */
+int adapt_world_cost_table(adapt_world *world, const int *kinds, const float *costs, int n, adapt_error *err);
 adapt_nav *adapt_world_nav(adapt_world *world);
 const adapt_nav *adapt_world_nav_const(const adapt_world *world);
 

@@ -48,6 +48,18 @@ typedef struct world_prop {
   adapt_prop p;
 } world_prop;
 
+/* Areas marked for the navmeshes built from now on, and the cost tables
+** (filter 0 the default; the others made for per-character costs). */
+#define WORLD_MAX_AREA_BOXES 256
+typedef struct world_areas {
+  char names[ADAPT_NAV_MAX_AREAS][32];       /* kind k + 1 is names[k] */
+  int kind_count;
+  adapt_nav_area boxes[WORLD_MAX_AREA_BOXES];
+  int box_count;
+  float costs[ADAPT_NAV_MAX_FILTERS][ADAPT_NAV_MAX_AREAS]; /* per table and kind; 0: unset (1) */
+  int filter_count;                          /* tables in use, the default counted */
+} world_areas;
+
 struct adapt_world {
   adapt_hit hits[ADAPT_MAX_HITS];   /* a ring: hit number k at hits[k % ADAPT_MAX_HITS] (adapt_props.c) */
   int hit_total;
@@ -63,6 +75,7 @@ struct adapt_world {
   bool track_contributions;
   adapt_coord_stats stats;
   adapt_nav *nav;
+  world_areas areas;
   cJSON *trace_notes;            /* this frame's notes for the trace (an array), or NULL */
   adapt_marker_line *lines;      /* ADAPT_MAX_MARKER_LINES once allocated */
   int line_count;

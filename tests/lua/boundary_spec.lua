@@ -37,6 +37,7 @@ local expected = {
       return w:draw_line({ 0, 0, 0 }, { 1, 0, 0 })
     end,
     add_block = function(w) return w:add_block{ at = { 0, 0, 0 }, size = { 1, 0, 1 } } end, -- no height
+    mark_area = function(w) w:use_local_navigation(); return w:mark_area{ name = "mud", at = { 0, 0, 0 }, size = { 1, 1, 1 } } end, -- after navigation
     use_local_navigation = false, -- fails only when out of memory
   },
   Character = {

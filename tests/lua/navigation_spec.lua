@@ -226,7 +226,7 @@ describe("per-agent settings", function()
     assert.are.equal("low", s.quality)
     assert.has_error(function() c:set_nav{ radius = 0 } end, "set_nav: radius must be a number from 0.05 to 5")
     assert.has_error(function() c:set_nav{ quality = "best" } end)
-    assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation, on_arrival)")
+    assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation, on_arrival, area_costs)")
     assert.has_error(function() world:spawn{ name = "d", nav = { max_speed = -1 } } end)
     assert.is_nil(world:find("d"))
   end)
@@ -264,5 +264,44 @@ describe("arriving where others stand", function()
       end
     end)
   end
+end)
+
+describe("area costs", function()
+  -- a band of mud across the straight way: avoided by everyone at cost 20,
+  -- crossed by one whose own costs make it plain ground
+  local function inside_mud(c) local x, _, z = c:position() return math.abs(x) < 1.5 and math.abs(z) < 3 end
+
+  it("routes around a costly area, unless a character's own costs say otherwise", function()
+    local world = adapt.world{ scene = "plaza", seed = 3 }
+    assert.is_true(world:mark_area{ name = "mud", at = { 0, 0, 0 }, size = { 3, 1, 6 }, cost = 20 })
+    assert(world:build_navmesh{})
+    local careful = world:spawn{ name = "careful", at = { -7, 0, 0 } }
+    local muddy = world:spawn{ name = "muddy", at = { -7, 0, 0.5 }, nav = { area_costs = { mud = 1 } } }
+    assert.is_true(careful:go_to{ 7, 0, 0 })
+    assert.is_true(muddy:go_to{ 7, 0, 0.5 })
+    local in_careful, in_muddy = 0, 0
+    run_until(world, 40, function()
+      if inside_mud(careful) then in_careful = in_careful + 1 end
+      if inside_mud(muddy) then in_muddy = in_muddy + 1 end
+      return careful:has_arrived() and muddy:has_arrived()
+    end)
+    assert.is_true(careful:has_arrived() and muddy:has_arrived())
+    assert.are.equal(0, in_careful, "the careful one walked in the mud")
+    assert.is_true(in_muddy > 60, "the muddy one went round: " .. in_muddy .. " steps in the mud")
+    -- areas are part of the mesh; unknown names are misuse
+    local ok, why = world:mark_area{ name = "ice", at = { 0, 0, 0 }, size = { 1, 1, 1 }, cost = 5 }
+    assert.is_nil(ok)
+    assert.matches("before build_navmesh", why)
+    assert.has_error(function() careful:set_nav{ area_costs = { lava = 2 } } end, "set_nav: area_costs: no area named 'lava' (world:mark_area{name = ...} first)")
+  end)
+
+  it("are refused by the local backend, which has no paths", function()
+    local world = adapt.world{}
+    assert.is_true(world:mark_area{ name = "mud", at = { 0, 0, 0 }, size = { 2, 1, 2 }, cost = 3 })
+    assert.is_true(world:use_local_navigation{}) -- the marks wait for a navmesh
+    local ok, why = world:mark_area{ name = "sand", at = { 0, 0, 0 }, size = { 2, 1, 2 }, cost = 3 }
+    assert.is_nil(ok)
+    assert.matches("before build_navmesh", why)
+  end)
 end)
 
