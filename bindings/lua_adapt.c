@@ -36,7 +36,7 @@ static const luaL_Reg world_methods[] = {
   {"camera", l_world_camera}, {"show", l_world_show},
   {"load_environment", l_assets_load_environment}, {"add_block", l_assets_add_block},
   {"build_navmesh", l_nav_build_navmesh}, {"use_local_navigation", l_nav_use_local}, {"navigation", l_nav_navigation},
-  {"find_path", l_nav_find_path}, {"random_point", l_nav_random_point}, {"mark_area", l_nav_mark_area},
+  {"find_path", l_nav_find_path}, {"random_point", l_nav_random_point}, {"mark_area", l_nav_mark_area}, {"add_link", l_nav_add_link},
   {"add_obstacle", l_nav_add_obstacle}, {"remove_obstacle", l_nav_remove_obstacle},
   {"throw", l_props_throw}, {"throw_at", l_props_throw_at}, {"hits", l_props_hits}, {"place", l_props_place}, {"prop", l_props_prop}, {"remove_prop", l_props_remove},
   {"derive_graph", l_graph_derive}, {"check_graph", l_graph_check},

@@ -118,6 +118,7 @@ int l_nav_settings(lua_State *L);
 /* The table at t as navigation settings (lua_nav.c); misuse raises. */
 void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_world *w, adapt_nav_agent_desc *d);
 int l_nav_mark_area(lua_State *L);
+int l_nav_add_link(lua_State *L);
 int l_nav_has_arrived(lua_State *L);
 
 /* lua_props.c -- world/adapt_props.h */

@@ -7,6 +7,7 @@
 **   world:use_local_navigation{ time_horizon=, obstacle_horizon= } -> true | nil, message
 **   world:navigation() -> "detour" | "local" | nil
 **   world:mark_area{ name =, at = {x,y,z}, size = {w,h,d}, cost = 1 } -> true | nil, message
+**   world:add_link{ from =, to =, kind = "jump", both_ways = false, radius = 0.6 } -> true | nil, message
 **       (before build_navmesh; a character's own costs: c:set_nav{area_costs = {name = cost}})
 **   world:find_path(from, to) -> {{x,y,z}, ...} | nil, message
 **   world:random_point(center, radius) -> x, y, z | nil, message
@@ -266,6 +267,27 @@ int l_nav_mark_area(lua_State *L) {
   adapt_vec3 max = adapt_v3(at.x + size.x / 2, at.y + (size.y > 0 ? size.y : 2), at.z + size.z / 2);
   adapt_error err;
   if (!adapt_world_mark_area(w->world, name, min, max, cost, &err)) return adapt_lua_fail(L, &err, NULL);
+  return adapt_lua_ok(L);
+}
+
+/* world:add_link{ from = {x,y,z}, to = {x,y,z}, kind = "jump", both_ways = false, radius = 0.6 } -> true | nil, message */
+int l_nav_add_link(lua_State *L) {
+  adapt_lua_world *w = adapt_lua_checkworld(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  adapt_nav_link l;
+  memset(&l, 0, sizeof l);
+  lua_getfield(L, 2, "from");
+  l.from = adapt_lua_checkvec3(L, lua_gettop(L), "add_link: 'from'");
+  lua_getfield(L, 2, "to");
+  l.to = adapt_lua_checkvec3(L, lua_gettop(L), "add_link: 'to'");
+  static const char *const kinds[] = {"jump", NULL};
+  lua_getfield(L, 2, "kind");
+  l.kind = luaL_checkoption(L, -1, "jump", kinds) + 1; /* ADAPT_NAV_LINK_JUMP */
+  lua_getfield(L, 2, "both_ways");
+  l.both_ways = lua_toboolean(L, -1);
+  l.radius = adapt_lua_field_number(L, 2, "radius", 0);
+  adapt_error err;
+  if (!adapt_world_add_link(w->world, &l, &err)) return adapt_lua_fail(L, &err, NULL);
   return adapt_lua_ok(L);
 }
 

@@ -53,7 +53,46 @@ struct adapt_nav {
   nav_agent *agents;
   nav_obstacle *obstacles;     /* handle slots -> backend ids */
   int obstacle_count, obstacle_cap;
+  adapt_nav_link *links;       /* as built (the backend knows them by index) */
+  int link_count;
 };
+
+bool adapt_nav_keep_links(adapt_nav *n, const adapt_nav_link *links, int count) {
+  if (count <= 0) return true;
+  n->links = malloc(sizeof *links * (size_t)count);
+  if (!n->links) return false;
+  memcpy(n->links, links, sizeof *links * (size_t)count);
+  n->link_count = count;
+  return true;
+}
+
+int adapt_nav_link_of(const adapt_nav *n, int agent, adapt_vec3 *from, adapt_vec3 *to, int *kind) {
+  if (agent < 0 || agent >= n->cap || !n->agents[agent].alive || !n->vt->link_of) return -1;
+  bool reversed = false;
+  int l = n->vt->link_of(n->self, agent, &reversed);
+  if (l < 0 || l >= n->link_count) return -1;
+  if (from) *from = reversed ? n->links[l].to : n->links[l].from;
+  if (to) *to = reversed ? n->links[l].from : n->links[l].to;
+  if (kind) *kind = n->links[l].kind;
+  return l;
+}
+
+void adapt_nav_hold(adapt_nav *n, int agent, bool hold) {
+  nav_agent *a = agent >= 0 && agent < n->cap && n->agents[agent].alive ? &n->agents[agent] : NULL;
+  if (!a) return;
+  n->vt->set_speed(n->self, agent, hold ? 0.0f : a->max_speed);
+  a->stall_timer = 0;
+  a->stuck_timer = 0;
+}
+
+void adapt_nav_place(adapt_nav *n, int agent, adapt_vec3 p) {
+  nav_agent *a = agent >= 0 && agent < n->cap && n->agents[agent].alive ? &n->agents[agent] : NULL;
+  if (!a) return;
+  adapt_nav_status was = a->status;
+  n->vt->teleport(n->self, agent, p);
+  if (was == ADAPT_NAV_MOVING && n->vt->set_goal(n->self, agent, a->goal, true, &a->goal, NULL)) return;
+  a->status = was == ADAPT_NAV_MOVING ? ADAPT_NAV_IDLE : was;
+}
 
 void *adapt_nav_backend_self(adapt_nav *nav, const adapt_nav_backend_vt *vt) {
   return nav && nav->vt == vt ? nav->self : NULL;
@@ -75,6 +114,7 @@ adapt_nav *adapt_nav_wrap(const adapt_nav_backend_vt *vt, void *self, int max_ag
 }
 
 void adapt_nav_destroy(adapt_nav *n) {
+  if (n) free(n->links);
   if (!n) return;
   n->vt->destroy(n->self);
   free(n->agents);

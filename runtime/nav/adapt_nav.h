@@ -39,6 +39,20 @@ typedef struct adapt_nav_area {
   int kind;                /* 1..ADAPT_NAV_MAX_AREAS */
 } adapt_nav_area;
 
+/* Links: off-mesh connections, built into the mesh, that paths may take
+** where walking cannot (a gap, a ledge): from -> to (and back when
+** both_ways); an agent on one is moved along it by the backend, and what
+** the character does there is said by kind (ADAPT_NAV_LINK_JUMP: it jumps). */
+#define ADAPT_NAV_MAX_LINKS 256
+enum { ADAPT_NAV_LINK_JUMP = 1 };
+
+typedef struct adapt_nav_link {
+  adapt_vec3 from, to;
+  float radius;            /* how near `from` an agent must come to take it; 0: 0.6 m */
+  bool both_ways;
+  int kind;
+} adapt_nav_link;
+
 typedef struct adapt_nav_build_desc {
   const float *vertices;   /* x, y, z per vertex, world space */
   int vertex_count;
@@ -55,6 +69,8 @@ typedef struct adapt_nav_build_desc {
   int max_agents;          /* 0: 1024 */
   const adapt_nav_area *areas; /* marked on the mesh (later ones win where they overlap) */
   int area_count;
+  const adapt_nav_link *links;
+  int link_count;
 } adapt_nav_build_desc;
 
 typedef struct adapt_nav_build_report {
@@ -113,6 +129,13 @@ bool adapt_nav_set_agent(adapt_nav *nav, int agent, const adapt_nav_agent_desc *
 ** 1 is plain ground's). False with err for a backend without areas (the
 ** local one steers straight, with no paths to weigh). */
 bool adapt_nav_set_area_cost(adapt_nav *nav, int filter, int kind, float cost, adapt_error *err);
+/* The link an agent is crossing now (its index in the build's links, with
+** where it goes from and to, as the agent crosses it), or -1. */
+int adapt_nav_link_of(const adapt_nav *nav, int agent, adapt_vec3 *from, adapt_vec3 *to, int *kind);
+/* Holds an agent where it is (its goal kept) or lets it go on. */
+void adapt_nav_hold(adapt_nav *nav, int agent, bool hold);
+/* Moves an agent to p keeping its goal (teleport forgets it). */
+void adapt_nav_place(adapt_nav *nav, int agent, adapt_vec3 p);
 /* The settings an agent has now (defaults filled in). */
 bool adapt_nav_agent_settings(const adapt_nav *nav, int agent, adapt_nav_agent_desc *out);
 void adapt_nav_remove_agent(adapt_nav *nav, int agent);

@@ -32,10 +32,14 @@ typedef struct adapt_nav_backend_vt {
   bool (*set_params)(void *self, int slot, const adapt_nav_agent_desc *desc, adapt_error *err);
   /* NULL when the backend has no areas. */
   bool (*set_area_cost)(void *self, int filter, int kind, float cost, adapt_error *err);
+  /* The link (build index) the agent is crossing, or -1; NULL: no links. */
+  int (*link_of)(const void *self, int slot, bool *reversed);
 } adapt_nav_backend_vt;
 
 /* Wraps a backend instance (takes ownership of self). */
 adapt_nav *adapt_nav_wrap(const adapt_nav_backend_vt *vt, void *self, int max_agents, adapt_error *err);
+/* The links a mesh was built with, kept for adapt_nav_link_of (copied). */
+bool adapt_nav_keep_links(adapt_nav *nav, const adapt_nav_link *links, int count);
 /* The backend instance of nav when its backend is vt, else NULL (for a
 ** backend's own native accessors, such as nav/adapt_nav_detour.hpp's). */
 void *adapt_nav_backend_self(adapt_nav *nav, const adapt_nav_backend_vt *vt);

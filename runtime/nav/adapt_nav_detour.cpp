@@ -59,12 +59,26 @@ struct copy_compressor : public dtTileCacheCompressor {
   }
 };
 
+/* Every tile built (at first and when obstacles change) gets the links:
+** Detour keeps those whose start lies in the tile. */
 struct mesh_process : public dtTileCacheMeshProcess {
+  std::vector<float> verts, radii;
+  std::vector<unsigned short> flags_;
+  std::vector<unsigned int> ids;
+  std::vector<unsigned char> dirs, areas_;
   void process(dtNavMeshCreateParams *params, unsigned char *areas, unsigned short *flags) override {
     for (int i = 0; i < params->polyCount; i++) {
       if (areas[i] == DT_TILECACHE_WALKABLE_AREA) areas[i] = 0;
       flags[i] = 1;
     }
+    params->offMeshConCount = (int)radii.size();
+    if (radii.empty()) return;
+    params->offMeshConVerts = verts.data();
+    params->offMeshConRad = radii.data();
+    params->offMeshConFlags = flags_.data();
+    params->offMeshConAreas = areas_.data();
+    params->offMeshConDir = dirs.data();
+    params->offMeshConUserID = ids.data();
   }
 };
 
@@ -235,6 +249,31 @@ bool vt_set_area_cost(void *self, int filter, int kind, float cost, adapt_error 
   }
   return true;
   ADAPT_EDGE_CATCH(err, "navigation", false)
+}
+
+/* An agent crossing an off-mesh connection: which link (the one whose end
+** it started from, nearest its position as it set off), and which way. */
+int vt_link_of(const void *self, int slot, bool *reversed) {
+  ADAPT_EDGE_TRY
+  const detour &d = *static_cast<const detour *>(self);
+  if ((size_t)slot >= d.agent_idx.size() || d.agent_idx[(size_t)slot] < 0 || d.proc.radii.empty()) return -1;
+  const dtCrowdAgent *a = const_cast<dtCrowd *>(d.crowd)->getAgent(d.agent_idx[(size_t)slot]);
+  if (!a->active || a->state != DT_CROWDAGENT_STATE_OFFMESH) return -1;
+  /* the crowd does not say which connection: the link nearest the agent
+  ** (as a segment); the way it goes, from the end it is nearer (asked as it
+  ** sets off, the agent is at its start) */
+  int best = -1;
+  float best_d = 1e30f;
+  for (size_t k = 0; k < d.proc.radii.size(); k++) {
+    const float *p = &d.proc.verts[k * 6], *q = p + 3;
+    float ux = q[0] - p[0], uz = q[2] - p[2], len2 = ux * ux + uz * uz;
+    float t = len2 > 1e-6f ? ((a->npos[0] - p[0]) * ux + (a->npos[2] - p[2]) * uz) / len2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    float sx = p[0] + t * ux - a->npos[0], sz = p[2] + t * uz - a->npos[2], dd = sx * sx + sz * sz;
+    if (dd < best_d) { best_d = dd; best = (int)k; if (reversed) *reversed = d.proc.dirs[k] && t > 0.5f; }
+  }
+  return best;
+  ADAPT_EDGE_CATCH(nullptr, "navigation", -1)
 }
 
 void vt_remove_agent(void *self, int slot) {
@@ -560,7 +599,7 @@ void vt_debug_draw(const void *self, void (*line)(void *, adapt_vec3, adapt_vec3
 const adapt_nav_backend_vt detour_vt = {
   "detour", vt_destroy, vt_add_agent, vt_remove_agent, vt_set_goal, vt_stop, vt_set_speed, vt_teleport, vt_step,
   vt_position, vt_velocity, vt_find_path, vt_nearest, vt_random_point, vt_add_box, vt_add_cylinder, vt_remove_obstacle,
-  vt_debug_draw, vt_set_params, vt_set_area_cost,
+  vt_debug_draw, vt_set_params, vt_set_area_cost, vt_link_of,
 };
 
 detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
@@ -588,6 +627,16 @@ detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, ad
   if (b.max_agents <= 0) b.max_agents = 1024;
   detour *d = new detour();
   d->agent_radius = b.agent_radius;
+  for (int k = 0; k < b.link_count && k < ADAPT_NAV_MAX_LINKS; k++) {
+    const adapt_nav_link &l = b.links[k];
+    float v[6] = {l.from.x, l.from.y, l.from.z, l.to.x, l.to.y, l.to.z};
+    d->proc.verts.insert(d->proc.verts.end(), v, v + 6);
+    d->proc.radii.push_back(l.radius > 0 ? l.radius : 0.6f);
+    d->proc.flags_.push_back(1);
+    d->proc.areas_.push_back(0);
+    d->proc.dirs.push_back(l.both_ways ? DT_OFFMESH_CON_BIDIR : 0);
+    d->proc.ids.push_back((unsigned int)k);
+  }
   rcConfig cfg;
   std::memset(&cfg, 0, sizeof cfg);
   cfg.cs = b.cell_size;
@@ -692,9 +741,16 @@ detour *build(const adapt_nav_build_desc *in, adapt_nav_build_report *report, ad
 }
 
 adapt_nav *make(const adapt_nav_build_desc *in, adapt_nav_build_report *report, adapt_error *err) {
+  if (in && in->link_count > ADAPT_NAV_MAX_LINKS) { adapt_error_set(err, ADAPT_ERR_INVALID, "navmesh: more than %d links", ADAPT_NAV_MAX_LINKS); return nullptr; }
   detour *d = build(in, report, err);
   if (!d) return nullptr;
-  return adapt_nav_wrap(&detour_vt, d, in->max_agents > 0 ? in->max_agents : 1024, err);
+  adapt_nav *nav = adapt_nav_wrap(&detour_vt, d, in->max_agents > 0 ? in->max_agents : 1024, err);
+  if (nav && !adapt_nav_keep_links(nav, in->links, in->link_count)) {
+    adapt_nav_destroy(nav);
+    adapt_error_set(err, ADAPT_ERR_NOMEM, "navmesh: out of memory");
+    return nullptr;
+  }
+  return nav;
 }
 
 } // namespace

@@ -422,7 +422,7 @@ static void l_debug_draw(const void *self, void (*line)(void *, adapt_vec3, adap
 static const adapt_nav_backend_vt local_vt = {
   "local", l_destroy, l_add_agent, l_remove_agent, l_set_goal, l_stop, l_set_speed, l_teleport, l_step,
   l_position, l_velocity, l_find_path, l_nearest, l_random_point, l_add_box, l_add_cylinder, l_remove_obstacle,
-  l_debug_draw, l_set_params, NULL,
+  l_debug_draw, l_set_params, NULL, NULL,
 };
 
 adapt_nav *adapt_nav_make_local(const adapt_nav_local_desc *desc, adapt_error *err) {

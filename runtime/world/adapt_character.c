@@ -118,7 +118,38 @@ static bool moved_from_outside(const adapt_world *w, const adapt_character *c) {
   return c->driven || (!c->stepping && c->agent >= 0 && w->nav);
 }
 
+/* A character whose agent starts across a jump link jumps it: its graph's
+** jump node flies it to the link's far end (the root moved by the node, as
+** for footsteps) while the agent, carried across by the backend, waits
+** there; when the jump's weight falls back (it landed) the agent goes on. */
+static void cross_links(adapt_world *w, adapt_character *c) {
+  if (c->agent < 0 || !w->nav || c->driven) return;
+  if (c->on_link) {
+    float cur, target;
+    if (adapt_coord_weight(c->coord, "jump", &cur, &target) && target > 0) return; /* in the air */
+    c->on_link = false;
+    c->stepping = false;
+    adapt_vec3 a = adapt_nav_position(w->nav, c->agent);
+    if ((a.x - c->position.x) * (a.x - c->position.x) + (a.z - c->position.z) * (a.z - c->position.z) > 0.3f * 0.3f)
+      adapt_nav_place(w->nav, c->agent, c->position);
+    adapt_nav_hold(w->nav, c->agent, false);
+    return;
+  }
+  adapt_vec3 from, to;
+  int kind;
+  if (adapt_nav_link_of(w->nav, c->agent, &from, &to, &kind) < 0 || kind != ADAPT_NAV_LINK_JUMP) return;
+  if (adapt_graph_find_node(adapt_coord_graph(c->coord), "jump") < 0) return; /* no jump: the backend carries it */
+  adapt_value v = {ADAPT_VALUE_VEC3, {.vec3 = to}};
+  adapt_message m = {"jump", 1, &v};
+  if (adapt_coord_send(c->coord, "jump", &m, NULL) <= 0) return;
+  c->on_link = true;
+  c->stepping = true;
+  c->heading = atan2f(to.x - c->position.x, to.z - c->position.z); /* it faces the way it jumps */
+  adapt_nav_hold(w->nav, c->agent, true);
+}
+
 void world_character_move(adapt_world *w, adapt_character *c, float dt) {
+  cross_links(w, c);
   if (c->driven) { /* a script's direct control wins over the agent, which is carried along */
     c->position = adapt_v3_add(c->position, adapt_v3_scale(c->drive_velocity, dt));
     c->velocity = c->drive_velocity;
@@ -126,7 +157,7 @@ void world_character_move(adapt_world *w, adapt_character *c, float dt) {
   } else if (moved_from_outside(w, c)) { /* the agent moved the root already */
     c->position = adapt_nav_position(w->nav, c->agent);
     c->velocity = adapt_nav_velocity(w->nav, c->agent);
-  } else if (c->stepping && c->agent >= 0 && w->nav) { /* the feet moved it: the agent comes along */
+  } else if (c->stepping && !c->on_link && c->agent >= 0 && w->nav) { /* the feet moved it: the agent comes along */
     adapt_vec3 a = adapt_nav_position(w->nav, c->agent);
     float dx = a.x - c->position.x, dz = a.z - c->position.z;
     if (dx * dx + dz * dz > 0.05f * 0.05f) adapt_nav_teleport(w->nav, c->agent, c->position);

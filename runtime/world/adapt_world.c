@@ -342,6 +342,20 @@ static void install_nav(adapt_world *w, adapt_nav *nav) {
       if (w->areas.costs[f][k] > 0) adapt_nav_set_area_cost(nav, f, k + 1, w->areas.costs[f][k], NULL);
 }
 
+bool adapt_world_add_link(adapt_world *w, const adapt_nav_link *l, adapt_error *err) {
+  world_areas *a = &w->areas;
+  if (w->nav) { adapt_error_set(err, ADAPT_ERR_INVALID, "add_link: links are part of the navmesh: add them before build_navmesh"); return false; }
+  if (a->link_count == ADAPT_NAV_MAX_LINKS) { adapt_error_set(err, ADAPT_ERR_INVALID, "add_link: more than %d links", ADAPT_NAV_MAX_LINKS); return false; }
+  if (!isfinite(l->from.x + l->from.y + l->from.z + l->to.x + l->to.y + l->to.z) || !(l->radius >= 0 && l->radius <= 5)) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "add_link: from and to must be finite points, the radius 0..5 m");
+    return false;
+  }
+  float dx = l->to.x - l->from.x, dz = l->to.z - l->from.z;
+  if (dx * dx + dz * dz < 0.01f) { adapt_error_set(err, ADAPT_ERR_INVALID, "add_link: from and to are the same place"); return false; }
+  a->links[a->link_count++] = *l;
+  return true;
+}
+
 int adapt_world_area_kind(const adapt_world *w, const char *name) {
   for (int k = 0; name && k < w->areas.kind_count; k++)
     if (!strcmp(w->areas.names[k], name)) return k + 1;
@@ -414,6 +428,8 @@ bool adapt_world_build_navmesh(adapt_world *w, const adapt_nav_build_desc *param
   }
   d.areas = w->areas.boxes;
   d.area_count = w->areas.box_count;
+  d.links = w->areas.links;
+  d.link_count = w->areas.link_count;
   adapt_nav *nav = adapt_nav_make_detour(&d, report, err);
   adapt_triangles_free(&obj);
   free(verts);

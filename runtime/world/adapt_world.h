@@ -86,6 +86,12 @@ bool adapt_world_use_local_navigation(adapt_world *world, const adapt_nav_local_
 ** preferred; a later mark's cost replaces the kind's). Part of the mesh:
 ** marks must come before build_navmesh (false with err after). */
 bool adapt_world_mark_area(adapt_world *world, const char *name, adapt_vec3 min, adapt_vec3 max, float cost, adapt_error *err);
+/* A link from -> to (both ways when asked) that paths may take where
+** walking cannot, for the navmeshes built from now on (false with err
+** after build_navmesh, or past ADAPT_NAV_MAX_LINKS). A character crossing
+** a jump link jumps it (its graph's "jump" node), and its agent waits at
+** the far end until it lands. */
+bool adapt_world_add_link(adapt_world *world, const adapt_nav_link *link, adapt_error *err);
 /* The kind of a named area, 0 when there is none. */
 int adapt_world_area_kind(const adapt_world *world, const char *name);
 /* The cost table (1..15) that is the default one with n kinds' costs

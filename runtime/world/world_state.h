@@ -58,6 +58,8 @@ typedef struct world_areas {
   int box_count;
   float costs[ADAPT_NAV_MAX_FILTERS][ADAPT_NAV_MAX_AREAS]; /* per table and kind; 0: unset (1) */
   int filter_count;                          /* tables in use, the default counted */
+  adapt_nav_link links[ADAPT_NAV_MAX_LINKS]; /* built into the navmeshes from now on */
+  int link_count;
 } world_areas;
 
 struct adapt_world {

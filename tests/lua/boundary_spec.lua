@@ -38,6 +38,7 @@ local expected = {
     end,
     add_block = function(w) return w:add_block{ at = { 0, 0, 0 }, size = { 1, 0, 1 } } end, -- no height
     mark_area = function(w) w:use_local_navigation(); return w:mark_area{ name = "mud", at = { 0, 0, 0 }, size = { 1, 1, 1 } } end, -- after navigation
+    add_link = function(w) return w:add_link{ from = { 0, 0, 0 }, to = { 0, 0, 0 } } end, -- nowhere to go
     use_local_navigation = false, -- fails only when out of memory
   },
   Character = {

@@ -305,3 +305,48 @@ describe("area costs", function()
   end)
 end)
 
+describe("links", function()
+  -- two platforms 0.6 m up (more than an agent climbs) with a 1.5 m gap
+  -- between them: only a jump link joins them
+  local function platforms(with_link)
+    local world = adapt.world{ scene = "plaza", seed = 3 }
+    world:add_block{ at = { -3, 0, -10 }, size = { 4, 0.6, 3 } }
+    world:add_block{ at = { 2.5, 0, -10 }, size = { 4, 0.6, 3 } }
+    if with_link then assert.is_true(world:add_link{ from = { -1.1, 0.6, -10 }, to = { 0.6, 0.6, -10 }, kind = "jump" }) end
+    assert(world:build_navmesh{})
+    return world, world:spawn{ name = "ann", at = { -4, 0.6, -10 } }
+  end
+
+  it("a character crosses a gap on a jump link, jumping it, and walks on", function()
+    local world, ann = platforms(true)
+    assert.is_true(ann:go_to{ 3.5, 0.6, -10 })
+    local jumped, lowest, over_gap = false, math.huge, 0
+    run_until(world, 15, function()
+      local x, y = ann:position()
+      if select(2, ann:weight("jump")) > 0.5 then jumped = true end
+      if x > -0.9 and x < 0.4 then over_gap = over_gap + 1; lowest = math.min(lowest, y) end
+      return ann:has_arrived()
+    end)
+    assert.is_true(ann:has_arrived(), "ann is " .. tostring(ann:nav_status()))
+    assert.is_true(jumped, "ann crossed without jumping")
+    assert.is_true(over_gap > 0 and lowest > 0.5, ("over the gap for %d steps, lowest %.2f m"):format(over_gap, lowest))
+    local x, y = ann:position()
+    assert.is_true(x > 3 and y > 0.5)
+  end)
+
+  it("without the link there is no way across, and links are part of the mesh", function()
+    local world, ann = platforms(false)
+    local ok, why = ann:go_to{ 3.5, 0.6, -10 }
+    if ok then -- a partial path to the edge: it never arrives
+      run_until(world, 20, function() return ann:nav_status() ~= "moving" end)
+      assert.are_not.equal("arrived", (ann:nav_status()))
+    else
+      assert.matches("no path", why)
+    end
+    local ok2, why2 = world:add_link{ from = { 0, 0, 0 }, to = { 1, 0, 0 } }
+    assert.is_nil(ok2)
+    assert.matches("before build_navmesh", why2)
+    assert.has_error(function() world:add_link{ from = { 0, 0, 0 }, to = { 1, 0, 0 }, kind = "fly" } end)
+  end)
+end)
+
