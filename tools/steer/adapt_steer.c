@@ -192,7 +192,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     adapt_nav_build_desc d = {0};
     d.vertices = verts; d.vertex_count = nv; d.triangles = tris; d.triangle_count = nt;
     d.agent_radius = max_r;
-    d.cell_size = fminf(max_r / 3.0f, 0.2f);
+    d.cell_size = fminf(max_r / 5.0f, 0.2f);
     d.max_agents = s->agent_count + 8;
     /* large worlds: keep the tile count sensible */
     float extent = fmaxf(s->bounds_max.x - s->bounds_min.x, s->bounds_max.z - s->bounds_min.z);
