@@ -264,7 +264,9 @@ typedef struct xml_state {
   float xmin, xmax, ymin, ymax, zmin, zmax;
   float radius, speed, height, theta;
   adapt_vec3 position, target, size;
-  bool random_target, have_target;
+  adapt_vec3 location;               /* the last <targetLocation> read */
+  float obstacle_size, obstacle_height; /* an obstacle region's boxes */
+  bool random_target, have_target, random_position;
   int target_count;                  /* the goal sequence read so far */
   adapt_vec3 targets[ADAPT_STEER_MAX_GOALS];
   bool target_random[ADAPT_STEER_MAX_GOALS];
@@ -292,8 +294,9 @@ static bool in(const xml_state *x, const char *name) {
 static void reset_element(xml_state *x) {
   x->xmin = x->xmax = x->ymin = x->ymax = x->zmin = x->zmax = 0;
   x->radius = 0.5f; x->speed = 1.3f; x->height = 1; x->theta = 0;
-  x->position = x->target = x->size = adapt_v3(0, 0, 0);
-  x->random_target = x->have_target = false;
+  x->position = x->target = x->size = x->location = adapt_v3(0, 0, 0);
+  x->obstacle_size = x->obstacle_height = 1;
+  x->random_target = x->have_target = x->random_position = false;
   x->target_count = 0;
   x->num = 0;
 }
@@ -366,13 +369,19 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     }
     x->num = (int)v;
   }
-  else if (!strcmp(local, "random") && in(x, "targetLocation")) x->random_target = !strcmp(x->text, "true");
+  else if (!strcmp(local, "random") && in(x, "seekStaticTarget")) x->random_target = !strcmp(x->text, "true");
+  else if (!strcmp(local, "random") && in(x, "position") && in(x, "initialConditions")) x->random_position = !strcmp(x->text, "true");
+  else if (!strcmp(local, "obstacleSize")) x->obstacle_size = f;
+  else if (!strcmp(local, "obstacleHeight")) x->obstacle_height = f;
   else if (!strcmp(local, "position") && !in(x, "suggestedCameraView")) x->position = adapt_v3(x->v[0], x->v[1], x->v[2]);
   else if (!strcmp(local, "size")) x->size = adapt_v3(x->v[0], x->v[1], x->v[2]);
-  else if (!strcmp(local, "targetLocation") && !x->have_target) { x->target = adapt_v3(x->v[0], x->v[1], x->v[2]); x->have_target = !x->random_target || true; }
+  else if (!strcmp(local, "targetLocation")) {
+    x->location = adapt_v3(x->v[0], x->v[1], x->v[2]);
+    if (!x->have_target) { x->target = x->location; x->have_target = true; }
+  }
   else if (!strcmp(local, "seekStaticTarget")) { /* one goal of the sequence */
     if (x->target_count == ADAPT_STEER_MAX_GOALS) { refuse(x, "<goalSequence> has more than %d goals", ADAPT_STEER_MAX_GOALS); return; }
-    x->targets[x->target_count] = adapt_v3(x->v[0], x->v[1], x->v[2]);
+    x->targets[x->target_count] = x->location; /* not the last x, y, z: a targetDirection may follow */
     x->target_random[x->target_count++] = x->random_target;
     x->random_target = false;
   }
@@ -389,13 +398,19 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
   else if (!strcmp(local, "orientedBoxObstacle"))
     adapt_scenario_add_box(&x->b, x->position.x - x->size.x / 2, x->position.x + x->size.x / 2, x->position.z - x->size.z / 2, x->position.z + x->size.z / 2, x->size.y, x->theta);
   else if (!strcmp(local, "obstacleRegion")) {
+    float h = x->obstacle_size / 2;
+    if (!(x->obstacle_size > 0 && x->obstacle_size < 1000) || !(x->obstacle_height >= 0)) {
+      refuse(x, "<obstacleRegion> has obstacles %.3g wide and %.3g high: a size from 0 to 1000 and a height of 0 or more", (double)x->obstacle_size, (double)x->obstacle_height);
+      return;
+    }
     for (int i = 0; i < x->num; i++) {
-      adapt_vec3 p = adapt_scenario_free_point(&x->b, x->xmin, x->xmax, x->zmin, x->zmax, 0.1f, false);
-      adapt_scenario_add_box(&x->b, p.x - 0.5f, p.x + 0.5f, p.z - 0.5f, p.z + 0.5f, 1, 0);
+      adapt_vec3 p = adapt_scenario_free_point(&x->b, x->xmin + h, x->xmax - h, x->zmin + h, x->zmax - h, 0.1f, false);
+      adapt_scenario_add_box(&x->b, p.x - h, p.x + h, p.z - h, p.z + h, x->obstacle_height, 0);
     }
   }
   else if (!strcmp(local, "agent")) {
-    add_agent_with_goals(x, x->position);
+    const adapt_steer_scenario *s = x->b.s;
+    add_agent_with_goals(x, x->random_position ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, true) : x->position);
   }
   else if (!strcmp(local, "agentRegion") && x->b.s->agent_count + x->num > MAX_TOTAL_AGENTS)
     refuse(x, "<agentRegion> would make %d agents, more than %d", x->b.s->agent_count + x->num, MAX_TOTAL_AGENTS);
@@ -403,7 +418,11 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     float rx0 = x->xmin, rx1 = x->xmax, rz0 = x->zmin, rz1 = x->zmax; /* the region's own bounds were read last */
     for (int i = 0; i < x->num; i++) add_agent_with_goals(x, adapt_scenario_free_point(&x->b, rx0, rx1, rz0, rz1, x->radius, true));
   }
-  else if (!strcmp(local, "agentEmitter") || !strcmp(local, "seekDynamicTarget") || !strcmp(local, "flowType")) x->b.s->ignored++;
+  else if (!strcmp(local, "seekDynamicTarget") || !strcmp(local, "fleeDynamicTarget") || !strcmp(local, "fleeStaticTarget") ||
+           !strcmp(local, "flowStaticDirection") || !strcmp(local, "flowDynamicDirection") || !strcmp(local, "idle"))
+    /* a goal the runner cannot honour: refused rather than run as something else */
+    refuse(x, "<%s>: only <seekStaticTarget> goals are supported (this goal chases, flees, flows or waits)", local);
+  else if (!strcmp(local, "agentEmitter")) refuse(x, "<agentEmitter>: agent emitters are not supported");
   x->text_len = 0;
   x->text[0] = '\0';
 }
@@ -450,7 +469,6 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
     adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: its agent and obstacle regions are too full to place everything apart (%d agents, %d obstacles placed)",
                     path, out->agent_count, out->obstacle_count);
   }
-  else if (out->agent_count == 0 && out->ignored) { ok = false; adapt_error_set(err, ADAPT_ERR_UNSUPPORTED, "%s: the test case only has agent emitters, which are not supported", path); }
   else if (out->agent_count == 0) { ok = false; adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: the test case has no agents", path); }
   XML_ParserFree(p);
   adapt_scenario_builder_done(&x->b);

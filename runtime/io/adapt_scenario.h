@@ -44,7 +44,6 @@ typedef struct adapt_steer_scenario {
   adapt_steer_obstacle *obstacles;
   float time_limit;         /* seconds: SteerSuite files, 3x the longest walk (its legs at the
                                agent's speed) + 30 s */
-  int ignored;              /* elements of the source not supported (emitters, dynamic targets) */
 } adapt_steer_scenario;
 
 /* A hash grid over the agents' starts and the obstacles, so free_point

@@ -30,7 +30,8 @@ static void every_steersuite_case_loads(void **state) {
       adapt_steer_scenario s;
       adapt_error err;
       if (!adapt_steer_load_steersuite(path, 1, &s, &err)) {
-        if (strstr(err.message, "emitters")) { skipped++; continue; } /* agent emitters are not supported */
+        /* agent emitters and goals that chase or flee are refused */
+        if (strstr(err.message, "emitters") || strstr(err.message, "only <seekStaticTarget>")) { skipped++; print_message("left out: %s\n", err.message); continue; }
         fail_msg("%s", err.message);
       }
       assert_true(s.agent_count > 0);
@@ -39,7 +40,7 @@ static void every_steersuite_case_loads(void **state) {
     }
     closedir(dir);
   }
-  print_message("%d SteerSuite test cases loaded, %d left out (they use only agent emitters)\n", files, skipped);
+  print_message("%d SteerSuite test cases loaded, %d left out (emitters, goals other than seekStaticTarget)\n", files, skipped);
   assert_true(skipped <= 3);
   assert_true(files >= 60);
 }
@@ -94,6 +95,61 @@ static void bad_xml_names_its_line(void **state) {
   unlink(path);
   assert_false(adapt_steer_load_steersuite("/nonexistent.xml", 1, &s, &err));
   assert_int_equal(err.status, ADAPT_ERR_IO);
+}
+
+static bool load_text(const char *text, adapt_steer_scenario *s, adapt_error *err) {
+  char path[] = "/tmp/adapt-steer-form-XXXXXX";
+  int fd = mkstemp(path);
+  assert_true(fd >= 0);
+  assert_true(write(fd, text, strlen(text)) == (ssize_t)strlen(text));
+  close(fd);
+  bool ok = adapt_steer_load_steersuite(path, 1, s, err);
+  unlink(path);
+  return ok;
+}
+
+/* The forms later SteerSuite files use: a <targetDirection> after the
+** <targetLocation> (its x, y, z are not the goal: the circle-obstacle files
+** sent everyone to the origin, inside the obstacle), <random> beside the
+** location, a random start position, and an obstacle region's box size and
+** height; goals the runner cannot honour are refused, naming the element. */
+static void later_steersuite_forms(void **state) {
+  (void)state;
+  adapt_steer_scenario s;
+  adapt_error err;
+  const char *head = "<SteerBenchTestCase><header><worldBounds><xmin>-20</xmin><xmax>20</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-20</zmin><zmax>20</zmax></worldBounds></header>";
+  char text[4096];
+  snprintf(text, sizeof text, "%s"
+           "<obstacleRegion><numObstacles>6</numObstacles><regionBounds><xmin>-15</xmin><xmax>15</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-15</zmin><zmax>-5</zmax></regionBounds>"
+           "<obstacleSize>2.5</obstacleSize><obstacleHeight>0.4</obstacleHeight></obstacleRegion>"
+           "<agent><initialConditions><radius>0.5</radius><position><x>9</x><y>0</y><z>1</z></position></initialConditions><goalSequence>"
+           "<seekStaticTarget><targetLocation><x>-8</x><y>0</y><z>4</z></targetLocation><desiredSpeed>1.1</desiredSpeed>"
+           "<targetDirection><x>0</x><y>0</y><z>0</z></targetDirection><flowType></flowType><random>false</random></seekStaticTarget>"
+           "<seekStaticTarget><targetLocation><x>0</x><y>0</y><z>0</z></targetLocation><random>true</random></seekStaticTarget>"
+           "</goalSequence></agent>"
+           "<agent><initialConditions><radius>0.5</radius><position><random>true</random></position></initialConditions><goalSequence>"
+           "<seekStaticTarget><targetLocation><x>3</x><y>0</y><z>3</z></targetLocation></seekStaticTarget></goalSequence></agent>"
+           "</SteerBenchTestCase>", head);
+  if (!load_text(text, &s, &err)) fail_msg("%s", err.message);
+  assert_int_equal(s.agent_count, 2);
+  assert_int_equal(s.agents[0].goal_count, 2);
+  assert_vec3_near(s.agents[0].goals[0], -8, 0, 4, 1e-5);
+  assert_true(fabsf(s.agents[0].goals[1].x) > 1e-3f || fabsf(s.agents[0].goals[1].z) > 1e-3f); /* drawn, not (0, 0, 0) */
+  assert_true(fabsf(s.agents[1].start.x) > 1e-3f || fabsf(s.agents[1].start.z) > 1e-3f);     /* drawn, not left at 0 */
+  assert_true(fabsf(s.agents[1].start.x) <= 20 && fabsf(s.agents[1].start.z) <= 20);
+  assert_int_equal(s.obstacle_count, 6);
+  for (int i = 0; i < 6; i++) {
+    assert_near(s.obstacles[i].half.x, 1.25, 1e-5);
+    assert_near(s.obstacles[i].height, 0.4, 1e-5);
+  }
+  adapt_steer_free(&s);
+  const char *goals[] = {"seekDynamicTarget", "fleeDynamicTarget", "idle"};
+  for (int g = 0; g < 3; g++) {
+    snprintf(text, sizeof text, "%s<agent><initialConditions><radius>0.5</radius><position><x>0</x><y>0</y><z>0</z></position></initialConditions>"
+             "<goalSequence>\n<%s><targetName>A</targetName><timeDuration>10</timeDuration></%s></goalSequence></agent></SteerBenchTestCase>", head, goals[g], goals[g]);
+    assert_false(load_text(text, &s, &err));
+    if (!strstr(err.message, goals[g]) || !strstr(err.message, ":2:")) fail_msg("expected <%s> and its line in: %s", goals[g], err.message);
+  }
 }
 
 /* SteerSuite's semantics: a goal sequence visited in order, and six agents
@@ -188,6 +244,7 @@ int main(void) {
     cmocka_unit_test(every_steersuite_case_loads),
     cmocka_unit_test(steersuite_contents),
     cmocka_unit_test(bad_xml_names_its_line),
+    cmocka_unit_test(later_steersuite_forms),
     cmocka_unit_test(goal_sequences_and_removal),
     cmocka_unit_test(standard_scenarios_run),
   };
