@@ -70,7 +70,8 @@ static void decades(double a, double b, double *lo, double *hi) {
 }
 
 static void label_of(double v, char *buf, size_t n) {
-  if (v >= 1e6 || v < 1e-2) snprintf(buf, n, "%.0e", v);
+  if (v == 0) snprintf(buf, n, "0");
+  else if (v >= 1e6 || v < 1e-2) snprintf(buf, n, "%.0e", v);
   else snprintf(buf, n, "%g", v);
 }
 
@@ -165,6 +166,91 @@ bool adapt_plot_write_png(const adapt_plot *p, const char *path, adapt_error *er
   if (p->title) text(&c, left, 8, scale, p->title, INK);
   if (p->x_label) text(&c, left + pw / 2 - text_width(p->x_label, scale) / 2, top + ph + 40, scale, p->x_label, INK);
   if (p->y_label) text(&c, 10, top - 22, scale, p->y_label, INK);
+  bool ok = adapt_image_write_png(path, c.rgba, W, H, err);
+  free(c.rgba);
+  return ok;
+}
+
+/* ---- bar charts ------------------------------------------------------------ */
+
+static const rgb GOOD = {44, 160, 44}, WARN = {230, 120, 30};
+
+bool adapt_bars_write_png(const adapt_bars *b, const char *path, adapt_error *err) {
+  int W = b->width ? b->width : 1200;
+  if (W < 400 || W > 8000) { adapt_error_set(err, ADAPT_ERR_INVALID, "plot: width %d is outside 400..8000", W); return false; }
+  if (b->rows <= 0 || b->rows > 400 || b->panel_count <= 0 || b->panel_count > ADAPT_BARS_MAX_PANELS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "plot: a bar chart needs 1..400 rows and 1..%d panels (has %d and %d)", ADAPT_BARS_MAX_PANELS, b->rows, b->panel_count);
+    return false;
+  }
+  const int scale = 2, row_h = 22, top = 80, bottom = 30;
+  int label_w = 0;
+  for (int r = 0; r < b->rows; r++) {
+    int w = text_width(b->labels[r] ? b->labels[r] : "", scale);
+    if (w > label_w) label_w = w;
+  }
+  label_w = label_w + 16 > W / 3 ? W / 3 : label_w + 16;
+  double axis[ADAPT_BARS_MAX_PANELS];
+  for (int k = 0; k < b->panel_count; k++) {
+    const adapt_bar_panel *pn = &b->panels[k];
+    double m = pn->max;
+    for (int r = 0; r < b->rows; r++) {
+      if (!isfinite(pn->value[r])) { adapt_error_set(err, ADAPT_ERR_INVALID, "plot: panel '%s' row %d is not a finite number", pn->title ? pn->title : "", r + 1); return false; }
+      if (pn->max <= 0 && pn->value[r] > m) m = pn->value[r];
+    }
+    if (pn->log) { double lo, hi; decades(1, m > 1 ? m : 10, &lo, &hi); m = hi; }
+    axis[k] = m > 0 ? m : 1;
+  }
+  int H = top + b->rows * row_h + bottom;
+  canvas c = {calloc((size_t)W * (size_t)H, 4), W, H};
+  if (!c.rgba) { adapt_error_set(err, ADAPT_ERR_NOMEM, "plot: out of memory for %dx%d", W, H); return false; }
+  fill(&c, 0, 0, W, H, (rgb){255, 255, 255});
+  const int gap = 40, pw = (W - label_w - 50 - gap * (b->panel_count - 1)) / b->panel_count;
+  char buf[64];
+  for (int r = 0; r < b->rows; r++) { /* labels, right-aligned, clipped on the left; stripes */
+    int y = top + r * row_h;
+    if (r % 2) fill(&c, 0, y, W, y + row_h, (rgb){246, 246, 246});
+    const char *l = b->labels[r] ? b->labels[r] : "";
+    while (*l && text_width(l, scale) > label_w - 8) l++;
+    text(&c, label_w - 8 - text_width(l, scale), y + 4, scale, l, INK);
+  }
+  for (int k = 0; k < b->panel_count; k++) {
+    const adapt_bar_panel *pn = &b->panels[k];
+    int x0 = label_w + k * (pw + gap);
+    double lmax = log10(axis[k]);
+#define BX(v) (x0 + (pn->log ? ((v) < 1 ? 0 : log10(v) / (lmax > 0 ? lmax : 1)) : (v) / axis[k]) * pw)
+    /* gridlines: decades on a log axis, fifths on a linear one */
+    if (pn->log)
+      for (double d = 1; d <= axis[k] * 1.0001; d *= 10) {
+        line(&c, BX(d), top - 4, BX(d), top + b->rows * row_h, 1, 0, GRID);
+        label_of(d, buf, sizeof buf);
+        text(&c, (int)BX(d) - text_width(buf, scale) / 2, top - 22, scale, buf, INK);
+      }
+    else
+      for (int q = 0; q <= 5; q++) {
+        double v = axis[k] * q / 5;
+        line(&c, BX(v), top - 4, BX(v), top + b->rows * row_h, 1, 0, GRID);
+        label_of(v, buf, sizeof buf);
+        text(&c, (int)BX(v) - text_width(buf, scale) / 2, top - 22, scale, buf, INK);
+      }
+    if (pn->title) text(&c, x0, top - 50, scale, pn->title, INK);
+    for (int r = 0; r < b->rows; r++) {
+      double v = pn->value[r];
+      int y = top + r * row_h;
+      if (b->notes && b->notes[r]) { text(&c, x0 + 6, y + 4, scale, b->notes[r], REF); continue; }
+      int x1 = (int)BX(v > axis[k] ? axis[k] : v);
+      rgb k2 = v == pn->good ? GOOD : WARN;
+      if (x1 > x0) fill(&c, x0, y + 4, x1, y + row_h - 4, k2);
+      snprintf(buf, sizeof buf, "%.0f", v);
+      if (v >= 1e6 || (v > 0 && v < 1e-2)) snprintf(buf, sizeof buf, "%.3g", v);
+      else if (v != floor(v)) snprintf(buf, sizeof buf, "%.1f", v);
+      int tx = x1 + 6;
+      if (tx + text_width(buf, scale) > x0 + pw) tx = x1 - 6 - text_width(buf, scale); /* inside the bar's end */
+      text(&c, tx, y + 4, scale, buf, tx < x1 ? (rgb){255, 255, 255} : INK);
+    }
+    line(&c, x0, top - 4, x0, top + b->rows * row_h, 2, 0, INK);
+#undef BX
+  }
+  if (b->title) text(&c, 10, 8, scale, b->title, INK);
   bool ok = adapt_image_write_png(path, c.rgba, W, H, err);
   free(c.rgba);
   return ok;

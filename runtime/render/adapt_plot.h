@@ -43,4 +43,33 @@ typedef struct adapt_plot {
 ** out of 200..8000, or a file that cannot be written. */
 bool adapt_plot_write_png(const adapt_plot *plot, const char *path, adapt_error *err);
 
+/* Horizontal bar charts: one row per item (a label on the left), one panel
+** per measure side by side, each with its own axis; a bar is drawn in the
+** panel's "good" colour when its value equals `good`, else in a warning
+** colour, with the value written after it. A log panel's axis runs from 1 in
+** decades (a value below 1 draws no bar). The height follows the rows. */
+#define ADAPT_BARS_MAX_PANELS 4
+
+typedef struct adapt_bar_panel {
+  const char *title;
+  const double *value;    /* one per row */
+  double max;             /* the axis end; 0: the largest value */
+  bool log;
+  double good;
+} adapt_bar_panel;
+
+typedef struct adapt_bars {
+  const char *title;
+  const char *const *labels; /* one per row */
+  const char *const *notes;  /* NULL, or one per row: a row with a note shows it instead of bars */
+  int rows;
+  adapt_bar_panel panels[ADAPT_BARS_MAX_PANELS];
+  int panel_count;
+  int width;              /* pixels; 0 for 1200 */
+} adapt_bars;
+
+/* false (with err) for no rows or panels, more than 400 rows, a non-finite
+** value, a width out of 400..8000, or a file that cannot be written. */
+bool adapt_bars_write_png(const adapt_bars *bars, const char *path, adapt_error *err);
+
 #endif

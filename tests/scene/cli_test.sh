@@ -298,7 +298,44 @@ bench)
   # the scoring table: per file, a summary line, the JSON of it all
   tp="$root/../shared/thirdparty/steersuite-testcases"
   if [ -f "$tp/oncoming-1.xml" ]; then
-    out=$("$adapt" bench steer --json "$tmp/steer.json" "$tp/oncoming-1.xml" "$tp/simple-emitter.xml" 2>/dev/null) || fail "bench steer files: exit $?"
+    out=$("$adapt" bench steer --json "$tmp/steer.json" --plot "$tmp/steer.png" "$tp/oncoming-1.xml" "$tp/simple-emitter.xml" 2>/dev/null) || fail "bench steer files: exit $?"
+    echo "$out" | grep -q "^bench steer scenario=oncoming " && fail "bench steer ran the standard scenarios as well as the files"
+    echo "$out" | grep -qx "plot: $tmp/steer.png" || fail "bench steer --plot: $out"
+    # two rows: 80 + 2 x 22 + 30 pixels high, a green bar for the file that arrived
+    python3 - "$tmp/steer.png" <<'PY' || fail "the steer plot is not what it should be"
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+w, h = struct.unpack(">II", data[16:24])
+assert (w, h) == (1200, 154), (w, h)
+assert data[24:26] == b"\x08\x06", "not 8-bit RGBA"
+pos, idat = 8, b""
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    if kind == b"IDAT": idat += data[pos + 8:pos + 8 + n]
+    pos += 12 + n
+raw, stride, rows, prev = zlib.decompress(idat), w * 4, [], bytearray(w * 4)
+for y in range(h):
+    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - 4] if i >= 4 else 0
+        b = prev[i]
+        c = prev[i - 4] if i >= 4 else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    rows.append(bytes(line)); prev = line
+green = sum(r.count(bytes((44, 160, 44, 255))) for r in rows[80:102])
+assert green > 3000, "the arrived row has %d green pixels" % green
+red = sum(r.count(bytes((200, 40, 40, 255))) for r in rows[102:124])
+assert red > 100, "the refused row is not marked: %d" % red
+PY
+    "$adapt" bench steer --plot "$tmp/no/such/dir/x.png" "$tp/oncoming-1.xml" > "$tmp/out" 2> "$tmp/err" && fail "unwritable steer plot accepted"
+    grep -q "cannot write the plot" "$tmp/err" || fail "bench steer: no clear message: $(cat "$tmp/err")"
+    grep -q "^bench steer scenario" "$tmp/out" && fail "bench steer ran before refusing the plot"
     echo "$out" | grep -q "^bench steer scenario=oncoming-1 " || fail "bench steer does not label by file: $out"
     echo "$out" | grep -qx "bench steer files=2 all_arrived=1 collision_free=1 both=1 backend=detour" || fail "bench steer summary: $out"
     grep -q '"scenario": "oncoming-1"' "$tmp/steer.json" && grep -q '"error": ".*agent emitters' "$tmp/steer.json" || fail "bench steer --json: $(cat "$tmp/steer.json")"

@@ -218,7 +218,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   int *id = malloc(sizeof(int) * (size_t)n);
   float *arrive = malloc(sizeof(float) * (size_t)n), *len = calloc((size_t)n, sizeof(float)), *energy = calloc((size_t)n, sizeof(float));
   int *hits = calloc((size_t)n, sizeof(int));
-  bool *touching = calloc((size_t)n, sizeof(bool));
+  bool *touching = calloc((size_t)n * 2, sizeof(bool)), *touching_obstacle = touching ? touching + n : NULL;
   int *next = calloc((size_t)n, sizeof(int)); /* the goal each agent is on */
   adapt_vec3 *last = malloc(sizeof(adapt_vec3) * (size_t)n);
   if (!id || !arrive || !len || !energy || !hits || !touching || !last || !next) {
@@ -298,12 +298,16 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
             float dx = last[i].x - last[j].x, dz = last[i].z - last[j].z, r = s->agents[i].radius + s->agents[j].radius - 0.01f;
             now = dx * dx + dz * dz < r * r;
           }
+      bool wall = false;
       int ox = grid_cell(&og, last[i].x), oz = grid_cell(&og, last[i].z);
-      for (int e = og.head[grid_bucket(&og, ox, oz)]; e >= 0 && !now; e = og.next[e])
-        now = adapt_scenario_obstacle_sdf(&s->obstacles[og.item[e]], last[i].x, last[i].z) < s->agents[i].radius - 0.01f;
+      for (int e = og.head[grid_bucket(&og, ox, oz)]; e >= 0 && !wall; e = og.next[e])
+        wall = adapt_scenario_obstacle_sdf(&s->obstacles[og.item[e]], last[i].x, last[i].z) < s->agents[i].radius - 0.01f;
+      now = now || wall;
       if (now && !touching[i]) hits[i]++;
+      if (wall && !touching_obstacle[i]) m->obstacle_collisions++;
       if (now) m->collision_time += dt;
       touching[i] = now;
+      touching_obstacle[i] = wall;
     }
   }
   clock_gettime(CLOCK_MONOTONIC, &w1);

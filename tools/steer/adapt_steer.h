@@ -7,6 +7,7 @@
 ** per agent and in total:
 **   collisions        pairs of agents (or agent and obstacle) coming into
 **                     contact (overlap deeper than 1 cm), counted on contact
+**   obstacle_collisions  those of them with an obstacle
 **   collision_time    agent-seconds spent in contact
 **   completion_time   seconds until the last agent arrived (or the limit)
 **   path_length       metres walked
@@ -29,6 +30,7 @@ extern const char *const adapt_steer_builtin_names[];
 typedef struct adapt_steer_metrics {
   int agents, arrived;
   int collisions;
+  int obstacle_collisions;  /* of them, an agent coming into contact with an obstacle */
   float collision_time;
   float completion_time;
   float path_length;        /* total over agents */
