@@ -95,6 +95,9 @@ struct detour {
   std::vector<dtObstacleRef> obstacles; /* id -> ref, 0 free */
   float agent_radius = 0.3f;
   bool costly = false;                  /* some area costs other than 1: see vt_set_area_cost */
+  std::vector<int> sep_head, sep_next;  /* separate()'s grid and scratch, kept between steps */
+  std::vector<float> sep_pos;
+  std::vector<unsigned char> sep_moved;
   ~detour() {
     dtFreeCrowd(crowd);
     dtFreeNavMeshQuery(query);
@@ -364,52 +367,111 @@ void vt_teleport(void *self, int slot, adapt_vec3 p) {
 
 /*
 ** DetourCrowd resolves collisions softly and sees at most 6 neighbours, so
-** dense crowds (an antipodal circle meeting in its centre) end up with agents
-** inside each other. After its update, a few Gauss-Seidel passes push
-** overlapping agents apart (half each when both walk),
-** moving each along the navmesh surface through its path corridor, as the
-** crowd itself does.
+** dense crowds (an antipodal circle meeting in its centre, a crowd at a
+** door) end up with agents inside each other. After its update, passes push
+** overlapping pairs apart to their radii plus a 2 cm skin, one pair at a time
+** (each push seen by the next), then move each agent there along the navmesh
+** through its path corridor, as the crowd itself does (walls clamp it), until
+** no overlap deeper than 5 mm is left or SEPARATE_PASSES ran. Of two walkers
+** the one farther from its goal gives most of the way (85 %): those pressing
+** on from behind queue instead of squeezing the agents ahead of them into
+** each other (a crowd converging on one exit packed itself 0.5-1 m deep
+** when both gave half); a standing agent (off the mesh) is not pushed.
 */
+/* How far an agent still has to go (0 without a goal: it is where it wants). */
+float to_go(const dtCrowdAgent *a) {
+  if (a->targetState == DT_CROWDAGENT_TARGET_NONE || a->targetState == DT_CROWDAGENT_TARGET_FAILED) return 0;
+  float dx = a->targetPos[0] - a->npos[0], dz = a->targetPos[2] - a->npos[2];
+  return std::sqrt(dx * dx + dz * dz);
+}
+
+#define SEPARATE_PASSES 64 /* 24 left 1-3 cm in a door jam 1,700 steps out of 12,000 */
 void separate(detour &d) {
-  /* the crowd's own proximity grid (filled this update, before the agents
-     moved) finds the candidates: query a little wider than the contact range */
-  const dtProximityGrid *grid = d.crowd->getGrid();
+  /* a hash grid of the agents, refilled each pass (agents moved by the pass
+     before; the crowd's own grid is from before its update and returns at
+     most what the caller's buffer holds, which in a packed crowd left out
+     agents standing on top of each other) */
   const int n = d.crowd->getAgentCount();
-  const float margin = 0.25f;
-  unsigned short ids[32];
-  for (int iter = 0; iter < 4; iter++) {
-    bool any = false;
+  const float skin = 0.02f;
+  float rmax = 0;
+  for (int i = 0; i < n; i++) {
+    const dtCrowdAgent *a = d.crowd->getAgent(i);
+    if (a->active && a->params.radius > rmax) rmax = a->params.radius;
+  }
+  if (rmax <= 0) return;
+  const float cell = 2 * rmax + skin;
+  int buckets = 64;
+  while (buckets < 2 * n) buckets *= 2;
+  std::vector<int> &head = d.sep_head, &next = d.sep_next;
+  std::vector<float> &pos = d.sep_pos;
+  std::vector<unsigned char> &moved = d.sep_moved;
+  head.resize((size_t)buckets);
+  next.resize((size_t)n);
+  pos.resize((size_t)n * 3);
+  moved.assign((size_t)n, 0);
+  auto bucket = [&](int cx, int cz) { return (int)(((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (unsigned)(buckets - 1)); };
+  for (int iter = 0; iter < SEPARATE_PASSES; iter++) {
+    std::fill(head.begin(), head.end(), -1);
+    for (int i = 0; i < n; i++) {
+      const dtCrowdAgent *a = d.crowd->getAgent(i);
+      if (!a->active) continue;
+      int b = bucket((int)std::floor(a->npos[0] / cell), (int)std::floor(a->npos[2] / cell));
+      next[(size_t)i] = head[(size_t)b];
+      head[(size_t)b] = i;
+    }
+    /* pairs are pushed apart one at a time (each push seen by the next),
+       in free space; then every agent moved goes there along the navmesh
+       (its corridor clamps it at walls), and the next pass sees that */
+    float deepest = 0;
     for (int i = 0; i < n; i++) {
       dtCrowdAgent *a = d.crowd->getEditableAgent(i);
-      if (!a->active || a->state != DT_CROWDAGENT_STATE_WALKING) continue;
-      float range = a->params.radius * 2.0f + margin;
-      int found = grid->queryItems(a->npos[0] - range, a->npos[2] - range, a->npos[0] + range, a->npos[2] + range, ids, 32);
-      float px = 0, pz = 0;
-      for (int k = 0; k < found; k++) {
-        int j = ids[k];
-        if (j == i) continue;
-        const dtCrowdAgent *b = d.crowd->getAgent(j);
-        if (!b->active) continue;
-        float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2];
-        float r = a->params.radius + b->params.radius, d2 = dx * dx + dz * dz;
-        if (d2 >= r * r) continue;
-        float dist = std::sqrt(d2);
-        if (dist < 1e-4f) { /* exactly on top: split along a direction fixed by the indices */
-          int lo = i < j ? i : j;
-          float ang = (float)lo * 2.399963f, sgn = i == lo ? 1.0f : -1.0f;
-          dx = sgn * std::cos(ang); dz = sgn * std::sin(ang); dist = 0;
-        } else { dx /= dist; dz /= dist; }
-        float share = (b->state == DT_CROWDAGENT_STATE_WALKING ? 0.5f : 1.0f) * (r - dist);
-        px += dx * share;
-        pz += dz * share;
-      }
-      if (px == 0 && pz == 0) continue;
-      any = true;
-      float target[3] = {a->npos[0] + px, a->npos[1], a->npos[2] + pz};
-      a->corridor.movePosition(target, d.query, &d.filter);
+      if (!a->active) continue;
+      dtVcopy(&pos[(size_t)i * 3], a->npos);
+      moved[(size_t)i] = 0;
+    }
+    for (int i = 0; i < n; i++) {
+      const dtCrowdAgent *a = d.crowd->getAgent(i);
+      if (!a->active) continue;
+      bool awalk = a->state == DT_CROWDAGENT_STATE_WALKING;
+      float ago = to_go(a), *pa = &pos[(size_t)i * 3];
+      int cx = (int)std::floor(a->npos[0] / cell), cz = (int)std::floor(a->npos[2] / cell);
+      for (int gz = cz - 1; gz <= cz + 1; gz++)
+        for (int gx = cx - 1; gx <= cx + 1; gx++)
+          for (int j = head[(size_t)bucket(gx, gz)]; j >= 0; j = next[(size_t)j]) {
+            if (j <= i) continue; /* each pair once */
+            const dtCrowdAgent *b = d.crowd->getAgent(j);
+            bool bwalk = b->state == DT_CROWDAGENT_STATE_WALKING;
+            if (!awalk && !bwalk) continue;
+            float *pb = &pos[(size_t)j * 3];
+            float dx = pa[0] - pb[0], dz = pa[2] - pb[2];
+            float r = a->params.radius + b->params.radius + skin, d2 = dx * dx + dz * dz;
+            if (d2 >= r * r) continue;
+            float dist = std::sqrt(d2);
+            if (r - skin - dist > deepest) deepest = r - skin - dist;
+            if (dist < 1e-4f) { /* exactly on top: split along a direction fixed by the indices */
+              float ang = (float)i * 2.399963f;
+              dx = std::cos(ang); dz = std::sin(ang); dist = 0;
+            } else { dx /= dist; dz /= dist; }
+            /* a's part of the way: the one farther behind gives most */
+            float give = !bwalk ? 1.0f : !awalk ? 0.0f : 0.5f;
+            if (awalk && bwalk) {
+              float bgo = to_go(b);
+              give = ago > bgo + 0.25f ? 0.85f : bgo > ago + 0.25f ? 0.15f : 0.5f;
+            }
+            float o = r - dist;
+            pa[0] += dx * give * o; pa[2] += dz * give * o;
+            pb[0] -= dx * (1 - give) * o; pb[2] -= dz * (1 - give) * o;
+            if (give > 0) moved[(size_t)i] |= 1;
+            if (give < 1) moved[(size_t)j] |= 1;
+          }
+    }
+    for (int i = 0; i < n; i++) {
+      if (!(moved[(size_t)i] & 1)) continue;
+      dtCrowdAgent *a = d.crowd->getEditableAgent(i);
+      a->corridor.movePosition(&pos[(size_t)i * 3], d.query, &d.filter);
       dtVcopy(a->npos, a->corridor.getPos());
     }
-    if (!any) break;
+    if (deepest <= 0.005f) break;
   }
 }
 

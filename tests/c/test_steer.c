@@ -152,6 +152,35 @@ static void later_steersuite_forms(void **state) {
   }
 }
 
+/* Sixty agents down a 10 m hallway to one point by its end wall: they queue
+** rather than pack (before the pairwise separation with way given by who is
+** behind: 107 collisions and 32 agent-seconds inside each other), and an
+** agent navigation gave up on in the press tries again (before: 58 of 60). */
+static void converging_crowd_queues(void **state) {
+  (void)state;
+  const char *text =
+      "<SteerBenchTestCase><header><worldBounds><xmin>-40</xmin><xmax>12</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-6</zmin><zmax>6</zmax></worldBounds></header>"
+      "<obstacle><xmin>-40</xmin><xmax>12</xmax><ymin>0</ymin><ymax>1</ymax><zmin>5</zmin><zmax>8</zmax></obstacle>"
+      "<obstacle><xmin>-40</xmin><xmax>12</xmax><ymin>0</ymin><ymax>1</ymax><zmin>-8</zmin><zmax>-5</zmax></obstacle>"
+      "<obstacle><xmin>10</xmin><xmax>12</xmax><ymin>0</ymin><ymax>1</ymax><zmin>-5</zmin><zmax>5</zmax></obstacle>"
+      "<agentRegion><numAgents>60</numAgents><regionBounds><xmin>-38</xmin><xmax>-8</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-4.5</zmin><zmax>4.5</zmax></regionBounds>"
+      "<initialConditions><radius>0.5</radius></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>8</x><y>0</y><z>0</z></targetLocation><desiredSpeed>1.3</desiredSpeed></seekStaticTarget></goalSequence></agentRegion>"
+      "</SteerBenchTestCase>";
+  adapt_steer_scenario s;
+  adapt_error err;
+  if (!load_text(text, &s, &err)) fail_msg("%s", err.message);
+  adapt_steer_metrics m;
+  assert_true(adapt_steer_run(&s, "detour", 1.0f / 60.0f, &m, &err));
+  print_message("converging crowd: %d/%d arrived, %d collisions, %.2f agent-s in contact, %d retries\n", m.arrived, m.agents, m.collisions,
+                (double)m.collision_time, m.retries);
+  assert_int_equal(m.arrived, 60);
+  assert_true(m.collision_time < 3.0f);
+  assert_true(m.collisions < 40);
+  assert_int_equal(m.obstacle_collisions, 0);
+  adapt_steer_free(&s);
+}
+
 /* SteerSuite's semantics: a goal sequence visited in order, and six agents
 ** arriving at one goal (the first there leaves, as in SteerSuite; the rest
 ** reach it, or stand beside it when it is held). */
@@ -246,6 +275,7 @@ int main(void) {
     cmocka_unit_test(bad_xml_names_its_line),
     cmocka_unit_test(later_steersuite_forms),
     cmocka_unit_test(goal_sequences_and_removal),
+    cmocka_unit_test(converging_crowd_queues),
     cmocka_unit_test(standard_scenarios_run),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

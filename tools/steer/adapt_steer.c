@@ -191,7 +191,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     if (!scenario_triangles(s, &verts, &nv, &tris, &nt)) { adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory"); return false; }
     adapt_nav_build_desc d = {0};
     d.vertices = verts; d.vertex_count = nv; d.triangles = tris; d.triangle_count = nt;
-    d.agent_radius = max_r;
+    d.agent_radius = max_r + fminf(max_r / 5.0f, 0.2f) * 0.5f; /* half a cell more: Recast rounds corners by a polygon inside the true radius (agents touched door jambs by 1-2 cm) */
     d.cell_size = fminf(max_r / 5.0f, 0.2f);
     d.max_agents = s->agent_count + 8;
     /* large worlds: keep the tile count sensible */
@@ -220,10 +220,11 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   int *hits = calloc((size_t)n, sizeof(int));
   bool *touching = calloc((size_t)n * 2, sizeof(bool)), *touching_obstacle = touching ? touching + n : NULL;
   int *next = calloc((size_t)n, sizeof(int)); /* the goal each agent is on */
+  float *retry = calloc((size_t)n, sizeof(float)); /* when a failed agent tries again (0: not failed) */
   adapt_vec3 *last = malloc(sizeof(adapt_vec3) * (size_t)n);
-  if (!id || !arrive || !len || !energy || !hits || !touching || !last || !next) {
+  if (!id || !arrive || !len || !energy || !hits || !touching || !last || !next || !retry) {
     adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory");
-    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry);
     adapt_nav_destroy(nav);
     return false;
   }
@@ -241,7 +242,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   if (!grids || !ogrid || ag.failed || og.failed) {
     grid_free(&ag); grid_free(&og);
     adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory (or an obstacle too large to index)");
-    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry);
     adapt_nav_destroy(nav);
     return false;
   }
@@ -274,7 +275,15 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
       const adapt_steer_agent *a = &s->agents[i];
       adapt_vec3 g = a->goals[next[i]];
       float dx = p.x - g.x, dz = p.z - g.z;
-      if (dx * dx + dz * dz >= a->radius * a->radius && adapt_nav_status_of(nav, id[i], NULL) != ADAPT_NAV_ARRIVED) continue;
+      adapt_nav_status st = adapt_nav_status_of(nav, id[i], NULL);
+      /* a SteerSuite agent keeps at its goal until its time is up: one that
+         navigation gave up on (stuck in a crowd) tries again a second later */
+      if (st == ADAPT_NAV_FAILED && dx * dx + dz * dz >= a->radius * a->radius) {
+        if (retry[i] == 0) retry[i] = t + 1.0f;
+        else if (t >= retry[i]) { retry[i] = 0; m->retries++; adapt_nav_set_goal(nav, id[i], g, true, NULL); }
+        continue;
+      }
+      if (dx * dx + dz * dz >= a->radius * a->radius && st != ADAPT_NAV_ARRIVED) continue;
       if (++next[i] < a->goal_count) { adapt_nav_set_goal(nav, id[i], a->goals[next[i]], true, NULL); continue; }
       arrive[i] = t + dt;
       arrived++;
@@ -342,7 +351,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   m->wall_seconds = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
   grid_free(&ag);
   grid_free(&og);
-  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next);
+  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry);
   adapt_nav_destroy(nav);
   return true;
 }
