@@ -19,7 +19,8 @@
 **   c:nav_status() -> "idle" | "moving" | "arrived" | "failed", reason
 **   c:has_arrived() -> boolean
 **   c:set_nav{ radius=, height=, max_speed=, max_accel=, quality = "low" | "medium"
-**              | "good" | "high", separation=, on_arrival = "stay" | "make_room" }
+**              | "good" | "high", separation=, on_arrival = "stay" | "make_room"
+**              | "remove" }
 **       -> true | nil, message
 **       (also world:spawn{ nav = {...} }: kept for the agent made later)
 **   c:nav_settings() -> { radius=, height=, max_speed=, max_accel=, quality=, separation= }
@@ -178,7 +179,24 @@ int l_nav_set_speed(lua_State *L) {
 }
 
 static const char *const QUALITY[] = {"low", "medium", "good", "high", NULL};
-static const char *const ARRIVAL[] = {"stay", "make_room", NULL}; /* ADAPT_NAV_STAY, ADAPT_NAV_MAKE_ROOM */
+/* The index of the string on top of the stack in names; misuse raises,
+** naming the setting and the choices. */
+static int option(lua_State *L, const char *key, const char *const names[]) {
+  const char *v = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+  for (int i = 0; v && names[i]; i++)
+    if (!strcmp(v, names[i])) return i;
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  for (int i = 0; names[i]; i++) {
+    luaL_addstring(&b, i == 0 ? "\"" : names[i + 1] ? "\", \"" : "\" or \"");
+    luaL_addstring(&b, names[i]);
+  }
+  luaL_addstring(&b, "\"");
+  luaL_pushresult(&b);
+  return luaL_error(L, "set_nav: %s must be %s (not %s)", key, lua_tostring(L, -1), v ? v : luaL_typename(L, -2));
+}
+
+static const char *const ARRIVAL[] = {"stay", "make_room", "remove", NULL}; /* ADAPT_NAV_STAY, ADAPT_NAV_MAKE_ROOM, ADAPT_NAV_REMOVE */
 
 /* The table at t as settings; misuse (an unknown key, a value out of range) raises. */
 void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_world *w, adapt_nav_agent_desc *d) {
@@ -208,9 +226,9 @@ void adapt_lua_check_nav_settings(lua_State *L, int t, adapt_world *w, adapt_nav
     }
     lua_pop(L, 1);
   }
-  if (lua_getfield(L, t, "quality") != LUA_TNIL) d->quality = luaL_checkoption(L, -1, NULL, QUALITY) + 1;
+  if (lua_getfield(L, t, "quality") != LUA_TNIL) d->quality = option(L, "quality", QUALITY) + 1;
   lua_pop(L, 1);
-  if (lua_getfield(L, t, "on_arrival") != LUA_TNIL) d->on_arrival = luaL_checkoption(L, -1, NULL, ARRIVAL) + 1;
+  if (lua_getfield(L, t, "on_arrival") != LUA_TNIL) d->on_arrival = option(L, "on_arrival", ARRIVAL) + 1;
   lua_pop(L, 1);
   if (lua_getfield(L, t, "area_costs") != LUA_TNIL) { /* { grass = 3, road = 0.5 }: this character's own costs */
     luaL_checktype(L, -1, LUA_TTABLE);
@@ -303,7 +321,7 @@ int l_nav_settings(lua_State *L) {
     if (f[i].v > 0) { lua_pushnumber(L, f[i].v); lua_setfield(L, -2, f[i].k); }
   if (d.quality >= 1 && d.quality <= 4) { lua_pushstring(L, QUALITY[d.quality - 1]); lua_setfield(L, -2, "quality"); }
   if (d.separation_set) { lua_pushnumber(L, d.separation); lua_setfield(L, -2, "separation"); }
-  if (d.on_arrival >= 1 && d.on_arrival <= 2) { lua_pushstring(L, ARRIVAL[d.on_arrival - 1]); lua_setfield(L, -2, "on_arrival"); }
+  if (d.on_arrival >= 1 && d.on_arrival <= 3) { lua_pushstring(L, ARRIVAL[d.on_arrival - 1]); lua_setfield(L, -2, "on_arrival"); }
   return 1;
 }
 

@@ -97,8 +97,14 @@ function Actor:go_to(target, options)
         ok, why = c:set_speed(speed_of(c, options.gait))
         if not ok then return failed(self, why) end
       end
-      local function status() return (c:nav_status()) end
+      -- with on_arrival = "remove" the world despawns it once there: gone is arrived
+      local leaves = c:nav_settings().on_arrival == "remove"
+      local function status() return c:exists() and (c:nav_status()) or "gone" end
       while true do
+        if not c:exists() then
+          if leaves then return true end
+          return failed(self, "'" .. self.name .. "' was despawned on the way")
+        end
         local status_now, reason = c:nav_status()
         if status_now == "arrived" then return true end
         if status_now == "failed" or status_now == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end

@@ -644,7 +644,9 @@ function Scheduler:tick()
   for _, inst in ipairs(self.events) do if not finished(inst.state) then active[#active + 1] = inst end end
   self.events = active
   for _, p in ipairs(self.order) do
-    if not p.owner then
+    if not p.actor.character:exists() then
+      p.runner, p.personal, p.stopping = nil, nil, false -- despawned (or left on arrival): its tree ends
+    elseif not p.owner then
       if p.stopping then
         if not p.runner or p.runner:terminate() then p.stopping = false; new_personal_runner(self, p) end
       else

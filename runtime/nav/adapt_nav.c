@@ -178,8 +178,8 @@ static bool settled(const adapt_nav_agent_desc *desc, adapt_nav_agent_desc *out,
     return false;
   }
   if (d.on_arrival == 0) d.on_arrival = ADAPT_NAV_STAY;
-  if (d.on_arrival != ADAPT_NAV_STAY && d.on_arrival != ADAPT_NAV_MAKE_ROOM) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: on_arrival %d is neither stay nor make_room", d.on_arrival);
+  if (d.on_arrival != ADAPT_NAV_STAY && d.on_arrival != ADAPT_NAV_MAKE_ROOM && d.on_arrival != ADAPT_NAV_REMOVE) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: on_arrival %d is not stay, make_room or remove", d.on_arrival);
     return false;
   }
   if (d.separation_set && !(d.separation >= 0 && d.separation <= 20)) {

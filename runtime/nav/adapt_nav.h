@@ -95,7 +95,7 @@ adapt_nav *adapt_nav_make_local(const adapt_nav_local_desc *desc, adapt_error *e
 void adapt_nav_destroy(adapt_nav *nav);
 const char *adapt_nav_backend(const adapt_nav *nav);  /* "detour" or "local" */
 
-enum { ADAPT_NAV_STAY = 1, ADAPT_NAV_MAKE_ROOM = 2 };
+enum { ADAPT_NAV_STAY = 1, ADAPT_NAV_MAKE_ROOM = 2, ADAPT_NAV_REMOVE = 3 };
 
 typedef struct adapt_nav_agent_desc {
   adapt_vec3 position;
@@ -108,7 +108,10 @@ typedef struct adapt_nav_agent_desc {
   int filter;              /* the cost table it plans by: 0 the default, 1..15 others */
   int on_arrival;          /* 0 or ADAPT_NAV_STAY: it stands where it arrived;
                               ADAPT_NAV_MAKE_ROOM: it steps aside for anyone
-                              still coming to a goal it stands on */
+                              still coming to a goal it stands on;
+                              ADAPT_NAV_REMOVE: it leaves (navigation stands it
+                              there; the world despawns its character, see
+                              adapt_world_step) */
   bool separation_set;     /* separation given (else the backend's default) */
   float separation;        /* how hard it keeps off its neighbours, 0..20: Detour's
                               separation weight (default 2); the local backend's

@@ -268,12 +268,23 @@ void adapt_world_step(adapt_world *w) {
   w->stats.updated = w->stats.skipped = 0;
   cJSON_Delete(w->trace_notes); /* notes belong to the frame they were made in */
   w->trace_notes = NULL;
+  for (int i = 0; i < w->slot_count; i++) { /* those who arrived to leave, left (unless sent on since) */
+    adapt_character *c = &w->slots[i].c;
+    if (!w->slots[i].alive || !c->leaving) continue;
+    c->leaving = false;
+    if (w->nav && c->agent >= 0 && adapt_nav_status_of(w->nav, c->agent, NULL) == ADAPT_NAV_ARRIVED && c->nav.on_arrival == ADAPT_NAV_REMOVE) free_slot(w, &w->slots[i]);
+  }
   world_props_fly(w);
   if (w->clock) t1 = w->clock();
   if (w->nav) adapt_nav_step(w->nav, (float)w->dt);
   if (w->clock) t2 = w->clock();
   step_characters(w);
   world_props_follow(w);
+  for (int i = 0; w->nav && i < w->slot_count; i++) {
+    adapt_character *c = &w->slots[i].c;
+    if (w->slots[i].alive && c->agent >= 0 && c->nav.on_arrival == ADAPT_NAV_REMOVE && adapt_nav_status_of(w->nav, c->agent, NULL) == ADAPT_NAV_ARRIVED)
+      c->leaving = true;
+  }
   if (w->clock) {
     double t3 = w->clock();
     w->profile.props += t1 - t0;

@@ -126,7 +126,10 @@ void adapt_world_set_profiler(adapt_world *world, double (*clock)(void));
 adapt_world_profile adapt_world_profile_totals(const adapt_world *world);
 
 /* Advances one fixed step: props, navigation, every character (in spawn
-** slots' order), held props. */
+** slots' order), held props. A character whose agent arrived in a step with
+** on_arrival = ADAPT_NAV_REMOVE is despawned as the next step begins (so
+** between the two it is there, its status "arrived", and the events of its
+** last step are dispatched as for anyone). */
 void adapt_world_step(adapt_world *world);
 double adapt_world_time(const adapt_world *world);   /* seconds of simulation */
 int64_t adapt_world_frame(const adapt_world *world); /* steps taken */

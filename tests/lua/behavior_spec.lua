@@ -118,6 +118,18 @@ end)
 describe("events and the scheduler", function()
   local conversation = dofile("events/conversation.lua")
 
+  it("drop the personal tree of a character that is gone", function()
+    local world = adapt.world{ seed = 2 }
+    world:use_local_navigation()
+    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    local director = adapt.scheduler(world)
+    director:set_personal(ada, function(a) return bt.loop(bt.sequence{ a:go_to{ 3, 0, 0 }, a:go_to{ -3, 0, 0 } }) end)
+    world:run{ seconds = 0.5 }
+    world:despawn(ada)
+    world:run{ seconds = 1 }
+    assert.is_nil(director.errors, "ticked the tree of a despawned character: " .. table.concat(director.errors or {}, "; "))
+  end)
+
   it("run the conversation of Figure 7 end to end, then hand back to the personal trees", function()
     local world = adapt.world{ seed = 2 }
     world:use_local_navigation()

@@ -226,6 +226,9 @@ describe("per-agent settings", function()
     assert.are.equal("low", s.quality)
     assert.has_error(function() c:set_nav{ radius = 0 } end, "set_nav: radius must be a number from 0.05 to 5")
     assert.has_error(function() c:set_nav{ quality = "best" } end)
+    assert.is_true(c:set_nav{ on_arrival = "remove" })
+    assert.are.equal("remove", c:nav_settings().on_arrival)
+    assert.has_error(function() c:set_nav{ on_arrival = "vanish" } end, "set_nav: on_arrival must be \"stay\", \"make_room\" or \"remove\" (not vanish)")
     assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation, on_arrival, area_costs)")
     assert.has_error(function() world:spawn{ name = "d", nav = { max_speed = -1 } } end)
     assert.is_nil(world:find("d"))
@@ -262,6 +265,53 @@ describe("arriving where others stand", function()
         local without = closest_approaches(backend, "stay")
         assert.is_true(math.max(table.unpack(without)) > 0.6, backend .. ": standing, the later ones could not get to the point")
       end
+    end)
+  end
+end)
+
+describe("leaving on arrival", function()
+  -- on_arrival = "remove", as SteerSuite does with an agent at its last goal:
+  -- five sent to one point each get there and leave, so none stands in the
+  -- way of the next; a go_to leaf counts leaving as arriving; one sent on
+  -- before the next step stays
+  for _, backend in ipairs { "detour", "local" } do
+    it("each reaches the point and leaves, on " .. backend, function()
+      local bt = require "adapt.bt"
+      local world = adapt.world{ scene = "plaza", seed = 3 }
+      if backend == "detour" then assert(world:build_navmesh{}) else assert(world:use_local_navigation{}) end
+      local goal, cs, best, runners = { 4, 0, 6 }, {}, {}, {}
+      for i = 1, 5 do
+        cs[i] = world:spawn{ name = "c" .. i, at = { -6, 0, 2 + i * 1.2 }, nav = { on_arrival = "remove" } }
+        runners[i] = bt.runner(adapt.actor(cs[i]):go_to(goal), { clock = function() return world:time() end })
+        best[i] = math.huge
+      end
+      local results, finished = {}, 0
+      run_until(world, 40, function()
+        for i, c in ipairs(cs) do
+          if c:exists() then
+            best[i] = math.min(best[i], flat_distance(c, goal))
+            assert.is_not.equal("failed", (c:nav_status()))
+          end
+          if not results[i] then
+            local r = runners[i]:tick()
+            if r ~= "running" then results[i] = r; finished = finished + 1 end
+          end
+        end
+        return #world:characters() == 0 and finished == 5
+      end)
+      for i, c in ipairs(cs) do
+        assert.is_false(c:exists(), backend .. ": c" .. i .. " is still there")
+        assert.is_true(best[i] <= 0.45, ("%s: c%d came within %.2f m of the goal"):format(backend, i, best[i]))
+        assert.are.equal("success", results[i], backend .. ": c" .. i .. "'s go_to: " .. tostring(results[i]) .. " " .. tostring(runners[i].error))
+      end
+      -- arrived and sent on again before the next step: it stays
+      local d = world:spawn{ name = "d", at = { 2, 0, 6 }, nav = { on_arrival = "remove" } }
+      assert.is_true(d:go_to(goal))
+      run_until(world, 10, function() return d:nav_status() == "arrived" end)
+      assert.are.equal("arrived", (d:nav_status()))
+      assert.is_true(d:go_to{ -4, 0, 6 })
+      world:step()
+      assert.is_true(d:exists(), backend .. ": sent on, it left anyway")
     end)
   end
 end)
