@@ -267,6 +267,7 @@ typedef struct xml_state {
   adapt_vec3 location;               /* the last <targetLocation> read */
   float obstacle_size, obstacle_height; /* an obstacle region's boxes */
   bool random_target, have_target, random_position;
+  float duration, durations;         /* this goal's timeDuration; the sequence's so far (< 0: one too long) */
   int target_count;                  /* the goal sequence read so far */
   adapt_vec3 targets[ADAPT_STEER_MAX_GOALS];
   bool target_random[ADAPT_STEER_MAX_GOALS];
@@ -297,6 +298,7 @@ static void reset_element(xml_state *x) {
   x->position = x->target = x->size = x->location = adapt_v3(0, 0, 0);
   x->obstacle_size = x->obstacle_height = 1;
   x->random_target = x->have_target = x->random_position = false;
+  x->duration = x->durations = 0;
   x->target_count = 0;
   x->num = 0;
 }
@@ -326,7 +328,9 @@ static void XMLCALL on_text(void *ud, const XML_Char *s, int len) {
 ** of the obstacles anywhere in the world, as SteerSuite does); a file with
 ** no seekStaticTarget keeps the one target read (a goal region's centre). */
 static void add_agent_with_goals(xml_state *x, adapt_vec3 start) {
-  const adapt_steer_scenario *s = x->b.s;
+  adapt_steer_scenario *s = x->b.s;
+  if (x->durations < 0 || x->target_count == 0) s->steersuite_limit = -1; /* one agent without: the file has none */
+  else if (s->steersuite_limit >= 0 && x->durations > s->steersuite_limit) s->steersuite_limit = x->durations;
   int n = x->target_count ? x->target_count : 1;
   for (int g = 0; g < n; g++) {
     bool random = x->target_count ? x->target_random[g] : x->random_target;
@@ -372,6 +376,7 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
   else if (!strcmp(local, "random") && in(x, "seekStaticTarget")) x->random_target = !strcmp(x->text, "true");
   else if (!strcmp(local, "random") && in(x, "position") && in(x, "initialConditions")) x->random_position = !strcmp(x->text, "true");
   else if (!strcmp(local, "obstacleSize")) x->obstacle_size = f;
+  else if (!strcmp(local, "timeDuration")) x->duration = f;
   else if (!strcmp(local, "obstacleHeight")) x->obstacle_height = f;
   else if (!strcmp(local, "position") && !in(x, "suggestedCameraView")) x->position = adapt_v3(x->v[0], x->v[1], x->v[2]);
   else if (!strcmp(local, "size")) x->size = adapt_v3(x->v[0], x->v[1], x->v[2]);
@@ -384,6 +389,8 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     x->targets[x->target_count] = x->location; /* not the last x, y, z: a targetDirection may follow */
     x->target_random[x->target_count++] = x->random_target;
     x->random_target = false;
+    if (x->durations >= 0) x->durations = x->duration > 0 && x->duration <= 86400 ? x->durations + x->duration : -1;
+    x->duration = 0;
   }
   else if (!strcmp(local, "goalRegionBounds") && !x->have_target) {
     x->target = adapt_v3((x->xmin + x->xmax) / 2, 0, (x->zmin + x->zmax) / 2);
@@ -487,7 +494,9 @@ bool adapt_steer_load_steersuite(const char *path, uint64_t seed, adapt_steer_sc
     }
     longest = fmaxf(longest, walk / a->speed);
   }
-  out->time_limit = 3 * longest + 30;
+  out->short_limit = 3 * longest + 30;
+  if (out->steersuite_limit < 0) out->steersuite_limit = 0;
+  out->time_limit = out->steersuite_limit > 0 ? out->steersuite_limit : out->short_limit;
   if (!ok) adapt_steer_free(out);
   return ok;
 }

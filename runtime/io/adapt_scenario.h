@@ -42,8 +42,13 @@ typedef struct adapt_steer_scenario {
   int agent_count, obstacle_count;
   adapt_steer_agent *agents;
   adapt_steer_obstacle *obstacles;
-  float time_limit;         /* seconds: SteerSuite files, 3x the longest walk (its legs at the
-                               agent's speed) + 30 s */
+  float time_limit;         /* seconds: SteerSuite files, their own (steersuite_limit)
+                               when they give one, else short_limit */
+  float steersuite_limit;   /* the longest of the agents' goal sequences' timeDurations
+                               added up (SteerSuite moves an agent on from a goal after
+                               its timeDuration); 0 when none is given, or any is over
+                               a day (some files say 3e33) */
+  float short_limit;        /* 3x the longest walk (its legs at the agent's speed) + 30 s */
 } adapt_steer_scenario;
 
 /* A hash grid over the agents' starts and the obstacles, so free_point

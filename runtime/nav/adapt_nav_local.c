@@ -10,6 +10,20 @@
 ** current velocity; it picks the cheapest, limited by its acceleration.
 ** Neighbours come from a uniform grid rebuilt every step. Overlaps with
 ** obstacles left by integration are pushed out.
+**
+** A goal that cannot be seen (an obstacle lies across the straight line) is
+** reached through waypoints: the shortest way through the corners of the
+** obstacles grown by the agent's radius (a visibility graph, searched with A*
+** and its edges tested as it goes), each waypoint let go once the next one
+** is in sight. Worlds with more than PLAN_MAX_OBSTACLES obstacles steer
+** straight at the goal (the graph's cost grows with the square of corners).
+**
+** Jams: an agent that has barely moved for JAM_SECONDS while still far from
+** its goal backs off -- a waypoint behind it and a little to its right, kept
+** until reached -- every other time it jams, by turns that depend on its slot,
+** so half of a jam steps back and the other half gets through (a circle of
+** agents meeting in its centre packs into a ring no one can leave, and
+** whatever all of them do alike keeps it one).
 */
 #include <math.h>
 #include <stdlib.h>
@@ -17,9 +31,19 @@
 
 #include "nav/adapt_nav_backend.h"
 
+#define PLAN_MAX_OBSTACLES 64
+#define MAX_WAYPOINTS 16
+#define JAM_SECONDS 1.5f
+
 typedef struct local_agent {
   bool alive, moving;
   adapt_vec3 pos, vel, goal;
+  adapt_vec3 way[MAX_WAYPOINTS]; /* waypoints before the goal */
+  int way_count, way_next;
+  unsigned plan_version;         /* the obstacles' version the way was planned on */
+  float jammed;                  /* seconds it has barely moved while far from its goal */
+  int jams;                      /* how often it was jammed (whether it backs off alternates) */
+  float hold;                    /* > 0: the waypoint it heads for is kept until reached (or this runs out) */
   float radius, max_speed, max_accel;
   int quality;              /* 1..4: how many velocities it weighs (rings x directions) */
   float separation;         /* m/s of push from a neighbour at contact, fading to 0 at 3 radii */
@@ -37,6 +61,8 @@ typedef struct local_nav {
   local_agent *agents;
   local_obstacle *obstacles;
   int obstacle_count, obstacle_cap;
+  unsigned version;         /* bumped when an obstacle comes or goes */
+  int steps;
   /* neighbour grid */
   float cell;
   int *cell_head, *next, grid_w, grid_h;
@@ -117,6 +143,89 @@ static bool segment_clear(const local_nav *n, adapt_vec3 a, adapt_vec3 b, float 
   return true;
 }
 
+/* The corners a way may turn at: each live obstacle grown by margin (a box's
+** four corners, eight points around a circle), those clear of every
+** obstacle by radius. Returns the count (at most cap). */
+static int plan_corners(const local_nav *n, float radius, float margin, adapt_vec3 *out, int cap) {
+  int k = 0;
+  for (int i = 0; i < n->obstacle_count && k < cap; i++) {
+    const local_obstacle *o = &n->obstacles[i];
+    if (!o->alive) continue;
+    for (int c = 0; c < (o->box ? 4 : 8) && k < cap; c++) {
+      float x, z;
+      if (o->box) {
+        float lx = (c & 1 ? 1.0f : -1.0f) * (o->hx + margin), lz = (c & 2 ? 1.0f : -1.0f) * (o->hz + margin);
+        x = o->x + o->c * lx - o->s * lz;
+        z = o->z + o->s * lx + o->c * lz;
+      } else {
+        float a = (float)c * ADAPT_PI / 4, r = (o->radius + margin) / cosf(ADAPT_PI / 8);
+        x = o->x + r * cosf(a);
+        z = o->z + r * sinf(a);
+      }
+      if (!inside_obstacle(n, x, z, radius)) out[k++] = adapt_v3(x, 0, z);
+    }
+  }
+  return k;
+}
+
+/* The shortest way from a to b through the corners, by A* over the
+** visibility graph (an edge is there when the segment is clear by radius;
+** tested when its end is first reached). Writes the turning points between
+** a and b into way; false when b cannot be reached that way (or there are
+** too many obstacles to plan among, or more turns than cap). */
+static bool plan_way(const local_nav *n, adapt_vec3 a, adapt_vec3 b, float radius, adapt_vec3 *way, int cap, int *count) {
+  *count = 0;
+  int live = 0;
+  for (int i = 0; i < n->obstacle_count; i++) live += n->obstacles[i].alive;
+  if (live == 0 || live > PLAN_MAX_OBSTACLES) return false;
+  enum { MAXN = 2 + PLAN_MAX_OBSTACLES * 8 };
+  adapt_vec3 node[MAXN];
+  float g[MAXN];
+  int from[MAXN];
+  bool closed[MAXN];
+  node[0] = a;
+  node[1] = b;
+  int nn = 2 + plan_corners(n, radius, radius + 0.1f, node + 2, MAXN - 2);
+  for (int i = 0; i < nn; i++) { g[i] = INFINITY; from[i] = -1; closed[i] = false; }
+  g[0] = 0;
+#define H(i) sqrtf((node[i].x - b.x) * (node[i].x - b.x) + (node[i].z - b.z) * (node[i].z - b.z))
+  for (;;) {
+    int u = -1;
+    float best = INFINITY;
+    for (int i = 0; i < nn; i++)
+      if (!closed[i] && g[i] + H(i) < best) { best = g[i] + H(i); u = i; }
+    if (u < 0) return false;
+    if (u == 1) break;
+    closed[u] = true;
+    for (int v = 1; v < nn; v++) {
+      if (closed[v]) continue;
+      float dx = node[v].x - node[u].x, dz = node[v].z - node[u].z, w = sqrtf(dx * dx + dz * dz);
+      if (g[u] + w >= g[v]) continue;
+      if (!segment_clear(n, node[u], node[v], radius)) continue;
+      g[v] = g[u] + w;
+      from[v] = u;
+    }
+  }
+#undef H
+  int turns = 0;
+  for (int v = from[1]; v > 0; v = from[v]) turns++;
+  if (turns > cap) return false;
+  int k = turns;
+  for (int v = from[1]; v > 0; v = from[v]) way[--k] = node[v];
+  *count = turns;
+  return true;
+}
+
+/* The way to the agent's goal from where it is: none when the goal is in
+** sight (or no way round is found: it steers straight, as before planning). */
+static void plan_agent(local_nav *n, local_agent *a) {
+  a->way_count = a->way_next = 0;
+  a->plan_version = n->version;
+  if (segment_clear(n, a->pos, a->goal, a->radius)) return;
+  int count;
+  if (plan_way(n, a->pos, a->goal, a->radius, a->way, MAX_WAYPOINTS, &count)) a->way_count = count;
+}
+
 static bool l_set_goal(void *self, int slot, adapt_vec3 goal, bool snap, adapt_vec3 *used, adapt_error *err) {
   local_nav *n = self;
   local_agent *a = &n->agents[slot];
@@ -135,13 +244,14 @@ static bool l_set_goal(void *self, int slot, adapt_vec3 goal, bool snap, adapt_v
   goal.y = a->pos.y;
   a->goal = goal;
   a->moving = true;
+  plan_agent(n, a);
   *used = goal;
   return true;
 }
 
 static void l_stop(void *self, int slot) { local_nav *n = self; n->agents[slot].moving = false; }
 static void l_set_speed(void *self, int slot, float s) { ((local_nav *)self)->agents[slot].max_speed = s; }
-static void l_teleport(void *self, int slot, adapt_vec3 p) { local_nav *n = self; n->agents[slot].pos = p; n->agents[slot].vel = adapt_v3(0, 0, 0); n->agents[slot].moving = false; }
+static void l_teleport(void *self, int slot, adapt_vec3 p) { local_nav *n = self; n->agents[slot].pos = p; n->agents[slot].vel = adapt_v3(0, 0, 0); n->agents[slot].moving = false; n->agents[slot].way_count = 0; }
 
 static void build_grid(local_nav *n) {
   float x0 = 1e30f, z0 = 1e30f, x1 = -1e30f, z1 = -1e30f;
@@ -171,19 +281,65 @@ static void build_grid(local_nav *n) {
 }
 
 /* Time until circles at relative position p (of b from a) with relative
-** velocity v first touch at distance r; INFINITY if never, 0 if they overlap. */
+** velocity v first touch at distance r; INFINITY if never; 0 if they
+** overlap and close in (moving apart from an overlap is no collision: else
+** every way out of a packed crowd cost as much as pushing in, and it froze). */
 static float time_to_collision(float px, float pz, float vx, float vz, float r) {
   float c = px * px + pz * pz - r * r;
-  if (c < 0) return 0.0f;
   float a = vx * vx + vz * vz, b = px * vx + pz * vz; /* |p + v t| = r */
+  if (c < 0) return b < 0 ? 0.0f : INFINITY;
   if (a < 1e-9f || b >= 0) return INFINITY;
   float disc = b * b - a * c;
   if (disc < 0) return INFINITY;
   return (-b - sqrtf(disc)) / a;
 }
 
+/* A waypoint behind the agent (3 radii back, one to its right), kept until
+** reached or for 3 s: the jam rule's step back. */
+static void back_off(local_nav *n, local_agent *a) {
+  adapt_vec3 to = a->way_next < a->way_count ? a->way[a->way_next] : a->goal;
+  float tx = to.x - a->pos.x, tz = to.z - a->pos.z, tl = sqrtf(tx * tx + tz * tz);
+  if (tl < 1e-3f) return;
+  tx /= tl; tz /= tl;
+  /* right of a heading (x, z) with y up is (-z, x) */
+  adapt_vec3 p = adapt_v3(a->pos.x - tx * 3 * a->radius - tz * a->radius, a->pos.y, a->pos.z - tz * 3 * a->radius + tx * a->radius);
+  if (inside_obstacle(n, p.x, p.z, a->radius)) return;
+  if (a->way_next > 0) a->way[--a->way_next] = p;
+  else if (a->way_count < MAX_WAYPOINTS) {
+    memmove(&a->way[1], &a->way[0], sizeof(adapt_vec3) * (size_t)a->way_count);
+    a->way[0] = p;
+    a->way_count++;
+  } else return;
+  a->hold = 3.0f;
+}
+
 static void l_step(void *self, float dt) {
   local_nav *n = self;
+  n->steps++;
+  /* ways: planned again when the obstacles changed; a waypoint is let go
+     when reached or when what comes after it is in sight (looked for every
+     sixth step, agents spread over the six) */
+  for (int i = 0; i < n->cap; i++) {
+    local_agent *a = &n->agents[i];
+    if (!a->alive || !a->moving) continue;
+    if (a->plan_version != n->version) plan_agent(n, a);
+    float gx = a->goal.x - a->pos.x, gz = a->goal.z - a->pos.z, gd = sqrtf(gx * gx + gz * gz);
+    float speed = sqrtf(a->vel.x * a->vel.x + a->vel.z * a->vel.z);
+    a->jammed = speed < 0.1f * a->max_speed && gd > 4 * a->radius + 0.5f ? a->jammed + dt : 0;
+    if (a->hold > 0) a->hold -= dt;
+    if (a->jammed > JAM_SECONDS) {
+      a->jammed = 0;
+      if ((i + a->jams++) % 2 == 1) back_off(n, a);
+    }
+    while (a->way_next < a->way_count) {
+      adapt_vec3 w = a->way[a->way_next], after = a->way_next + 1 < a->way_count ? a->way[a->way_next + 1] : a->goal;
+      float dx = w.x - a->pos.x, dz = w.z - a->pos.z;
+      bool reached = dx * dx + dz * dz < (a->radius + 0.25f) * (a->radius + 0.25f);
+      if (!reached && (a->hold > 0 || (n->steps + i) % 6 != 0 || !segment_clear(n, a->pos, after, a->radius))) break;
+      a->hold = 0;
+      a->way_next++;
+    }
+  }
   build_grid(n);
   adapt_vec3 *newv = malloc(sizeof(adapt_vec3) * (size_t)n->cap);
   if (!newv) return;
@@ -194,8 +350,10 @@ static void l_step(void *self, float dt) {
     if (!a->alive) continue;
     adapt_vec3 pref = adapt_v3(0, 0, 0);
     if (a->moving) {
-      float dx = a->goal.x - a->pos.x, dz = a->goal.z - a->pos.z, d = sqrtf(dx * dx + dz * dz);
-      float speed = fminf(a->max_speed, d * 1.5f); /* slow down on arrival */
+      adapt_vec3 to = a->way_next < a->way_count ? a->way[a->way_next] : a->goal;
+      float gx = a->goal.x - a->pos.x, gz = a->goal.z - a->pos.z;
+      float dx = to.x - a->pos.x, dz = to.z - a->pos.z, d = sqrtf(dx * dx + dz * dz);
+      float speed = fminf(a->max_speed, sqrtf(gx * gx + gz * gz) * 1.5f); /* slow down on arrival */
       if (d > 1e-4f) pref = adapt_v3(dx / d * speed, 0, dz / d * speed);
     }
     /* neighbours within the grid cells around */
@@ -339,11 +497,17 @@ static bool l_find_path(void *self, adapt_vec3 from, adapt_vec3 to, adapt_vec3 *
     return false;
   }
   if (cap < 2) { *count = 0; adapt_error_set(err, ADAPT_ERR_BUFFER, "navigation: the path needs 2 points"); return false; }
-  /* straight line: the local backend steers around what lies between */
+  /* the way through the obstacles' corners when the line is blocked (else,
+     or with too many obstacles to plan among, the straight line: the
+     backend steers around what lies between) */
+  adapt_vec3 way[MAX_WAYPOINTS];
+  int turns = 0;
+  if (!segment_clear(n, from, to, 0.3f) && !plan_way(n, from, to, 0.3f, way, MAX_WAYPOINTS, &turns)) turns = 0;
+  if (cap < turns + 2) { *count = 0; adapt_error_set(err, ADAPT_ERR_BUFFER, "navigation: the path has more than %d corners", cap); return false; }
   pts[0] = from;
-  pts[1] = to;
-  *count = 2;
-  (void)segment_clear;
+  for (int k = 0; k < turns; k++) { pts[k + 1] = way[k]; pts[k + 1].y = from.y; }
+  pts[turns + 1] = to;
+  *count = turns + 2;
   return true;
 }
 
@@ -365,6 +529,7 @@ static bool l_random_point(void *self, adapt_vec3 c, float r, double (*u01)(void
 }
 
 static int add_obstacle(local_nav *n, local_obstacle o, adapt_error *err) {
+  n->version++;
   for (int i = 0; i < n->obstacle_count; i++)
     if (!n->obstacles[i].alive) { n->obstacles[i] = o; return i; }
   if (n->obstacle_count == n->obstacle_cap) {
@@ -393,6 +558,7 @@ static bool l_remove_obstacle(void *self, int id) {
   local_nav *n = self;
   if (id < 0 || id >= n->obstacle_count || !n->obstacles[id].alive) return false;
   n->obstacles[id].alive = false;
+  n->version++;
   return true;
 }
 

@@ -143,6 +143,24 @@ static void later_steersuite_forms(void **state) {
     assert_near(s.obstacles[i].height, 0.4, 1e-5);
   }
   adapt_steer_free(&s);
+  /* SteerSuite's own limit: the goals' timeDurations added up, the longest
+     sequence's; none when a goal gives none or an absurd one */
+  const char *agent = "<agent><initialConditions><radius>0.5</radius><position><x>%d</x><y>0</y><z>0</z></position></initialConditions><goalSequence>"
+                      "<seekStaticTarget><targetLocation><x>5</x><y>0</y><z>5</z></targetLocation><timeDuration>%s</timeDuration></seekStaticTarget>"
+                      "<seekStaticTarget><targetLocation><x>-5</x><y>0</y><z>5</z></targetLocation><timeDuration>%s</timeDuration></seekStaticTarget></goalSequence></agent>";
+  const char *durations[3][4] = {{"100", "200", "50", "20"}, {"100", "3e33", "50", "20"}, {"100", "200", "50", ""}};
+  const float want[3] = {300, 0, 0};
+  for (int k = 0; k < 3; k++) {
+    char a0[1024], a1[1024];
+    snprintf(a0, sizeof a0, agent, 0, durations[k][0], durations[k][1]);
+    snprintf(a1, sizeof a1, agent, 3, durations[k][2], durations[k][3]);
+    snprintf(text, sizeof text, "%s%s%s</SteerBenchTestCase>", head, a0, a1);
+    if (!load_text(text, &s, &err)) fail_msg("%s", err.message);
+    assert_near(s.steersuite_limit, want[k], 1e-3);
+    assert_near(s.time_limit, want[k] > 0 ? want[k] : s.short_limit, 1e-3);
+    assert_true(s.short_limit > 30);
+    adapt_steer_free(&s);
+  }
   const char *goals[] = {"seekDynamicTarget", "fleeDynamicTarget", "idle"};
   for (int g = 0; g < 3; g++) {
     snprintf(text, sizeof text, "%s<agent><initialConditions><radius>0.5</radius><position><x>0</x><y>0</y><z>0</z></position></initialConditions>"
@@ -229,13 +247,13 @@ static void standard_scenarios_run(void **state) {
   (void)state;
   const char *backends[2] = {"detour", "local"};
   for (int b = 0; b < 2; b++) {
-    /* the local backend jams in a perfectly symmetric 12-agent circle (see
-       the circle of 50 in test_nav, which it passes); it runs the pairs here */
+    /* both backends: the perfectly symmetric circle of 20 (the local backend
+       packed it into a ring no one left, 0/20, before its jam rule) */
     const char *names[3] = {"oncoming", "crossing", "circle"};
-    for (int k = 0; k < (b == 0 ? 3 : 2); k++) {
+    for (int k = 0; k < 3; k++) {
       adapt_steer_scenario s;
       adapt_error err;
-      assert_true(adapt_steer_builtin(names[k], 12, 1, &s, &err));
+      assert_true(adapt_steer_builtin(names[k], 20, 1, &s, &err));
       adapt_steer_metrics m;
       if (!adapt_steer_run(&s, backends[b], 1.0f / 60.0f, &m, &err)) fail_msg("%s", err.message);
       print_message("%-6s %-9s arrived %d/%d in %.1f s, %d collisions, composite %.2f\n", backends[b], names[k], m.arrived, m.agents,
@@ -246,17 +264,22 @@ static void standard_scenarios_run(void **state) {
       adapt_steer_free(&s);
     }
   }
-  /* a head-on meeting in a 1.2 m door, two each way: one side gives way */
-  {
-    adapt_steer_scenario d;
-    adapt_error e;
-    assert_true(adapt_steer_builtin("doorway_two_way", 0, 1, &d, &e));
-    adapt_steer_metrics m;
-    assert_true(adapt_steer_run(&d, "detour", 1.0f / 60.0f, &m, &e));
-    print_message("detour doorway_two_way arrived %d/%d in %.1f s, %d collisions\n", m.arrived, m.agents, (double)m.completion_time, m.collisions);
-    assert_int_equal(m.arrived, m.agents);
-    assert_int_equal(m.collisions, 0);
-    adapt_steer_free(&d);
+  /* a head-on meeting in a 1.2 m door, two each way: one side gives way;
+     the local backend finds the door through the wall's corners (before its
+     planner one agent of each side stood at the wall: 1/2, 3/4) */
+  for (int b = 0; b < 2; b++) {
+    const char *doors[2] = {"doorway", "doorway_two_way"};
+    for (int k = 0; k < 2; k++) {
+      adapt_steer_scenario d;
+      adapt_error e;
+      assert_true(adapt_steer_builtin(doors[k], 0, 1, &d, &e));
+      adapt_steer_metrics m;
+      assert_true(adapt_steer_run(&d, backends[b], 1.0f / 60.0f, &m, &e));
+      print_message("%-6s %s arrived %d/%d in %.1f s, %d collisions\n", backends[b], doors[k], m.arrived, m.agents, (double)m.completion_time, m.collisions);
+      assert_int_equal(m.arrived, m.agents);
+      assert_int_equal(m.collisions, 0);
+      adapt_steer_free(&d);
+    }
   }
   adapt_steer_scenario s;
   adapt_error err;

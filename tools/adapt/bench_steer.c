@@ -1,12 +1,14 @@
 /*
 ** bench_steer.c -- `adapt bench steer [--backend detour|local] [--json FILE]
-** [--plot FILE.png] [FILE.xml ...]`: the SteerBench-style table over the
+** [--plot FILE.png] [--short] [FILE.xml ...]`: the SteerBench-style table over the
 ** SteerSuite test cases given, each labelled by its file's name (without
 ** files: the nine standard scenarios); then one summary line:
 **   bench steer files=N all_arrived=K collision_free=M both=B
 ** (files: the rows run, loaded or refused; both: every agent arrived and no
 ** collision). --json writes the whole table, --plot a bar chart of arrival
-** and collisions per row.
+** and collisions per row. A run ends at the file's own limit (its goals'
+** timeDurations) where it gives one, else at 3x the longest walk + 30 s;
+** --short uses the second everywhere.
 */
 #include <errno.h>
 #include <stdio.h>
@@ -57,9 +59,9 @@ static void json_row(tally *t, const char *name, const char *backend, const adap
     return;
   }
   fprintf(t->json, ", \"agents\": %d, \"arrived\": %d, \"arrived_percent\": %.1f, \"collisions\": %d, \"obstacle_collisions\": %d, \"collision_time\": %.3f, "
-          "\"mean_time\": %.3f, \"max_time\": %.3f, \"finish_time\": %.3f, \"path_length\": %.2f, \"path_ratio\": %.3f, \"energy\": %.2f, \"composite\": %.3f, \"retries\": %d}",
+          "\"mean_time\": %.3f, \"max_time\": %.3f, \"finish_time\": %.3f, \"path_length\": %.2f, \"path_ratio\": %.3f, \"energy\": %.2f, \"composite\": %.3f, \"retries\": %d, \"time_limit\": %.0f}",
           m->agents, m->arrived, m->agents ? 100.0 * m->arrived / m->agents : 0.0, m->collisions, m->obstacle_collisions, (double)m->collision_time, (double)m->mean_time,
-          (double)m->max_time, (double)m->completion_time, (double)m->path_length, (double)m->path_ratio, (double)m->energy, (double)m->composite, m->retries);
+          (double)m->max_time, (double)m->completion_time, (double)m->path_length, (double)m->path_ratio, (double)m->energy, (double)m->composite, m->retries, (double)m->time_limit);
 }
 
 static void row(const adapt_steer_scenario *s, const char *backend, tally *t) {
@@ -75,9 +77,9 @@ static void row(const adapt_steer_scenario *s, const char *backend, tally *t) {
          m.collisions, (double)m.collision_time, (double)m.mean_time, (double)m.max_time, (double)m.completion_time, (double)m.path_ratio,
          (double)m.energy, (double)m.composite, m.wall_seconds);
   printf("bench steer scenario=%s backend=%s agents=%d arrived=%d collisions=%d obstacle_collisions=%d collision_time=%.3f mean_time=%.3f max_time=%.3f "
-         "completion_time=%.3f path_length=%.2f path_ratio=%.3f energy=%.2f composite=%.3f retries=%d\n",
+         "completion_time=%.3f path_length=%.2f path_ratio=%.3f energy=%.2f composite=%.3f retries=%d time_limit=%.0f\n",
          s->name, backend, m.agents, m.arrived, m.collisions, m.obstacle_collisions, (double)m.collision_time, (double)m.mean_time, (double)m.max_time,
-         (double)m.completion_time, (double)m.path_length, (double)m.path_ratio, (double)m.energy, (double)m.composite, m.retries);
+         (double)m.completion_time, (double)m.path_length, (double)m.path_ratio, (double)m.energy, (double)m.composite, m.retries, (double)m.time_limit);
   fflush(stdout);
   json_row(t, s->name, backend, &m, NULL);
   plot_add(t, s->name, m.agents ? 100.0 * m.arrived / m.agents : 0.0, m.collisions, m.path_ratio, false);
@@ -90,11 +92,13 @@ static void row(const adapt_steer_scenario *s, const char *backend, tally *t) {
 
 int bench_steer(int argc, char **argv) {
   const char *backend = "detour", *json = NULL, *plot = NULL;
+  bool short_limits = false;
   int first_file = argc;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--backend") && i + 1 < argc) backend = argv[++i];
     else if (!strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
     else if (!strcmp(argv[i], "--plot") && i + 1 < argc) plot = argv[++i];
+    else if (!strcmp(argv[i], "--short")) short_limits = true;
     else { first_file = i; break; }
   }
   tally t = {0, 0, 0, 0, NULL, 0, NULL, 0, 0};
@@ -125,6 +129,7 @@ int bench_steer(int argc, char **argv) {
       plot_add(&t, argv[i], 0, 0, 0, true);
       continue;
     }
+    if (short_limits) s.time_limit = s.short_limit;
     row(&s, backend, &t);
     adapt_steer_free(&s);
   }

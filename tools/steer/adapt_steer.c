@@ -330,6 +330,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     }
   m->agents = n;
   m->arrived = arrived;
+  m->time_limit = s->time_limit;
   m->completion_time = t;
   double score = 0, straight = 0, sum_time = 0;
   for (int i = 0; i < n; i++) {

@@ -38,7 +38,8 @@ typedef struct adapt_steer_metrics {
   float composite;
   float mean_time, max_time;/* over the agents that arrived: when they did */
   float path_ratio;         /* path length over the straight-line length of the goal legs */
-  int retries;              /* goals set again after navigation gave up on them (stuck) */
+  int retries;
+  float time_limit;         /* the limit the run had */              /* goals set again after navigation gave up on them (stuck) */
   double wall_seconds;      /* how long the run took */
 } adapt_steer_metrics;
 
