@@ -116,7 +116,10 @@ static bool scenario_triangles(const adapt_steer_scenario *s, float **verts, int
     float h = fmaxf(o->height, 1.0f);
     for (int k = 0; k < sides; k++) {
       float px, pz;
-      if (o->circle) { float a = (float)k / (float)sides * 2 * ADAPT_PI; px = o->center.x + o->radius * cosf(a); pz = o->center.z + o->radius * sinf(a); }
+      if (o->circle) { /* circumscribed: an inscribed polygon's sides cut 5 % of the radius off the circle */
+        float a = (float)k / (float)sides * 2 * ADAPT_PI, r = o->radius / cosf(ADAPT_PI / (float)sides);
+        px = o->center.x + r * cosf(a); pz = o->center.z + r * sinf(a);
+      }
       else {
         static const float cx[4] = {-1, -1, 1, 1}, cz[4] = {-1, 1, 1, -1};
         float lx = cx[k] * o->half.x, lz = cz[k] * o->half.z, c = cosf(o->yaw), sn = sinf(o->yaw);
@@ -191,7 +194,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     if (!scenario_triangles(s, &verts, &nv, &tris, &nt)) { adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory"); return false; }
     adapt_nav_build_desc d = {0};
     d.vertices = verts; d.vertex_count = nv; d.triangles = tris; d.triangle_count = nt;
-    d.agent_radius = max_r + fminf(max_r / 5.0f, 0.2f) * 0.5f; /* half a cell more: Recast rounds corners by a polygon inside the true radius (agents touched door jambs by 1-2 cm) */
+    d.agent_radius = max_r;
     d.cell_size = fminf(max_r / 5.0f, 0.2f);
     d.max_agents = s->agent_count + 8;
     /* large worlds: keep the tile count sensible */
