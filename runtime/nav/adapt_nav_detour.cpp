@@ -98,6 +98,8 @@ struct detour {
   std::vector<int> sep_head, sep_next;  /* separate()'s grid and scratch, kept between steps */
   std::vector<float> sep_pos;
   std::vector<unsigned char> sep_moved;
+  std::vector<float> before;            /* positions before the crowd's update (hold_back) */
+  std::vector<unsigned char> had;       /* ... of agents active then */
   ~detour() {
     dtFreeCrowd(crowd);
     dtFreeNavMeshQuery(query);
@@ -372,7 +374,8 @@ void vt_teleport(void *self, int slot, adapt_vec3 p) {
 ** overlapping pairs apart to their radii plus a 2 cm skin, one pair at a time
 ** (each push seen by the next), then move each agent there along the navmesh
 ** through its path corridor, as the crowd itself does (walls clamp it), until
-** no overlap deeper than 5 mm is left or SEPARATE_PASSES ran. Of two walkers
+** no overlap deeper than 5 mm is left or SEPARATE_PASSES ran (false: some
+** overlap may be left, for hold_back). Of two walkers
 ** the one farther from its goal gives most of the way (85 %): those pressing
 ** on from behind queue instead of squeezing the agents ahead of them into
 ** each other (a crowd converging on one exit packed itself 0.5-1 m deep
@@ -386,7 +389,7 @@ float to_go(const dtCrowdAgent *a) {
 }
 
 #define SEPARATE_PASSES 64 /* 24 left 1-3 cm in a door jam 1,700 steps out of 12,000 */
-void separate(detour &d) {
+bool separate(detour &d) {
   /* a hash grid of the agents, refilled each pass (agents moved by the pass
      before; the crowd's own grid is from before its update and returns at
      most what the caller's buffer holds, which in a packed crowd left out
@@ -398,7 +401,7 @@ void separate(detour &d) {
     const dtCrowdAgent *a = d.crowd->getAgent(i);
     if (a->active && a->params.radius > rmax) rmax = a->params.radius;
   }
-  if (rmax <= 0) return;
+  if (rmax <= 0) return true;
   const float cell = 2 * rmax + skin;
   int buckets = 64;
   while (buckets < 2 * n) buckets *= 2;
@@ -465,13 +468,88 @@ void separate(detour &d) {
             if (give < 1) moved[(size_t)j] |= 1;
           }
     }
+    bool clamped = false; /* a wall stopped someone short of where the pass put it */
     for (int i = 0; i < n; i++) {
       if (!(moved[(size_t)i] & 1)) continue;
       dtCrowdAgent *a = d.crowd->getEditableAgent(i);
-      a->corridor.movePosition(&pos[(size_t)i * 3], d.query, &d.filter);
+      const float *want = &pos[(size_t)i * 3];
+      a->corridor.movePosition(want, d.query, &d.filter);
       dtVcopy(a->npos, a->corridor.getPos());
+      float ex = a->npos[0] - want[0], ez = a->npos[2] - want[2];
+      clamped = clamped || ex * ex + ez * ez > 1e-6f;
     }
-    if (deepest <= 0.005f) break;
+    if (deepest <= 0.005f) return !clamped;
+  }
+  return false;
+}
+
+/* Where every agent stood before this step's update. */
+void remember_positions(detour &d) {
+  const int n = d.crowd->getAgentCount();
+  d.before.resize((size_t)n * 3);
+  d.had.assign((size_t)n, 0);
+  for (int i = 0; i < n; i++) {
+    const dtCrowdAgent *a = d.crowd->getAgent(i);
+    if (!a->active) continue;
+    dtVcopy(&d.before[(size_t)i * 3], a->npos);
+    d.had[(size_t)i] = 1;
+  }
+}
+
+/*
+** What the contact pass could not resolve (a crowd pressed into a corner
+** with no room left: 500 of 12,000 steps of a door evacuation ended with
+** pairs up to 12 cm deep) is not allowed to happen: an agent still more
+** than 8 mm inside another goes back to where it stood before this step and
+** stops there, and so on for whoever that leaves in an overlap, a few
+** rounds at most. The step before was resolved, so holding everyone back
+** would be too.
+*/
+void hold_back(detour &d) {
+  const int n = d.crowd->getAgentCount();
+  std::vector<int> &head = d.sep_head, &next = d.sep_next;
+  if (head.empty() || (int)next.size() < n) return;
+  int buckets = (int)head.size();
+  float rmax = 0;
+  for (int i = 0; i < n; i++) {
+    const dtCrowdAgent *a = d.crowd->getAgent(i);
+    if (a->active && a->params.radius > rmax) rmax = a->params.radius;
+  }
+  const float cell = 2 * rmax + 0.02f;
+  auto bucket = [&](int cx, int cz) { return (int)(((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (unsigned)(buckets - 1)); };
+  for (int round = 0; round < 6; round++) {
+    std::fill(head.begin(), head.end(), -1);
+    for (int i = 0; i < n; i++) {
+      const dtCrowdAgent *a = d.crowd->getAgent(i);
+      if (!a->active) continue;
+      int b = bucket((int)std::floor(a->npos[0] / cell), (int)std::floor(a->npos[2] / cell));
+      next[(size_t)i] = head[(size_t)b];
+      head[(size_t)b] = i;
+    }
+    int held = 0;
+    for (int i = 0; i < n; i++) {
+      dtCrowdAgent *a = d.crowd->getEditableAgent(i);
+      if (!a->active || !d.had[(size_t)i] || a->state != DT_CROWDAGENT_STATE_WALKING) continue;
+      const float *was = &d.before[(size_t)i * 3];
+      float mx = a->npos[0] - was[0], mz = a->npos[2] - was[2];
+      if (mx * mx + mz * mz < 1e-8f) continue; /* did not move: nothing to take back */
+      bool deep = false;
+      int cx = (int)std::floor(a->npos[0] / cell), cz = (int)std::floor(a->npos[2] / cell);
+      for (int gz = cz - 1; gz <= cz + 1 && !deep; gz++)
+        for (int gx = cx - 1; gx <= cx + 1 && !deep; gx++)
+          for (int j = head[(size_t)bucket(gx, gz)]; j >= 0 && !deep; j = next[(size_t)j]) {
+            if (j == i) continue;
+            const dtCrowdAgent *b = d.crowd->getAgent(j);
+            float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2], r = a->params.radius + b->params.radius - 0.008f;
+            deep = r > 0 && dx * dx + dz * dz < r * r;
+          }
+      if (!deep) continue;
+      a->corridor.movePosition(was, d.query, &d.filter);
+      dtVcopy(a->npos, a->corridor.getPos());
+      dtVset(a->vel, 0, 0, 0);
+      held++;
+    }
+    if (!held) break;
   }
 }
 
@@ -502,8 +580,9 @@ void vt_step(void *self, float dt) {
   detour &d = *static_cast<detour *>(self);
   d.cache->update(dt, d.mesh);
   arrival_separation(d);
+  remember_positions(d);
   d.crowd->update(dt, nullptr);
-  separate(d);
+  if (!separate(d)) hold_back(d); /* (resolved: nothing to hold back) */
   ADAPT_EDGE_CATCH_VOID(nullptr, "navigation")
 }
 

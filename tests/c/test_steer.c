@@ -171,9 +171,10 @@ static void later_steersuite_forms(void **state) {
 }
 
 /* Sixty agents down a 10 m hallway to one point by its end wall: they queue
-** rather than pack (before the pairwise separation with way given by who is
-** behind: 107 collisions and 32 agent-seconds inside each other), and an
-** agent navigation gave up on in the press tries again (before: 58 of 60). */
+** rather than pack (before the pairwise contact pass with way given by who
+** is behind: 107 collisions and 32 agent-seconds inside each other; before
+** hold_back, 48 and 3.8), and an agent navigation gave up on in the press
+** tries again (before: 58 of 60). */
 static void converging_crowd_queues(void **state) {
   (void)state;
   const char *text =
@@ -193,8 +194,8 @@ static void converging_crowd_queues(void **state) {
   print_message("converging crowd: %d/%d arrived, %d collisions, %.2f agent-s in contact, %d retries\n", m.arrived, m.agents, m.collisions,
                 (double)m.collision_time, m.retries);
   assert_int_equal(m.arrived, 60);
-  assert_true(m.collision_time < 3.0f);
-  assert_true(m.collisions < 40);
+  assert_true(m.collision_time < 1.0f);
+  assert_true(m.collisions <= 5);
   assert_int_equal(m.obstacle_collisions, 0);
   adapt_steer_free(&s);
 }
