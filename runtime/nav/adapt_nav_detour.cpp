@@ -82,6 +82,32 @@ struct mesh_process : public dtTileCacheMeshProcess {
   }
 };
 
+/* The agents by cell for the contact passes (a hash of the cell: any
+** extent), refilled each pass. */
+struct agent_grid {
+  std::vector<int> head, next;
+  float cell = 1;
+  void size(int n, float c) {
+    size_t b = 64;
+    while (b < 2 * (size_t)n) b *= 2;
+    head.resize(b);
+    next.resize((size_t)n);
+    cell = c;
+  }
+  int cell_of(float v) const { return (int)std::floor(v / cell); }
+  int first(int cx, int cz) const { return head[((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (unsigned)(head.size() - 1)]; }
+  void fill(dtCrowd *crowd) {
+    std::fill(head.begin(), head.end(), -1);
+    for (int i = 0; i < crowd->getAgentCount(); i++) {
+      const dtCrowdAgent *a = crowd->getAgent(i);
+      if (!a->active) continue;
+      int &h = head[((unsigned)cell_of(a->npos[0]) * 73856093u ^ (unsigned)cell_of(a->npos[2]) * 19349663u) & (unsigned)(head.size() - 1)];
+      next[(size_t)i] = h;
+      h = i;
+    }
+  }
+};
+
 struct detour {
   copy_compressor comp;
   mesh_process proc;
@@ -95,7 +121,7 @@ struct detour {
   std::vector<dtObstacleRef> obstacles; /* id -> ref, 0 free */
   float agent_radius = 0.3f;
   bool costly = false;                  /* some area costs other than 1: see vt_set_area_cost */
-  std::vector<int> sep_head, sep_next;  /* separate()'s grid and scratch, kept between steps */
+  agent_grid grid;                      /* separate()'s and hold_back()'s, kept between steps */
   std::vector<float> sep_pos;
   std::vector<unsigned char> sep_moved;
   std::vector<float> before;            /* positions before the crowd's update (hold_back) */
@@ -381,6 +407,16 @@ void vt_teleport(void *self, int slot, adapt_vec3 p) {
 ** each other (a crowd converging on one exit packed itself 0.5-1 m deep
 ** when both gave half); a standing agent (off the mesh) is not pushed.
 */
+/* The widest active agent's radius (0: none). */
+float widest(dtCrowd *crowd) {
+  float r = 0;
+  for (int i = 0; i < crowd->getAgentCount(); i++) {
+    const dtCrowdAgent *a = crowd->getAgent(i);
+    if (a->active && a->params.radius > r) r = a->params.radius;
+  }
+  return r;
+}
+
 /* How far an agent still has to go (0 without a goal: it is where it wants). */
 float to_go(const dtCrowdAgent *a) {
   if (a->targetState == DT_CROWDAGENT_TARGET_NONE || a->targetState == DT_CROWDAGENT_TARGET_FAILED) return 0;
@@ -395,33 +431,16 @@ bool separate(detour &d) {
      most what the caller's buffer holds, which in a packed crowd left out
      agents standing on top of each other) */
   const int n = d.crowd->getAgentCount();
-  const float skin = 0.02f;
-  float rmax = 0;
-  for (int i = 0; i < n; i++) {
-    const dtCrowdAgent *a = d.crowd->getAgent(i);
-    if (a->active && a->params.radius > rmax) rmax = a->params.radius;
-  }
+  const float skin = 0.02f, rmax = widest(d.crowd);
   if (rmax <= 0) return true;
-  const float cell = 2 * rmax + skin;
-  int buckets = 64;
-  while (buckets < 2 * n) buckets *= 2;
-  std::vector<int> &head = d.sep_head, &next = d.sep_next;
+  agent_grid &grid = d.grid;
+  grid.size(n, 2 * rmax + skin);
   std::vector<float> &pos = d.sep_pos;
   std::vector<unsigned char> &moved = d.sep_moved;
-  head.resize((size_t)buckets);
-  next.resize((size_t)n);
   pos.resize((size_t)n * 3);
   moved.assign((size_t)n, 0);
-  auto bucket = [&](int cx, int cz) { return (int)(((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (unsigned)(buckets - 1)); };
   for (int iter = 0; iter < SEPARATE_PASSES; iter++) {
-    std::fill(head.begin(), head.end(), -1);
-    for (int i = 0; i < n; i++) {
-      const dtCrowdAgent *a = d.crowd->getAgent(i);
-      if (!a->active) continue;
-      int b = bucket((int)std::floor(a->npos[0] / cell), (int)std::floor(a->npos[2] / cell));
-      next[(size_t)i] = head[(size_t)b];
-      head[(size_t)b] = i;
-    }
+    grid.fill(d.crowd);
     /* pairs are pushed apart one at a time (each push seen by the next),
        in free space; then every agent moved goes there along the navmesh
        (its corridor clamps it at walls), and the next pass sees that */
@@ -437,10 +456,10 @@ bool separate(detour &d) {
       if (!a->active) continue;
       bool awalk = a->state == DT_CROWDAGENT_STATE_WALKING;
       float ago = to_go(a), *pa = &pos[(size_t)i * 3];
-      int cx = (int)std::floor(a->npos[0] / cell), cz = (int)std::floor(a->npos[2] / cell);
+      int cx = grid.cell_of(a->npos[0]), cz = grid.cell_of(a->npos[2]);
       for (int gz = cz - 1; gz <= cz + 1; gz++)
         for (int gx = cx - 1; gx <= cx + 1; gx++)
-          for (int j = head[(size_t)bucket(gx, gz)]; j >= 0; j = next[(size_t)j]) {
+          for (int j = grid.first(gx, gz); j >= 0; j = grid.next[(size_t)j]) {
             if (j <= i) continue; /* each pair once */
             const dtCrowdAgent *b = d.crowd->getAgent(j);
             bool bwalk = b->state == DT_CROWDAGENT_STATE_WALKING;
@@ -507,25 +526,10 @@ void remember_positions(detour &d) {
 */
 void hold_back(detour &d) {
   const int n = d.crowd->getAgentCount();
-  std::vector<int> &head = d.sep_head, &next = d.sep_next;
-  if (head.empty() || (int)next.size() < n) return;
-  int buckets = (int)head.size();
-  float rmax = 0;
-  for (int i = 0; i < n; i++) {
-    const dtCrowdAgent *a = d.crowd->getAgent(i);
-    if (a->active && a->params.radius > rmax) rmax = a->params.radius;
-  }
-  const float cell = 2 * rmax + 0.02f;
-  auto bucket = [&](int cx, int cz) { return (int)(((unsigned)cx * 73856093u ^ (unsigned)cz * 19349663u) & (unsigned)(buckets - 1)); };
+  agent_grid &grid = d.grid; /* sized by separate() this step */
+  if ((int)grid.next.size() < n) return;
   for (int round = 0; round < 6; round++) {
-    std::fill(head.begin(), head.end(), -1);
-    for (int i = 0; i < n; i++) {
-      const dtCrowdAgent *a = d.crowd->getAgent(i);
-      if (!a->active) continue;
-      int b = bucket((int)std::floor(a->npos[0] / cell), (int)std::floor(a->npos[2] / cell));
-      next[(size_t)i] = head[(size_t)b];
-      head[(size_t)b] = i;
-    }
+    grid.fill(d.crowd);
     int held = 0;
     for (int i = 0; i < n; i++) {
       dtCrowdAgent *a = d.crowd->getEditableAgent(i);
@@ -534,10 +538,10 @@ void hold_back(detour &d) {
       float mx = a->npos[0] - was[0], mz = a->npos[2] - was[2];
       if (mx * mx + mz * mz < 1e-8f) continue; /* did not move: nothing to take back */
       bool deep = false;
-      int cx = (int)std::floor(a->npos[0] / cell), cz = (int)std::floor(a->npos[2] / cell);
+      int cx = grid.cell_of(a->npos[0]), cz = grid.cell_of(a->npos[2]);
       for (int gz = cz - 1; gz <= cz + 1 && !deep; gz++)
         for (int gx = cx - 1; gx <= cx + 1 && !deep; gx++)
-          for (int j = head[(size_t)bucket(gx, gz)]; j >= 0 && !deep; j = next[(size_t)j]) {
+          for (int j = grid.first(gx, gz); j >= 0 && !deep; j = grid.next[(size_t)j]) {
             if (j == i) continue;
             const dtCrowdAgent *b = d.crowd->getAgent(j);
             float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2], r = a->params.radius + b->params.radius - 0.008f;

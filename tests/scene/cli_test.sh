@@ -302,35 +302,15 @@ bench)
     echo "$out" | grep -q "^bench steer scenario=oncoming " && fail "bench steer ran the standard scenarios as well as the files"
     echo "$out" | grep -qx "plot: $tmp/steer.png" || fail "bench steer --plot: $out"
     # two rows: 80 + 2 x 22 + 30 pixels high, a green bar for the file that arrived
-    python3 - "$tmp/steer.png" <<'PY' || fail "the steer plot is not what it should be"
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
-w, h = struct.unpack(">II", data[16:24])
+    python3 - "$tmp/steer.png" "$here" <<'PY' || fail "the steer plot is not what it should be"
+import sys
+sys.path.insert(0, sys.argv[2])
+from png_rows import read, count
+w, h, rows = read(sys.argv[1])
 assert (w, h) == (1200, 154), (w, h)
-assert data[24:26] == b"\x08\x06", "not 8-bit RGBA"
-pos, idat = 8, b""
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    if kind == b"IDAT": idat += data[pos + 8:pos + 8 + n]
-    pos += 12 + n
-raw, stride, rows, prev = zlib.decompress(idat), w * 4, [], bytearray(w * 4)
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - 4] if i >= 4 else 0
-        b = prev[i]
-        c = prev[i - 4] if i >= 4 else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(bytes(line)); prev = line
-green = sum(r.count(bytes((44, 160, 44, 255))) for r in rows[80:102])
+green = count(rows[80:102], (44, 160, 44))
 assert green > 3000, "the arrived row has %d green pixels" % green
-red = sum(r.count(bytes((200, 40, 40, 255))) for r in rows[102:124])
+red = count(rows[102:124], (200, 40, 40))
 assert red > 100, "the refused row is not marked: %d" % red
 PY
     "$adapt" bench steer --plot "$tmp/no/such/dir/x.png" "$tp/oncoming-1.xml" > "$tmp/out" 2> "$tmp/err" && fail "unwritable steer plot accepted"
@@ -351,32 +331,13 @@ bench_plot)
     fail "expected four bench lines: $(cat "$tmp/out")"
   grep -q "^plot: $tmp/fid.png" "$tmp/out" || fail "no plot line: $(cat "$tmp/out")"
   # a 900x600 PNG with both series' colours and the red 60 Hz line in it
-  python3 - "$tmp/fid.png" <<'PY' || fail "the plot is not what it should be"
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
-w, h = struct.unpack(">II", data[16:24])
+  python3 - "$tmp/fid.png" "$here" <<'PY' || fail "the plot is not what it should be"
+import sys
+sys.path.insert(0, sys.argv[2])
+from png_rows import read, count as count_in
+w, h, rows = read(sys.argv[1])
 assert (w, h) == (900, 600), (w, h)
-pos, idat = 8, b""
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    if kind == b"IDAT": idat += data[pos + 8:pos + 8 + n]
-    pos += 12 + n
-raw, stride, rows, prev = zlib.decompress(idat), w * 4, [], bytearray(w * 4)
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - 4] if i >= 4 else 0
-        b = prev[i]
-        c = prev[i - 4] if i >= 4 else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(bytes(line)); prev = line
-count = lambda rgb: sum(r.count(bytes(rgb) + b"\xff") for r in rows)
+count = lambda rgb: count_in(rows, rgb)
 for name, rgb in (("1 thread", (31, 119, 180)), ("2 threads", (255, 127, 14)), ("60 Hz", (200, 40, 40))):
     assert count(rgb) > 300, "%s: %d pixels" % (name, count(rgb))
 PY
