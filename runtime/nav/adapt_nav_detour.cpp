@@ -137,6 +137,77 @@ struct detour {
 inline void set3(float *d, adapt_vec3 v) { d[0] = v.x; d[1] = v.y; d[2] = v.z; }
 inline adapt_vec3 get3(const float *s) { return adapt_v3(s[0], s[1], s[2]); }
 
+/*
+** Erodes the walkable area by radius cells, measured as straight lines.
+** Recast's own erosion measures with a 2-3 chamfer, which at 45 degrees
+** reads 6 % long, so it left cells 2-3 cm nearer a box's corner than the
+** agent's radius (and agents pressed against corners touched them). Same
+** boundary as Recast (a span whose four neighbours are not all connected
+** walkable spans; unwalkable spans), then every span takes the nearest
+** boundary span its neighbours know of (vector propagation over the span
+** graph, forward and backward sweeps until nothing changes), and a span
+** nearer than radius cells to it is made unwalkable.
+*/
+bool erode_exact(int radius, rcCompactHeightfield &chf) {
+  const int w = chf.width, h = chf.height, n = chf.spanCount;
+  std::vector<int> sx((size_t)n), sz((size_t)n), cx((size_t)n), cz((size_t)n);
+  std::vector<int> d2((size_t)n);
+  const int far = 0x3fffffff;
+  for (int z = 0; z < h; z++)
+    for (int x = 0; x < w; x++) {
+      const rcCompactCell &c = chf.cells[x + z * w];
+      for (int i = (int)c.index, ni = (int)(c.index + c.count); i < ni; i++) {
+        cx[(size_t)i] = x; cz[(size_t)i] = z;
+        bool edge = chf.areas[i] == RC_NULL_AREA;
+        for (int dir = 0; dir < 4 && !edge; dir++) {
+          const rcCompactSpan &sp = chf.spans[i];
+          if (rcGetCon(sp, dir) == RC_NOT_CONNECTED) { edge = true; break; }
+          int ax = x + rcGetDirOffsetX(dir), az = z + rcGetDirOffsetY(dir);
+          int ai = (int)chf.cells[ax + az * w].index + rcGetCon(sp, dir);
+          if (chf.areas[ai] == RC_NULL_AREA) edge = true;
+        }
+        d2[(size_t)i] = edge ? 0 : far;
+        sx[(size_t)i] = edge ? x : 0; sz[(size_t)i] = edge ? z : 0;
+      }
+    }
+  /* relax: a span looks at its neighbours' nearest sites, straight and
+     diagonal (through a straight neighbour, as Recast steps) */
+  auto relax = [&](int i) {
+    const rcCompactSpan &sp = chf.spans[i];
+    bool changed = false;
+    for (int dir = 0; dir < 4; dir++) {
+      if (rcGetCon(sp, dir) == RC_NOT_CONNECTED) continue;
+      int ax = cx[(size_t)i] + rcGetDirOffsetX(dir), az = cz[(size_t)i] + rcGetDirOffsetY(dir);
+      int ai = (int)chf.cells[ax + az * w].index + rcGetCon(sp, dir);
+      int cand[2] = {ai, -1};
+      const rcCompactSpan &as = chf.spans[ai];
+      int d1 = (dir + 1) & 3;
+      if (rcGetCon(as, d1) != RC_NOT_CONNECTED) {
+        int bx = ax + rcGetDirOffsetX(d1), bz = az + rcGetDirOffsetY(d1);
+        cand[1] = (int)chf.cells[bx + bz * w].index + rcGetCon(as, d1);
+      }
+      for (int k = 0; k < 2; k++) {
+        int j = cand[k];
+        if (j < 0 || d2[(size_t)j] == far) continue;
+        int dx = cx[(size_t)i] - sx[(size_t)j], dz = cz[(size_t)i] - sz[(size_t)j], dd = dx * dx + dz * dz;
+        if (dd < d2[(size_t)i]) { d2[(size_t)i] = dd; sx[(size_t)i] = sx[(size_t)j]; sz[(size_t)i] = sz[(size_t)j]; changed = true; }
+      }
+    }
+    return changed;
+  };
+  const int limit = radius * radius;
+  for (int pass = 0; pass < 4 * radius + 8; pass++) {
+    bool changed = false;
+    if (pass % 2 == 0) { for (int i = 0; i < n; i++) if (d2[(size_t)i] > 0) changed |= relax(i); }
+    else { for (int i = n - 1; i >= 0; i--) if (d2[(size_t)i] > 0) changed |= relax(i); }
+    if (!changed && pass > 0) break;
+  }
+  for (int i = 0; i < n; i++)
+    if (d2[(size_t)i] < limit) chf.areas[i] = RC_NULL_AREA;
+  (void)limit;
+  return true;
+}
+
 /* Rasterizes one tile into layers and adds them to the cache. */
 bool build_tile(detour &d, const rcConfig &cfg, const adapt_nav_build_desc &b, const std::vector<unsigned char> &areas, int tx,
                 int ty, int *layers, adapt_error *err) {
@@ -159,7 +230,7 @@ bool build_tile(detour &d, const rcConfig &cfg, const adapt_nav_build_desc &b, c
   rcFilterWalkableLowHeightSpans(&ctx, t.walkableHeight, *solid);
   chf = rcAllocCompactHeightfield();
   if (!chf || !rcBuildCompactHeightfield(&ctx, t.walkableHeight, t.walkableClimb, *solid, *chf)) goto done;
-  if (!rcErodeWalkableArea(&ctx, t.walkableRadius, *chf)) goto done;
+  if (!erode_exact(t.walkableRadius, *chf)) goto done;
   for (int k = 0; k < b.area_count; k++) { /* marked areas: their kind on the walkable spans inside */
     float bmin[3], bmax[3];
     set3(bmin, b.areas[k].min);
