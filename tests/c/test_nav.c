@@ -251,6 +251,57 @@ static double lcg(void *s) {
   return (double)(*x >> 11) * 0x1.0p-53;
 }
 
+/* The walkable area keeps the agent's radius from a box's corner in every
+** direction: Recast's chamfer erosion reads 6 % long at 45 degrees and left
+** it 2-3 cm short there (agents pressed on corners touched them). The
+** nearest walkable point to points all round the corner is measured. */
+static void corners_keep_the_radius(void **state) {
+  (void)state;
+  const float r = 0.5f, hb = 1.0f; /* a 2 m box, 1 m high, on a 20 m floor */
+  float v[3 * 12];
+  int t[3 * 12], nv = 0, nt = 0;
+  float ground[4][3] = {{-10, 0, -10}, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10}};
+  for (int k = 0; k < 4; k++) { v[nv * 3] = ground[k][0]; v[nv * 3 + 1] = 0; v[nv * 3 + 2] = ground[k][2]; nv++; }
+  t[0] = 0; t[1] = 1; t[2] = 2; t[3] = 0; t[4] = 2; t[5] = 3; nt = 2;
+  static const float cx[4] = {-1, -1, 1, 1}, cz[4] = {-1, 1, 1, -1};
+  for (int k = 0; k < 4; k++) {
+    v[nv * 3] = cx[k] * hb; v[nv * 3 + 1] = 0; v[nv * 3 + 2] = cz[k] * hb; nv++;
+    v[nv * 3] = cx[k] * hb; v[nv * 3 + 1] = 1; v[nv * 3 + 2] = cz[k] * hb; nv++;
+  }
+  for (int k = 0; k < 4; k++) { /* sides (4 + 2k bottom, 5 + 2k top) and the top */
+    int a = 4 + k * 2, b = 4 + ((k + 1) % 4) * 2;
+    t[nt * 3] = a; t[nt * 3 + 1] = a + 1; t[nt * 3 + 2] = b + 1; nt++;
+    t[nt * 3] = a; t[nt * 3 + 1] = b + 1; t[nt * 3 + 2] = b; nt++;
+  }
+  t[nt * 3] = 5; t[nt * 3 + 1] = 7; t[nt * 3 + 2] = 9; nt++;
+  t[nt * 3] = 5; t[nt * 3 + 1] = 9; t[nt * 3 + 2] = 11; nt++;
+  adapt_nav_build_desc d = {0};
+  d.vertices = v; d.vertex_count = nv; d.triangles = t; d.triangle_count = nt;
+  d.agent_radius = r;
+  d.cell_size = 0.1f;
+  adapt_error err;
+  adapt_nav *n = adapt_nav_make_detour(&d, NULL, &err);
+  if (!n) fail_msg("%s", err.message);
+  float worst = 1e9f, worst_side = 1e9f;
+  for (int c = 0; c < 4; c++)
+    for (int k = 0; k <= 18; k++) { /* round each corner, 0 to 90 degrees outward */
+      float base = atan2f(cz[c], cx[c]) - ADAPT_PI / 4, a = base + (float)k / 18.0f * ADAPT_PI / 2;
+      adapt_vec3 p = adapt_v3(cx[c] * hb + 0.2f * cosf(a), 0, cz[c] * hb + 0.2f * sinf(a)), q;
+      assert_true(adapt_nav_nearest(n, p, &q));
+      float ox = fmaxf(fabsf(q.x) - hb, 0), oz = fmaxf(fabsf(q.z) - hb, 0), dist = sqrtf(ox * ox + oz * oz);
+      if (dist < worst) worst = dist;
+    }
+  for (int k = -8; k <= 8; k++) { /* and along a side */
+    adapt_vec3 q;
+    assert_true(adapt_nav_nearest(n, adapt_v3(hb + 0.1f, 0, (float)k * 0.1f), &q));
+    if (q.x - hb < worst_side) worst_side = q.x - hb;
+  }
+  print_message("nearest walkable point to a box: %.3f m from a corner, %.3f m from a side (radius %.2f)\n", (double)worst, (double)worst_side, (double)r);
+  assert_true(worst >= r - 0.012f);
+  assert_true(worst_side >= r - 0.012f && worst_side <= r + 0.11f); /* not eroded more than a cell past the radius either */
+  adapt_nav_destroy(n);
+}
+
 static void queries(void **state) {
   (void)state;
   adapt_nav *n = floor_nav(10, 10, 0, NULL);
@@ -290,6 +341,7 @@ int main(void) {
     cmocka_unit_test(circle_of_50_arrives),
     cmocka_unit_test(dropped_obstacle_is_routed_around),
     cmocka_unit_test(follow_a_moving_target),
+    cmocka_unit_test(corners_keep_the_radius),
     cmocka_unit_test(queries),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
