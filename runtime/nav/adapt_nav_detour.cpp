@@ -471,7 +471,7 @@ void vt_teleport(void *self, int slot, adapt_vec3 p) {
 ** overlapping pairs apart to their radii plus a 2 cm skin, one pair at a time
 ** (each push seen by the next), then move each agent there along the navmesh
 ** through its path corridor, as the crowd itself does (walls clamp it), until
-** no overlap deeper than 5 mm is left or SEPARATE_PASSES ran (false: some
+** no overlap deeper than 3 mm is left or SEPARATE_PASSES ran (false: some
 ** overlap may be left, for hold_back). Of two walkers
 ** the one farther from its goal gives most of the way (85 %): those pressing
 ** on from behind queue instead of squeezing the agents ahead of them into
@@ -568,7 +568,7 @@ bool separate(detour &d) {
       float ex = a->npos[0] - want[0], ez = a->npos[2] - want[2];
       clamped = clamped || ex * ex + ez * ez > 1e-6f;
     }
-    if (deepest <= 0.005f) return !clamped;
+    if (deepest <= 0.003f) return !clamped;
   }
   return false;
 }
@@ -590,7 +590,7 @@ void remember_positions(detour &d) {
 ** What the contact pass could not resolve (a crowd pressed into a corner
 ** with no room left: 500 of 12,000 steps of a door evacuation ended with
 ** pairs up to 12 cm deep) is not allowed to happen: an agent still more
-** than 8 mm inside another goes back to where it stood before this step and
+** than 4 mm inside another goes back to where it stood before this step and
 ** stops there, and so on for whoever that leaves in an overlap, a few
 ** rounds at most. The step before was resolved, so holding everyone back
 ** would be too.
@@ -615,7 +615,7 @@ void hold_back(detour &d) {
           for (int j = grid.first(gx, gz); j >= 0 && !deep; j = grid.next[(size_t)j]) {
             if (j == i) continue;
             const dtCrowdAgent *b = d.crowd->getAgent(j);
-            float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2], r = a->params.radius + b->params.radius - 0.008f;
+            float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2], r = a->params.radius + b->params.radius - 0.004f;
             deep = r > 0 && dx * dx + dz * dz < r * r;
           }
       if (!deep) continue;
