@@ -758,6 +758,11 @@ int vt_add_box(void *self, adapt_vec3 c, adapt_vec3 half, float yaw, adapt_error
   float cc[3], hh[3];
   set3(cc, c);
   set3(hh, half);
+  /* the tile cache carves what it is given and erodes nothing afterwards:
+     grown by the agents' radius, or they walk along it with their centres
+     (a box's rounded corners become square: a little room lost there) */
+  hh[0] += d.agent_radius;
+  hh[2] += d.agent_radius;
   dtObstacleRef ref = 0;
   dtStatus st = d.cache->addBoxObstacle(cc, hh, yaw, &ref);
   if (dtStatusFailed(st)) {
@@ -774,7 +779,7 @@ int vt_add_cylinder(void *self, adapt_vec3 base, float radius, float height, ada
   float p[3];
   set3(p, base);
   dtObstacleRef ref = 0;
-  dtStatus st = d.cache->addObstacle(p, radius, height, &ref);
+  dtStatus st = d.cache->addObstacle(p, radius + d.agent_radius, height, &ref); /* grown, as boxes are */
   if (dtStatusFailed(st)) { adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: cannot add the obstacle"); return -1; }
   return store_obstacle(d, ref);
   ADAPT_EDGE_CATCH(err, "navigation", -1)

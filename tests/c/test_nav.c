@@ -208,15 +208,17 @@ static void dropped_obstacle_is_routed_around(void **state) {
     for (int i = 0; i < 30; i++) adapt_nav_step(n, DT);
     adapt_obstacle_id ob = adapt_nav_add_box(n, adapt_v3(0, 0.5f, 0), adapt_v3(1, 1, 1.5f), 0, &err);
     assert_true(ob != 0);
-    bool inside = false;
-    float t = 0;
+    float t = 0, clearance = 1e9f; /* of the body (radius 0.3 m) from the box */
     for (; t < 30 && adapt_nav_status_of(n, a, NULL) == ADAPT_NAV_MOVING; t += DT) {
       adapt_nav_step(n, DT);
       adapt_vec3 p = adapt_nav_position(n, a);
-      if (fabsf(p.x) < 1.0f && fabsf(p.z) < 1.5f) inside = true;
+      float ox = fmaxf(fabsf(p.x) - 1.0f, 0), oz = fmaxf(fabsf(p.z) - 1.5f, 0);
+      clearance = fminf(clearance, sqrtf(ox * ox + oz * oz));
     }
-    print_message("%s: around the dropped box in %.2f s\n", adapt_nav_backend(n), (double)t);
-    assert_false(inside);
+    print_message("%s: around the dropped box in %.2f s, its centre %.3f m from it\n", adapt_nav_backend(n), (double)t, (double)clearance);
+    /* Detour's tile cache carves an obstacle as given: unless it is grown by
+       the agents' radius, agents brush it with their centres (0.0 m) */
+    assert_true(clearance >= 0.3f - 0.03f);
     assert_int_equal(adapt_nav_status_of(n, a, NULL), ADAPT_NAV_ARRIVED);
     assert_true(adapt_nav_remove_obstacle(n, ob));
     assert_false(adapt_nav_remove_obstacle(n, ob));
