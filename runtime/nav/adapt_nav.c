@@ -406,8 +406,10 @@ void adapt_nav_step(adapt_nav *n, float dt) {
     a->last_pos = p;
     if (went < STALL_SPEED * a->max_speed && a->yield_timer <= 0) a->stall_timer += dt;
     else a->stall_timer = 0;
-    /* close to a goal that others stand on: as near as it gets is arrival */
-    if (a->follow < 0 && a->stall_timer > 1.0f && d <= a->arrival_radius + 2.0f * a->radius + 0.5f) {
+    /* close to a goal that others stand on: as near as it gets is arrival
+       (stalled there a second, or 3 s without getting nearer: two sent to one
+       point from either side circled each other round it for ever) */
+    if (a->follow < 0 && (a->stall_timer > 1.0f || a->stuck_timer > 3.0f) && d <= a->arrival_radius + 2.0f * a->radius + 0.5f) {
       a->status = ADAPT_NAV_ARRIVED;
       n->vt->stop(n->self, i);
       if (a->yield_timer > 0) { a->yield_timer = 0; n->vt->set_speed(n->self, i, a->max_speed); }

@@ -200,6 +200,34 @@ static void converging_crowd_queues(void **state) {
   adapt_steer_free(&s);
 }
 
+/* Two sent to one point from either side (SteerSuite's oncoming-trick):
+** neither can get within its radius while the other holds the point, and
+** on the local backend they circled each other round it for the whole
+** 1000 s; as near as each gets is arrival, and the first leaves. */
+static void one_point_from_either_side(void **state) {
+  (void)state;
+  const char *text =
+      "<SteerBenchTestCase><header><worldBounds><xmin>-20</xmin><xmax>20</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-20</zmin><zmax>20</zmax></worldBounds></header>"
+      "<agent><initialConditions><radius>0.5</radius><position><x>-1.5</x><y>0</y><z>-10</z></position></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>-1.5</x><y>0</y><z>0</z></targetLocation><desiredSpeed>1.3</desiredSpeed><timeDuration>100</timeDuration></seekStaticTarget></goalSequence></agent>"
+      "<agent><initialConditions><radius>0.5</radius><position><x>-1.5</x><y>0</y><z>10</z></position></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>-1.5</x><y>0</y><z>0</z></targetLocation><desiredSpeed>1.3</desiredSpeed><timeDuration>100</timeDuration></seekStaticTarget></goalSequence></agent>"
+      "</SteerBenchTestCase>";
+  adapt_steer_scenario s;
+  adapt_error err;
+  if (!load_text(text, &s, &err)) fail_msg("%s", err.message);
+  const char *backends[2] = {"detour", "local"};
+  for (int b = 0; b < 2; b++) {
+    adapt_steer_metrics m;
+    assert_true(adapt_steer_run(&s, backends[b], 1.0f / 60.0f, &m, &err));
+    print_message("%-6s one point from either side: %d/2 arrived by %.1f s\n", backends[b], m.arrived, (double)m.completion_time);
+    assert_int_equal(m.arrived, 2);
+    assert_int_equal(m.collisions, 0);
+    assert_true(m.completion_time < 30);
+  }
+  adapt_steer_free(&s);
+}
+
 /* SteerSuite's semantics: a goal sequence visited in order, and six agents
 ** arriving at one goal (the first there leaves, as in SteerSuite; the rest
 ** reach it, or stand beside it when it is held). */
@@ -300,6 +328,7 @@ int main(void) {
     cmocka_unit_test(later_steersuite_forms),
     cmocka_unit_test(goal_sequences_and_removal),
     cmocka_unit_test(converging_crowd_queues),
+    cmocka_unit_test(one_point_from_either_side),
     cmocka_unit_test(standard_scenarios_run),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
