@@ -515,7 +515,7 @@ bool separate(detour &d) {
     /* pairs are pushed apart one at a time (each push seen by the next),
        in free space; then every agent moved goes there along the navmesh
        (its corridor clamps it at walls), and the next pass sees that */
-    float deepest = 0;
+    float deepest = 0, pushed = 0; /* the deepest overlap met, the longest push made */
     for (int i = 0; i < n; i++) {
       dtCrowdAgent *a = d.crowd->getEditableAgent(i);
       if (!a->active) continue;
@@ -552,6 +552,7 @@ bool separate(detour &d) {
               give = ago > bgo + 0.25f ? 0.85f : bgo > ago + 0.25f ? 0.15f : 0.5f;
             }
             float o = r - dist;
+            pushed = std::max(pushed, std::max(give, 1 - give) * o);
             pa[0] += dx * give * o; pa[2] += dz * give * o;
             pb[0] -= dx * (1 - give) * o; pb[2] -= dz * (1 - give) * o;
             if (give > 0) moved[(size_t)i] |= 1;
@@ -568,7 +569,10 @@ bool separate(detour &d) {
       float ex = a->npos[0] - want[0], ez = a->npos[2] - want[2];
       clamped = clamped || ex * ex + ez * ez > 1e-6f;
     }
-    if (deepest <= 0.003f) return !clamped;
+    /* done when no overlap was deeper than 3 mm and nobody was pushed far
+       enough to make a new one (pushes reach the skin: a 2 cm push with no
+       overlap deeper than 3 mm left pairs met earlier in the pass 1-2 cm in) */
+    if (deepest <= 0.003f && pushed <= 0.003f) return !clamped;
   }
   return false;
 }
