@@ -125,6 +125,7 @@ void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt
   a->speed = speed > 0 ? speed : 1.4f;
   a->goal_count = 1;
   a->goals[0] = goal;
+  memset(a->in_box, 0, sizeof a->in_box);
   index_start(b, b->s->agent_count - 1);
 }
 
@@ -268,6 +269,9 @@ typedef struct xml_state {
   float obstacle_size, obstacle_height; /* an obstacle region's boxes */
   bool random_target, have_target, random_position;
   float duration, durations;         /* this goal's timeDuration; the sequence's so far (< 0: one too long) */
+  float region_box[4], goal_box[4];  /* the last <regionBounds> and <goalRegionBounds> (x0, x1, z0, z1) */
+  bool target_in_box[ADAPT_STEER_MAX_GOALS];
+  float target_box[ADAPT_STEER_MAX_GOALS][4];
   int target_count;                  /* the goal sequence read so far */
   adapt_vec3 targets[ADAPT_STEER_MAX_GOALS];
   bool target_random[ADAPT_STEER_MAX_GOALS];
@@ -299,6 +303,8 @@ static void reset_element(xml_state *x) {
   x->obstacle_size = x->obstacle_height = 1;
   x->random_target = x->have_target = x->random_position = false;
   x->duration = x->durations = 0;
+  memset(x->region_box, 0, sizeof x->region_box);
+  memset(x->goal_box, 0, sizeof x->goal_box);
   x->target_count = 0;
   x->num = 0;
 }
@@ -338,6 +344,11 @@ static void add_agent_with_goals(xml_state *x, adapt_vec3 start) {
                              : x->target_count ? x->targets[g] : x->target;
     if (g == 0) adapt_scenario_add_agent(&x->b, start, goal, x->radius, x->speed);
     else adapt_scenario_add_goal(&x->b, goal);
+    if (x->target_count && x->target_in_box[g] && s->agent_count > 0) {
+      adapt_steer_agent *a = &s->agents[s->agent_count - 1];
+      a->in_box[g] = true;
+      memcpy(a->box[g], x->target_box[g], sizeof a->box[g]);
+    }
   }
 }
 
@@ -384,17 +395,25 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
     x->location = adapt_v3(x->v[0], x->v[1], x->v[2]);
     if (!x->have_target) { x->target = x->location; x->have_target = true; }
   }
-  else if (!strcmp(local, "seekStaticTarget")) { /* one goal of the sequence */
+  else if (!strcmp(local, "regionBounds")) {
+    x->region_box[0] = fminf(x->xmin, x->xmax); x->region_box[1] = fmaxf(x->xmin, x->xmax);
+    x->region_box[2] = fminf(x->zmin, x->zmax); x->region_box[3] = fmaxf(x->zmin, x->zmax);
+  }
+  else if (!strcmp(local, "seekStaticTarget") || !strcmp(local, "seekAxisAlignedBoxRegion")) { /* one goal of the sequence */
     if (x->target_count == ADAPT_STEER_MAX_GOALS) { refuse(x, "<goalSequence> has more than %d goals", ADAPT_STEER_MAX_GOALS); return; }
+    bool box = local[4] == 'A'; /* a box region: reached on entering it, steered to its targetLocation */
+    x->target_in_box[x->target_count] = box;
+    if (box) memcpy(x->target_box[x->target_count], x->goal_box, sizeof x->goal_box);
     x->targets[x->target_count] = x->location; /* not the last x, y, z: a targetDirection may follow */
     x->target_random[x->target_count++] = x->random_target;
     x->random_target = false;
     if (x->durations >= 0) x->durations = x->duration > 0 && x->duration <= 86400 ? x->durations + x->duration : -1;
     x->duration = 0;
   }
-  else if (!strcmp(local, "goalRegionBounds") && !x->have_target) {
-    x->target = adapt_v3((x->xmin + x->xmax) / 2, 0, (x->zmin + x->zmax) / 2);
-    x->have_target = true;
+  else if (!strcmp(local, "goalRegionBounds")) {
+    x->goal_box[0] = fminf(x->xmin, x->xmax); x->goal_box[1] = fmaxf(x->xmin, x->xmax);
+    x->goal_box[2] = fminf(x->zmin, x->zmax); x->goal_box[3] = fmaxf(x->zmin, x->zmax);
+    if (!x->have_target) { x->target = adapt_v3((x->xmin + x->xmax) / 2, 0, (x->zmin + x->zmax) / 2); x->have_target = true; }
   }
   else if (!strcmp(local, "worldBounds")) /* in either order: some files give min > max */
     adapt_scenario_set_bounds(x->b.s, x->xmin, x->xmax, x->zmin, x->zmax);
@@ -411,7 +430,8 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
       return;
     }
     for (int i = 0; i < x->num; i++) {
-      adapt_vec3 p = adapt_scenario_free_point(&x->b, x->xmin + h, x->xmax - h, x->zmin + h, x->zmax - h, 0.1f, false);
+      const float *r = x->region_box;
+      adapt_vec3 p = adapt_scenario_free_point(&x->b, r[0] + h, r[1] - h, r[2] + h, r[3] - h, 0.1f, false);
       adapt_scenario_add_box(&x->b, p.x - h, p.x + h, p.z - h, p.z + h, x->obstacle_height, 0);
     }
   }
@@ -422,8 +442,8 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
   else if (!strcmp(local, "agentRegion") && x->b.s->agent_count + x->num > MAX_TOTAL_AGENTS)
     refuse(x, "<agentRegion> would make %d agents, more than %d", x->b.s->agent_count + x->num, MAX_TOTAL_AGENTS);
   else if (!strcmp(local, "agentRegion")) {
-    float rx0 = x->xmin, rx1 = x->xmax, rz0 = x->zmin, rz1 = x->zmax; /* the region's own bounds were read last */
-    for (int i = 0; i < x->num; i++) add_agent_with_goals(x, adapt_scenario_free_point(&x->b, rx0, rx1, rz0, rz1, x->radius, true));
+    const float *r = x->region_box; /* its <regionBounds>, not a goal region's read after them */
+    for (int i = 0; i < x->num; i++) add_agent_with_goals(x, adapt_scenario_free_point(&x->b, r[0], r[1], r[2], r[3], x->radius, true));
   }
   else if (!strcmp(local, "seekDynamicTarget") || !strcmp(local, "fleeDynamicTarget") || !strcmp(local, "fleeStaticTarget") ||
            !strcmp(local, "flowStaticDirection") || !strcmp(local, "flowDynamicDirection") || !strcmp(local, "idle"))

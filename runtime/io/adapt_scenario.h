@@ -26,6 +26,9 @@ typedef struct adapt_steer_agent {
   float radius, speed;
   int goal_count;           /* a goal sequence, visited in order (SteerSuite's goalSequence) */
   adapt_vec3 goals[ADAPT_STEER_MAX_GOALS];
+  bool in_box[ADAPT_STEER_MAX_GOALS]; /* reached by entering box (SteerSuite's seekAxisAlignedBoxRegion),
+                                         else within the agent's radius of the point */
+  float box[ADAPT_STEER_MAX_GOALS][4]; /* x min, x max, z min, z max */
 } adapt_steer_agent;
 
 typedef struct adapt_steer_obstacle {

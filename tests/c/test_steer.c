@@ -143,6 +143,29 @@ static void later_steersuite_forms(void **state) {
     assert_near(s.obstacles[i].height, 0.4, 1e-5);
   }
   adapt_steer_free(&s);
+  /* a box region for a goal (hallway-twoway-2): the agents are placed in
+     their <regionBounds>, not in the goal's bounds read after them, and the
+     goal is reached on entering the box */
+  snprintf(text, sizeof text, "%s<agentRegion><numAgents>5</numAgents><regionBounds><xmin>-15</xmin><xmax>-10</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-2</zmin><zmax>2</zmax></regionBounds>"
+           "<initialConditions><radius>0.5</radius></initialConditions><goalSequence><seekAxisAlignedBoxRegion>"
+           "<targetLocation><x>12</x><y>0</y><z>1</z></targetLocation><timeDuration>100</timeDuration>"
+           "<goalRegionBounds><xmin>10</xmin><xmax>16</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-3</zmin><zmax>3</zmax></goalRegionBounds>"
+           "</seekAxisAlignedBoxRegion></goalSequence></agentRegion></SteerBenchTestCase>", head);
+  if (!load_text(text, &s, &err)) fail_msg("%s", err.message);
+  assert_int_equal(s.agent_count, 5);
+  for (int i = 0; i < 5; i++) {
+    const adapt_steer_agent *a = &s.agents[i];
+    if (a->start.x < -15 || a->start.x > -10) fail_msg("agent %d starts at x %.2f, outside its region", i, (double)a->start.x);
+    assert_true(a->in_box[0]);
+    assert_near(a->box[0][0], 10, 1e-5);
+    assert_near(a->box[0][3], 3, 1e-5);
+    assert_vec3_near(a->goals[0], 12, 0, 1, 1e-5);
+  }
+  adapt_steer_metrics m;
+  assert_true(adapt_steer_run(&s, "detour", 1.0f / 60.0f, &m, &err));
+  assert_int_equal(m.arrived, 5);
+  assert_true(m.path_length < 5 * (22 + 6)); /* they stop on entering the box, not at its point */
+  adapt_steer_free(&s);
   /* SteerSuite's own limit: the goals' timeDurations added up, the longest
      sequence's; none when a goal gives none or an absurd one */
   const char *agent = "<agent><initialConditions><radius>0.5</radius><position><x>%d</x><y>0</y><z>0</z></position></initialConditions><goalSequence>"

@@ -271,22 +271,25 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
       len[i] += sqrtf((p.x - last[i].x) * (p.x - last[i].x) + (p.z - last[i].z) * (p.z - last[i].z));
       energy[i] += (v.x * v.x + v.z * v.z) * dt;
       last[i] = p;
-      /* SteerSuite's rule: a goal is reached within the agent's radius (or
-         when navigation says it arrived: beside a goal others hold); then
+      /* SteerSuite's rule: a goal is reached within the agent's radius, a
+         box region's on entering it (or when navigation says it arrived:
+         beside a goal others hold); then
          the next goal of its sequence, and after the last the agent leaves
          the simulation */
       const adapt_steer_agent *a = &s->agents[i];
       adapt_vec3 g = a->goals[next[i]];
       float dx = p.x - g.x, dz = p.z - g.z;
       adapt_nav_status st = adapt_nav_status_of(nav, id[i], NULL);
+      const float *box = a->box[next[i]]; /* a box region's goal: reached on entering it */
+      bool there = a->in_box[next[i]] ? p.x >= box[0] && p.x <= box[1] && p.z >= box[2] && p.z <= box[3] : dx * dx + dz * dz < a->radius * a->radius;
       /* a SteerSuite agent keeps at its goal until its time is up: one that
          navigation gave up on (stuck in a crowd) tries again a second later */
-      if (st == ADAPT_NAV_FAILED && dx * dx + dz * dz >= a->radius * a->radius) {
+      if (st == ADAPT_NAV_FAILED && !there) {
         if (retry[i] == 0) retry[i] = t + 1.0f;
         else if (t >= retry[i]) { retry[i] = 0; m->retries++; adapt_nav_set_goal(nav, id[i], g, true, NULL); }
         continue;
       }
-      if (dx * dx + dz * dz >= a->radius * a->radius && st != ADAPT_NAV_ARRIVED) continue;
+      if (!there && st != ADAPT_NAV_ARRIVED) continue;
       if (++next[i] < a->goal_count) { adapt_nav_set_goal(nav, id[i], a->goals[next[i]], true, NULL); continue; }
       arrive[i] = t + dt;
       arrived++;
