@@ -126,6 +126,7 @@ struct detour {
   std::vector<unsigned char> sep_moved;
   std::vector<float> before;            /* positions before the crowd's update (hold_back) */
   std::vector<unsigned char> had;       /* ... of agents active then */
+  std::vector<unsigned char> holds;     /* how often hold_back took each back this step */
   ~detour() {
     dtFreeCrowd(crowd);
     dtFreeNavMeshQuery(query);
@@ -468,7 +469,7 @@ void vt_teleport(void *self, int slot, adapt_vec3 p) {
 ** DetourCrowd resolves collisions softly and sees at most 6 neighbours, so
 ** dense crowds (an antipodal circle meeting in its centre, a crowd at a
 ** door) end up with agents inside each other. After its update, passes push
-** overlapping pairs apart to their radii plus a 2 cm skin, one pair at a time
+** overlapping pairs apart to their radii plus a 5 mm skin, one pair at a time
 ** (each push seen by the next), then move each agent there along the navmesh
 ** through its path corridor, as the crowd itself does (walls clamp it), until
 ** no overlap deeper than 3 mm is left or SEPARATE_PASSES ran (false: some
@@ -502,7 +503,7 @@ bool separate(detour &d) {
      most what the caller's buffer holds, which in a packed crowd left out
      agents standing on top of each other) */
   const int n = d.crowd->getAgentCount();
-  const float skin = 0.02f, rmax = widest(d.crowd);
+  const float skin = 0.005f, rmax = widest(d.crowd);
   if (rmax <= 0) return true;
   agent_grid &grid = d.grid;
   grid.size(n, 2 * rmax + skin);
@@ -570,9 +571,12 @@ bool separate(detour &d) {
       clamped = clamped || ex * ex + ez * ez > 1e-6f;
     }
     /* done when no overlap was deeper than 3 mm and nobody was pushed far
-       enough to make a new one (pushes reach the skin: a 2 cm push with no
-       overlap deeper than 3 mm left pairs met earlier in the pass 1-2 cm in) */
-    if (deepest <= 0.003f && pushed <= 0.003f) return !clamped;
+       enough to make a new one (pushes reach the skin: with a 2 cm skin, a
+       2 cm push with no overlap deeper than 3 mm left pairs met earlier in
+       the pass 1-2 cm in; and a skin two bodies cannot have -- side by side
+       in a corridor just two wide -- kept every pass pushing, and the two
+       shuffled there for 1000 s) */
+    if (deepest <= 0.003f && pushed <= skin + 0.003f) return !clamped;
   }
   return false;
 }
@@ -594,16 +598,18 @@ void remember_positions(detour &d) {
 ** What the contact pass could not resolve (a crowd pressed into a corner
 ** with no room left: 500 of 12,000 steps of a door evacuation ended with
 ** pairs up to 12 cm deep) is not allowed to happen: an agent still more
-** than 4 mm inside another goes back to where it stood before this step and
-** stops there, and so on for whoever that leaves in an overlap, a few
-** rounds at most. The step before was resolved, so holding everyone back
-** would be too.
+** than 4 mm inside another is taken back -- the first time only the part of
+** its move that went into the other (it may slide along it), then all of
+** it, and it stops -- and so on for whoever that leaves in an overlap (32
+** rounds at most; 6 ran out in a 1000-agent squeeze). The step before was
+** resolved, so holding everyone back would be too.
 */
 void hold_back(detour &d) {
   const int n = d.crowd->getAgentCount();
   agent_grid &grid = d.grid; /* sized by separate() this step */
   if ((int)grid.next.size() < n) return;
-  for (int round = 0; round < 6; round++) {
+  d.holds.assign((size_t)n, 0);
+  for (int round = 0; round < 32; round++) {
     grid.fill(d.crowd);
     int held = 0;
     for (int i = 0; i < n; i++) {
@@ -613,6 +619,7 @@ void hold_back(detour &d) {
       float mx = a->npos[0] - was[0], mz = a->npos[2] - was[2];
       if (mx * mx + mz * mz < 1e-8f) continue; /* did not move: nothing to take back */
       bool deep = false;
+      float nx = 0, nz = 0; /* from the one it is inside, toward it */
       int cx = grid.cell_of(a->npos[0]), cz = grid.cell_of(a->npos[2]);
       for (int gz = cz - 1; gz <= cz + 1 && !deep; gz++)
         for (int gx = cx - 1; gx <= cx + 1 && !deep; gx++)
@@ -621,11 +628,21 @@ void hold_back(detour &d) {
             const dtCrowdAgent *b = d.crowd->getAgent(j);
             float dx = a->npos[0] - b->npos[0], dz = a->npos[2] - b->npos[2], r = a->params.radius + b->params.radius - 0.004f;
             deep = r > 0 && dx * dx + dz * dz < r * r;
+            if (deep) { float l = std::sqrt(dx * dx + dz * dz); nx = l > 1e-6f ? dx / l : 0; nz = l > 1e-6f ? dz / l : 0; }
           }
       if (!deep) continue;
-      a->corridor.movePosition(was, d.query, &d.filter);
+      /* first time: keep the part of its move along the other (two walking
+         side by side in a corridor, touching, would else freeze for good);
+         again: all of it */
+      float target[3] = {was[0], a->npos[1], was[2]};
+      if (d.holds[(size_t)i]++ == 0) {
+        float into = mx * nx + mz * nz;
+        if (into < 0) { mx -= into * nx; mz -= into * nz; }
+        target[0] += mx; target[2] += mz;
+      } else target[1] = was[1];
+      a->corridor.movePosition(target, d.query, &d.filter);
       dtVcopy(a->npos, a->corridor.getPos());
-      dtVset(a->vel, 0, 0, 0);
+      if (d.holds[(size_t)i] > 1) dtVset(a->vel, 0, 0, 0);
       held++;
     }
     if (!held) break;
