@@ -205,7 +205,6 @@ bool erode_exact(int radius, rcCompactHeightfield &chf) {
   }
   for (int i = 0; i < n; i++)
     if (d2[(size_t)i] < limit) chf.areas[i] = RC_NULL_AREA;
-  (void)limit;
   return true;
 }
 
@@ -290,13 +289,17 @@ void agent_params(dtCrowdAgentParams &ap, const adapt_nav_agent_desc *a) {
   ap.separationWeight = a->separation_set ? a->separation : 0.5f;
 }
 
+/* An agent no wider than twice the radius the navmesh was eroded by. */
+bool radius_fits(const detour &d, const adapt_nav_agent_desc *a, adapt_error *err) {
+  if (a->radius <= d.agent_radius * 2.0f + 1e-3f) return true;
+  adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent radius %.2f m is larger than the navmesh allows (%.2f m)", (double)a->radius, (double)(d.agent_radius * 2));
+  return false;
+}
+
 bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_error *err) {
   ADAPT_EDGE_TRY
   detour &d = *static_cast<detour *>(self);
-  if (a->radius > d.agent_radius * 2.0f + 1e-3f) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent radius %.2f m is larger than the navmesh allows (%.2f m)", (double)a->radius, (double)(d.agent_radius * 2));
-    return false;
-  }
+  if (!radius_fits(d, a, err)) return false;
   float pos[3], nearest[3];
   set3(pos, a->position);
   dtPolyRef ref = 0;
@@ -319,10 +322,7 @@ bool vt_add_agent(void *self, int slot, const adapt_nav_agent_desc *a, adapt_err
 bool vt_set_params(void *self, int slot, const adapt_nav_agent_desc *a, adapt_error *err) {
   ADAPT_EDGE_TRY
   detour &d = *static_cast<detour *>(self);
-  if (a->radius > d.agent_radius * 2.0f + 1e-3f) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "navigation: agent radius %.2f m is larger than the navmesh allows (%.2f m)", (double)a->radius, (double)(d.agent_radius * 2));
-    return false;
-  }
+  if (!radius_fits(d, a, err)) return false;
   dtCrowdAgentParams ap;
   agent_params(ap, a);
   if (d.costly) ap.updateFlags &= (unsigned char)~DT_CROWD_OPTIMIZE_VIS;
@@ -556,13 +556,13 @@ bool separate(detour &d) {
             pushed = std::max(pushed, std::max(give, 1 - give) * o);
             pa[0] += dx * give * o; pa[2] += dz * give * o;
             pb[0] -= dx * (1 - give) * o; pb[2] -= dz * (1 - give) * o;
-            if (give > 0) moved[(size_t)i] |= 1;
-            if (give < 1) moved[(size_t)j] |= 1;
+            if (give > 0) moved[(size_t)i] = 1;
+            if (give < 1) moved[(size_t)j] = 1;
           }
     }
     bool clamped = false; /* a wall stopped someone short of where the pass put it */
     for (int i = 0; i < n; i++) {
-      if (!(moved[(size_t)i] & 1)) continue;
+      if (!moved[(size_t)i]) continue;
       dtCrowdAgent *a = d.crowd->getEditableAgent(i);
       const float *want = &pos[(size_t)i * 3];
       a->corridor.movePosition(want, d.query, &d.filter);

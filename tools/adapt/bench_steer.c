@@ -19,7 +19,7 @@
 #include "steer/adapt_steer.h"
 #include "bench.h"
 
-typedef struct plot_row { char label[72]; double arrived, collisions, ratio; bool refused; } plot_row;
+typedef struct plot_row { char label[72]; double arrived, collisions; bool refused; } plot_row;
 
 typedef struct tally {
   int files, all_arrived, collision_free, both;
@@ -29,7 +29,7 @@ typedef struct tally {
   int plot_rows, plot_cap;
 } tally;
 
-static void plot_add(tally *t, const char *name, double arrived, double collisions, double ratio, bool refused) {
+static void plot_add(tally *t, const char *name, double arrived, double collisions, bool refused) {
   if (t->plot_cap < 0) return;
   if (t->plot_rows == t->plot_cap) {
     int cap = t->plot_cap ? t->plot_cap * 2 : 64;
@@ -43,7 +43,6 @@ static void plot_add(tally *t, const char *name, double arrived, double collisio
   snprintf(r->label, sizeof r->label, "%s", base);
   r->arrived = arrived;
   r->collisions = collisions;
-  r->ratio = ratio;
   r->refused = refused;
 }
 
@@ -82,7 +81,7 @@ static void row(const adapt_steer_scenario *s, const char *backend, tally *t) {
          (double)m.completion_time, (double)m.path_length, (double)m.path_ratio, (double)m.energy, (double)m.composite, m.retries, (double)m.time_limit);
   fflush(stdout);
   json_row(t, s->name, backend, &m, NULL);
-  plot_add(t, s->name, m.agents ? 100.0 * m.arrived / m.agents : 0.0, m.collisions, m.path_ratio, false);
+  plot_add(t, s->name, m.agents ? 100.0 * m.arrived / m.agents : 0.0, m.collisions, false);
   t->files++;
   bool all = m.arrived == m.agents, clean = m.collisions == 0;
   t->all_arrived += all;
@@ -126,7 +125,7 @@ int bench_steer(int argc, char **argv) {
       printf("%-26s error: %s\n", argv[i], err.message);
       json_row(&t, argv[i], backend, NULL, err.message);
       t.files++;
-      plot_add(&t, argv[i], 0, 0, 0, true);
+      plot_add(&t, argv[i], 0, 0, true);
       continue;
     }
     if (short_limits) s.time_limit = s.short_limit;
