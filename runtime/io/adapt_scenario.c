@@ -119,13 +119,13 @@ void adapt_scenario_add_agent(adapt_scenario_builder *b, adapt_vec3 start, adapt
     b->agent_cap = cap;
   }
   adapt_steer_agent *a = &b->s->agents[b->s->agent_count++];
+  memset(a, 0, sizeof *a);
   a->start = start;
   a->goal = goal;
   a->radius = radius > 0 ? radius : 0.3f;
   a->speed = speed > 0 ? speed : 1.4f;
   a->goal_count = 1;
   a->goals[0] = goal;
-  memset(a->in_box, 0, sizeof a->in_box);
   index_start(b, b->s->agent_count - 1);
 }
 
@@ -319,7 +319,7 @@ static void XMLCALL on_start(void *ud, const XML_Char *name, const XML_Char **at
   x->depth++;
   x->text_len = 0;
   x->text[0] = '\0';
-  if (!strcmp(local, "agent") || !strcmp(local, "agentRegion") || !strcmp(local, "obstacle") || !strcmp(local, "circleObstacle") ||
+  if (!strcmp(local, "agent") || !strcmp(local, "agentEmitter") || !strcmp(local, "agentRegion") || !strcmp(local, "obstacle") || !strcmp(local, "circleObstacle") ||
       !strcmp(local, "orientedBoxObstacle") || !strcmp(local, "obstacleRegion"))
     reset_element(x);
 }
@@ -435,9 +435,11 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
       adapt_scenario_add_box(&x->b, p.x - h, p.x + h, p.z - h, p.z + h, x->obstacle_height, 0);
     }
   }
-  else if (!strcmp(local, "agent")) {
-    const adapt_steer_scenario *s = x->b.s;
+  else if (!strcmp(local, "agent") || !strcmp(local, "agentEmitter")) {
+    adapt_steer_scenario *s = x->b.s;
+    int before = s->agent_count;
     add_agent_with_goals(x, x->random_position ? adapt_scenario_free_point(&x->b, s->bounds_min.x, s->bounds_max.x, s->bounds_min.z, s->bounds_max.z, x->radius, true) : x->position);
+    if (local[5] == 'E' && s->agent_count > before) s->agents[s->agent_count - 1].emitter = true;
   }
   else if (!strcmp(local, "agentRegion") && x->b.s->agent_count + x->num > MAX_TOTAL_AGENTS)
     refuse(x, "<agentRegion> would make %d agents, more than %d", x->b.s->agent_count + x->num, MAX_TOTAL_AGENTS);
@@ -449,7 +451,6 @@ static void XMLCALL on_end(void *ud, const XML_Char *name) {
            !strcmp(local, "flowStaticDirection") || !strcmp(local, "flowDynamicDirection") || !strcmp(local, "idle"))
     /* a goal the runner cannot honour: refused rather than run as something else */
     refuse(x, "<%s>: only <seekStaticTarget> goals are supported (this goal chases, flees, flows or waits)", local);
-  else if (!strcmp(local, "agentEmitter")) refuse(x, "<agentEmitter>: agent emitters are not supported");
   x->text_len = 0;
   x->text[0] = '\0';
 }

@@ -29,6 +29,9 @@ typedef struct adapt_steer_agent {
   bool in_box[ADAPT_STEER_MAX_GOALS]; /* reached by entering box (SteerSuite's seekAxisAlignedBoxRegion),
                                          else within the agent's radius of the point */
   float box[ADAPT_STEER_MAX_GOALS][4]; /* x min, x max, z min, z max */
+  bool emitter;             /* an <agentEmitter>: when its agent has finished its goals, another
+                               like it starts from start (SteerSuite's engine emits the next
+                               on the step after); see adapt_steer_run for how long */
 } adapt_steer_agent;
 
 typedef struct adapt_steer_obstacle {

@@ -30,8 +30,8 @@ static void every_steersuite_case_loads(void **state) {
       adapt_steer_scenario s;
       adapt_error err;
       if (!adapt_steer_load_steersuite(path, 1, &s, &err)) {
-        /* agent emitters and goals that chase or flee are refused */
-        if (strstr(err.message, "emitters") || strstr(err.message, "only <seekStaticTarget>")) { skipped++; print_message("left out: %s\n", err.message); continue; }
+        /* goals that chase or flee are refused */
+        if (strstr(err.message, "only <seekStaticTarget>")) { skipped++; print_message("left out: %s\n", err.message); continue; }
         fail_msg("%s", err.message);
       }
       assert_true(s.agent_count > 0);
@@ -40,8 +40,8 @@ static void every_steersuite_case_loads(void **state) {
     }
     closedir(dir);
   }
-  print_message("%d SteerSuite test cases loaded, %d left out (emitters, goals other than seekStaticTarget)\n", files, skipped);
-  assert_true(skipped <= 3);
+  print_message("%d SteerSuite test cases loaded, %d left out (goals other than seekStaticTarget)\n", files, skipped);
+  assert_true(skipped <= 1);
   assert_true(files >= 60);
 }
 
@@ -295,6 +295,48 @@ static void goal_sequences_and_removal(void **state) {
   adapt_steer_free(&s);
 }
 
+/* Agent emitters (SteerSuite's <agentEmitter>): an emitter's next agent
+** starts when the last has finished, on a start no body covers, the
+** emitter waiting longest first; two on one spot take turns (first come
+** first served: in file order, the first took every turn and the second
+** never emitted) and never start on top of each other (emitted at once,
+** 30+ collisions); the last agents start only while the run leaves them
+** their time, so every emitted agent arrives. */
+static void emitters_take_turns(void **state) {
+  (void)state;
+  const char *emitter =
+      "<agentEmitter><name>E</name><initialConditions><radius>0.3</radius><position><x>0</x><y>%d</y><z>0</z></position></initialConditions><goalSequence>"
+      "<seekStaticTarget><targetLocation><x>0.5</x><y>0</y><z>0</z></targetLocation><desiredSpeed>1.3</desiredSpeed><timeDuration>20</timeDuration></seekStaticTarget>"
+      "</goalSequence></agentEmitter>";
+  char e0[1024], e1[1024], text[4096];
+  snprintf(e0, sizeof e0, emitter, 0);
+  snprintf(e1, sizeof e1, emitter, 3); /* y is height: the same spot on the ground */
+  snprintf(text, sizeof text,
+           "<SteerBenchTestCase><header><worldBounds><xmin>-10</xmin><xmax>10</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-10</zmin><zmax>10</zmax></worldBounds></header>"
+           "%s%s</SteerBenchTestCase>", e0, e1);
+  adapt_steer_scenario s;
+  adapt_error err;
+  if (!load_text(text, &s, &err)) fail_msg("%s", err.message);
+  assert_int_equal(s.agent_count, 2);
+  assert_true(s.agents[0].emitter && s.agents[1].emitter);
+  assert_near(s.time_limit, 20, 1e-4);
+  s.time_limit = 40; /* 40 s, an agent's own limit 31.2 s: agents start in the first 8.8 s */
+  const char *backends[2] = {"detour", "local"};
+  for (int b = 0; b < 2; b++) {
+    adapt_steer_metrics m;
+    assert_true(adapt_steer_run(&s, backends[b], 1.0f / 60.0f, &m, &err));
+    print_message("%-6s two emitters on one spot: %d agents, %d arrived, %d collisions, done at %.1f s, longest wait to start %.2f s\n", backends[b], m.agents,
+                  m.arrived, m.collisions, (double)m.completion_time, (double)m.emit_wait);
+    assert_true(m.agents >= 6);
+    assert_true(m.emit_wait > 0.1f); /* one waits for the other's agent to leave the spot */
+    assert_true(m.emit_wait < 1.0f); /* and neither waits long: they take turns */
+    assert_int_equal(m.arrived, m.agents);
+    assert_int_equal(m.collisions, 0);
+    assert_true(m.completion_time < 12);
+  }
+  adapt_steer_free(&s);
+}
+
 static void standard_scenarios_run(void **state) {
   (void)state;
   const char *backends[2] = {"detour", "local"};
@@ -352,6 +394,7 @@ int main(void) {
     cmocka_unit_test(goal_sequences_and_removal),
     cmocka_unit_test(converging_crowd_queues),
     cmocka_unit_test(one_point_from_either_side),
+    cmocka_unit_test(emitters_take_turns),
     cmocka_unit_test(standard_scenarios_run),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

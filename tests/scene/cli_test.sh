@@ -298,7 +298,14 @@ bench)
   # the scoring table: per file, a summary line, the JSON of it all
   tp="$root/../shared/thirdparty/steersuite-testcases"
   if [ -f "$tp/oncoming-1.xml" ]; then
-    out=$("$adapt" bench steer --json "$tmp/steer.json" --plot "$tmp/steer.png" "$tp/oncoming-1.xml" "$tp/simple-emitter.xml" 2>/dev/null) || fail "bench steer files: exit $?"
+    # a file the runner refuses (a goal that flows): a row of its own, marked
+    cat > "$tmp/flows.xml" <<'XML'
+<SteerBenchTestCase><header><worldBounds><xmin>-9</xmin><xmax>9</xmax><ymin>0</ymin><ymax>0</ymax><zmin>-9</zmin><zmax>9</zmax></worldBounds></header>
+<agent><initialConditions><position><x>0</x><y>0</y><z>0</z></position></initialConditions>
+<goalSequence><flowStaticDirection><targetDirection><x>1</x><y>0</y><z>0</z></targetDirection></flowStaticDirection></goalSequence></agent>
+</SteerBenchTestCase>
+XML
+    out=$("$adapt" bench steer --json "$tmp/steer.json" --plot "$tmp/steer.png" "$tp/oncoming-1.xml" "$tmp/flows.xml" 2>/dev/null) || fail "bench steer files: exit $?"
     echo "$out" | grep -q "^bench steer scenario=oncoming " && fail "bench steer ran the standard scenarios as well as the files"
     echo "$out" | grep -qx "plot: $tmp/steer.png" || fail "bench steer --plot: $out"
     # two rows: 80 + 2 x 22 + 30 pixels high, a green bar for the file that arrived
@@ -318,7 +325,7 @@ PY
     grep -q "^bench steer scenario" "$tmp/out" && fail "bench steer ran before refusing the plot"
     echo "$out" | grep -q "^bench steer scenario=oncoming-1 " || fail "bench steer does not label by file: $out"
     echo "$out" | grep -qx "bench steer files=2 all_arrived=1 collision_free=1 both=1 backend=detour" || fail "bench steer summary: $out"
-    grep -q '"scenario": "oncoming-1"' "$tmp/steer.json" && grep -q '"error": ".*agent emitters' "$tmp/steer.json" || fail "bench steer --json: $(cat "$tmp/steer.json")"
+    grep -q '"scenario": "oncoming-1"' "$tmp/steer.json" && grep -q '"error": ".*flows.xml:3: <flowStaticDirection>' "$tmp/steer.json" || fail "bench steer --json: $(cat "$tmp/steer.json")"
   fi
   "$adapt" bench sample | grep -q "^bench sample us_per_character=" || fail "bench sample output"
   "$adapt" bench nope 2> /dev/null; [ $? -eq 2 ] || fail "unknown bench should exit 2"

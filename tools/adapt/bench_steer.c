@@ -58,9 +58,9 @@ static void json_row(tally *t, const char *name, const char *backend, const adap
     return;
   }
   fprintf(t->json, ", \"agents\": %d, \"arrived\": %d, \"arrived_percent\": %.1f, \"collisions\": %d, \"obstacle_collisions\": %d, \"collision_time\": %.3f, "
-          "\"mean_time\": %.3f, \"max_time\": %.3f, \"finish_time\": %.3f, \"path_length\": %.2f, \"path_ratio\": %.3f, \"energy\": %.2f, \"composite\": %.3f, \"retries\": %d, \"time_limit\": %.0f}",
+          "\"mean_time\": %.3f, \"max_time\": %.3f, \"finish_time\": %.3f, \"path_length\": %.2f, \"path_ratio\": %.3f, \"energy\": %.2f, \"composite\": %.3f, \"retries\": %d, \"emit_wait\": %.3f, \"time_limit\": %.0f}",
           m->agents, m->arrived, m->agents ? 100.0 * m->arrived / m->agents : 0.0, m->collisions, m->obstacle_collisions, (double)m->collision_time, (double)m->mean_time,
-          (double)m->max_time, (double)m->completion_time, (double)m->path_length, (double)m->path_ratio, (double)m->energy, (double)m->composite, m->retries, (double)m->time_limit);
+          (double)m->max_time, (double)m->completion_time, (double)m->path_length, (double)m->path_ratio, (double)m->energy, (double)m->composite, m->retries, (double)m->emit_wait, (double)m->time_limit);
 }
 
 static void row(const adapt_steer_scenario *s, const char *backend, tally *t) {
@@ -76,9 +76,9 @@ static void row(const adapt_steer_scenario *s, const char *backend, tally *t) {
          m.collisions, (double)m.collision_time, (double)m.mean_time, (double)m.max_time, (double)m.completion_time, (double)m.path_ratio,
          (double)m.energy, (double)m.composite, m.wall_seconds);
   printf("bench steer scenario=%s backend=%s agents=%d arrived=%d collisions=%d obstacle_collisions=%d collision_time=%.3f mean_time=%.3f max_time=%.3f "
-         "completion_time=%.3f path_length=%.2f path_ratio=%.3f energy=%.2f composite=%.3f retries=%d time_limit=%.0f\n",
+         "completion_time=%.3f path_length=%.2f path_ratio=%.3f energy=%.2f composite=%.3f retries=%d emit_wait=%.3f time_limit=%.0f\n",
          s->name, backend, m.agents, m.arrived, m.collisions, m.obstacle_collisions, (double)m.collision_time, (double)m.mean_time, (double)m.max_time,
-         (double)m.completion_time, (double)m.path_length, (double)m.path_ratio, (double)m.energy, (double)m.composite, m.retries, (double)m.time_limit);
+         (double)m.completion_time, (double)m.path_length, (double)m.path_ratio, (double)m.energy, (double)m.composite, m.retries, (double)m.emit_wait, (double)m.time_limit);
   fflush(stdout);
   json_row(t, s->name, backend, &m, NULL);
   plot_add(t, s->name, m.agents ? 100.0 * m.arrived / m.agents : 0.0, m.collisions, false);

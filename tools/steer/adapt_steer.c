@@ -182,6 +182,33 @@ static void grid_add(grid *g, float x0, float z0, float x1, float z1, int item) 
 
 static void grid_free(grid *g) { free(g->head); free(g->next); free(g->item); }
 
+/* No agent's body over a's start (agents filed in g, cells two radii wide). */
+static bool start_clear(const grid *g, const adapt_steer_scenario *s, const int *id, const adapt_vec3 *at, const adapt_steer_agent *a) {
+  int cx = grid_cell(g, a->start.x), cz = grid_cell(g, a->start.z);
+  for (int gz = cz - 1; gz <= cz + 1; gz++)
+    for (int gx = cx - 1; gx <= cx + 1; gx++)
+      for (int e = g->head[grid_bucket(g, gx, gz)]; e >= 0; e = g->next[e]) {
+        int j = g->item[e];
+        float dx = at[j].x - a->start.x, dz = at[j].z - a->start.z, r = a->radius + s->agents[j].radius;
+        if (id[j] >= 0 && dx * dx + dz * dz < r * r) return false;
+      }
+  return true;
+}
+
+/* The straight-line length of an agent's goal legs, metres. */
+static double agent_walk(const adapt_steer_agent *a) {
+  double straight = 0;
+  adapt_vec3 from = a->start;
+  for (int g = 0; g < a->goal_count; g++) {
+    straight += sqrt((double)(a->goals[g].x - from.x) * (a->goals[g].x - from.x) + (double)(a->goals[g].z - from.z) * (a->goals[g].z - from.z));
+    from = a->goals[g];
+  }
+  return straight;
+}
+
+/* The time an emitted agent is owed: a file without limits' rule for one agent. */
+static float emitter_time(const adapt_steer_agent *a) { return 3.0f * (float)agent_walk(a) / fmaxf(a->speed, 0.01f) + 30.0f; }
+
 bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float dt, adapt_steer_metrics *m, adapt_error *err) {
   memset(m, 0, sizeof *m);
   if (dt <= 0) dt = 1.0f / 60.0f;
@@ -223,11 +250,18 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   int *hits = calloc((size_t)n, sizeof(int));
   bool *touching = calloc((size_t)n * 2, sizeof(bool)), *touching_obstacle = touching ? touching + n : NULL;
   int *next = calloc((size_t)n, sizeof(int)); /* the goal each agent is on */
+  /* emitters: agents[i] with emitter set is a slot that runs one agent after
+     another; born: when the slot's agent started, emitted: how many it has run */
+  float *born = calloc((size_t)n, sizeof(float));
+  int *emitted = calloc((size_t)n, sizeof(int));
+  bool *waiting = calloc((size_t)n, sizeof(bool)); /* an emitter between agents */
+  float *since = calloc((size_t)n, sizeof(float));  /* since when it waits */
+  int *queue = malloc(sizeof(int) * (size_t)n), queued = 0; /* the waiting emitters, in the order they began to wait */
   float *retry = calloc((size_t)n, sizeof(float)); /* when a failed agent tries again (0: not failed) */
   adapt_vec3 *last = malloc(sizeof(adapt_vec3) * (size_t)n);
-  if (!id || !arrive || !len || !energy || !hits || !touching || !last || !next || !retry) {
+  if (!id || !arrive || !len || !energy || !hits || !touching || !last || !next || !retry || !born || !emitted || !waiting || !queue || !since) {
     adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory");
-    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry);
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry); free(born); free(emitted); free(waiting); free(queue); free(since);
     adapt_nav_destroy(nav);
     return false;
   }
@@ -245,7 +279,7 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
   if (!grids || !ogrid || ag.failed || og.failed) {
     grid_free(&ag); grid_free(&og);
     adapt_error_set(err, ADAPT_ERR_NOMEM, "steer: out of memory (or an obstacle too large to index)");
-    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry);
+    free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry); free(born); free(emitted); free(waiting); free(queue); free(since);
     adapt_nav_destroy(nav);
     return false;
   }
@@ -260,10 +294,52 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
     arrive[i] = -1;
     if (id[i] >= 0 && !adapt_nav_set_goal(nav, id[i], s->agents[i].goal, true, NULL)) { /* counted as not arrived */ }
     last[i] = id[i] >= 0 ? adapt_nav_position(nav, id[i]) : s->agents[i].start;
+    emitted[i] = 1;
   }
+  for (int i = 0; i < n; i++)
+    if (s->agents[i].emitter) { /* emitters start theirs in the loop, one on a spot at a time */
+      if (id[i] >= 0) adapt_nav_remove_agent(nav, id[i]);
+      id[i] = -1;
+      emitted[i] = 0;
+      waiting[i] = true;
+      queue[queued++] = i;
+    }
+  for (int i = 0; i < n; i++)
+    if (id[i] >= 0) grid_add(&ag, last[i].x, last[i].z, last[i].x, last[i].z, i);
   float t = 0;
-  int arrived = 0;
-  for (; t < s->time_limit && arrived < n; t += dt) {
+  int arrived = 0, finished = 0; /* arrivals (an emitter's agents each count); slots done for good */
+  double sum_time = 0, late_time = 0;
+  for (; t < s->time_limit && finished < n; t += dt) {
+    /* emitters: the next agent starts the step after the last arrived (as in
+       SteerSuite's engine), once no body is over its start -- SteerSuite
+       emits at once, and two emitters on one spot (simple-emitter2) put two
+       bodies on top of each other, a collision of the file's making -- and
+       while the run leaves it the time a file without limits would give it
+       (3x its walk + 30 s), so no agent is cut off unfairly at the end (an
+       emitter's first agent starts whenever its start clears) */
+    int kept = 0;
+    for (int q = 0; q < queued; q++) { /* the longest waiting first */
+      int i = queue[q];
+      const adapt_steer_agent *a = &s->agents[i];
+      if (emitted[i] > 0 && t + emitter_time(a) > s->time_limit) { waiting[i] = false; finished++; continue; }
+      if (!start_clear(&ag, s, id, last, a)) { queue[kept++] = i; continue; }
+      adapt_nav_agent_desc d = {0};
+      d.position = a->start;
+      d.radius = a->radius;
+      d.max_speed = a->speed;
+      id[i] = adapt_nav_add_agent(nav, &d, NULL);
+      waiting[i] = false;
+      if (id[i] < 0) { finished++; continue; }
+      adapt_nav_set_goal(nav, id[i], a->goal, true, NULL);
+      next[i] = 0;
+      born[i] = t;
+      arrive[i] = -1;
+      emitted[i]++;
+      m->emit_wait = fmaxf(m->emit_wait, t - since[i]);
+      last[i] = adapt_nav_position(nav, id[i]);
+      grid_add(&ag, last[i].x, last[i].z, last[i].x, last[i].z, i); /* seen by the emitters after it */
+    }
+    queued = kept;
     adapt_nav_step(nav, dt);
     for (int i = 0; i < n; i++) {
       if (id[i] < 0) continue;
@@ -291,10 +367,14 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
       }
       if (!there && st != ADAPT_NAV_ARRIVED) continue;
       if (++next[i] < a->goal_count) { adapt_nav_set_goal(nav, id[i], a->goals[next[i]], true, NULL); continue; }
-      arrive[i] = t + dt;
+      arrive[i] = t + dt - born[i];
       arrived++;
+      sum_time += arrive[i];
+      m->max_time = fmaxf(m->max_time, arrive[i]);
       adapt_nav_remove_agent(nav, id[i]);
       id[i] = -1;
+      if (a->emitter) { waiting[i] = true; since[i] = t + dt; queue[queued++] = i; } /* it runs another, at the queue's end */
+      else finished++;
     }
     /* contacts: agents through a hash grid refilled each step, obstacles
        through one made at the start (a 5000-agent file was quadratic) */
@@ -334,31 +414,29 @@ bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float d
       fprintf(stderr, "agent %d: %s %s at (%.2f, %.2f) goal %d of %d (%.2f, %.2f)\n", i, adapt_nav_status_name(st), why ? why : "", last[i].x, last[i].z,
               next[i] + 1, s->agents[i].goal_count, g.x, g.z);
     }
-  m->agents = n;
+  m->agents = 0;
   m->arrived = arrived;
   m->time_limit = s->time_limit;
   m->completion_time = t;
-  double score = 0, straight = 0, sum_time = 0;
+  double score = 0, straight = 0;
   for (int i = 0; i < n; i++) {
+    m->agents += emitted[i] ? emitted[i] : 1; /* an emitter that never could: one that did not arrive */
     m->collisions += hits[i];
     m->path_length += len[i];
     m->energy += energy[i];
-    score += 50.0 * hits[i] + (arrive[i] >= 0 ? arrive[i] : t) + energy[i];
-    const adapt_steer_agent *a = &s->agents[i];
-    adapt_vec3 from = a->start;
-    for (int g = 0; g < a->goal_count; g++) {
-      straight += sqrt((double)(a->goals[g].x - from.x) * (a->goals[g].x - from.x) + (double)(a->goals[g].z - from.z) * (a->goals[g].z - from.z));
-      from = a->goals[g];
-    }
-    if (arrive[i] >= 0) { sum_time += arrive[i]; m->max_time = fmaxf(m->max_time, arrive[i]); }
+    if (id[i] >= 0) late_time += t - born[i]; /* still on its way at the end */
+    if (waiting[i] && emitted[i] == 0) m->emit_wait = fmaxf(m->emit_wait, t - since[i]); /* never could start one */
+    score += 50.0 * hits[i] + energy[i];
+    straight += emitted[i] * agent_walk(&s->agents[i]);
   }
+  score += sum_time + late_time;
   m->mean_time = arrived ? (float)(sum_time / arrived) : 0;
   m->path_ratio = straight > 1e-6 ? (float)(m->path_length / straight) : 0;
-  m->composite = n ? (float)(score / n) : 0;
+  m->composite = m->agents ? (float)(score / m->agents) : 0;
   m->wall_seconds = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
   grid_free(&ag);
   grid_free(&og);
-  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry);
+  free(id); free(arrive); free(len); free(energy); free(hits); free(touching); free(last); free(next); free(retry); free(born); free(emitted); free(waiting); free(queue); free(since);
   adapt_nav_destroy(nav);
   return true;
 }

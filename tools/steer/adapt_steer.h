@@ -36,16 +36,20 @@ typedef struct adapt_steer_metrics {
   float path_length;        /* total over agents */
   float energy;             /* total over agents */
   float composite;
-  float mean_time, max_time;/* over the agents that arrived: when they did */
+  float mean_time, max_time;/* over the agents that arrived: how long they took */
   float path_ratio;         /* path length over the straight-line length of the goal legs */
-  int retries;
-  float time_limit;         /* the limit the run had */              /* goals set again after navigation gave up on them (stuck) */
+  int retries;              /* goals set again after navigation gave up on them (stuck) */
+  float emit_wait;          /* the longest an emitter waited for its start to clear (0 without emitters) */
+  float time_limit;         /* the limit the run had */
   double wall_seconds;      /* how long the run took */
 } adapt_steer_metrics;
 
 /* Runs the scenario on backend "detour" (a navmesh built from the ground and
 ** the obstacles) or "local", at dt, until every agent arrived or the time
-** limit passed. */
+** limit passed. An emitter (adapt_steer_agent.emitter) starts its next agent
+** when one arrives, while the time left is at least that agent's own short
+** limit (3x its walk + 30 s), so no agent is cut off unfairly; each emitted
+** agent is one of `agents`, and its time is counted from when it started. */
 bool adapt_steer_run(const adapt_steer_scenario *s, const char *backend, float dt, adapt_steer_metrics *out, adapt_error *err);
 
 #endif
