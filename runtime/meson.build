@@ -15,7 +15,7 @@ subdir('world')
 
 libadapt_core = library('adapt_core', core_sources,
   include_directories : [runtime_inc, choreographers_inc],
-  dependencies : [m_dep, threads_dep, tinygltf_dep, cjson_dep, recast_dep, tinyobj_dep, expat_dep],
+  dependencies : [m_dep, threads_dep, tinygltf_dep, stb_dep, cjson_dep, recast_dep, tinyobj_dep, expat_dep],
   install : true)
 adapt_dep = declare_dependency(link_with : libadapt_core, include_directories : runtime_inc,
   dependencies : [m_dep, threads_dep, cjson_dep])

@@ -4,6 +4,7 @@
 #include "core/adapt_model.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 
 #include "core/adapt_analysis.h"
@@ -11,6 +12,13 @@
 
 #include <stdlib.h>
 #include <string.h>
+
+adapt_model *adapt_model_alloc(void) {
+  static atomic_uint_least64_t next = 1;
+  adapt_model *m = calloc(1, sizeof *m);
+  if (m) m->serial = atomic_fetch_add(&next, 1);
+  return m;
+}
 
 void adapt_model_destroy(adapt_model *m) {
   if (!m) return;
@@ -21,6 +29,8 @@ void adapt_model_destroy(adapt_model *m) {
   free(m->skins);
   for (int i = 0; i < m->mesh_count; i++) { free(m->meshes[i].vertices); free(m->meshes[i].indices); }
   free(m->meshes);
+  for (int i = 0; i < m->texture_count; i++) free(m->textures[i].rgba);
+  free(m->textures);
   adapt_skeleton_destroy(m->skeleton);
   free(m);
 }
@@ -88,7 +98,7 @@ done:
 
 adapt_model *adapt_model_scaled(const adapt_model *m, float k, adapt_error *err) {
   if (!(k >= 0.05f && k <= 20.0f)) { adapt_error_set(err, ADAPT_ERR_INVALID, "scale: %g is outside 0.05..20", (double)k); return NULL; }
-  adapt_model *o = calloc(1, sizeof *o);
+  adapt_model *o = adapt_model_alloc();
   if (!o) { adapt_error_set(err, ADAPT_ERR_NOMEM, "scale: out of memory"); return NULL; }
   snprintf(o->path, sizeof o->path, "%s", m->path);
   o->bounds_min = adapt_v3_scale(m->bounds_min, k);
@@ -137,6 +147,19 @@ adapt_model *adapt_model_scaled(const adapt_model *m, float k, adapt_error *err)
         for (int c = 0; c < 3; c++) b->vertices[v].pos[c] *= k;
     }
   }
+  if (m->texture_count) {
+    o->textures = calloc((size_t)m->texture_count, sizeof *o->textures);
+    if (!o->textures) goto nomem;
+    o->texture_count = m->texture_count;
+    for (int i = 0; i < m->texture_count; i++) {
+      const adapt_texture *a = &m->textures[i];
+      size_t bytes = (size_t)a->width * (size_t)a->height * 4;
+      o->textures[i] = (adapt_texture){a->width, a->height, malloc(bytes ? bytes : 1)};
+      if (!o->textures[i].rgba) goto nomem;
+      memcpy(o->textures[i].rgba, a->rgba, bytes);
+    }
+  }
+  snprintf(o->warning, sizeof o->warning, "%s", m->warning);
   return o;
 nomem:
   adapt_error_set(err, ADAPT_ERR_NOMEM, "scale: out of memory");

@@ -21,6 +21,7 @@ typedef struct adapt_vertex {
   float color[4];       /* linear RGBA */
   uint16_t joints[4];   /* indices into the mesh's skin joints */
   float weights[4];     /* sum to 1 for skinned meshes */
+  float uv[2];          /* texture coordinates, glTF's: (0, 0) the image's top left */
 } adapt_vertex;
 
 typedef struct adapt_mesh {
@@ -29,7 +30,17 @@ typedef struct adapt_mesh {
   adapt_vertex *vertices;
   uint32_t *indices;
   int skin;                        /* index into model skins, -1 for static */
+  int texture;                     /* index into model textures (the base colour, which the
+                                      vertex colour multiplies), or none when out of range */
 } adapt_mesh;
+
+/* A decoded base-colour image: 8-bit RGBA as stored (sRGB), rows from the top. */
+typedef struct adapt_texture {
+  int width, height;
+  uint8_t *rgba;
+} adapt_texture;
+
+#define ADAPT_TEXTURE_MAX_SIDE 4096 /* larger images are left out (the mesh keeps its colour) */
 
 typedef struct adapt_skin {
   int joint_count;
@@ -48,7 +59,16 @@ typedef struct adapt_model {
   int mesh_count;
   adapt_mesh *meshes;
   adapt_vec3 bounds_min, bounds_max; /* of all vertices in bind pose / model space */
+  int texture_count;
+  adapt_texture *textures;
+  char warning[256];               /* the first thing the loader left out (an image it could
+                                      not decode, one too large), else empty */
+  uint64_t serial;                 /* unique for the process's life (adapt_model_alloc): what
+                                      caches key on, since a freed model's address is reused */
 } adapt_model;
+
+/* A cleared model with its serial, for loaders; NULL when out of memory. */
+adapt_model *adapt_model_alloc(void);
 
 /* Made by a loader (io/adapt_gltf.h); frees everything the model owns. */
 void adapt_model_destroy(adapt_model *model);

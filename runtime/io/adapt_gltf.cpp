@@ -14,12 +14,16 @@
 **     joints; scale and morph-weight channels are ignored);
 **   - triangle primitives become meshes: skinned ones keep bind-pose vertices,
 **     static ones are baked into scene space with their node transforms;
-**   - vertex colour is COLOR_0 times the material's baseColorFactor
-**     (textures are not loaded).
+**   - vertex colour is COLOR_0 times the material's baseColorFactor, and a
+**     material's baseColorTexture (embedded, data URI or a file beside the
+**     model; decoded by stb_image, at most ADAPT_TEXTURE_MAX_SIDE a side)
+**     becomes a model texture with the primitive's TEXCOORD_n; an image that
+**     cannot be decoded is left out and named in the model's warning.
 ** Unnamed animations are called "animation<N>" (N its index in the file).
 ** An animation whose extras say {"root_motion": false} is in place.
 */
 #include <tiny_gltf.h>
+#include <stb_image.h>
 
 #include <sys/stat.h>
 
@@ -47,8 +51,32 @@ struct load_error {
 
 [[noreturn]] void fail(const std::string &m) { throw load_error{m}; }
 
-/* Skips image decoding: the renderer uses flat colours. */
-bool no_images(tinygltf::Image *, const int, std::string *, std::string *, int, int, const unsigned char *, int, void *) {
+/* Decodes an image to 8-bit RGBA with stb_image, its size read before
+** anything is allocated; one it cannot use is left empty (the meshes keep
+** their colour) and the first such is noted in *user (a std::string). */
+bool decode_image(tinygltf::Image *image, const int index, std::string *, std::string *, int, int, const unsigned char *bytes, int size, void *user) {
+  std::string *note = (std::string *)user;
+  int w = 0, h = 0, comps = 0;
+  std::string why;
+  if (!bytes || size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comps)) why = stbi_failure_reason() ? stbi_failure_reason() : "not an image";
+  else if (w <= 0 || h <= 0 || w > ADAPT_TEXTURE_MAX_SIDE || h > ADAPT_TEXTURE_MAX_SIDE)
+    why = std::to_string(w) + "x" + std::to_string(h) + ", more than " + std::to_string(ADAPT_TEXTURE_MAX_SIDE) + " a side";
+  else {
+    unsigned char *px = stbi_load_from_memory(bytes, size, &w, &h, &comps, 4);
+    if (!px) why = stbi_failure_reason() ? stbi_failure_reason() : "cannot decode";
+    else {
+      image->width = w;
+      image->height = h;
+      image->component = 4;
+      image->bits = 8;
+      image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+      image->image.assign(px, px + (size_t)w * (size_t)h * 4);
+      stbi_image_free(px);
+      return true;
+    }
+  }
+  if (note->empty()) *note = "image " + std::to_string(index) + " left out (" + why + "): drawn without its texture";
+  image->image.clear();
   return true;
 }
 
@@ -190,6 +218,8 @@ struct loader {
   std::vector<int> joint_node;        /* per joint, node index */
   adapt_model *out;
   size_t zero_cap;                    /* see accessor_span */
+  std::vector<int> image_texture;     /* per image, its model texture (-1: none, -2: not yet asked) */
+  std::vector<adapt_texture> textures;
 
   explicit loader(const tinygltf::Model &model, const char *path, adapt_model *o)
       : m(model), file(path), out(o), zero_cap(zero_cap_of(model)) {}
@@ -425,7 +455,37 @@ struct loader {
     out->meshes = (adapt_mesh *)calloc(meshes.size() + 1, sizeof(adapt_mesh));
     if (!out->meshes) { for (adapt_mesh &x : meshes) { free(x.vertices); free(x.indices); } fail("out of memory"); }
     std::copy(meshes.begin(), meshes.end(), out->meshes);
+    out->textures = (adapt_texture *)calloc(textures.size() + 1, sizeof(adapt_texture));
+    if (!out->textures) { for (adapt_texture &t : textures) free(t.rgba); fail("out of memory"); }
+    std::copy(textures.begin(), textures.end(), out->textures);
+    out->texture_count = (int)textures.size();
+    textures.clear();
   }
+
+  /* The model texture of a material's base colour, and the TEXCOORD set it
+  ** reads (-1: none; decoded images only, each made once). */
+  int base_texture(int material, int *texcoord) {
+    *texcoord = 0;
+    if (material < 0 || material >= (int)m.materials.size()) return -1;
+    const tinygltf::TextureInfo &info = m.materials[material].pbrMetallicRoughness.baseColorTexture;
+    if (info.index < 0 || info.index >= (int)m.textures.size()) return -1;
+    int src = m.textures[info.index].source;
+    if (src < 0 || src >= (int)m.images.size()) return -1;
+    *texcoord = info.texCoord >= 0 && info.texCoord < 8 ? info.texCoord : 0;
+    if (image_texture.empty()) image_texture.assign(m.images.size(), -2);
+    if (image_texture[src] != -2) return image_texture[src];
+    const tinygltf::Image &img = m.images[src];
+    image_texture[src] = -1;
+    size_t bytes = (size_t)img.width * (size_t)img.height * 4;
+    if (img.width <= 0 || img.height <= 0 || img.component != 4 || img.bits != 8 || img.image.size() != bytes) return -1;
+    adapt_texture t = {img.width, img.height, (uint8_t *)malloc(bytes)};
+    if (!t.rgba) fail("out of memory");
+    std::memcpy(t.rgba, img.image.data(), bytes);
+    textures.push_back(t);
+    return image_texture[src] = (int)textures.size() - 1;
+  }
+
+  ~loader() { for (adapt_texture &t : textures) free(t.rgba); }
 
   void fill_primitive(const tinygltf::Primitive &prim, const tinygltf::Node &node, int node_index, adapt_mesh &o) {
     auto attr = [&](const char *name) {
@@ -466,6 +526,13 @@ struct loader {
       const std::vector<double> &f = m.materials[prim.material].pbrMetallicRoughness.baseColorFactor;
       if (f.size() == 4) for (int k = 0; k < 4; k++) base[k] = (float)f[k];
     }
+    int texcoord = 0;
+    o.texture = base_texture(prim.material, &texcoord);
+    std::vector<float> uv;
+    std::string uv_name = "TEXCOORD_" + std::to_string(texcoord);
+    if (o.texture >= 0 && attr(uv_name.c_str()) >= 0) uv = read_floats(m, attr(uv_name.c_str()), 2, zero_cap, uv_name.c_str());
+    if (uv.size() != nv * 2) { uv.clear(); o.texture = -1; } /* no coordinates: its colour only */
+
     std::vector<uint32_t> idx;
     if (prim.indices >= 0) idx = read_indices(m, prim.indices, nv, zero_cap, "indices");
     else { idx.resize(nv); for (size_t i = 0; i < nv; i++) idx[i] = (uint32_t)i; }
@@ -495,6 +562,7 @@ struct loader {
       v.pos[0] = p.x; v.pos[1] = p.y; v.pos[2] = p.z;
       v.normal[0] = n.x; v.normal[1] = n.y; v.normal[2] = n.z;
       for (int k = 0; k < 4; k++) v.color[k] = base[k] * (col.empty() ? 1.0f : col[i * 4 + k]);
+      if (!uv.empty()) { v.uv[0] = uv[i * 2]; v.uv[1] = uv[i * 2 + 1]; }
       if (skinned) {
         float sum = 0;
         for (int k = 0; k < 4; k++) {
@@ -598,7 +666,8 @@ extern "C" adapt_model *adapt_model_load_within(const char *path, const char *co
     }
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(no_images, nullptr);
+    std::string image_note;
+    gltf.SetImageLoader(decode_image, &image_note);
     gltf.SetFsCallbacks(tinygltf::FsCallbacks{fs_exists, fs_expand, fs_read, fs_write, &conf});
     std::string e, w;
     std::string p(path);
@@ -612,7 +681,7 @@ extern "C" adapt_model *adapt_model_load_within(const char *path, const char *co
       adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: %s", path, e.empty() ? "tinygltf could not parse the file" : e.c_str());
       return nullptr;
     }
-    out = (adapt_model *)calloc(1, sizeof(adapt_model));
+    out = adapt_model_alloc();
     if (!out) { adapt_error_set(err, ADAPT_ERR_NOMEM, "%s: out of memory", path); return nullptr; }
     std::snprintf(out->path, sizeof out->path, "%s", path);
     out->bounds_min = adapt_v3(1e30f, 1e30f, 1e30f);
@@ -627,6 +696,7 @@ extern "C" adapt_model *adapt_model_load_within(const char *path, const char *co
     l.build_meshes();
     if (out->mesh_count == 0 && !out->skeleton) fail(l.where("the file has no triangle meshes and no skins"));
     if (out->bounds_min.x > out->bounds_max.x) { out->bounds_min = adapt_v3(0, 0, 0); out->bounds_max = adapt_v3(0, 0, 0); }
+    std::snprintf(out->warning, sizeof out->warning, "%s", image_note.c_str());
     return out;
   } catch (const load_error &le) {
     /* messages from the accessor readers do not know the file yet */

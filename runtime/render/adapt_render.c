@@ -17,12 +17,16 @@ typedef struct gpu_mesh {
   GLuint vao, vbo, ibo;
   int index_count;
   int skin;
+  GLuint texture;           /* its base colour, 0: none */
 } gpu_mesh;
 
 typedef struct gpu_model {
   const adapt_model *model;
+  uint64_t serial;          /* the model's: a new model at a freed one's address is not it */
   int mesh_count;
   gpu_mesh *meshes;
+  int texture_count;
+  GLuint *textures;         /* the model's, uploaded once */
 } gpu_model;
 
 typedef struct line_vertex { float pos[3]; float color[3]; } line_vertex;
@@ -30,7 +34,7 @@ typedef struct line_vertex { float pos[3]; float color[3]; } line_vertex;
 struct adapt_renderer {
   adapt_gl gl;
   GLuint mesh_prog, line_prog;
-  GLint u_view_proj, u_model, u_skinned, u_joint_base, u_joints, u_tint, u_eye;
+  GLint u_view_proj, u_model, u_skinned, u_joint_base, u_joints, u_tint, u_eye, u_base, u_textured, u_fog;
   GLint ul_view_proj, ul_point_size;
   GLuint joint_tbo, joint_tex;
   GLuint line_vao, line_vbo;
@@ -47,6 +51,8 @@ struct adapt_renderer {
   char name[128];
 };
 
+static void gpu_model_free(adapt_renderer *r, gpu_model *g);
+
 static const char *mesh_vs =
   "#version 330 core\n"
   "layout(location=0) in vec3 a_pos;\n"
@@ -54,11 +60,12 @@ static const char *mesh_vs =
   "layout(location=2) in vec4 a_color;\n"
   "layout(location=3) in uvec4 a_joints;\n"
   "layout(location=4) in vec4 a_weights;\n"
+  "layout(location=5) in vec2 a_uv;\n"
   "uniform mat4 u_view_proj, u_model;\n"
   "uniform int u_skinned, u_joint_base;\n"
   "uniform samplerBuffer u_joints;\n"
   "uniform vec3 u_tint;\n"
-  "out vec3 v_normal; out vec3 v_color; out vec3 v_world;\n"
+  "out vec3 v_normal; out vec3 v_color; out vec3 v_world; out vec2 v_uv;\n"
   "mat4 joint(uint i) {\n"
   "  int b = (u_joint_base + int(i)) * 4;\n"
   "  return mat4(texelFetch(u_joints, b), texelFetch(u_joints, b + 1), texelFetch(u_joints, b + 2), texelFetch(u_joints, b + 3));\n"
@@ -73,13 +80,17 @@ static const char *mesh_vs =
   "  v_world = wp.xyz;\n"
   "  v_normal = mat3(m) * a_normal;\n"
   "  v_color = a_color.a < 0.75 ? u_tint : a_color.rgb;\n"
+  "  v_uv = a_uv;\n"
   "  gl_Position = u_view_proj * wp;\n"
   "}\n";
 
 static const char *mesh_fs =
   "#version 330 core\n"
-  "in vec3 v_normal; in vec3 v_color; in vec3 v_world;\n"
+  "in vec3 v_normal; in vec3 v_color; in vec3 v_world; in vec2 v_uv;\n"
   "uniform vec3 u_eye;\n"
+  "uniform vec2 u_fog;\n"
+  "uniform sampler2D u_base;\n"
+  "uniform int u_textured;\n"
   "out vec4 frag;\n"
   "void main() {\n"
   "  vec3 n = normalize(v_normal);\n"
@@ -87,8 +98,9 @@ static const char *mesh_fs =
   "  vec3 key = normalize(vec3(0.45, 0.8, 0.35));\n"
   "  float diffuse = max(dot(n, key), 0.0);\n"
   "  float sky = 0.5 + 0.5 * n.y;\n"
-  "  vec3 c = v_color * (0.22 + 0.28 * sky + 0.62 * diffuse);\n"
-  "  float fog = clamp((length(v_world - u_eye) - 25.0) / 60.0, 0.0, 0.7);\n"
+  "  vec3 base = u_textured != 0 ? v_color * texture(u_base, v_uv).rgb : v_color;\n"
+  "  vec3 c = base * (0.22 + 0.28 * sky + 0.62 * diffuse);\n"
+  "  float fog = clamp((length(v_world - u_eye) - u_fog.x) / (u_fog.y - u_fog.x), 0.0, 0.7);\n"
   "  frag = vec4(mix(c, vec3(0.72, 0.80, 0.88), fog), 1.0);\n"
   "}\n";
 
@@ -163,6 +175,9 @@ adapt_renderer *adapt_renderer_make(adapt_gl_getproc getproc, adapt_error *err) 
   r->u_joints = gl->GetUniformLocation(r->mesh_prog, "u_joints");
   r->u_tint = gl->GetUniformLocation(r->mesh_prog, "u_tint");
   r->u_eye = gl->GetUniformLocation(r->mesh_prog, "u_eye");
+  r->u_base = gl->GetUniformLocation(r->mesh_prog, "u_base");
+  r->u_textured = gl->GetUniformLocation(r->mesh_prog, "u_textured");
+  r->u_fog = gl->GetUniformLocation(r->mesh_prog, "u_fog");
   r->ul_view_proj = gl->GetUniformLocation(r->line_prog, "u_view_proj");
   r->ul_point_size = gl->GetUniformLocation(r->line_prog, "u_point_size");
   gl->GenBuffers(1, &r->joint_tbo);
@@ -182,15 +197,7 @@ adapt_renderer *adapt_renderer_make(adapt_gl_getproc getproc, adapt_error *err) 
 void adapt_renderer_destroy(adapt_renderer *r) {
   if (!r) return;
   adapt_gl *gl = &r->gl;
-  for (int i = 0; i < r->model_count; i++) {
-    for (int k = 0; k < r->models[i].mesh_count; k++) {
-      gpu_mesh *m = &r->models[i].meshes[k];
-      gl->DeleteVertexArrays(1, &m->vao);
-      gl->DeleteBuffers(1, &m->vbo);
-      gl->DeleteBuffers(1, &m->ibo);
-    }
-    free(r->models[i].meshes);
-  }
+  for (int i = 0; i < r->model_count; i++) gpu_model_free(r, &r->models[i]);
   gl->DeleteBuffers(1, &r->joint_tbo);
   gl->DeleteTextures(1, &r->joint_tex);
   gl->DeleteVertexArrays(1, &r->line_vao);
@@ -206,22 +213,70 @@ void adapt_renderer_destroy(adapt_renderer *r) {
 
 const char *adapt_renderer_name(const adapt_renderer *r) { return r->name; }
 
+static void gpu_model_free(adapt_renderer *r, gpu_model *g) {
+  adapt_gl *gl = &r->gl;
+  for (int k = 0; k < g->mesh_count; k++) {
+    gpu_mesh *m = &g->meshes[k];
+    gl->DeleteVertexArrays(1, &m->vao);
+    gl->DeleteBuffers(1, &m->vbo);
+    gl->DeleteBuffers(1, &m->ibo);
+  }
+  if (g->texture_count) gl->DeleteTextures(g->texture_count, g->textures);
+  free(g->textures);
+  free(g->meshes);
+  memset(g, 0, sizeof *g);
+}
+
+/* The GPU copy of m, made on first use. A copy whose model has gone (its
+** address now holds a model with another serial) is replaced; when the
+** table is full, the oldest copy makes room. */
 static gpu_model *gpu_model_for(adapt_renderer *r, const adapt_model *m) {
   for (int i = 0; i < r->model_count; i++)
-    if (r->models[i].model == m) return &r->models[i];
-  if (r->model_count == MAX_GPU_MODELS) return NULL;
+    if (r->models[i].model == m) {
+      if (r->models[i].serial == m->serial) return &r->models[i];
+      gpu_model_free(r, &r->models[i]);
+      r->models[i] = r->models[--r->model_count];
+      break;
+    }
+  if (r->model_count == MAX_GPU_MODELS) {
+    gpu_model_free(r, &r->models[0]);
+    memmove(&r->models[0], &r->models[1], sizeof(gpu_model) * (MAX_GPU_MODELS - 1));
+    r->model_count--;
+  }
   gpu_model *g = &r->models[r->model_count];
+  memset(g, 0, sizeof *g);
   g->meshes = calloc((size_t)m->mesh_count + 1, sizeof(gpu_mesh));
   if (!g->meshes) return NULL;
+  g->textures = calloc((size_t)m->texture_count + 1, sizeof(GLuint));
+  if (!g->textures) { free(g->meshes); return NULL; }
   r->model_count++;
   g->model = m;
+  g->serial = m->serial;
   g->mesh_count = m->mesh_count;
   adapt_gl *gl = &r->gl;
+  /* base-colour images: mipmapped, repeated (glTF's default sampler) */
+  g->texture_count = m->texture_count;
+  if (m->texture_count) gl->GenTextures(m->texture_count, g->textures);
+  gl->ActiveTexture(GL_TEXTURE1);
+  for (int t = 0; t < m->texture_count; t++) {
+    const adapt_texture *src = &m->textures[t];
+    gl->BindTexture(GL_TEXTURE_2D, g->textures[t]);
+    gl->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl->TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, src->width, src->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, src->rgba);
+    gl->GenerateMipmap(GL_TEXTURE_2D);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
+  gl->BindTexture(GL_TEXTURE_2D, 0);
+  gl->ActiveTexture(GL_TEXTURE0);
   for (int k = 0; k < m->mesh_count; k++) {
     const adapt_mesh *src = &m->meshes[k];
     gpu_mesh *dst = &g->meshes[k];
     dst->index_count = src->index_count;
     dst->skin = src->skin;
+    dst->texture = src->texture >= 0 && src->texture < m->texture_count ? g->textures[src->texture] : 0;
     gl->GenVertexArrays(1, &dst->vao);
     gl->BindVertexArray(dst->vao);
     gl->GenBuffers(1, &dst->vbo);
@@ -241,6 +296,8 @@ static gpu_model *gpu_model_for(adapt_renderer *r, const adapt_model *m) {
     gl->VertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, stride, (void *)offsetof(adapt_vertex, joints));
     gl->EnableVertexAttribArray(4);
     gl->VertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, (void *)offsetof(adapt_vertex, weights));
+    gl->EnableVertexAttribArray(5);
+    gl->VertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, stride, (void *)offsetof(adapt_vertex, uv));
   }
   gl->BindVertexArray(0);
   return g;
@@ -365,6 +422,19 @@ static void draw_debug(adapt_renderer *r, const float vp[16]) {
 
 static void nav_line(void *ud, adapt_vec3 a, adapt_vec3 b, adapt_vec3 rgb) { adapt_renderer_line(ud, a, b, rgb); }
 
+/* One mesh, with its base-colour texture on unit 1 when it has one. */
+static void draw_mesh(adapt_renderer *r, const gpu_mesh *m) {
+  adapt_gl *gl = &r->gl;
+  gl->Uniform1i(r->u_textured, m->texture != 0);
+  if (m->texture) {
+    gl->ActiveTexture(GL_TEXTURE1);
+    gl->BindTexture(GL_TEXTURE_2D, m->texture);
+    gl->ActiveTexture(GL_TEXTURE0);
+  }
+  gl->BindVertexArray(m->vao);
+  gl->DrawElements(GL_TRIANGLES, m->index_count, GL_UNSIGNED_INT, 0);
+}
+
 void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_camera *cam, int width, int height,
                          const adapt_render_options *opt) {
   const adapt_world *w_ = w;
@@ -383,6 +453,10 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
   gl->UniformMatrix4fv(r->u_view_proj, 1, GL_FALSE, vp);
   gl->Uniform3f(r->u_eye, cam->eye.x, cam->eye.y, cam->eye.z);
   gl->Uniform1i(r->u_joints, 0);
+  gl->Uniform1i(r->u_base, 1);
+  float fog_near, fog_far;
+  adapt_camera_fog(w, cam, &fog_near, &fog_far);
+  gl->Uniform2f(r->u_fog, fog_near, fog_far);
   gl->Uniform3f(r->u_tint, 0.5f, 0.5f, 0.5f);
 
   /* environment: pushed back a little so the grid and debug lines show */
@@ -397,8 +471,7 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
     adapt_m4_from_trs(m, e->transform.t, e->transform.r, adapt_v3(1, 1, 1));
     gl->UniformMatrix4fv(r->u_model, 1, GL_FALSE, m);
     for (int k = 0; k < g->mesh_count; k++) {
-      gl->BindVertexArray(g->meshes[k].vao);
-      gl->DrawElements(GL_TRIANGLES, g->meshes[k].index_count, GL_UNSIGNED_INT, 0);
+      draw_mesh(r, &g->meshes[k]);
     }
   }
   gl->Disable(GL_POLYGON_OFFSET_FILL);
@@ -450,8 +523,7 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
       if (skin < 0) { /* a static mesh inside a character model: place it with the skeleton's space */
         gl->UniformMatrix4fv(r->u_model, 1, GL_FALSE, m);
       }
-      gl->BindVertexArray(g->meshes[k].vao);
-      gl->DrawElements(GL_TRIANGLES, g->meshes[k].index_count, GL_UNSIGNED_INT, 0);
+      draw_mesh(r, &g->meshes[k]);
     }
   }
   gl->BindVertexArray(0);

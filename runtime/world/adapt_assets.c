@@ -71,6 +71,7 @@ const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adap
   for (int i = 0; i < a->path_count; i++) roots[i] = a->paths[i];
   adapt_model *m = adapt_model_load_within(path, roots, a->path_count, err);
   if (!m) return NULL;
+  if (m->warning[0]) fprintf(stderr, "adapt: %s: %s\n", path, m->warning); /* loaded, but not all of it: said once, when it loads */
   snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", path);
   a->models[a->model_count++].model = m;
   return m;

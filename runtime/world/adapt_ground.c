@@ -32,7 +32,7 @@ bool adapt_world_add_block(adapt_world *w, adapt_vec3 at, adapt_vec3 size, float
     adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d environment pieces", ADAPT_MAX_ENVIRONMENT);
     return false;
   }
-  adapt_model *m = calloc(1, sizeof *m);
+  adapt_model *m = adapt_model_alloc();
   adapt_mesh *mesh = m ? calloc(1, sizeof *mesh) : NULL;
   adapt_vertex *v = mesh ? calloc(24, sizeof *v) : NULL;
   uint32_t *idx = v ? calloc(36, sizeof *idx) : NULL;

@@ -227,6 +227,76 @@ static void malformed_files_fail_cleanly(void **state) {
   expect_failure(write_tmp("range.gltf", range, strlen(range)), NULL);
 }
 
+/* A triangle whose material's base colour is a 2x2 PNG (red, green / blue,
+** white), the image's uri given (a data URI or a file beside the model; an
+** image inside a .glb is test_render's girl.glb). */
+static const char *textured_triangle(const char *image) {
+  static char doc[4096];
+  snprintf(doc, sizeof doc,
+           "{\"asset\":{\"version\":\"2.0\"},"
+           "\"buffers\":[{\"byteLength\":60,\"uri\":\"data:application/octet-stream;base64,"
+           "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAACAPgAAgD4AAEA/AACAPgAAgD4AAEA/\"}],"
+           "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":24}],"
+           "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]},"
+           "{\"bufferView\":1,\"componentType\":5126,\"count\":3,\"type\":\"VEC2\"}],"
+           "\"images\":[{\"uri\":\"%s\"}],\"textures\":[{\"source\":0}],"
+           "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0},\"baseColorFactor\":[1,0.5,1,1]}}],"
+           "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"TEXCOORD_0\":1},\"material\":0}]}],"
+           "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}",
+           image);
+  return doc;
+}
+
+#define PNG_2X2 "iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAEklEQVR4nGP4z8DwHwyBNBgAAEnICff5q7YNAAAAAElFTkSuQmCC"
+
+/* Base-colour textures: decoded from a data URI and from a file beside the
+** model, pixels as in the image (top row first), the primitive's UVs and the
+** factor kept; an image that does not decode leaves the mesh untextured and
+** says so in the model's warning, and the model still loads. */
+static void base_colour_textures(void **state) {
+  (void)state;
+  static const uint8_t want[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  /* the PNG's bytes, for the file form */
+  static const char b64[] = PNG_2X2;
+  uint8_t png[128];
+  size_t n = 0;
+  unsigned acc = 0;
+  int bits = 0;
+  for (const char *c = b64; *c && *c != '='; c++) {
+    const char *table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    acc = acc << 6 | (unsigned)(strchr(table, *c) - table);
+    if ((bits += 6) >= 8) { bits -= 8; png[n++] = (uint8_t)(acc >> bits); }
+  }
+  write_tmp("tex.png", png, n);
+  const char *forms[2] = {"data:image/png;base64," PNG_2X2, "tex.png"};
+  for (int f = 0; f < 2; f++) {
+    const char *doc = textured_triangle(forms[f]);
+    adapt_error err;
+    adapt_model *m = adapt_model_load(write_tmp("tri.gltf", doc, strlen(doc)), &err);
+    if (!m) fail_msg("%s: %s", forms[f], err.message);
+    assert_int_equal(m->texture_count, 1);
+    assert_int_equal(m->textures[0].width, 2);
+    assert_int_equal(m->textures[0].height, 2);
+    assert_memory_equal(m->textures[0].rgba, want, 16);
+    assert_int_equal(m->mesh_count, 1);
+    assert_int_equal(m->meshes[0].texture, 0);
+    assert_near(m->meshes[0].vertices[1].uv[0], 0.75, 1e-6);
+    assert_near(m->meshes[0].vertices[2].uv[1], 0.75, 1e-6);
+    assert_near(m->meshes[0].vertices[0].color[1], 0.5, 1e-6); /* the factor */
+    assert_string_equal(m->warning, "");
+    adapt_model_destroy(m);
+  }
+  write_tmp("bad.png", "not a png at all", 16);
+  const char *doc = textured_triangle("bad.png");
+  adapt_error err;
+  adapt_model *m = adapt_model_load(write_tmp("tri.gltf", doc, strlen(doc)), &err);
+  if (!m) fail_msg("an undecodable image should not stop the load: %s", err.message);
+  assert_int_equal(m->texture_count, 0);
+  assert_true(m->meshes[0].texture < 0);
+  if (!strstr(m->warning, "image 0 left out")) fail_msg("warning: '%s'", m->warning);
+  adapt_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(builtin_humanoid),
@@ -234,6 +304,7 @@ int main(void) {
     cmocka_unit_test(thirdparty_rigs),
     cmocka_unit_test(simple_skin_keys),
     cmocka_unit_test_setup_teardown(malformed_files_fail_cleanly, test_tmpdir_setup, test_tmpdir_teardown),
+    cmocka_unit_test_setup_teardown(base_colour_textures, test_tmpdir_setup, test_tmpdir_teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
