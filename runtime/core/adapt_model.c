@@ -38,6 +38,9 @@ void adapt_model_destroy(adapt_model *m) {
 int adapt_model_find_clip_index(const adapt_model *m, const char *name) {
   for (int i = 0; name && i < m->clip_count; i++)
     if (strcmp(m->clips[i]->name, name) == 0) return i;
+  static const char *const roles[3] = {"walk", "run", "idle"};
+  for (int r = 0; name && r < 3; r++)
+    if (!strcmp(name, roles[r]) && m->role[r] > 0 && m->role[r] <= m->clip_count) return m->role[r] - 1;
   return -1;
 }
 
@@ -97,7 +100,7 @@ done:
 }
 
 adapt_model *adapt_model_scaled(const adapt_model *m, float k, adapt_error *err) {
-  if (!(k >= 0.05f && k <= 20.0f)) { adapt_error_set(err, ADAPT_ERR_INVALID, "scale: %g is outside 0.05..20", (double)k); return NULL; }
+  if (!(k >= 1e-4f && k <= 1e4f)) { adapt_error_set(err, ADAPT_ERR_INVALID, "scale: %g is outside 0.0001..10000", (double)k); return NULL; }
   adapt_model *o = adapt_model_alloc();
   if (!o) { adapt_error_set(err, ADAPT_ERR_NOMEM, "scale: out of memory"); return NULL; }
   snprintf(o->path, sizeof o->path, "%s", m->path);
@@ -160,6 +163,7 @@ adapt_model *adapt_model_scaled(const adapt_model *m, float k, adapt_error *err)
     }
   }
   snprintf(o->warning, sizeof o->warning, "%s", m->warning);
+  memcpy(o->role, m->role, sizeof o->role);
   return o;
 nomem:
   adapt_error_set(err, ADAPT_ERR_NOMEM, "scale: out of memory");

@@ -63,6 +63,8 @@ typedef struct adapt_model {
   adapt_texture *textures;
   char warning[256];               /* the first thing the loader left out (an image it could
                                       not decode, one too large), else empty */
+  int role[3];                     /* 1 + the clip playing walk, run and idle (a rig profile's
+                                      "clips"), 0: none; found by those names when no clip has them */
   uint64_t serial;                 /* unique for the process's life (adapt_model_alloc): what
                                       caches key on, since a freed model's address is reused */
 } adapt_model;
@@ -73,14 +75,16 @@ adapt_model *adapt_model_alloc(void);
 /* Made by a loader (io/adapt_gltf.h); frees everything the model owns. */
 void adapt_model_destroy(adapt_model *model);
 
-/* Clip by name, or NULL. */
+/* Clip by name, or NULL; "walk", "run" and "idle" also name the clips a
+** profile gave those roles when no clip is called so. */
 const adapt_clip *adapt_model_find_clip(const adapt_model *model, const char *name);
 int adapt_model_find_clip_index(const adapt_model *model, const char *name);
 /* A copy of m `scale` times its size (0.6: a child of an adult's rig): the
 ** skeleton's rest translations, the clips' translation keys, the meshes and
 ** the inverse bind matrices scaled alike, body-part tags kept, every clip
 ** analysed again (so gaits travel `scale` times as fast). NULL with err for
-** a scale outside 0.05..20 or out of memory. */
+** a scale outside 0.0001..10000 (centimetres to metres is 0.01) or out of
+** memory. */
 adapt_model *adapt_model_scaled(const adapt_model *m, float scale, adapt_error *err);
 /* Total triangles over all meshes. */
 int adapt_model_triangle_count(const adapt_model *model);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "io/adapt_gltf.h"
+#include "io/adapt_rig.h"
 
 void world_assets_init(adapt_world *w, const adapt_world_desc *d) {
   world_assets *a = &w->assets;
@@ -57,12 +58,40 @@ bool adapt_world_resolve_asset(const adapt_world *w, const char *name, char *out
   return false;
 }
 
-const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adapt_error *err) {
+/* A skinned model made to stand as every character does (io/adapt_rig.h):
+** the profile named (rig), else NAME.rig.json beside the model when there
+** is one, else what the file itself implies. m is consumed. */
+static adapt_model *stand(adapt_model *m, const char *path, const char *rig, adapt_error *err) {
+  char own[600];
+  if (!rig) {
+    size_t n = strlen(path);
+    size_t stem = n > 4 && !strcmp(path + n - 4, ".glb") ? n - 4 : n > 5 && !strcmp(path + n - 5, ".gltf") ? n - 5 : n;
+    snprintf(own, sizeof own, "%.*s.rig.json", (int)stem, path);
+    if (readable(own)) rig = own;
+  }
+  adapt_rig_profile profile;
+  if (rig && !adapt_rig_profile_load(rig, &profile, err)) { adapt_model_destroy(m); return NULL; }
+  adapt_rig_report report;
+  if (!adapt_rig_infer(m, rig ? &profile : NULL, &report, err)) {
+    char why[ADAPT_ERROR_MAX];
+    snprintf(why, sizeof why, "%s", err ? err->message : "");
+    adapt_error_set(err, ADAPT_ERR_FORMAT, "%s: %s", rig ? rig : path, why);
+    adapt_model_destroy(m);
+    return NULL;
+  }
+  if (!adapt_rig_changes(m, rig ? &profile : NULL, &report)) return m;
+  adapt_model *n = adapt_rig_normalized(m, rig ? &profile : NULL, &report, err);
+  adapt_model_destroy(m);
+  return n;
+}
+
+const adapt_model *adapt_world_load_model_rig(adapt_world *w, const char *name, const char *rig, adapt_error *err) {
   world_assets *a = &w->assets;
-  char path[512];
+  char path[512], key[sizeof a->models[0].path];
   if (!adapt_world_resolve_asset(w, name, path, sizeof path, err)) return NULL;
+  snprintf(key, sizeof key, "%.300s%s%.200s", path, rig ? "|rig:" : "", rig ? rig : "");
   for (int i = 0; i < a->model_count; i++)
-    if (strcmp(a->models[i].path, path) == 0) return a->models[i].model;
+    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
   if (a->model_count == WORLD_MAX_MODELS) {
     adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
     return NULL;
@@ -72,18 +101,22 @@ const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adap
   adapt_model *m = adapt_model_load_within(path, roots, a->path_count, err);
   if (!m) return NULL;
   if (m->warning[0]) fprintf(stderr, "adapt: %s: %s\n", path, m->warning); /* loaded, but not all of it: said once, when it loads */
-  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", path);
+  if (m->skeleton && !(m = stand(m, path, rig, err))) return NULL;
+  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
   a->models[a->model_count++].model = m;
   return m;
 }
 
-const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *name, float scale, adapt_error *err) {
-  if (scale == 1.0f) return adapt_world_load_model(w, name, err);
-  const adapt_model *base = adapt_world_load_model(w, name, err);
+const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adapt_error *err) { return adapt_world_load_model_rig(w, name, NULL, err); }
+
+const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *name, const char *rig, float scale, adapt_error *err) {
+  if (scale == 1.0f) return adapt_world_load_model_rig(w, name, rig, err);
+  if (!(scale >= 0.05f && scale <= 20.0f)) { adapt_error_set(err, ADAPT_ERR_INVALID, "scale: %g is outside 0.05..20", (double)scale); return NULL; }
+  const adapt_model *base = adapt_world_load_model_rig(w, name, rig, err);
   if (!base) return NULL;
   world_assets *a = &w->assets;
   char key[sizeof a->models[0].path];
-  snprintf(key, sizeof key, "%.480s@%g", base->path, (double)scale);
+  snprintf(key, sizeof key, "%.300s|rig:%.150s@%g", base->path, rig ? rig : "", (double)scale);
   for (int i = 0; i < a->model_count; i++)
     if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
   if (a->model_count == WORLD_MAX_MODELS) {

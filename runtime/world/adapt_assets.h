@@ -18,11 +18,17 @@
 /* Resolves a name to a readable file path in out (cap bytes). False with
 ** err listing where it looked. */
 bool adapt_world_resolve_asset(const adapt_world *world, const char *name, char *out, size_t cap, adapt_error *err);
-/* Loads (once) and returns a model; NULL with err on failure. */
+/* Loads (once) and returns a model; NULL with err on failure. A skinned
+** model stands as every character does (io/adapt_rig.h: metres, +y up,
+** facing +z): by the rig profile rig names (NULL: the model's own
+** NAME.rig.json beside it, if any) and what the file implies; a profile that
+** is malformed, or names joints or clips the model lacks, fails the load
+** with the key. */
 const adapt_model *adapt_world_load_model(adapt_world *world, const char *name, adapt_error *err);
+const adapt_model *adapt_world_load_model_rig(adapt_world *world, const char *name, const char *rig, adapt_error *err);
 /* The model `scale` times its size (core/adapt_model.h's adapt_model_scaled),
-** made once per world and scale; scale 1 is the model itself. */
-const adapt_model *adapt_world_load_model_scaled(adapt_world *world, const char *name, float scale, adapt_error *err);
+** made once per world, profile and scale; scale 1 is the model itself. */
+const adapt_model *adapt_world_load_model_scaled(adapt_world *world, const char *name, const char *rig, float scale, adapt_error *err);
 
 /* The node types graphs may use; add your own before spawning. */
 adapt_registry *adapt_world_registry(adapt_world *world);

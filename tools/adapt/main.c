@@ -10,6 +10,7 @@
 #include "bench.h"
 
 int graph_main(int argc, char **argv);
+int rig_main(int argc, char **argv);
 int batch_main(const char *self, int argc, char **argv);
 #include "host.h"
 
@@ -25,6 +26,9 @@ static const char usage[] =
   "  adapt run [FILE.lua] [options]   run a scene (default: scripts/demo.lua)\n"
   "  adapt graph FILE.json [--model NAME] [--order] [--derive] [--dot]\n"
   "                                   validate a pose graph, print its order, derivation or DOT\n"
+  "  adapt rig MODEL.glb [--profile P.json] [--write OUT.rig.json]\n"
+  "                                   what the loader infers about a rig (tags, up, forward,\n"
+  "                                   scale, clips); --write saves a starting profile\n"
   "  adapt bml FILE.xml [--character NAME] [run options]\n"
   "                                   run a BML block on the default scene (headless unless a\n"
   "                                   display exists), printing its feedback\n"
@@ -258,6 +262,7 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "bench") == 0) return bench_main(argc - 2, argv + 2);
   if (strcmp(argv[1], "bml") == 0) return cmd_bml(argc - 2, argv + 2);
   if (strcmp(argv[1], "graph") == 0) return graph_main(argc - 2, argv + 2);
+  if (strcmp(argv[1], "rig") == 0) return rig_main(argc - 2, argv + 2);
   if (strcmp(argv[1], "batch") == 0) return batch_main(argv[0], argc - 2, argv + 2);
   if (strcmp(argv[1], "test") == 0) return cmd_test(argc - 2, argv + 2);
   if (strstr(argv[1], ".lua")) return cmd_run(argc - 1, argv + 1); /* adapt FILE.lua */
