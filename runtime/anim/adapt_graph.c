@@ -2,6 +2,7 @@
 ** adapt_graph.c -- building, validating, ordering and rearranging pose graphs.
 */
 #include "anim/adapt_graph.h"
+#include "anim/adapt_coord.h"
 
 #include <errno.h>
 #include <math.h>
@@ -390,8 +391,65 @@ adapt_graph *adapt_graph_load(const char *path, const adapt_model *model, const 
   return g;
 }
 
+/* The default graph's document with the optional layers in use[] (0 foot
+** IK, 1 gaze, 2 reach right, 3 reach left) over locomotion. */
+static cJSON *default_doc(bool walks, const bool *use) {
+  cJSON *doc = cJSON_CreateObject(), *nodes = cJSON_AddArrayToObject(doc, "nodes"), *weights = cJSON_AddObjectToObject(doc, "weights");
+  cJSON_AddStringToObject(doc, "name", "default");
+  cJSON_AddItemToArray(nodes, cJSON_Parse(walks ? "{\"name\": \"locomotion\", \"choreographer\": \"locomotion\", \"shadow\": {\"all\": true}}"
+                                                : "{\"name\": \"locomotion\", \"choreographer\": \"clip_player\"}"));
+  static const char *const layer[4][4] = { /* name, choreographer, shadow parts, params */
+    {"feet", "foot_ik", NULL, NULL},
+    {"gaze", "gaze", "\"spine\", \"head\"", NULL},
+    {"reach", "reach", "\"arm.r\", \"hand.r\"", NULL},
+    {"reach_l", "reach", "\"arm.l\", \"hand.l\"", "{\"weight\": \"reach_l\", \"suffix\": \"_l\"}"},
+  };
+  char out[64] = "locomotion", text[512];
+  for (int k = 0; k < 4; k++) {
+    if (!use[k]) continue;
+    const char *const *l = layer[k];
+    if (!l[2]) { /* a filter on what is there */
+      snprintf(text, sizeof text, "{\"name\": \"%s\", \"filter\": \"%s\", \"input\": \"%s\"}", l[0], l[1], out);
+      cJSON_AddItemToArray(nodes, cJSON_Parse(text));
+      snprintf(out, sizeof out, "%s", l[0]);
+      continue;
+    }
+    snprintf(text, sizeof text, "{\"name\": \"%s\", \"choreographer\": \"%s\", \"input\": \"%s\", \"shadow\": {\"parts\": [%s]}%s%s}", l[0], l[1], out, l[2],
+             l[3] ? ", \"params\": " : "", l[3] ? l[3] : "");
+    cJSON_AddItemToArray(nodes, cJSON_Parse(text));
+    snprintf(text, sizeof text, "{\"name\": \"%s_blend\", \"blend\": [{\"from\": \"%s\"}, {\"from\": \"%s\", \"weight\": \"%s\"}]}", l[0], out, l[0], l[0]);
+    cJSON_AddItemToArray(nodes, cJSON_Parse(text));
+    cJSON_AddNumberToObject(weights, l[0], 0);
+    snprintf(out, sizeof out, "%s_blend", l[0]);
+  }
+  cJSON_AddStringToObject(doc, "output", out);
+  return doc;
+}
+
 adapt_graph *adapt_graph_default(const adapt_model *model, const adapt_registry *reg, adapt_error *err) {
-  cJSON *doc = cJSON_Parse("{\"name\":\"default\",\"output\":\"locomotion\",\"nodes\":[{\"name\":\"locomotion\",\"choreographer\":\"clip_player\"}]}");
+  /* what the rig has: tags for feet, a head, hands; clips that walk */
+  bool has[ADAPT_PART_COUNT] = {false}, walks = false;
+  const adapt_skeleton *s = model ? model->skeleton : NULL;
+  for (int j = 0; s && j < s->joint_count; j++) has[s->parts[j]] = true;
+  for (int k = 0; model && model->analysis && k < model->clip_count; k++)
+    walks = walks || (model->analysis[k].speed >= 0.2f && model->analysis[k].has_contact[0] && model->analysis[k].has_contact[1]);
+  walks = walks || (model && model->role[0] > 0);
+  bool want[4] = {walks && has[ADAPT_PART_FOOT_L] && has[ADAPT_PART_FOOT_R], has[ADAPT_PART_HEAD], has[ADAPT_PART_HAND_R], has[ADAPT_PART_HAND_L]};
+  bool use[4] = {false, false, false, false};
+  /* each layer kept only when the graph still builds with it (a hand with
+     no joint below it cannot reach: that rig gets no reach, not no graph) */
+  for (int k = 0; k < 4; k++) {
+    if (!want[k]) continue;
+    use[k] = true;
+    cJSON *doc = default_doc(walks, use);
+    adapt_graph *g = adapt_graph_build(doc, "default graph", model, reg, NULL);
+    cJSON_Delete(doc);
+    adapt_coord *c = g ? adapt_coord_make(g, NULL) : NULL; /* choreographers check their joints when they start */
+    if (!c) use[k] = false;
+    adapt_coord_destroy(c);
+    adapt_graph_destroy(g);
+  }
+  cJSON *doc = default_doc(walks, use);
   adapt_graph *g = adapt_graph_build(doc, "default graph", model, reg, err);
   cJSON_Delete(doc);
   return g;

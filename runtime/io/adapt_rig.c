@@ -400,12 +400,14 @@ static adapt_quat file_to_standard(const adapt_rig_report *r) {
 
 bool adapt_rig_changes(const adapt_model *m, const adapt_rig_profile *p, const adapt_rig_report *r) {
   adapt_quat q = file_to_standard(r);
+  const float *rm = m->skeleton->root_matrix;
   bool turned = fabsf(q.w) < 0.99999f;
+  for (int c = 0; c < 3; c++) /* a scale in the roots' parent space is put into the joints */
+    turned = turned || fabsf(sqrtf(rm[c * 4] * rm[c * 4] + rm[c * 4 + 1] * rm[c * 4 + 1] + rm[c * 4 + 2] * rm[c * 4 + 2]) - 1.0f) > 1e-4f;
   bool scaled = fabsf(r->scale - 1.0f) > 1e-6f;
   bool tags = p && (p->tag_count || p->feet[0][0] || p->feet[1][0] || p->hands[0][0] || p->hands[1][0]);
   bool roles = false;
   for (int k = 0; k < ADAPT_ROLE_COUNT; k++) roles = roles || r->role_clip[k] >= 0;
-  (void)m;
   return turned || scaled || tags || roles;
 }
 
@@ -413,11 +415,21 @@ adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile 
   const adapt_skeleton *s = m->skeleton;
   uint8_t parts[ADAPT_MAX_JOINTS];
   if (!profile_parts(s, p, parts, err)) return NULL;
-  /* turned: the roots' parent space rotated, static meshes with it */
+  /* turned: the roots' parent space rotated, static meshes with it. A
+     scale in the roots' parent space (a file whose skeleton is in other
+     units than its scene: RobotExpressive's) is taken out of it and put into
+     the joints (sigma), so bone lengths are the metres they are drawn at */
   adapt_quat q = file_to_standard(r);
-  float rot[16], root[16];
+  const float *rm = s->root_matrix;
+  float sigma = 0;
+  for (int c = 0; c < 3; c++) sigma += sqrtf(rm[c * 4] * rm[c * 4] + rm[c * 4 + 1] * rm[c * 4 + 1] + rm[c * 4 + 2] * rm[c * 4 + 2]) / 3.0f;
+  if (!(sigma > 1e-6f)) sigma = 1;
+  float rot[16], unit[16], root[16];
+  memcpy(unit, rm, sizeof unit);
+  for (int c = 0; c < 3; c++) for (int k = 0; k < 3; k++) unit[c * 4 + k] /= sigma;
+  for (int k = 12; k < 15; k++) unit[k] /= sigma; /* scaled back up by sigma below */
   adapt_m4_from_trs(rot, adapt_v3(0, 0, 0), q, adapt_v3(1, 1, 1));
-  adapt_m4_mul(root, rot, s->root_matrix);
+  adapt_m4_mul(root, rot, unit);
   int n = s->joint_count;
   int parents[ADAPT_MAX_JOINTS];
   const char *names[ADAPT_MAX_JOINTS];
@@ -447,7 +459,7 @@ adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile 
       adapt_vec3 pos = adapt_v3(x->pos[0], x->pos[1], x->pos[2]);
       /* static meshes are in model space: turned; skinned ones follow the joints,
          but their bind pose sits in the roots' parent space for the bounds */
-      pos = adapt_q_rotate(q, pos);
+      pos = adapt_v3_scale(adapt_q_rotate(q, pos), 1.0f / sigma);
       if (meshes[k].skin < 0) {
         adapt_vec3 nr = adapt_q_rotate(q, adapt_v3(x->normal[0], x->normal[1], x->normal[2]));
         x->pos[0] = pos.x; x->pos[1] = pos.y; x->pos[2] = pos.z;
@@ -461,7 +473,7 @@ adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile 
   rest_bounds(&view, &lo, &hi); /* as drawn at rest, turned */
   if (lo.x <= hi.x) { view.bounds_min = lo; view.bounds_max = hi; }
   for (int k = 0; k < ADAPT_ROLE_COUNT; k++) view.role[k] = r->role_clip[k] >= 0 ? r->role_clip[k] + 1 : m->role[k];
-  out = adapt_model_scaled(&view, r->scale, err); /* copies everything, analyses every clip on the turned skeleton */
+  out = adapt_model_scaled(&view, r->scale * sigma, err); /* copies everything, analyses every clip on the turned skeleton */
 done:
   for (int k = 0; meshes && k < m->mesh_count; k++) free(meshes[k].vertices);
   free(meshes);

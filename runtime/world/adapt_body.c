@@ -245,11 +245,14 @@ float adapt_body_reach_gap(const adapt_world *w, adapt_character_id id, adapt_ve
   if (best_hand) *best_hand = ADAPT_HAND_AUTO;
   if (!c) return best;
   const adapt_skeleton *s = c->model->skeleton;
-  static const char *const sides[2][3] = {{"upper_arm_l", "forearm_l", "hand_l"}, {"upper_arm_r", "forearm_r", "hand_r"}};
+  /* each arm by its tags, whatever its joints are called: the hand (the
+     shallowest joint tagged hand), the forearm and upper arm above it */
+  static const adapt_part hands[2] = {ADAPT_PART_HAND_L, ADAPT_PART_HAND_R};
   for (int k = 0; k < 2; k++) {
-    int j[3];
-    for (int i = 0; i < 3; i++) j[i] = adapt_skeleton_find(s, sides[k][i]);
-    if (j[0] < 0 || j[1] < 0 || j[2] < 0) continue;
+    int j[3] = {-1, -1, -1}; /* upper arm, forearm, hand */
+    for (int q = 0; q < s->joint_count; q++)
+      if (s->parts[q] == hands[k] && (j[2] < 0 || adapt_skeleton_depth(s, q) < adapt_skeleton_depth(s, j[2]))) j[2] = q;
+    if (j[2] < 0 || (j[1] = s->parents[j[2]]) < 0 || (j[0] = s->parents[j[1]]) < 0) continue;
     float span = s->bone_length[j[1]] + s->bone_length[j[2]];
     for (int m = j[2] + 1; m < s->joint_count; m++)
       if (s->parents[m] == j[2]) { span += s->bone_length[m]; break; } /* the palm */

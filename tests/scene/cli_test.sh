@@ -423,6 +423,32 @@ window)
   grep -q "adapt: window" "$tmp/err" || fail "did not open a window: $(cat "$tmp/err")"
   grep -q "adapt: wrote $tmp/demo_000030.png" "$tmp/out" || fail "window run wrote no frame: $(cat "$tmp/out")"
   ;;
+rig)
+  # what the loader infers about a rig, a starting profile that loads back, refusals that name the key
+  "$adapt" rig "$(dirname "$adapt")/assets/humanoid.glb" > "$tmp/out" 2>&1 || fail "adapt rig humanoid: exit $?: $(cat "$tmp/out")"
+  grep -q "^up: +y   forward: +z (from its left and right in the bind pose)" "$tmp/out" || fail "humanoid forward: $(cat "$tmp/out")"
+  grep -q "^humanoid: yes" "$tmp/out" || fail "humanoid: $(cat "$tmp/out")"
+  grep -q "^  walk .* role" "$tmp/out" && fail "a role without a profile"
+  grep -q "^  walk  *[0-9.]* s  *1\.[0-9][0-9] m/s heading  *+0 deg  feet LR" "$tmp/out" || fail "walk clip line: $(grep '^  walk ' "$tmp/out")"
+  fig="$root/../shared/thirdparty/gltf-khronos/RiggedFigure.glb"
+  if [ -f "$fig" ]; then
+    "$adapt" rig "$fig" --write "$tmp/fig.rig.json" > "$tmp/out" 2>&1 || fail "adapt rig figure: exit $?"
+    grep -q "^not found: hand.l hand.r foot.l foot.r" "$tmp/out" || fail "missing tags not said: $(cat "$tmp/out")"
+    grep -q 'give them in a profile, by joint name or index' "$tmp/out" || fail "no way to supply them: $(cat "$tmp/out")"
+    grep -qx "wrote: $tmp/fig.rig.json" "$tmp/out" || fail "no wrote line"
+    # the written profile, edited as a user would, gives the figure hands and feet
+    sed -e 's/"arm_joint_L_3":[^,]*/"arm_joint_L_3": "hand.l"/' -e 's/"arm_joint_R_3":[^,]*/"arm_joint_R_3": "hand.r"/' \
+        -e 's/"leg_joint_L_5":[^,]*/"leg_joint_L_5": "foot.l"/' -e 's/"leg_joint_R_5":[^,]*/"leg_joint_R_5": "foot.r"/' "$tmp/fig.rig.json" > "$tmp/edited.json"
+    "$adapt" rig "$fig" --profile "$tmp/edited.json" > "$tmp/out" 2>&1 || fail "edited profile: exit $?: $(cat "$tmp/out")"
+    grep -q "^not found" "$tmp/out" && fail "the edited profile's tags were not taken: $(cat "$tmp/out")"
+    grep -q "^  foot.l    1  leg_joint_L_5" "$tmp/out" || fail "foot.l: $(grep foot "$tmp/out")"
+    printf '{"tags": {"arm_joint_L_3": "palm"}}' > "$tmp/bad.rig.json"
+    "$adapt" rig "$fig" --profile "$tmp/bad.rig.json" > "$tmp/out" 2> "$tmp/err"; [ $? -eq 1 ] || fail "bad profile: exit status"
+    grep -q "bad.rig.json: \"tags\".\"arm_joint_L_3\": 'palm' is not a tag" "$tmp/err" || fail "bad profile message: $(cat "$tmp/err")"
+  fi
+  "$adapt" rig "$(dirname "$adapt")/assets/plaza.glb" > /dev/null 2> "$tmp/err"; [ $? -eq 1 ] || fail "a scene is not a rig"
+  grep -q "has no skin" "$tmp/err" || fail "plaza: $(cat "$tmp/err")"
+  ;;
 graph)
   "$adapt" graph "$root/assets/humanoid.graph.json" | grep -q "^ok: graph 'humanoid'" || fail "valid graph not ok"
   [ "$("$adapt" graph "$root/assets/humanoid.graph.json" --order | head -n 1)" = "sitting" ] || fail "--order"

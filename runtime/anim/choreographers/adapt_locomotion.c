@@ -102,6 +102,13 @@ static bool loco_init(void *state, const adapt_choreo_setup *s, adapt_error *err
       int i = add(l, m, k);
       if (i >= 0 && m->analysis[k].speed < 0.05f && l->idle < 0) l->idle = i;
     }
+  } else if (m->role[0] > 0 && m->role[0] <= m->clip_count) { /* a rig profile's roles: walk, run, idle */
+    for (int r = 0; r < 3; r++) {
+      int k = m->role[r] - 1;
+      if (k < 0 || k >= m->clip_count) continue;
+      int i = add(l, m, k);
+      if (r == 2 && i >= 0) l->idle = i;
+    }
   } else {
     for (int k = 0; k < m->clip_count; k++) {
       const char *n = m->clips[k]->name;

@@ -48,9 +48,14 @@ static bool reach_init(void *state, const adapt_choreo_setup *s, adapt_error *er
   r->effector = -1;
   for (int j = hand + 1; j < sk->joint_count && r->effector < 0; j++)
     if (sk->parents[j] == hand) r->effector = j;
-  if (r->effector < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach '%s': the hand '%s' has no child joint to reach with", s->node, sk->names[hand]); return false; }
+  int top = hand;
+  if (r->effector < 0) { /* a hand with nothing below it (girl.glb's palms): it is the effector, the arm above it turns */
+    r->effector = hand;
+    top = sk->parents[hand];
+  }
   int chain[MAX_CHAIN], n = 0;
-  for (int j = hand; j >= 0 && s->shadow->covers[j] && n < MAX_CHAIN; j = sk->parents[j]) chain[n++] = j;
+  for (int j = top; j >= 0 && s->shadow->covers[j] && n < MAX_CHAIN; j = sk->parents[j]) chain[n++] = j;
+  if (n == 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "reach '%s': the hand '%s' has no child joint and no arm joint above it in the shadow", s->node, sk->names[hand]); return false; }
   r->count = n;
   for (int k = 0; k < n; k++) r->chain[k] = chain[n - 1 - k]; /* top first */
   const cJSON *limits = cJSON_GetObjectItemCaseSensitive(s->params, "limits");
