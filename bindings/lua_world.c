@@ -113,7 +113,7 @@ int l_world_tostring(lua_State *L) {
   return 1;
 }
 
-/* world:spawn{ name=, model=, at=, heading=, scale = 1, rig = profile.json, graph= table | file, nav = {settings} } -> Character | nil, message */
+/* world:spawn{ name=, model=, at=, heading=, scale = 1, rig = profile.json, clips = "humanoid", graph= table | file, nav = {settings} } -> Character | nil, message */
 int l_world_spawn(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
   not_while_stepping(L, w, "world:spawn");
@@ -134,6 +134,8 @@ int l_world_spawn(lua_State *L) {
   if (!(d.scale >= 0.05f && d.scale <= 20.0f)) return luaL_error(L, "spawn: 'scale' must be between 0.05 and 20 (a child: 0.6)");
   lua_getfield(L, 2, "rig");
   d.rig = luaL_optstring(L, -1, NULL); /* a rig profile's path (a missing or malformed one: nil, message) */
+  lua_getfield(L, 2, "clips");
+  d.clips = luaL_optstring(L, -1, NULL); /* a model whose clips are retargeted onto this one: "humanoid" */
   adapt_nav_agent_desc nav;
   bool has_nav = lua_getfield(L, 2, "nav") != LUA_TNIL;
   if (has_nav) adapt_lua_check_nav_settings(L, -1, w->world, &nav); /* misuse raises here, before anything is made */

@@ -391,60 +391,87 @@ adapt_graph *adapt_graph_load(const char *path, const adapt_model *model, const 
   return g;
 }
 
-/* The default graph's document with the optional layers in use[] (0 foot
-** IK, 1 gaze, 2 reach right, 3 reach left) over locomotion. */
+enum { LAYER_SITTING, LAYER_JUMP, LAYER_FEET, LAYER_GESTURE, LAYER_GAZE, LAYER_REACH, LAYER_REACH_L, LAYER_COUNT };
+
+/* The default graph's document with the optional layers in use[]:
+** sitting and jumping beside locomotion (all joints, blended by weight
+** into the body), then foot IK, gestures, a gaze and each arm's reach. */
 static cJSON *default_doc(bool walks, const bool *use) {
   cJSON *doc = cJSON_CreateObject(), *nodes = cJSON_AddArrayToObject(doc, "nodes"), *weights = cJSON_AddObjectToObject(doc, "weights");
   cJSON_AddStringToObject(doc, "name", "default");
-  cJSON_AddItemToArray(nodes, cJSON_Parse(walks ? "{\"name\": \"locomotion\", \"choreographer\": \"locomotion\", \"shadow\": {\"all\": true}}"
-                                                : "{\"name\": \"locomotion\", \"choreographer\": \"clip_player\"}"));
-  static const char *const layer[4][4] = { /* name, choreographer, shadow parts, params */
-    {"feet", "foot_ik", NULL, NULL},
-    {"gaze", "gaze", "\"spine\", \"head\"", NULL},
-    {"reach", "reach", "\"arm.r\", \"hand.r\"", NULL},
-    {"reach_l", "reach", "\"arm.l\", \"hand.l\"", "{\"weight\": \"reach_l\", \"suffix\": \"_l\"}"},
+  char text[512], out[64] = "locomotion";
+#define NODE(...) (snprintf(text, sizeof text, __VA_ARGS__), cJSON_AddItemToArray(nodes, cJSON_Parse(text)))
+  NODE(walks ? "{\"name\": \"locomotion\", \"choreographer\": \"locomotion\", \"shadow\": {\"all\": true}}"
+             : "{\"name\": \"locomotion\", \"choreographer\": \"clip_player\"}");
+  if (use[LAYER_SITTING]) { /* the humanoid's body: sitting and locomotion by their weights */
+    NODE("{\"name\": \"sitting\", \"choreographer\": \"sitting\", \"shadow\": {\"all\": true}}");
+    NODE("{\"name\": \"body\", \"blend\": [{\"from\": \"sitting\", \"weight\": \"sitting\"}, {\"from\": \"locomotion\", \"weight\": \"locomotion\"}]}");
+    cJSON_AddNumberToObject(weights, "sitting", 0);
+    cJSON_AddNumberToObject(weights, "locomotion", 1);
+    snprintf(out, sizeof out, "body");
+  }
+  if (use[LAYER_JUMP]) {
+    NODE("{\"name\": \"jump\", \"choreographer\": \"jump\", \"shadow\": {\"all\": true}}");
+    NODE("{\"name\": \"jump_blend\", \"blend\": [{\"from\": \"%s\"}, {\"from\": \"jump\", \"weight\": \"jump\"}]}", out);
+    cJSON_AddNumberToObject(weights, "jump", 0);
+    snprintf(out, sizeof out, "jump_blend");
+  }
+  if (use[LAYER_FEET]) {
+    NODE("{\"name\": \"feet\", \"filter\": \"foot_ik\", \"input\": \"%s\"}", out);
+    snprintf(out, sizeof out, "feet");
+  }
+  static const char *const layer[4][4] = { /* name, choreographer, shadow, params */
+    {"gesture", "gesture", NULL, "{\"weight\": \"gesture\"}"},
+    {"gaze", "gaze", "\"parts\": [\"spine\", \"head\"]", NULL},
+    {"reach", "reach", "\"parts\": [\"arm.r\", \"hand.r\"]", NULL},
+    {"reach_l", "reach", "\"parts\": [\"arm.l\", \"hand.l\"]", "{\"weight\": \"reach_l\", \"suffix\": \"_l\"}"},
   };
-  char out[64] = "locomotion", text[512];
   for (int k = 0; k < 4; k++) {
-    if (!use[k]) continue;
+    if (!use[LAYER_GESTURE + k]) continue;
     const char *const *l = layer[k];
-    if (!l[2]) { /* a filter on what is there */
-      snprintf(text, sizeof text, "{\"name\": \"%s\", \"filter\": \"%s\", \"input\": \"%s\"}", l[0], l[1], out);
-      cJSON_AddItemToArray(nodes, cJSON_Parse(text));
-      snprintf(out, sizeof out, "%s", l[0]);
-      continue;
-    }
-    snprintf(text, sizeof text, "{\"name\": \"%s\", \"choreographer\": \"%s\", \"input\": \"%s\", \"shadow\": {\"parts\": [%s]}%s%s}", l[0], l[1], out, l[2],
-             l[3] ? ", \"params\": " : "", l[3] ? l[3] : "");
-    cJSON_AddItemToArray(nodes, cJSON_Parse(text));
-    snprintf(text, sizeof text, "{\"name\": \"%s_blend\", \"blend\": [{\"from\": \"%s\"}, {\"from\": \"%s\", \"weight\": \"%s\"}]}", l[0], out, l[0], l[0]);
-    cJSON_AddItemToArray(nodes, cJSON_Parse(text));
+    char input[96] = ""; /* a generator (gesture) takes none */
+    if (k > 0) snprintf(input, sizeof input, ", \"input\": \"%s\"", out);
+    NODE("{\"name\": \"%s\", \"choreographer\": \"%s\"%s%s%s%s%s%s}", l[0], l[1], input, l[2] ? ", \"shadow\": {" : "", l[2] ? l[2] : "",
+         l[2] ? "}" : "", l[3] ? ", \"params\": " : "", l[3] ? l[3] : "");
+    NODE("{\"name\": \"%s_blend\", \"blend\": [{\"from\": \"%s\"}, {\"from\": \"%s\", \"weight\": \"%s\"}]}", l[0], out, l[0], l[0]);
     cJSON_AddNumberToObject(weights, l[0], 0);
     snprintf(out, sizeof out, "%s_blend", l[0]);
   }
+#undef NODE
   cJSON_AddStringToObject(doc, "output", out);
   return doc;
 }
 
 adapt_graph *adapt_graph_default(const adapt_model *model, const adapt_registry *reg, adapt_error *err) {
-  /* what the rig has: tags for feet, a head, hands; clips that walk */
+  /* what the rig has: tags for feet, a head, hands; clips that walk, sit, jump, gesture */
   bool has[ADAPT_PART_COUNT] = {false}, walks = false;
   const adapt_skeleton *s = model ? model->skeleton : NULL;
   for (int j = 0; s && j < s->joint_count; j++) has[s->parts[j]] = true;
   for (int k = 0; model && model->analysis && k < model->clip_count; k++)
     walks = walks || (model->analysis[k].speed >= 0.2f && model->analysis[k].has_contact[0] && model->analysis[k].has_contact[1]);
   walks = walks || (model && model->role[0] > 0);
-  bool want[4] = {walks && has[ADAPT_PART_FOOT_L] && has[ADAPT_PART_FOOT_R], has[ADAPT_PART_HEAD], has[ADAPT_PART_HAND_R], has[ADAPT_PART_HAND_L]};
-  bool use[4] = {false, false, false, false};
-  /* each layer kept only when the graph still builds with it (a hand with
-     no joint below it cannot reach: that rig gets no reach, not no graph) */
-  for (int k = 0; k < 4; k++) {
+  bool clip[3] = {false, false, false};
+  if (model) {
+    clip[0] = adapt_model_find_clip_index(model, "sit_down") >= 0 && adapt_model_find_clip_index(model, "sit_idle") >= 0 &&
+              adapt_model_find_clip_index(model, "stand_up") >= 0;
+    clip[1] = adapt_model_find_clip_index(model, "jump") >= 0;
+    static const char *const gestures[] = {"wave", "point", "beat", "shrug", NULL};
+    for (int g = 0; gestures[g]; g++) clip[2] = clip[2] || adapt_model_find_clip_index(model, gestures[g]) >= 0;
+  }
+  bool want[LAYER_COUNT] = {walks && clip[0], walks && clip[1], walks && has[ADAPT_PART_FOOT_L] && has[ADAPT_PART_FOOT_R], clip[2],
+                            has[ADAPT_PART_HEAD], has[ADAPT_PART_HAND_R], has[ADAPT_PART_HAND_L]};
+  bool use[LAYER_COUNT] = {false};
+  /* each layer kept only when the graph still builds and starts with it (a
+     hand with no joint below it cannot reach: that rig gets no reach, not no graph) */
+  for (int k = 0; k < LAYER_COUNT; k++) {
     if (!want[k]) continue;
     use[k] = true;
     cJSON *doc = default_doc(walks, use);
-    adapt_graph *g = adapt_graph_build(doc, "default graph", model, reg, NULL);
+    adapt_error why;
+    adapt_graph *g = adapt_graph_build(doc, "default graph", model, reg, &why);
     cJSON_Delete(doc);
-    adapt_coord *c = g ? adapt_coord_make(g, NULL) : NULL; /* choreographers check their joints when they start */
+    adapt_coord *c = g ? adapt_coord_make(g, &why) : NULL; /* choreographers check their joints when they start */
+    if (!c && getenv("ADAPT_GRAPH_DEBUG")) fprintf(stderr, "default graph: layer %d left out: %s\n", k, why.message);
     if (!c) use[k] = false;
     adapt_coord_destroy(c);
     adapt_graph_destroy(g);

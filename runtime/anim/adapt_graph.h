@@ -93,9 +93,12 @@ adapt_graph *adapt_graph_load(const char *path, const adapt_model *model, const 
                               adapt_error *err);
 /* The fallback graph for a model without one, from what the rig has:
 ** "locomotion" over every joint (velocity-driven when a clip walks on both
-** feet, else a clip player), foot IK when both feet are tagged, "gaze" over
-** the spine and head, "reach" and "reach_l" over each arm -- each layer
-** only when its tags are there, weight 0 until used. */
+** feet, else a clip player); beside it "sitting" and "jump" when the rig
+** has sit_down, sit_idle and stand_up, or jump, clips (the clip library
+** retargeted onto it has them); foot IK when both feet are tagged;
+** "gesture" when it has gesture clips; "gaze" over the spine and head;
+** "reach" and "reach_l" over each arm -- each layer only when its
+** choreographer starts on the rig, weight 0 until used. */
 adapt_graph *adapt_graph_default(const adapt_model *model, const adapt_registry *registry, adapt_error *err);
 void adapt_graph_destroy(adapt_graph *graph);
 

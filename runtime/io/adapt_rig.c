@@ -411,6 +411,49 @@ bool adapt_rig_changes(const adapt_model *m, const adapt_rig_profile *p, const a
   return turned || scaled || tags || roles;
 }
 
+/* c with its root joints' keys moved by fold (rotation keys turned, translation
+** keys turned and moved; cubic tangents turned only), on skeleton s. */
+static adapt_clip *folded_clip(const adapt_clip *c, const adapt_skeleton *s, adapt_xform fold, adapt_error *err) {
+  int n = c->track_count ? c->track_count : 1;
+  adapt_track_desc *tracks = calloc((size_t)n, sizeof *tracks);
+  float **values = calloc((size_t)n, sizeof *values);
+  adapt_clip *out = NULL;
+  if (!tracks || !values) { adapt_error_set(err, ADAPT_ERR_NOMEM, "rig: out of memory"); goto done; }
+  for (int i = 0; i < c->track_count; i++) {
+    const adapt_track *t = &c->tracks[i];
+    bool rot = t->channel != ADAPT_CHANNEL_TRANSLATION, cubic = t->interp == ADAPT_INTERP_CUBIC;
+    int comps = rot ? 4 : 3, per_key = comps * (cubic ? 3 : 1);
+    size_t count = (size_t)t->key_count * (size_t)per_key;
+    if (!(values[i] = malloc(sizeof(float) * count))) { adapt_error_set(err, ADAPT_ERR_NOMEM, "rig: out of memory"); goto done; }
+    memcpy(values[i], t->values, sizeof(float) * count);
+    if (s->parents[t->joint] < 0)
+      for (size_t v = 0; v < count; v += (size_t)comps) {
+        float *x = values[i] + v;
+        bool tangent = cubic && (v / (size_t)comps) % 3 != 1; /* in, value, out */
+        if (rot) {
+          adapt_quat qv = adapt_q_mul(fold.r, adapt_q(x[0], x[1], x[2], x[3]));
+          x[0] = qv.x; x[1] = qv.y; x[2] = qv.z; x[3] = qv.w;
+        } else {
+          adapt_vec3 tv = adapt_q_rotate(fold.r, adapt_v3(x[0], x[1], x[2]));
+          if (!tangent) tv = adapt_v3_add(tv, fold.t);
+          x[0] = tv.x; x[1] = tv.y; x[2] = tv.z;
+        }
+      }
+    tracks[i] = (adapt_track_desc){t->joint, (adapt_channel)t->channel, (adapt_interp)t->interp, t->key_count, t->times, values[i]};
+  }
+  /* in place when it had no travel and has none turned either (a Z-up
+     armature's travel was in its y, where the clip could not see it) */
+  adapt_vec3 travel = adapt_q_rotate(fold.r, adapt_v3_sub(c->root_end, c->root_start));
+  bool in_place = !c->has_root_motion && !(c->root_joint >= 0 && sqrtf(travel.x * travel.x + travel.z * travel.z) > 0.01f);
+  adapt_clip_desc d = {c->name, s, c->track_count, tracks, c->duration, in_place};
+  out = adapt_clip_make(&d, err);
+done:
+  for (int i = 0; values && i < c->track_count; i++) free(values[i]);
+  free(values);
+  free(tracks);
+  return out;
+}
+
 adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile *p, const adapt_rig_report *r, adapt_error *err) {
   const adapt_skeleton *s = m->skeleton;
   uint8_t parts[ADAPT_MAX_JOINTS];
@@ -430,24 +473,36 @@ adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile 
   for (int k = 12; k < 15; k++) unit[k] /= sigma; /* scaled back up by sigma below */
   adapt_m4_from_trs(rot, adapt_v3(0, 0, 0), q, adapt_v3(1, 1, 1));
   adapt_m4_mul(root, rot, unit);
+  /* ...and then folded into the root joints, their rest and their clips'
+     keys, so the roots' parent space is the model's: root motion is the x
+     and z of the root's translation (a Z-up armature put travel in y) */
+  adapt_xform fold = {adapt_v3(root[12], root[13], root[14]), adapt_m4_rotation(root)};
+  float identity[16];
+  adapt_m4_identity(identity);
   int n = s->joint_count;
   int parents[ADAPT_MAX_JOINTS];
   const char *names[ADAPT_MAX_JOINTS];
   adapt_part_override ov[ADAPT_MAX_JOINTS];
+  adapt_xform rest[ADAPT_MAX_JOINTS];
   for (int j = 0; j < n; j++) {
     parents[j] = s->parents[j];
     names[j] = s->names[j];
     ov[j] = (adapt_part_override){s->names[j], (adapt_part)parts[j]};
+    rest[j] = parents[j] < 0 ? adapt_xform_mul(fold, s->rest[j]) : s->rest[j];
   }
-  adapt_skeleton_desc d = {n, parents, names, s->rest, s->rest_scale, root, ov, n};
+  adapt_skeleton_desc d = {n, parents, names, rest, s->rest_scale, identity, ov, n};
   adapt_skeleton *turned = adapt_skeleton_make(&d, err);
   if (!turned) return NULL;
-  /* a shallow view of m with the turned skeleton, scaled into a real copy */
+  /* a shallow view of m with the turned skeleton and clips, scaled into a real copy */
   adapt_model view = *m;
   view.skeleton = turned;
   adapt_mesh *meshes = calloc((size_t)m->mesh_count + 1, sizeof *meshes);
+  adapt_clip **clips = calloc((size_t)m->clip_count + 1, sizeof *clips);
   adapt_model *out = NULL;
-  if (!meshes) { adapt_error_set(err, ADAPT_ERR_NOMEM, "rig: out of memory"); goto done; }
+  if (!meshes || !clips) { adapt_error_set(err, ADAPT_ERR_NOMEM, "rig: out of memory"); goto done; }
+  for (int c = 0; c < m->clip_count; c++)
+    if (!(clips[c] = folded_clip(m->clips[c], turned, fold, err))) goto done;
+  view.clips = clips;
   adapt_vec3 lo = adapt_v3(1e30f, 1e30f, 1e30f), hi = adapt_v3(-1e30f, -1e30f, -1e30f);
   for (int k = 0; k < m->mesh_count; k++) {
     meshes[k] = m->meshes[k];
@@ -477,6 +532,8 @@ adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile 
 done:
   for (int k = 0; meshes && k < m->mesh_count; k++) free(meshes[k].vertices);
   free(meshes);
+  for (int c = 0; clips && c < m->clip_count; c++) adapt_clip_destroy(clips[c]);
+  free(clips);
   adapt_skeleton_destroy(turned);
   return out;
 }

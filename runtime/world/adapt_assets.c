@@ -10,6 +10,7 @@
 
 #include "io/adapt_gltf.h"
 #include "io/adapt_rig.h"
+#include "core/adapt_retarget.h"
 
 void world_assets_init(adapt_world *w, const adapt_world_desc *d) {
   world_assets *a = &w->assets;
@@ -109,14 +110,34 @@ const adapt_model *adapt_world_load_model_rig(adapt_world *w, const char *name, 
 
 const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adapt_error *err) { return adapt_world_load_model_rig(w, name, NULL, err); }
 
-const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *name, const char *rig, float scale, adapt_error *err) {
-  if (scale == 1.0f) return adapt_world_load_model_rig(w, name, rig, err);
-  if (!(scale >= 0.05f && scale <= 20.0f)) { adapt_error_set(err, ADAPT_ERR_INVALID, "scale: %g is outside 0.05..20", (double)scale); return NULL; }
-  const adapt_model *base = adapt_world_load_model_rig(w, name, rig, err);
-  if (!base) return NULL;
+/* The rig with library's clips retargeted onto it (core/adapt_retarget.h), once per world. */
+static const adapt_model *with_clips(adapt_world *w, const adapt_model *base, const char *rig, const char *library, adapt_error *err) {
   world_assets *a = &w->assets;
   char key[sizeof a->models[0].path];
-  snprintf(key, sizeof key, "%.300s|rig:%.150s@%g", base->path, rig ? rig : "", (double)scale);
+  snprintf(key, sizeof key, "%.300s|rig:%.100s|clips:%.80s", base->path, rig ? rig : "", library);
+  for (int i = 0; i < a->model_count; i++)
+    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
+  const adapt_model *lib = adapt_world_load_model(w, library, err);
+  if (!lib) return NULL;
+  if (a->model_count == WORLD_MAX_MODELS) {
+    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
+    return NULL;
+  }
+  adapt_model *m = adapt_retarget_model(base, lib, err);
+  if (!m) return NULL;
+  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
+  a->models[a->model_count++].model = m;
+  return m;
+}
+
+const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *name, const char *rig, const char *clips, float scale, adapt_error *err) {
+  const adapt_model *base = adapt_world_load_model_rig(w, name, rig, err);
+  if (base && clips) base = with_clips(w, base, rig, clips, err);
+  if (!base || scale == 1.0f) return base;
+  if (!(scale >= 0.05f && scale <= 20.0f)) { adapt_error_set(err, ADAPT_ERR_INVALID, "scale: %g is outside 0.05..20", (double)scale); return NULL; }
+  world_assets *a = &w->assets;
+  char key[sizeof a->models[0].path];
+  snprintf(key, sizeof key, "%.300s|rig:%.100s|clips:%.40s@%g", base->path, rig ? rig : "", clips ? clips : "", (double)scale);
   for (int i = 0; i < a->model_count; i++)
     if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
   if (a->model_count == WORLD_MAX_MODELS) {

@@ -26,9 +26,12 @@ bool adapt_world_resolve_asset(const adapt_world *world, const char *name, char 
 ** with the key. */
 const adapt_model *adapt_world_load_model(adapt_world *world, const char *name, adapt_error *err);
 const adapt_model *adapt_world_load_model_rig(adapt_world *world, const char *name, const char *rig, adapt_error *err);
-/* The model `scale` times its size (core/adapt_model.h's adapt_model_scaled),
-** made once per world, profile and scale; scale 1 is the model itself. */
-const adapt_model *adapt_world_load_model_scaled(adapt_world *world, const char *name, const char *rig, float scale, adapt_error *err);
+/* The model with the clips of the model named clips retargeted onto it
+** (core/adapt_retarget.h; NULL: its own), `scale` times its size
+** (core/adapt_model.h's adapt_model_scaled), made once per world, profile,
+** clips and scale; scale 1 and no clips is the model itself. */
+const adapt_model *adapt_world_load_model_scaled(adapt_world *world, const char *name, const char *rig, const char *clips, float scale,
+                                                 adapt_error *err);
 
 /* The node types graphs may use; add your own before spawning. */
 adapt_registry *adapt_world_registry(adapt_world *world);

@@ -145,7 +145,7 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
     adapt_error_set(err, ADAPT_ERR_INVALID, "spawn '%s': position and heading must be finite numbers", d->name);
     return 0;
   }
-  const adapt_model *m = adapt_world_load_model_scaled(w, d->model ? d->model : "humanoid", d->rig, d->scale > 0 ? d->scale : 1.0f, err);
+  const adapt_model *m = adapt_world_load_model_scaled(w, d->model ? d->model : "humanoid", d->rig, d->clips, d->scale > 0 ? d->scale : 1.0f, err);
   if (!m) return 0;
   if (!m->skeleton) { adapt_error_set(err, ADAPT_ERR_INVALID, "spawn '%s': model %s has no skeleton", d->name, m->path); return 0; }
   adapt_graph *graph = graph_for(w, d, m, err);

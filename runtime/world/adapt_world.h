@@ -52,6 +52,7 @@ typedef struct adapt_character_desc {
   const char *graph_key;    /* identity of graph_doc for sharing; NULL: graph_source */
   float scale;              /* its size against the model's (0: 1; 0.6 a child): gaits, reach and steps scale too */
   const char *rig;          /* a rig profile (io/adapt_rig.h) over the model's own NAME.rig.json; NULL: that one, if any */
+  const char *clips;        /* a model whose clips are retargeted onto this one ("humanoid": the clip library); NULL: its own */
 } adapt_character_desc;
 
 adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err);

@@ -12,6 +12,7 @@
 
 #include "core/adapt_model.h"
 #include "core/adapt_pose.h"
+#include "core/adapt_retarget.h"
 #include "io/adapt_gltf.h"
 #include "io/adapt_rig.h"
 #include "test_util.h"
@@ -179,12 +180,59 @@ static void profile_tags_and_roles(void **state) {
   adapt_model_destroy(m);
 }
 
+/* The clip library retargeted onto the humanoid itself gives back its own
+** motion (every joint within 1 cm of the original through the walk, the
+** same travel), and onto a copy 1.3 times its size the same motion scaled:
+** the hips travel 1.3 times as far, planted feet stay planted. */
+static void retargeting_returns_the_motion(void **state) {
+  (void)state;
+  adapt_model *m = load(HUMANOID);
+  adapt_error err;
+  adapt_model *same = adapt_retarget_model(m, m, &err);
+  if (!same) fail_msg("%s", err.message);
+  assert_int_equal(same->clip_count, m->clip_count);
+  int walk = adapt_model_find_clip_index(m, "walk"), w2 = adapt_model_find_clip_index(same, "walk");
+  adapt_xform la[ADAPT_MAX_JOINTS], lb[ADAPT_MAX_JOINTS], ma[ADAPT_MAX_JOINTS], mb[ADAPT_MAX_JOINTS];
+  float worst = 0;
+  for (int k = 0; k <= 20; k++) {
+    float t = m->clips[walk]->duration * (float)k / 20.0f;
+    adapt_sample_job a = {m->clips[walk], m->skeleton, t, true, true, la}, b = {same->clips[w2], same->skeleton, t, true, true, lb};
+    adapt_sample_run(&a);
+    adapt_sample_run(&b);
+    adapt_l2m_job ja = {m->skeleton, la, ma, NULL}, jb = {same->skeleton, lb, mb, NULL};
+    adapt_l2m_run(&ja);
+    adapt_l2m_run(&jb);
+    for (int j = 0; j < m->skeleton->joint_count; j++) worst = fmaxf(worst, adapt_v3_length(adapt_v3_sub(ma[j].t, mb[j].t)));
+  }
+  print_message("walk retargeted onto itself: every joint within %.2f mm\n", (double)worst * 1000);
+  assert_true(worst < 0.01f);
+  assert_near(same->analysis[w2].speed, m->analysis[walk].speed, 0.02);
+  assert_true(same->analysis[w2].has_contact[0] && same->analysis[w2].has_contact[1]);
+  adapt_model *big = adapt_model_scaled(m, 1.3f, &err), *onto = big ? adapt_retarget_model(big, m, &err) : NULL;
+  if (!onto) fail_msg("%s", err.message);
+  int w3 = adapt_model_find_clip_index(onto, "walk");
+  assert_near(onto->analysis[w3].speed, 1.3 * m->analysis[walk].speed, 0.05);
+  assert_true(onto->analysis[w3].foot_slide[0] < 0.03f && onto->analysis[w3].foot_slide[1] < 0.03f);
+  /* a rig without feet cannot take it, and says which tag */
+  adapt_model *fig = access(FIGURE, R_OK) == 0 ? load(FIGURE) : NULL;
+  if (fig) {
+    assert_null(adapt_retarget_model(fig, m, &err));
+    assert_non_null(strstr(err.message, "foot.l"));
+    adapt_model_destroy(fig);
+  }
+  adapt_model_destroy(onto);
+  adapt_model_destroy(big);
+  adapt_model_destroy(same);
+  adapt_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(profiles_name_what_is_wrong),
     cmocka_unit_test(builtin_humanoid_is_already_standard),
     cmocka_unit_test(a_sideways_giant_stands_up),
     cmocka_unit_test(profile_tags_and_roles),
+    cmocka_unit_test(retargeting_returns_the_motion),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

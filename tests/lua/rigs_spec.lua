@@ -1,8 +1,10 @@
--- Third-party rigs with their own clips: each stands facing +z in metres,
--- walks to a point facing where it goes with its feet lifting, gazes at a
--- point 45 degrees aside and reaches a point in front of its shoulder -- by
--- inference alone (girl.glb, RobotExpressive.glb, Fox.glb), or with a rig
--- profile where the file's names say too little (RiggedFigure.glb).
+-- Third-party rigs, with their own clips and with the built-in clip library
+-- retargeted onto them (clips = "humanoid"): each stands facing +z in
+-- metres, walks to a point facing where it goes with its feet lifting, gazes
+-- at a point 45 degrees aside and reaches a point in front of its shoulder
+-- -- by inference alone (girl.glb, RobotExpressive.glb, Fox.glb), or with a
+-- rig profile where the file's names say too little (RiggedFigure.glb); with
+-- the library they also wave and sit.
 local adapt = require "adapt"
 
 local T = "../shared/thirdparty/"
@@ -17,6 +19,17 @@ local rigs = {
 
 local function angle_between(a, b) return math.abs((a - b + math.pi) % (2 * math.pi) - math.pi) end
 
+-- the humanoids again, moving with the clip library
+local library = {}
+for _, rig in ipairs(rigs) do
+  local copy = {}
+  for k, v in pairs(rig) do copy[k] = v end
+  copy.clips, copy.walks = "humanoid", true
+  copy.foot = copy.foot or "leg_joint_L_5"
+  library[#library + 1] = copy
+end
+for _, rig in ipairs(library) do rigs[#rigs + 1] = rig end
+
 local function spawn(world, rig, name, at)
   local profile
   if rig.profile then
@@ -25,14 +38,14 @@ local function spawn(world, rig, name, at)
     f:write(rig.profile)
     f:close()
   end
-  local c, err = world:spawn{ name = name, model = rig.file, rig = profile, at = at }
+  local c, err = world:spawn{ name = name, model = rig.file, rig = profile, clips = rig.clips, at = at }
   if profile then os.remove(profile) end
   return assert(c, err)
 end
 
 describe("a third-party rig", function()
   for _, rig in ipairs(rigs) do
-    local short = rig.file:match("[^/]+$")
+    local short = rig.file:match("[^/]+$") .. (rig.clips and " with the clip library" or "")
     it("walks to a point facing its travel, on " .. short, function()
       if not have(rig.file) then pending("third-party data not found: " .. rig.file) return end
       local world = adapt.world{ scene = "plaza", seed = 3 }
@@ -81,6 +94,36 @@ describe("a third-party rig", function()
       print(("%s: gaze %.1f degrees off, hand %.1f mm from the target"):format(short, math.deg(gaze), reach * 1000))
       assert.is_true(gaze < math.rad(15))
       assert.is_true(reach < 0.02)
+    end)
+  end
+
+  for _, rig in ipairs(library) do
+    local short = rig.file:match("[^/]+$")
+    it("waves and sits on a chair with the clip library, on " .. short, function()
+      if not have(rig.file) then pending("third-party data not found: " .. rig.file) return end
+      local world = adapt.world{ seed = 3 }
+      world:use_local_navigation()
+      local chair = adapt.chair{ name = "chair", at = { 0, 0, 0 }, heading = 0, world = world }
+      local c = spawn(world, rig, "s", { 0, 0, 2.5 })
+      world:step()
+      local _, standing = c:joint_position(rig.shoulder)
+      assert(c:gesture("wave"))
+      local waved = 0
+      world:on_step(function() waved = math.max(waved, c:weight("gesture") or 0) end)
+      world:run{ seconds = 1 }
+      local director = adapt.scheduler(world) -- kept: a scheduler nothing holds is collected
+      local run = director:start(adapt.event{ name = "sit", roles = { "who" }, tree = function(me) return chair:use("sit", me) end }, { c })
+      for _ = 1, 30 do
+        if run.state == "success" or run.state == "failure" then break end
+        world:run{ seconds = 0.5 }
+      end
+      world:run{ seconds = 1.5 }
+      local x, y, z = c:joint_position(rig.shoulder)
+      print(("%s with the clip library: gesture weight %.2f; sat %s, shoulders %.2f m lower, %.2f m from the chair"):format(short, waved, run.state,
+        standing - y, math.sqrt(x * x + z * z)))
+      assert.is_true(waved > 0.9)
+      assert.are.equal("success", run.state)
+      assert.is_true(standing - y > 0.15, "the shoulders did not come down: it did not sit")
     end)
   end
 

@@ -298,7 +298,37 @@ static int bench_gaze(int argc, char **argv) { (void)argc; (void)argv; return be
 /* Foot slide: the clips' own (from the analysis at load), then planted
 ** feet through starts, stops and turns (tools/measure/adapt_transitions.h). */
 static int bench_foot_slide(int argc, char **argv) {
-  (void)argc; (void)argv;
+  /* model=FILE [clip=NAME] [clips=own|humanoid] [rig=PROFILE]: a rig's clip, as a world
+     stands it (normalised; the clip library retargeted onto it unless
+     clips=own), its planted feet's slide per stride */
+  const char *model = NULL, *clip = "walk", *library = "humanoid", *rig = NULL;
+  for (int i = 0; i < argc; i++) {
+    if (!strncmp(argv[i], "model=", 6)) model = argv[i] + 6;
+    else if (!strncmp(argv[i], "clip=", 5)) clip = argv[i] + 5;
+    else if (!strncmp(argv[i], "clips=", 6)) library = strcmp(argv[i] + 6, "own") ? argv[i] + 6 : NULL;
+    else if (!strncmp(argv[i], "rig=", 4)) rig = argv[i] + 4;
+    else { fprintf(stderr, "bench foot_slide: unknown argument %s (model=FILE clip=NAME clips=own|humanoid rig=PROFILE)\n", argv[i]); return 2; }
+  }
+  if (model) {
+    adapt_world_desc wd = {0};
+    wd.asset_paths[0] = ADAPT_ASSETS_BUILD_DIR;
+    wd.asset_paths[1] = ADAPT_SOURCE_ASSETS_DIR;
+    adapt_error err;
+    adapt_world *w = adapt_world_make(&wd, &err);
+    const adapt_model *m = w ? adapt_world_load_model_scaled(w, model, rig, library, 1.0f, &err) : NULL;
+    int k = m ? adapt_model_find_clip_index(m, clip) : -1;
+    if (!m || k < 0) {
+      fprintf(stderr, "bench foot_slide: %s\n", !m ? err.message : "no such clip");
+      adapt_world_destroy(w);
+      return 1;
+    }
+    const adapt_clip_analysis *a = &m->analysis[k];
+    printf("bench foot_slide model=%s clip=%s clips=%s cm_per_stride=%.2f left_cm=%.2f right_cm=%.2f contacts=%d%d speed=%.3f\n", model, clip,
+           library ? library : "own", 100 * fmaxf(a->foot_slide[0], a->foot_slide[1]), 100 * a->foot_slide[0], 100 * a->foot_slide[1],
+           a->has_contact[0], a->has_contact[1], (double)a->speed);
+    adapt_world_destroy(w);
+    return 0;
+  }
   /* the clips' own foot slide, from the analysis at load */
   adapt_error err;
   adapt_model *m = adapt_model_load(ADAPT_ASSETS_BUILD_DIR "/humanoid.glb", &err);

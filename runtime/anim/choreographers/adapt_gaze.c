@@ -26,6 +26,8 @@ typedef struct gaze {
   int path_count;                   /* the shadow and its ancestors, parents first: */
   uint8_t path[ADAPT_MAX_JOINTS];   /* the only joints whose model space the solve needs */
   adapt_xform root;                 /* the skeleton root's model transform */
+  adapt_quat rest_parent[2];        /* each segment's parent's rest rotation in model space, */
+  adapt_quat rest_head;             /* and the head's: a joint's turn is its model rotation against these */
 } gaze;
 
 _Static_assert(ADAPT_MAX_JOINTS <= 256, "gaze paths store joints in bytes");
@@ -66,6 +68,17 @@ static bool gaze_init(void *state, const adapt_choreo_setup *s, adapt_error *err
   for (int j = 0; j < s->skeleton->joint_count; j++)
     if (needed[j]) g->path[g->path_count++] = (uint8_t)j;
   g->root = adapt_l2m_root(s->skeleton);
+  { /* rest rotations in model space (a rig's rest locals need not be identities) */
+    adapt_xform local[ADAPT_MAX_JOINTS], model[ADAPT_MAX_JOINTS];
+    adapt_pose_rest(s->skeleton, local);
+    adapt_l2m_job job = {s->skeleton, local, model, NULL};
+    adapt_l2m_run(&job);
+    for (int si = 0; si < 2; si++) {
+      int parent = g->seg[si].count ? s->skeleton->parents[g->seg[si].joints[0]] : -1;
+      g->rest_parent[si] = parent >= 0 ? model[parent].r : adapt_q_identity();
+    }
+    g->rest_head = model[g->seg[1].joints[g->seg[1].count - 1]].r;
+  }
   return true;
 }
 
@@ -178,7 +191,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
          animation already turned the segment's parent */
       adapt_vec3 fwd = adapt_v3(0, 0, 1);
       if (parent >= 0) {
-        adapt_vec3 f2 = adapt_q_rotate(adapt_q_mul(model[parent].r, adapt_q_conj(s->rest[parent].r)), fwd);
+        adapt_vec3 f2 = adapt_q_rotate(adapt_q_mul(model[parent].r, adapt_q_conj(g->rest_parent[si])), fwd);
         f2.y = 0;
         if (adapt_v3_length(f2) > 0.1f) fwd = adapt_v3_normalize(f2);
       }
@@ -221,7 +234,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   if (g->has_target) { /* how far the head's forward is from the target */
     int head = g->seg[1].joints[g->seg[1].count - 1];
     ensure(&ps, head);
-    adapt_vec3 f = adapt_q_rotate(adapt_q_mul(model[head].r, adapt_q_conj(s->rest[head].r)), adapt_v3(0, 0, 1));
+    adapt_vec3 f = adapt_q_rotate(adapt_q_mul(model[head].r, adapt_q_conj(g->rest_head)), adapt_v3(0, 0, 1));
     adapt_vec3 d = adapt_v3_normalize(adapt_v3_sub(t, model[head].t));
     float error = acosf(fmaxf(-1, fminf(1, adapt_v3_dot(adapt_v3_normalize(f), d))));
     adapt_choreo_set_flag(ctx, "gaze_error", error);
