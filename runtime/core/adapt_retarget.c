@@ -121,11 +121,56 @@ static float leg_height(const body_chains *b, const adapt_xform *model) {
   return top - foot;
 }
 
-bool adapt_retarget_make(adapt_retarget *r, const adapt_skeleton *source, const adapt_skeleton *target, adapt_error *err) {
+/* Aligns, rests, placed joints and scale for the map in r (hips set). */
+static void finish(adapt_retarget *r, const body_chains *sb, const body_chains *tb) {
+  const adapt_skeleton *source = r->source, *target = r->target;
+  /* rest poses, and each mapped bone turned to lie along its source bone:
+     the bone from a joint toward the next mapped joint below it */
+  adapt_xform sm[ADAPT_MAX_JOINTS];
+  rest_model(source, sm);
+  rest_model(target, r->target_rest);
+  for (int j = 0; j < source->joint_count; j++) { r->source_rest_inv[j] = adapt_q_conj(sm[j].r); r->source_rest_pos[j] = sm[j].t; }
+  r->source_hips_rest = sm[r->source_hips].t;
+  r->mapped = 0;
+  for (int j = 0; j < target->joint_count; j++) {
+    int p = target->parents[j];
+    /* a mapped joint whose parent is not (or does not map to) its source's
+       ancestor is placed, not hung: an IK foot under the root */
+    r->detached[j] = r->map[j] >= 0 && j != r->target_hips && (p < 0 || r->map[p] < 0 || !adapt_skeleton_is_below(source, r->map[j], r->map[p]));
+    if (r->map[j] < 0) continue;
+    r->mapped++;
+    if (j == r->target_hips) continue; /* the pelvis turns as the source's does */
+    int below = -1;
+    for (int c = j + 1; c < target->joint_count && below < 0; c++)
+      if (r->map[c] >= 0 && adapt_skeleton_is_below(target, c, j) && adapt_skeleton_is_below(source, r->map[c], r->map[j]) && r->map[c] != r->map[j]) below = c;
+    if (below < 0) continue;
+    adapt_vec3 td = adapt_v3_sub(r->target_rest[below].t, r->target_rest[j].t), sd = adapt_v3_sub(sm[r->map[below]].t, sm[r->map[j]].t);
+    if (adapt_v3_length(td) > 1e-6f && adapt_v3_length(sd) > 1e-6f) r->align[j] = adapt_q_from_to(td, sd);
+  }
+  /* leg length: where the legs start (the hip joints, which some rigs hang
+     from a root on the floor) over the feet, ours over the source's; without
+     legs on both, the hips over the lowest joint */
+  float th, sh;
+  if (sb && tb) { th = leg_height(tb, r->target_rest); sh = leg_height(sb, sm); }
+  else {
+    float tl = INFINITY, sl = INFINITY;
+    for (int j = 0; j < target->joint_count; j++) tl = fminf(tl, r->target_rest[j].t.y);
+    for (int j = 0; j < source->joint_count; j++) sl = fminf(sl, sm[j].t.y);
+    th = r->target_rest[r->target_hips].t.y - tl;
+    sh = sm[r->source_hips].t.y - sl;
+  }
+  r->scale = sh > 1e-4f && th > 1e-4f ? th / sh : 1.0f;
+}
+
+static void clear(adapt_retarget *r, const adapt_skeleton *source, const adapt_skeleton *target) {
   memset(r, 0, sizeof *r);
   r->source = source;
   r->target = target;
   for (int j = 0; j < ADAPT_MAX_JOINTS; j++) { r->map[j] = -1; r->align[j] = adapt_q_identity(); }
+}
+
+bool adapt_retarget_make(adapt_retarget *r, const adapt_skeleton *source, const adapt_skeleton *target, adapt_error *err) {
+  clear(r, source, target);
   body_chains sb, tb;
   const char *missing = chains_of(source, &sb);
   if (missing) { adapt_error_set(err, ADAPT_ERR_INVALID, "retarget: the source skeleton has no %s", missing); return false; }
@@ -145,34 +190,22 @@ bool adapt_retarget_make(adapt_retarget *r, const adapt_skeleton *source, const 
   }
   r->source_hips = sb.hips;
   r->target_hips = tb.hips;
-  /* rest poses, and each mapped bone turned to lie along its source bone:
-     the bone from a joint toward the next mapped joint below it */
-  adapt_xform sm[ADAPT_MAX_JOINTS];
-  rest_model(source, sm);
-  rest_model(target, r->target_rest);
-  for (int j = 0; j < source->joint_count; j++) { r->source_rest_inv[j] = adapt_q_conj(sm[j].r); r->source_rest_pos[j] = sm[j].t; }
-  /* a mapped joint whose parent is not (or does not map to) its source's
-     ancestor is placed, not hung: an IK foot under the root */
+  finish(r, &sb, &tb);
+  return true;
+}
+
+bool adapt_retarget_make_mapped(adapt_retarget *r, const adapt_skeleton *source, const adapt_skeleton *target, const int *map, adapt_error *err) {
+  clear(r, source, target);
+  int hips = -1;
   for (int j = 0; j < target->joint_count; j++) {
-    int p = target->parents[j];
-    r->detached[j] = r->map[j] >= 0 && j != tb.hips && (p < 0 || r->map[p] < 0 || !adapt_skeleton_is_below(source, r->map[j], r->map[p]));
+    if (map[j] < -1 || map[j] >= source->joint_count) { adapt_error_set(err, ADAPT_ERR_INVALID, "retarget: joint %d maps to %d, not a source joint", j, map[j]); return false; }
+    r->map[j] = map[j];
+    if (map[j] >= 0 && (hips < 0 || adapt_skeleton_depth(target, j) < adapt_skeleton_depth(target, hips))) hips = j;
   }
-  r->source_hips_rest = sm[sb.hips].t;
-  for (int j = 0; j < target->joint_count; j++) {
-    if (r->map[j] < 0) continue;
-    r->mapped++;
-    if (j == tb.hips) continue; /* the pelvis turns as the source's does */
-    int below = -1;
-    for (int c = j + 1; c < target->joint_count && below < 0; c++)
-      if (r->map[c] >= 0 && adapt_skeleton_is_below(target, c, j) && adapt_skeleton_is_below(source, r->map[c], r->map[j]) && r->map[c] != r->map[j]) below = c;
-    if (below < 0) continue;
-    adapt_vec3 td = adapt_v3_sub(r->target_rest[below].t, r->target_rest[j].t), sd = adapt_v3_sub(sm[r->map[below]].t, sm[r->map[j]].t);
-    if (adapt_v3_length(td) > 1e-6f && adapt_v3_length(sd) > 1e-6f) r->align[j] = adapt_q_from_to(td, sd);
-  }
-  /* leg length: where the legs start (the hip joints, which some rigs hang
-     from a root on the floor) over the feet, ours over the source's */
-  float th = leg_height(&tb, r->target_rest), sh = leg_height(&sb, sm);
-  r->scale = sh > 1e-4f && th > 1e-4f ? th / sh : 1.0f;
+  if (hips < 0) { adapt_error_set(err, ADAPT_ERR_INVALID, "retarget: no joint is mapped"); return false; }
+  r->target_hips = hips;
+  r->source_hips = map[hips];
+  finish(r, NULL, NULL); /* scale: the hips over the lowest joint, ours over the source's */
   return true;
 }
 

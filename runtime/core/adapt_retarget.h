@@ -48,6 +48,12 @@ typedef struct adapt_retarget {
 ** message names what is missing. */
 bool adapt_retarget_make(adapt_retarget *r, const adapt_skeleton *source, const adapt_skeleton *target, adapt_error *err);
 
+/* As adapt_retarget_make, with the correspondence given instead of found
+** by tags: map[j] the source joint target joint j follows, -1 none (a BVH
+** recording's joints by name). The hips are the shallowest mapped joint,
+** the scale their height over the lowest joint against the source's. */
+bool adapt_retarget_make_mapped(adapt_retarget *r, const adapt_skeleton *source, const adapt_skeleton *target, const int *map, adapt_error *err);
+
 /* A source pose (its model space: what l2m gives for source locals) as the
 ** target's local pose. */
 void adapt_retarget_pose(const adapt_retarget *r, const adapt_xform *source_model, adapt_xform *target_local);

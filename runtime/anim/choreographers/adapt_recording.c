@@ -6,16 +6,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/adapt_retarget.h"
 #include "io/adapt_bvh.h"
 #include "anim/choreographers/adapt_recording.h"
 
 typedef struct recording {
   adapt_bvh *bvh;
-  int map[ADAPT_MAX_JOINTS];       /* target joint -> bvh joint, -1 */
-  adapt_quat align_inv[ADAPT_MAX_JOINTS]; /* C^-1 per target joint */
-  adapt_quat rest_model[ADAPT_MAX_JOINTS];
-  float scale, time, speed;
-  adapt_vec3 bvh_root_rest;
+  adapt_skeleton *performer;       /* the recording's skeleton (its rest: offsets, no turns) */
+  adapt_retarget *retarget;        /* the performer onto the target (core/adapt_retarget.h) */
+  float time, speed;
   float ground_y;                  /* the recording's floor: its lowest joint in the first frame, file units */
   float height_fix;                /* metres added to the hips: our first frame's lowest joint on our floor */
   bool loop, in_place;
@@ -41,10 +40,6 @@ static const char *const conventions[3][26][2] = {
    {"thigh_l", "lThigh"}, {"shin_l", "lShin"}, {"foot_l", "lFoot"},
    {"thigh_r", "rThigh"}, {"shin_r", "rShin"}, {"foot_r", "rFoot"}, {NULL, NULL}},
 };
-
-static void bvh_rest_positions(const adapt_bvh *b, adapt_vec3 *pos) {
-  for (int j = 0; j < b->joint_count; j++) pos[j] = b->parent[j] < 0 ? b->offset[j] : adapt_v3_add(pos[b->parent[j]], b->offset[j]);
-}
 
 /* The lowest joint of frame 0, in file units: the performer's floor (as the
 ** lowest joint, a toe, stands over it). */
@@ -81,7 +76,8 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
     adapt_bvh_destroy(r->bvh);
     return false;
   }
-  for (int j = 0; j < sk->joint_count; j++) r->map[j] = -1;
+  int map[ADAPT_MAX_JOINTS];
+  for (int j = 0; j < sk->joint_count; j++) map[j] = -1;
   const cJSON *mapping = cJSON_GetObjectItemCaseSensitive(s->params, "mapping");
   int mapped = 0;
   if (cJSON_IsObject(mapping)) {
@@ -94,7 +90,7 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
         adapt_bvh_destroy(r->bvh);
         return false;
       }
-      r->map[j] = b;
+      map[j] = b;
       mapped++;
     }
   } else { /* the convention whose names match best */
@@ -106,7 +102,7 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
     }
     for (int k = 0; best >= 0 && conventions[best][k][0]; k++) {
       int j = adapt_skeleton_find(sk, conventions[best][k][0]), b = adapt_bvh_find(r->bvh, conventions[best][k][1]);
-      if (j >= 0 && b >= 0) { r->map[j] = b; mapped++; }
+      if (j >= 0 && b >= 0) { map[j] = b; mapped++; }
     }
   }
   if (mapped == 0) {
@@ -114,35 +110,32 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
     adapt_bvh_destroy(r->bvh);
     return false;
   }
-  /* rest alignment */
-  adapt_vec3 bpos[ADAPT_BVH_MAX_JOINTS];
-  bvh_rest_positions(r->bvh, bpos);
+  /* the performer as a skeleton (rest: its offsets, no turns), retargeted
+     onto ours by the one module every retargeting uses */
+  int parents[ADAPT_BVH_MAX_JOINTS];
+  const char *names[ADAPT_BVH_MAX_JOINTS];
+  adapt_xform rest[ADAPT_BVH_MAX_JOINTS];
+  for (int b = 0; b < r->bvh->joint_count; b++) {
+    parents[b] = r->bvh->parent[b];
+    names[b] = r->bvh->names[b];
+    rest[b] = (adapt_xform){r->bvh->offset[b], adapt_q_identity()};
+  }
+  adapt_skeleton_desc pd = {r->bvh->joint_count, parents, names, rest, NULL, NULL, NULL, 0};
+  r->performer = adapt_skeleton_make(&pd, err);
+  r->retarget = r->performer ? malloc(sizeof *r->retarget) : NULL;
+  if (!r->retarget || !adapt_retarget_make_mapped(r->retarget, r->performer, sk, map, err)) {
+    if (r->performer && !r->retarget) adapt_error_set(err, ADAPT_ERR_NOMEM, "recording '%s': out of memory", s->node);
+    free(r->retarget);
+    adapt_skeleton_destroy(r->performer);
+    adapt_bvh_destroy(r->bvh);
+    return false;
+  }
   adapt_xform model[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {sk, sk->rest, model, NULL};
   adapt_l2m_run(&l2m);
-  for (int j = 0; j < sk->joint_count; j++) {
-    r->rest_model[j] = model[j].r;
-    r->align_inv[j] = adapt_q_identity();
-    if (r->map[j] < 0) continue;
-    /* the bone: toward the first mapped child */
-    for (int c = j + 1; c < sk->joint_count; c++) {
-      if (sk->parents[c] != j || r->map[c] < 0) continue;
-      adapt_vec3 bd = adapt_v3_sub(bpos[r->map[c]], bpos[r->map[j]]), td = adapt_v3_sub(model[c].t, model[j].t);
-      if (adapt_v3_length(bd) > 1e-6f && adapt_v3_length(td) > 1e-6f) r->align_inv[j] = adapt_q_conj(adapt_q_from_to(bd, td));
-      break;
-    }
-  }
-  /* hips height ratio */
-  int hips = -1;
-  for (int j = 0; j < sk->joint_count && hips < 0; j++) if (r->map[j] >= 0 && sk->parents[j] < 0) hips = j;
-  float lowest = 0;
-  for (int b = 0; b < r->bvh->joint_count; b++) lowest = fminf(lowest, bpos[b].y - bpos[0].y);
-  /* hips over the lowest joint, ours and the recording's, at rest */
   float target_low = INFINITY;
   for (int j = 0; j < sk->joint_count; j++) target_low = fminf(target_low, model[j].t.y);
-  float target_h = hips >= 0 ? model[hips].t.y - target_low : 1;
-  r->scale = lowest < -1e-4f ? target_h / -lowest : 1.0f;
-  r->bvh_root_rest = r->bvh->offset[0];
+  int hips = r->retarget->target_hips;
   r->ground_y = first_frame_floor(r->bvh);
   /* the first frame on our skeleton: its lowest joint goes where ours is at rest */
   adapt_xform first[ADAPT_MAX_JOINTS], first_model[ADAPT_MAX_JOINTS];
@@ -162,33 +155,26 @@ static bool rec_init(void *state, const adapt_choreo_setup *s, adapt_error *err)
   return true;
 }
 
-static void rec_destroy(void *state) { adapt_bvh_destroy(((recording *)state)->bvh); }
+static void rec_destroy(void *state) {
+  recording *r = state;
+  adapt_bvh_destroy(r->bvh);
+  free(r->retarget);
+  adapt_skeleton_destroy(r->performer);
+}
 
 /* The retargeted local pose at time t (seconds into the recording). */
 static void retarget(const recording *r, const adapt_skeleton *s, float t, adapt_xform *pose) {
-  adapt_xform blocal[ADAPT_BVH_MAX_JOINTS];
-  adapt_quat bglobal[ADAPT_BVH_MAX_JOINTS];
+  adapt_xform blocal[ADAPT_BVH_MAX_JOINTS], bmodel[ADAPT_BVH_MAX_JOINTS];
   adapt_bvh_sample(r->bvh, t, r->loop, blocal);
-  for (int b = 0; b < r->bvh->joint_count; b++)
-    bglobal[b] = r->bvh->parent[b] < 0 ? blocal[b].r : adapt_q_mul(bglobal[r->bvh->parent[b]], blocal[b].r);
-  /* target model rotations, then locals */
-  adapt_quat target[ADAPT_MAX_JOINTS];
-  memcpy(pose, s->rest, sizeof(adapt_xform) * (size_t)s->joint_count);
-  for (int j = 0; j < s->joint_count; j++) {
-    int parent = s->parents[j];
-    adapt_quat parent_model = parent >= 0 ? target[parent] : adapt_q_identity();
-    if (r->map[j] >= 0) target[j] = adapt_q_normalize(adapt_q_mul(bglobal[r->map[j]], adapt_q_mul(r->align_inv[j], r->rest_model[j])));
-    else target[j] = adapt_q_mul(parent_model, s->rest[j].r);
-    pose[j].r = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_model), target[j]));
-    if (parent < 0 && r->map[j] >= 0) { /* the hips follow the recorded root */
-      adapt_vec3 d = adapt_v3_scale(adapt_v3_sub(blocal[r->map[j]].t, r->bvh_root_rest), r->scale);
-      if (r->in_place) { d.x = 0; d.z = 0; }
-      pose[j].t = adapt_v3_add(s->rest[j].t, d);
-      /* height: above the recording's floor, scaled, less what our first
-         frame's lowest joint would sink or float (our feet are not its) */
-      pose[j].t.y = (blocal[r->map[j]].t.y - r->ground_y) * r->scale + r->height_fix;
-    }
-  }
+  adapt_l2m_job job = {r->performer, blocal, bmodel, NULL};
+  adapt_l2m_run(&job);
+  adapt_retarget_pose(r->retarget, bmodel, pose);
+  int hips = r->retarget->target_hips, root = r->bvh->parent[0] < 0 ? 0 : -1;
+  for (int j = 0; r->in_place && j < s->joint_count; j++) /* the travel dropped */
+    if (j == hips || (j == 0 && s->parents[0] < 0)) { pose[j].t.x = s->rest[j].t.x; pose[j].t.z = s->rest[j].t.z; }
+  /* height: above the recording's floor, scaled, less what our first
+     frame's lowest joint would sink or float (our feet are not its) */
+  if (hips >= 0 && root >= 0 && s->parents[hips] < 0) pose[hips].t.y = (blocal[r->retarget->source_hips].t.y - r->ground_y) * r->retarget->scale + r->height_fix;
 }
 
 static void rec_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {

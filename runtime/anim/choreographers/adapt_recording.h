@@ -9,17 +9,16 @@
 ** LeftArm...; 3ds Max: LeftHip, LeftShoulder, LeftElbow...; Poser: hip,
 ** lThigh, lShldr...) to the humanoid's names.
 **
-** Retargeting: a BVH's rest pose (all channels zero) has identity rotations,
-** so a joint's world rotation D(t) in the recording is its turn from rest.
-** Each mapped joint's rest bone direction in the recording is aligned with
-** the target's (C = the rotation taking one to the other, computed once);
-** the target joint's model rotation is then D(t) * C^-1 * its rest rotation:
-** its bone points where the recorded bone points and twists with it, while
-** the target's own bone lengths stay (only rotations are copied). The hips
-** move by the recorded root motion scaled by the ratio of hip heights; their
-** height is the recorded root's height above the recording's floor (its
-** lowest point in the first frame), scaled the same way, so a full-body
-** recording stands on the ground, not a hip height above it.
+** Retargeting is core/adapt_retarget's, the one every retargeting uses: the
+** recording becomes a skeleton (its offsets as rest, no turns: a BVH's
+** rest pose has identity rotations, so a joint's world rotation in the
+** recording is its turn from rest), each mapped joint's rest bone is
+** aligned with the recorded one, and the target joint then turns as the
+** recorded bone does, keeping its own bone lengths. The hips move by the
+** recorded root motion scaled by the ratio of hip heights (over the lowest
+** joint); their height is the recorded root's height above the recording's
+** floor (its lowest point in the first frame), scaled the same way, so a
+** full-body recording stands on the ground, not a hip height above it.
 */
 #ifndef ADAPT_RECORDING_H
 #define ADAPT_RECORDING_H
