@@ -446,6 +446,20 @@ rig)
     "$adapt" rig "$fig" --profile "$tmp/bad.rig.json" > "$tmp/out" 2> "$tmp/err"; [ $? -eq 1 ] || fail "bad profile: exit status"
     grep -q "bad.rig.json: \"tags\".\"arm_joint_L_3\": 'palm' is not a tag" "$tmp/err" || fail "bad profile message: $(cat "$tmp/err")"
   fi
+  # joints with no names (the loader calls them joint<N>): every missing tag said, and how to give it
+  simple="$root/../shared/thirdparty/gltf-khronos/SimpleSkin.gltf"
+  if [ -f "$simple" ]; then
+    "$adapt" rig "$simple" > "$tmp/out" 2>&1 || fail "adapt rig SimpleSkin: exit $?"
+    grep -q "^not found: head hand.l hand.r foot.l foot.r" "$tmp/out" || fail "SimpleSkin's missing tags: $(cat "$tmp/out")"
+    grep -q '"tags": {"joint7": "head"' "$tmp/out" || fail "SimpleSkin: no example of how: $(cat "$tmp/out")"
+  fi
+  # a rig's retargeted walk, measured
+  girl="$root/../shared/thirdparty/gltf-cc0-characters/girl.glb"
+  if [ -f "$girl" ]; then
+    "$adapt" bench foot_slide model="$girl" clip=walk > "$tmp/out" 2>&1 || fail "bench foot_slide model=: exit $?: $(cat "$tmp/out")"
+    grep -q "^bench foot_slide model=$girl clip=walk clips=humanoid cm_per_stride=[0-2]\.[0-9]* .* contacts=11 " "$tmp/out" || fail "foot_slide: $(cat "$tmp/out")"
+    "$adapt" bench foot_slide model="$girl" clip=waltz > /dev/null 2>&1 && fail "a clip the rig lacks was measured"
+  fi
   "$adapt" rig "$(dirname "$adapt")/assets/plaza.glb" > /dev/null 2> "$tmp/err"; [ $? -eq 1 ] || fail "a scene is not a rig"
   grep -q "has no skin" "$tmp/err" || fail "plaza: $(cat "$tmp/err")"
   ;;
