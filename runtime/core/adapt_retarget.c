@@ -179,6 +179,17 @@ bool adapt_retarget_make(adapt_retarget *r, const adapt_skeleton *source, const 
     return false;
   }
   if (!tb.spine_n && !tb.head_n) { adapt_error_set(err, ADAPT_ERR_INVALID, "retarget: the rig has no joints tagged spine or head"); return false; }
+  { /* upright: a fox has head, hands and feet too */
+    adapt_xform tm[ADAPT_MAX_JOINTS];
+    rest_model(target, tm);
+    float y0 = INFINITY, y1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+    for (int j = 0; j < target->joint_count; j++) { y0 = fminf(y0, tm[j].t.y); y1 = fmaxf(y1, tm[j].t.y); z0 = fminf(z0, tm[j].t.z); z1 = fmaxf(z1, tm[j].t.z); }
+    if (z1 - z0 > y1 - y0) {
+      adapt_error_set(err, ADAPT_ERR_INVALID, "retarget: the rig is longer than it is tall (%.2f against %.2f: four-legged?); the clips are for upright rigs",
+                      (double)(z1 - z0), (double)(y1 - y0));
+      return false;
+    }
+  }
   r->map[tb.hips] = sb.hips;
   match(r, tb.spine, tb.spine_n, sb.spine, sb.spine_n, false, true);
   match(r, tb.head, tb.head_n, sb.head, sb.head_n, true, false);

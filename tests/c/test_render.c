@@ -138,7 +138,7 @@ static void textured_rig_shows_its_texture(void **state) {
       adapt_model *m = (adapt_model *)adapt_world_character(w[k], id)->model;
       assert_true(m->texture_count >= 1);
       assert_string_equal(m->warning, "");
-      if (k == 1) m->texture_count = 0; /* this world's copy only: drawn with its colours alone */
+      for (int q = 0; k == 1 && q < m->mesh_count; q++) m->meshes[q].texture = -1; /* this world's copy only: drawn with its colours alone */
       adapt_world_step(w[k]);
       if (k == 0) /* the box: the model's bounds projected */
         for (int corner = 0; corner < 8; corner++) {

@@ -135,6 +135,10 @@ describe("a third-party rig", function()
     world:step()
     local _, y = f:joint_position("b_Head_05")
     assert.is_true(y > 0.2 and y < 1.0, ("its head at %.2f m"):format(y))
+    -- and the humanoid clips are not for it
+    local g, err = world:spawn{ name = "fox2", model = fox, clips = "humanoid" }
+    assert.is_nil(g)
+    assert.matches("longer than it is tall", err)
   end)
 
   it("refuses a profile that is wrong, naming the key", function()
