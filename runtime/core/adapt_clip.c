@@ -233,3 +233,27 @@ adapt_vec3 adapt_clip_root_delta(const adapt_clip *clip, float t0, float t1, boo
   d.y = 0.0f;
   return d;
 }
+
+adapt_clip *adapt_clip_edited(const adapt_clip *c, const adapt_skeleton *s, adapt_track_edit edit, void *ud, bool in_place, adapt_error *err) {
+  int n = c->track_count ? c->track_count : 1;
+  adapt_track_desc *tracks = calloc((size_t)n, sizeof *tracks);
+  float **values = calloc((size_t)n, sizeof *values);
+  adapt_clip *out = NULL;
+  if (!tracks || !values) { adapt_error_set(err, ADAPT_ERR_NOMEM, "clip '%s': out of memory", c->name); goto done; }
+  for (int i = 0; i < c->track_count; i++) {
+    const adapt_track *t = &c->tracks[i];
+    int comps = t->channel == ADAPT_CHANNEL_TRANSLATION ? 3 : 4, per_key = comps * (t->interp == ADAPT_INTERP_CUBIC ? 3 : 1);
+    size_t count = (size_t)t->key_count * (size_t)per_key;
+    if (!(values[i] = malloc(sizeof(float) * (count ? count : 1)))) { adapt_error_set(err, ADAPT_ERR_NOMEM, "clip '%s': out of memory", c->name); goto done; }
+    memcpy(values[i], t->values, sizeof(float) * count);
+    if (edit) edit(t, values[i], count, ud);
+    tracks[i] = (adapt_track_desc){t->joint, (adapt_channel)t->channel, (adapt_interp)t->interp, t->key_count, t->times, values[i]};
+  }
+  adapt_clip_desc d = {c->name, s, c->track_count, tracks, c->duration, in_place};
+  out = adapt_clip_make(&d, err);
+done:
+  for (int i = 0; values && i < c->track_count; i++) free(values[i]);
+  free(values);
+  free(tracks);
+  return out;
+}

@@ -70,6 +70,14 @@ typedef struct adapt_clip {
 adapt_clip *adapt_clip_make(const adapt_clip_desc *desc, adapt_error *err);
 void adapt_clip_destroy(adapt_clip *clip);
 
+/* A copy of clip on skeleton (the same joints), each track's keys first
+** handed to edit(track, values, count, ud) to rewrite in place (count
+** floats: comps per key, times 3 for cubic: in, value, out); in_place as in
+** adapt_clip_desc. NULL with err when out of memory or the copy is refused. */
+typedef void (*adapt_track_edit)(const adapt_track *track, float *values, size_t count, void *ud);
+adapt_clip *adapt_clip_edited(const adapt_clip *clip, const adapt_skeleton *skeleton, adapt_track_edit edit, void *ud, bool in_place,
+                              adapt_error *err);
+
 /* Travel of the root joint, horizontal (y = 0), between t0 and t1 (t1 >= t0).
 ** With loop, times past the end wrap and each full cycle adds root_end -
 ** root_start; without, times clamp to [0, duration]. */

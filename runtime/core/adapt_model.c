@@ -76,27 +76,14 @@ static adapt_skeleton *scaled_skeleton(const adapt_skeleton *s, float k, adapt_e
   return out;
 }
 
+static void scale_translations(const adapt_track *t, float *values, size_t count, void *ud) {
+  float k = *(const float *)ud;
+  if (t->channel == ADAPT_CHANNEL_TRANSLATION)
+    for (size_t q = 0; q < count; q++) values[q] *= k;
+}
+
 static adapt_clip *scaled_clip(const adapt_clip *c, const adapt_skeleton *s, float k, adapt_error *err) {
-  adapt_track_desc *tracks = calloc((size_t)(c->track_count ? c->track_count : 1), sizeof *tracks);
-  float **values = calloc((size_t)(c->track_count ? c->track_count : 1), sizeof *values);
-  adapt_clip *out = NULL;
-  if (!tracks || !values) { adapt_error_set(err, ADAPT_ERR_NOMEM, "scale: out of memory"); goto done; }
-  for (int i = 0; i < c->track_count; i++) {
-    const adapt_track *t = &c->tracks[i];
-    int comps = t->channel == ADAPT_CHANNEL_TRANSLATION ? 3 : 4, per_key = comps * (t->interp == ADAPT_INTERP_CUBIC ? 3 : 1);
-    size_t count = (size_t)t->key_count * (size_t)per_key;
-    values[i] = malloc(sizeof(float) * count);
-    if (!values[i]) { adapt_error_set(err, ADAPT_ERR_NOMEM, "scale: out of memory"); goto done; }
-    for (size_t q = 0; q < count; q++) values[i][q] = t->channel == ADAPT_CHANNEL_TRANSLATION ? t->values[q] * k : t->values[q];
-    tracks[i] = (adapt_track_desc){t->joint, (adapt_channel)t->channel, (adapt_interp)t->interp, t->key_count, t->times, values[i]};
-  }
-  adapt_clip_desc d = {c->name, s, c->track_count, tracks, c->duration, !c->has_root_motion};
-  out = adapt_clip_make(&d, err);
-done:
-  for (int i = 0; values && i < c->track_count; i++) free(values[i]);
-  free(values);
-  free(tracks);
-  return out;
+  return adapt_clip_edited(c, s, scale_translations, &k, !c->has_root_motion, err);
 }
 
 adapt_model *adapt_model_scaled(const adapt_model *m, float k, adapt_error *err) {

@@ -411,47 +411,36 @@ bool adapt_rig_changes(const adapt_model *m, const adapt_rig_profile *p, const a
   return turned || scaled || tags || roles;
 }
 
-/* c with its root joints' keys moved by fold (rotation keys turned, translation
-** keys turned and moved; cubic tangents turned only), on skeleton s. */
-static adapt_clip *folded_clip(const adapt_clip *c, const adapt_skeleton *s, adapt_xform fold, adapt_error *err) {
-  int n = c->track_count ? c->track_count : 1;
-  adapt_track_desc *tracks = calloc((size_t)n, sizeof *tracks);
-  float **values = calloc((size_t)n, sizeof *values);
-  adapt_clip *out = NULL;
-  if (!tracks || !values) { adapt_error_set(err, ADAPT_ERR_NOMEM, "rig: out of memory"); goto done; }
-  for (int i = 0; i < c->track_count; i++) {
-    const adapt_track *t = &c->tracks[i];
-    bool rot = t->channel != ADAPT_CHANNEL_TRANSLATION, cubic = t->interp == ADAPT_INTERP_CUBIC;
-    int comps = rot ? 4 : 3, per_key = comps * (cubic ? 3 : 1);
-    size_t count = (size_t)t->key_count * (size_t)per_key;
-    if (!(values[i] = malloc(sizeof(float) * count))) { adapt_error_set(err, ADAPT_ERR_NOMEM, "rig: out of memory"); goto done; }
-    memcpy(values[i], t->values, sizeof(float) * count);
-    if (s->parents[t->joint] < 0)
-      for (size_t v = 0; v < count; v += (size_t)comps) {
-        float *x = values[i] + v;
-        bool tangent = cubic && (v / (size_t)comps) % 3 != 1; /* in, value, out */
-        if (rot) {
-          adapt_quat qv = adapt_q_mul(fold.r, adapt_q(x[0], x[1], x[2], x[3]));
-          x[0] = qv.x; x[1] = qv.y; x[2] = qv.z; x[3] = qv.w;
-        } else {
-          adapt_vec3 tv = adapt_q_rotate(fold.r, adapt_v3(x[0], x[1], x[2]));
-          if (!tangent) tv = adapt_v3_add(tv, fold.t);
-          x[0] = tv.x; x[1] = tv.y; x[2] = tv.z;
-        }
-      }
-    tracks[i] = (adapt_track_desc){t->joint, (adapt_channel)t->channel, (adapt_interp)t->interp, t->key_count, t->times, values[i]};
+typedef struct folding { const adapt_skeleton *s; adapt_xform fold; } folding;
+
+/* A root joint's keys moved by the fold: rotations turned, translations
+** turned and moved (cubic tangents turned only). */
+static void fold_root(const adapt_track *t, float *values, size_t count, void *ud) {
+  const folding *f = ud;
+  if (f->s->parents[t->joint] >= 0) return;
+  bool rot = t->channel != ADAPT_CHANNEL_TRANSLATION, cubic = t->interp == ADAPT_INTERP_CUBIC;
+  size_t comps = rot ? 4 : 3;
+  for (size_t v = 0; v < count; v += comps) {
+    float *x = values + v;
+    if (rot) {
+      adapt_quat q = adapt_q_mul(f->fold.r, adapt_q(x[0], x[1], x[2], x[3]));
+      x[0] = q.x; x[1] = q.y; x[2] = q.z; x[3] = q.w;
+    } else {
+      adapt_vec3 p = adapt_q_rotate(f->fold.r, adapt_v3(x[0], x[1], x[2]));
+      if (!cubic || (v / comps) % 3 == 1) p = adapt_v3_add(p, f->fold.t); /* in, value, out: only the value moves */
+      x[0] = p.x; x[1] = p.y; x[2] = p.z;
+    }
   }
-  /* in place when it had no travel and has none turned either (a Z-up
-     armature's travel was in its y, where the clip could not see it) */
+}
+
+/* c with its root joints' keys moved by fold, on skeleton s; in place when
+** it had no travel and has none turned either (a Z-up armature's travel was
+** in its y, where the clip could not see it). */
+static adapt_clip *folded_clip(const adapt_clip *c, const adapt_skeleton *s, adapt_xform fold, adapt_error *err) {
+  folding f = {s, fold};
   adapt_vec3 travel = adapt_q_rotate(fold.r, adapt_v3_sub(c->root_end, c->root_start));
   bool in_place = !c->has_root_motion && !(c->root_joint >= 0 && sqrtf(travel.x * travel.x + travel.z * travel.z) > 0.01f);
-  adapt_clip_desc d = {c->name, s, c->track_count, tracks, c->duration, in_place};
-  out = adapt_clip_make(&d, err);
-done:
-  for (int i = 0; values && i < c->track_count; i++) free(values[i]);
-  free(values);
-  free(tracks);
-  return out;
+  return adapt_clip_edited(c, s, fold_root, &f, in_place, err);
 }
 
 adapt_model *adapt_rig_normalized(const adapt_model *m, const adapt_rig_profile *p, const adapt_rig_report *r, adapt_error *err) {

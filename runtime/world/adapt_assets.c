@@ -86,26 +86,41 @@ static adapt_model *stand(adapt_model *m, const char *path, const char *rig, ada
   return n;
 }
 
+/* The world's model cache: a model by its key (path and what was done to
+** it), or NULL; room for one more (false with err when full); keeping one. */
+static const adapt_model *cached(const world_assets *a, const char *key) {
+  for (int i = 0; i < a->model_count; i++)
+    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
+  return NULL;
+}
+
+static bool room(const world_assets *a, adapt_error *err) {
+  if (a->model_count < WORLD_MAX_MODELS) return true;
+  adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
+  return false;
+}
+
+static const adapt_model *keep(world_assets *a, const char *key, adapt_model *m) {
+  if (!m) return NULL;
+  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
+  a->models[a->model_count++].model = m;
+  return m;
+}
+
 const adapt_model *adapt_world_load_model_rig(adapt_world *w, const char *name, const char *rig, adapt_error *err) {
   world_assets *a = &w->assets;
   char path[512], key[sizeof a->models[0].path];
   if (!adapt_world_resolve_asset(w, name, path, sizeof path, err)) return NULL;
   snprintf(key, sizeof key, "%.300s%s%.200s", path, rig ? "|rig:" : "", rig ? rig : "");
-  for (int i = 0; i < a->model_count; i++)
-    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
-  if (a->model_count == WORLD_MAX_MODELS) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
-    return NULL;
-  }
+  const adapt_model *have = cached(a, key);
+  if (have || !room(a, err)) return have;
   const char *roots[ADAPT_MAX_ASSET_PATHS];
   for (int i = 0; i < a->path_count; i++) roots[i] = a->paths[i];
   adapt_model *m = adapt_model_load_within(path, roots, a->path_count, err);
   if (!m) return NULL;
   if (m->warning[0]) fprintf(stderr, "adapt: %s: %s\n", path, m->warning); /* loaded, but not all of it: said once, when it loads */
   if (m->skeleton && !(m = stand(m, path, rig, err))) return NULL;
-  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
-  a->models[a->model_count++].model = m;
-  return m;
+  return keep(a, key, m);
 }
 
 const adapt_model *adapt_world_load_model(adapt_world *w, const char *name, adapt_error *err) { return adapt_world_load_model_rig(w, name, NULL, err); }
@@ -115,19 +130,9 @@ static const adapt_model *with_clips(adapt_world *w, const adapt_model *base, co
   world_assets *a = &w->assets;
   char key[sizeof a->models[0].path];
   snprintf(key, sizeof key, "%.300s|rig:%.100s|clips:%.80s", base->path, rig ? rig : "", library);
-  for (int i = 0; i < a->model_count; i++)
-    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
-  const adapt_model *lib = adapt_world_load_model(w, library, err);
-  if (!lib) return NULL;
-  if (a->model_count == WORLD_MAX_MODELS) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
-    return NULL;
-  }
-  adapt_model *m = adapt_retarget_model(base, lib, err);
-  if (!m) return NULL;
-  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
-  a->models[a->model_count++].model = m;
-  return m;
+  const adapt_model *have = cached(a, key), *lib = have ? NULL : adapt_world_load_model(w, library, err);
+  if (have || !lib || !room(a, err)) return have;
+  return keep(a, key, adapt_retarget_model(base, lib, err));
 }
 
 const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *name, const char *rig, const char *clips, float scale, adapt_error *err) {
@@ -138,17 +143,9 @@ const adapt_model *adapt_world_load_model_scaled(adapt_world *w, const char *nam
   world_assets *a = &w->assets;
   char key[sizeof a->models[0].path];
   snprintf(key, sizeof key, "%.300s|rig:%.100s|clips:%.40s@%g", base->path, rig ? rig : "", clips ? clips : "", (double)scale);
-  for (int i = 0; i < a->model_count; i++)
-    if (strcmp(a->models[i].path, key) == 0) return a->models[i].model;
-  if (a->model_count == WORLD_MAX_MODELS) {
-    adapt_error_set(err, ADAPT_ERR_INVALID, "world: more than %d distinct models", WORLD_MAX_MODELS);
-    return NULL;
-  }
-  adapt_model *m = adapt_model_scaled(base, scale, err);
-  if (!m) return NULL;
-  snprintf(a->models[a->model_count].path, sizeof a->models[0].path, "%s", key);
-  a->models[a->model_count++].model = m;
-  return m;
+  const adapt_model *have = cached(a, key);
+  if (have || !room(a, err)) return have;
+  return keep(a, key, adapt_model_scaled(base, scale, err));
 }
 
 adapt_registry *adapt_world_registry(adapt_world *w) { return &w->assets.registry; }
