@@ -52,7 +52,11 @@ end)
 -- scheduler.trace as {tick, path, status}, and note them in the world's JSON
 -- trace as {"behavior_tick", "nodes": [{"path", "status"}]}), sleep (false:
 -- every node of every tree ticked every tick, none asleep: for checking that
--- sleeping changes nothing).
+-- sleeping changes nothing), spread (true: half the personal trees -- every
+-- other character -- tick half a period earlier, so at 60 Hz steps and 30 Hz
+-- behavior the steps share the work of a crowd instead of alternating heavy
+-- and light; events and triggers keep the period's own step. Off by
+-- default: a scene's characters then act on the same steps as before).
 function behavior.scheduler(world, options)
   options = options or {}
   local hz = options.hz or 30
@@ -62,6 +66,7 @@ function behavior.scheduler(world, options)
     processes = {}, order = {}, events = {}, ended = {}, commands = {}, trace = options.trace and {} or nil,
     pending = options.trace and {} or nil, -- the runners' shared sink for this tick's statuses
     sleep = options.sleep ~= false,
+    spread = options.spread == true, phase = false,
   }, Scheduler)
   s.now = world:time()
   s.clock = function() return s.now end
@@ -120,7 +125,7 @@ function Scheduler:process(character)
   local a = actor.new(character)
   local p = self.processes[a]
   if not p then
-    p = { actor = a, name = a.name }
+    p = { actor = a, name = a.name, lane = #self.order % 2 } -- lane 1: ticked half a period early (spread)
     self.processes[a] = p
     self.order[#self.order + 1] = p
   end
@@ -591,9 +596,51 @@ local function check_triggers(s)
 end
 
 --- One behavior tick (the world's steps call this through advance).
-function Scheduler:tick()
-  self.ticks = self.ticks + 1
+-- The personal trees (of one lane, or all with lane nil).
+local function tick_personal(self, lane)
+  for _, p in ipairs(self.order) do
+    if lane and p.lane ~= lane then
+      -- the other half's step
+    elseif not p.actor.character:exists() then
+      p.runner, p.personal, p.stopping = nil, nil, false -- despawned (or left on arrival): its tree ends
+    elseif not p.owner then
+      if p.stopping then
+        if not p.runner or p.runner:terminate() then p.stopping = false; new_personal_runner(self, p) end
+      else
+        if p.personal and not p.runner then new_personal_runner(self, p) end
+        if p.runner and p.runner.status == "running" then
+          local before = p.runner.error
+          p.runner:tick()
+          if p.runner.error and not before then report(self, "personal tree of '" .. p.name .. "'", p.runner.error) end
+        end
+      end
+    end
+  end
+end
+
+-- This tick's node statuses, from every runner (finished ones too): kept in
+-- self.trace and noted in the JSON trace.
+local function note_trace(self)
+  if not (self.trace and #self.pending > 0) then return end
+  local fresh = {}
+  for i, e in ipairs(self.pending) do
+    self.trace[#self.trace + 1] = e
+    fresh[i] = { path = e.path, status = e.status }
+    self.pending[i] = nil
+  end
+  self.world:trace_note{ behavior_tick = self.ticks, nodes = fresh }
+end
+
+-- One behavior tick: triggers, events and the personal trees; with lane 1
+-- (spread), only the personal trees of that lane, half a period early.
+function Scheduler:tick(lane)
   self.now = self.world:time()
+  if lane == 1 then
+    tick_personal(self, 1)
+    note_trace(self)
+    return
+  end
+  self.ticks = self.ticks + 1
   check_triggers(self)
   for _, inst in ipairs(self.events) do
     if inst.state == "queued" then self:admit(inst) end
@@ -643,41 +690,19 @@ function Scheduler:tick()
   local active = {}
   for _, inst in ipairs(self.events) do if not finished(inst.state) then active[#active + 1] = inst end end
   self.events = active
-  for _, p in ipairs(self.order) do
-    if not p.actor.character:exists() then
-      p.runner, p.personal, p.stopping = nil, nil, false -- despawned (or left on arrival): its tree ends
-    elseif not p.owner then
-      if p.stopping then
-        if not p.runner or p.runner:terminate() then p.stopping = false; new_personal_runner(self, p) end
-      else
-        if p.personal and not p.runner then new_personal_runner(self, p) end
-        if p.runner and p.runner.status == "running" then
-          local before = p.runner.error
-          p.runner:tick()
-          if p.runner.error and not before then report(self, "personal tree of '" .. p.name .. "'", p.runner.error) end
-        end
-      end
-    end
-  end
-  if self.trace and #self.pending > 0 then
-    -- this tick's node statuses, from every runner (finished ones too): kept
-    -- in self.trace and noted in the JSON trace
-    local fresh = {}
-    for i, e in ipairs(self.pending) do
-      self.trace[#self.trace + 1] = e
-      fresh[i] = { path = e.path, status = e.status }
-      self.pending[i] = nil
-    end
-    self.world:trace_note{ behavior_tick = self.ticks, nodes = fresh }
-  end
+  tick_personal(self, self.spread and 0 or nil)
+  note_trace(self)
 end
 
---- Advances the behavior clock by dt seconds of simulation, ticking as due.
+--- Advances the behavior clock by dt seconds of simulation, ticking as due
+-- (spread: in half periods, lane 1's personal trees on the first half).
 function Scheduler:advance(dt)
   self.behind = self.behind + dt
-  while self.behind >= self.period - 1e-9 do
-    self.behind = self.behind - self.period
-    self:tick()
+  local step = self.spread and self.period * 0.5 or self.period
+  while self.behind >= step - 1e-9 do
+    self.behind = self.behind - step
+    if self.spread then self.phase = not self.phase end
+    if self.phase then self:tick(1) else self:tick() end
   end
 end
 

@@ -86,11 +86,11 @@ describe("the narrative scene", function()
     local hit
     for _, h in ipairs(story.world:hits()) do if h.character == story.cast.carl and h.thrower == story.cast.kid then hit = h end end
     assert.is_truthy(hit, "the ball did not hit Carl")
-    assert.is_true(hit.time > story.talk_began and hit.time < 50)
+    assert.is_true(hit.time > story.talk_began and hit.time < 50, ("hit at %.1f s, the talk began at %.1f s"):format(hit.time, story.talk_began))
     local talk = story.talk.started[1]
     assert.are.equal(1, talk.resumed)
     assert.are.equal(1, #story.talk.started) -- the same conversation went on
-    assert.is_true(talk.state == "running" or talk.state == "success")
+    assert.is_true(talk.state == "running" or talk.state == "success", ("the talk ended %s: %s"):format(tostring(talk.state), tostring(talk.why)))
   end)
 
   it("chases at running speed and fails with the boy beyond reach", function()

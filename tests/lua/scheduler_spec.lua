@@ -159,4 +159,38 @@ describe("the scheduler", function()
     assert.has_error(function() adapt.event{ name = "x", roles = { "a" }, on_preempt = "pause", tree = function() end } end,
       'adapt.event \'x\': on_preempt is "terminate" (the default), "resume" or "requeue"')
   end)
+
+  it("spreads the personal trees over both steps of a period when asked, each still at 30 Hz", function()
+    for _, spread in ipairs { false, true } do
+      local world = adapt.world{ seed = 1 }
+      local director = adapt.scheduler(world, { spread = spread })
+      local per_frame, per_tree = {}, {}
+      for k = 1, 10 do
+        local c = world:spawn{ name = "p" .. k, at = { k, 0, 0 } }
+        director:set_personal(c, function()
+          return bt.leaf(function()
+            while true do
+              local f = world:frame()
+              per_frame[f] = (per_frame[f] or 0) + 1
+              per_tree[k] = (per_tree[k] or 0) + 1
+              bt.yield()
+            end
+          end)
+        end)
+      end
+      world:run{ seconds = 2 }
+      local busiest, quietest = 0, math.huge
+      for f = 10, world:frame() - 1 do
+        busiest, quietest = math.max(busiest, per_frame[f] or 0), math.min(quietest, per_frame[f] or 0)
+      end
+      for k = 1, 10 do assert.is_true(math.abs(per_tree[k] - 60) <= 1, ("tree %d ticked %d times in 2 s"):format(k, per_tree[k])) end
+      if spread then
+        assert.are.equal(5, busiest) -- half the trees on each step
+        assert.are.equal(5, quietest)
+      else
+        assert.are.equal(10, busiest) -- all of them every other step
+        assert.are.equal(0, quietest)
+      end
+    end
+  end)
 end)

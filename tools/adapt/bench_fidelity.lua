@@ -8,7 +8,12 @@
 -- split: animation (every character's graph), navigation (DetourCrowd and the
 -- layer), behavior (the scheduler's ticks), other (props, events, callbacks).
 --   adapt bench fidelity [--agents 10,50,150] [--seconds S] [--threads 1,2]
---                        [--plot FILE.png]
+--                        [--spread on|off] [--plot FILE.png]
+-- The steps are uneven (behavior ticks at 30 Hz on 60 Hz steps; ragdolls):
+-- p95_ms and max_ms are the 95th percentile and the longest step of the
+-- timed windows, what a frame budget sees. --spread (on by default) has the
+-- scheduler tick half the personal trees half a period early, so the two
+-- steps of each behavior period share the trees.
 -- (T threads animate the characters; navigation and Lua stay on one. Several
 -- thread counts run the sweep once each; --plot draws update rate against
 -- agents on log axes with the 60 Hz line, one line per thread count, like
@@ -16,7 +21,7 @@
 local adapt = require "adapt"
 local bt = require "adapt.bt"
 
-local counts, seconds, thread_counts, plot_path = { 10, 50, 150, 300, 500, 1000, 2000 }, 1.0, { 1 }, nil
+local counts, seconds, thread_counts, plot_path, spread = { 10, 50, 150, 300, 500, 1000, 2000 }, 1.0, { 1 }, nil, true
 local i = 1
 while arg and arg[i] do
   if arg[i] == "--agents" and arg[i + 1] then
@@ -38,11 +43,14 @@ while arg and arg[i] do
     if not f then error("bench fidelity: cannot write the plot: " .. why) end
     f:close()
     i = i + 2
+  elseif arg[i] == "--spread" and (arg[i + 1] == "on" or arg[i + 1] == "off") then
+    spread = arg[i + 1] == "on"
+    i = i + 2
   elseif arg[i] == "--seconds" and arg[i + 1] then
     seconds = assert(tonumber(arg[i + 1]), "--seconds takes a number")
     i = i + 2
   else
-    error("bench fidelity: unknown argument '" .. tostring(arg[i]) .. "' (--agents N,N,... --seconds S --threads T,T --plot FILE.png)")
+    error("bench fidelity: unknown argument '" .. tostring(arg[i]) .. "' (--agents N,N,... --seconds S --threads T,T --spread on|off --plot FILE.png)")
   end
 end
 
@@ -89,7 +97,7 @@ local function measure(n, threads)
   os.remove(obj)
   collectgarbage("collect")
   local heap_before = collectgarbage("count") -- KB, before anyone exists
-  local director = adapt.scheduler(world, { hz = 30 })
+  local director = adapt.scheduler(world, { hz = 30, spread = spread })
   local people = {}
   for k = 0, n - 1 do
     people[#people + 1] = assert(world:spawn{ name = "a" .. k, at = { (k % side - side / 2) * spacing, 0, (k // side - side / 2) * spacing } })
@@ -117,25 +125,36 @@ local function measure(n, threads)
   local behavior = 0
   local tick = director.tick
   director.tick = function(self) local t0 = adapt.wall_clock(); tick(self); behavior = behavior + adapt.wall_clock() - t0 end
+  -- each step's wall time: from one on_step call to the next
+  local steps, last = {}, nil
+  world:on_step(function()
+    local t = adapt.wall_clock()
+    if last then steps[#steps + 1] = t - last end
+    last = t
+  end)
   world:run{ seconds = 2 } -- warm up: everyone walking, gesturing, reaching
-  local rows = {}
+  local rows, all = {}, {}
   for _ = 1, 3 do
     behavior = 0
     world:profile(true)
     local frames = math.max(10, math.floor(seconds * 60 / math.max(1, n / 500)))
+    steps, last = {}, nil
     local t0 = adapt.wall_clock()
     world:run{ frames = frames }
     local total = adapt.wall_clock() - t0
     local p = world:profile()
     world:profile(false)
+    for _, d in ipairs(steps) do all[#all + 1] = d end
     rows[#rows + 1] = { total / frames * 1e3, p.animation / frames * 1e3, p.navigation / frames * 1e3, behavior / frames * 1e3,
                         (total - p.animation - p.navigation - behavior) / frames * 1e3 }
   end
+  table.sort(all)
   table.sort(rows, function(a, b) return a[1] < b[1] end)
   collectgarbage("collect")
   local heap_kb = (collectgarbage("count") - heap_before) / n -- the Lua heap each agent keeps, live
   local r = rows[2]
   r[6], r[7] = heap_kb, world:time()
+  r[8], r[9] = (all[math.max(1, math.ceil(#all * 0.95))] or 0) * 1e3, (all[#all] or 0) * 1e3
   world:close()
   collectgarbage()
   return r
@@ -149,8 +168,8 @@ for _, threads in ipairs(thread_counts) do
   for _, n in ipairs(counts) do
     local r = measure(n, threads)
     print(("%-8d %10.3f %8.1f %12.2f %10.3f %10.3f %10.3f %10.3f"):format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
-    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f lua_kb_per_agent=%.2f simulated_s=%.1f")
-      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5], r[6], r[7]))
+    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f lua_kb_per_agent=%.2f simulated_s=%.1f p95_ms=%.4f max_ms=%.4f spread=%d")
+      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], spread and 1 or 0))
     io.stdout:flush()
     line.x[#line.x + 1], line.y[#line.y + 1] = n, 1000 / r[1]
   end
