@@ -124,7 +124,7 @@ local function measure(n, threads)
   -- behavior ticks timed inside the steps
   local behavior = 0
   local tick = director.tick
-  director.tick = function(self) local t0 = adapt.wall_clock(); tick(self); behavior = behavior + adapt.wall_clock() - t0 end
+  director.tick = function(self, lane) local t0 = adapt.wall_clock(); tick(self, lane); behavior = behavior + adapt.wall_clock() - t0 end
   -- each step's wall time: from one on_step call to the next
   local steps, last = {}, nil
   world:on_step(function()
