@@ -73,7 +73,7 @@ test('hostile-lua', lua54,
   workdir : src_root, suite : 'robustness', depends : [adapt_core_module, builtin_assets], timeout : 300, env : lua_env)
 
 cli_checks = ['demo_headless', 'default_script', 'every', 'determinism', 'missing_script', 'missing_asset',
-              'lua_error', 'usage', 'bench', 'bench_plot', 'batch', 'rig', 'no_display', 'no_render', 'run_help', 'window', 'graph', 'procedural_scene', 'behavior_trace', 'theater_scene', 'footsteps_scene', 'narrative_scene', 'adapt_test', 'realtime_console', 'inspector', 'lua_budget', 'sandbox', 'conversation_scene', 'console', 'console_socket', 'trees', 'trace_graph', 'overlay', 'bml']
+              'lua_error', 'usage', 'bench', 'bench_plot', 'batch', 'rig', 'no_display', 'no_render', 'run_help', 'window', 'graph', 'procedural_scene', 'behavior_trace', 'theater_scene', 'footsteps_scene', 'rigs_scene', 'narrative_scene', 'adapt_test', 'realtime_console', 'inspector', 'lua_budget', 'sandbox', 'conversation_scene', 'console', 'console_socket', 'trees', 'trace_graph', 'overlay', 'bml']
 # every chapter of docs/tutorial runs as its page says (the tutorial cannot rot)
 # (its last chapter runs busted through adapt test: stock lua5.4, hence lua_env)
 test('tutorial', find_program('scene/tutorial_test.sh'), args : [adapt_exe.full_path()],

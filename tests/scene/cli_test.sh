@@ -61,6 +61,17 @@ footsteps_scene)
   echo "$out" | grep -Eq "along the beam: ([0-9]+) of \1 footprints landed" || fail "the beam was not walked: $out"
   echo "$out" | grep -q "adapt: wrote $tmp/footsteps_000[0-9]*.png" || fail "no frame: $out"
   ;;
+rigs_scene)
+  # third-party rigs cross the plaza (own clips and the clip library); without the data, each is said and left out
+  out=$("$adapt" run "$root/scripts/rigs.lua" --headless --seconds 8 --out "$tmp" --size 320x180 2>&1) || fail "exit status $?: $out"
+  echo "$out" | grep -q "adapt: wrote $tmp/rigs_000[0-9]*.png" || fail "no frame: $out"
+  if [ -d "$root/../shared/thirdparty/gltf-khronos" ]; then
+    echo "$out" | grep -q "left out" && fail "a shared rig was left out: $out"
+    [ "$(echo "$out" | grep -c '^rigs.lua: .* at z ')" -eq 4 ] || fail "not four walkers: $out"
+    # in 8 s each has walked most of the way from z = -6 toward z = 6 (one that is stuck, or refused, has not)
+    echo "$out" | grep '^rigs.lua: .* at z ' | awk '{ if ($5 + 0 < 0) bad = 1 } END { exit bad }' || fail "a rig did not get past the middle: $out"
+  fi
+  ;;
 narrative_scene)
   for run in a b; do
     "$adapt" run "$root/scripts/narrative.lua" --no-render --trace "$tmp/$run.jsonl" > "$tmp/$run.txt" 2>&1 || fail "run $run: exit status $?: $(tail -5 "$tmp/$run.txt")"
