@@ -51,16 +51,28 @@ struct load_error {
 
 [[noreturn]] void fail(const std::string &m) { throw load_error{m}; }
 
+/* What the image decoder keeps across a file's images. */
+struct decoding {
+  std::string note;   /* the first image left out, and why */
+  size_t bytes = 0;   /* decoded so far */
+};
+
+/* All of a file's decoded images together: past it, the rest are left out. */
+constexpr size_t MAX_TEXTURE_BYTES = (size_t)256 << 20;
+
 /* Decodes an image to 8-bit RGBA with stb_image, its size read before
-** anything is allocated; one it cannot use is left empty (the meshes keep
-** their colour) and the first such is noted in *user (a std::string). */
+** anything is allocated; one it cannot use (or one past the file's texture
+** budget) is left empty, the meshes keep their colour, and the first such
+** is noted. */
 bool decode_image(tinygltf::Image *image, const int index, std::string *, std::string *, int, int, const unsigned char *bytes, int size, void *user) {
-  std::string *note = (std::string *)user;
+  decoding *d = (decoding *)user;
   int w = 0, h = 0, comps = 0;
   std::string why;
   if (!bytes || size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comps)) why = stbi_failure_reason() ? stbi_failure_reason() : "not an image";
   else if (w <= 0 || h <= 0 || w > ADAPT_TEXTURE_MAX_SIDE || h > ADAPT_TEXTURE_MAX_SIDE)
     why = std::to_string(w) + "x" + std::to_string(h) + ", more than " + std::to_string(ADAPT_TEXTURE_MAX_SIDE) + " a side";
+  else if (d->bytes + (size_t)w * (size_t)h * 4 > MAX_TEXTURE_BYTES)
+    why = "the file's images would take more than " + std::to_string(MAX_TEXTURE_BYTES >> 20) + " MB";
   else {
     unsigned char *px = stbi_load_from_memory(bytes, size, &w, &h, &comps, 4);
     if (!px) why = stbi_failure_reason() ? stbi_failure_reason() : "cannot decode";
@@ -72,10 +84,11 @@ bool decode_image(tinygltf::Image *image, const int index, std::string *, std::s
       image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
       image->image.assign(px, px + (size_t)w * (size_t)h * 4);
       stbi_image_free(px);
+      d->bytes += (size_t)w * (size_t)h * 4;
       return true;
     }
   }
-  if (note->empty()) *note = "image " + std::to_string(index) + " left out (" + why + "): drawn without its texture";
+  if (d->note.empty()) d->note = "image " + std::to_string(index) + " left out (" + why + "): drawn without its texture";
   image->image.clear();
   return true;
 }
@@ -666,8 +679,8 @@ extern "C" adapt_model *adapt_model_load_within(const char *path, const char *co
     }
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
-    std::string image_note;
-    gltf.SetImageLoader(decode_image, &image_note);
+    decoding images;
+    gltf.SetImageLoader(decode_image, &images);
     gltf.SetFsCallbacks(tinygltf::FsCallbacks{fs_exists, fs_expand, fs_read, fs_write, &conf});
     std::string e, w;
     std::string p(path);
@@ -696,7 +709,7 @@ extern "C" adapt_model *adapt_model_load_within(const char *path, const char *co
     l.build_meshes();
     if (out->mesh_count == 0 && !out->skeleton) fail(l.where("the file has no triangle meshes and no skins"));
     if (out->bounds_min.x > out->bounds_max.x) { out->bounds_min = adapt_v3(0, 0, 0); out->bounds_max = adapt_v3(0, 0, 0); }
-    std::snprintf(out->warning, sizeof out->warning, "%s", image_note.c_str());
+    std::snprintf(out->warning, sizeof out->warning, "%s", images.note.c_str());
     return out;
   } catch (const load_error &le) {
     /* messages from the accessor readers do not know the file yet */
