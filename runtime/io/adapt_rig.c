@@ -263,6 +263,7 @@ static void rest_bounds(const adapt_model *m, adapt_vec3 *lo, adapt_vec3 *hi) {
           q = adapt_v3_add(q, adapt_v3_scale(adapt_m4_point(sm, p), x->weights[i]));
         }
       }
+      if (!isfinite(q.x) || !isfinite(q.y) || !isfinite(q.z)) continue; /* a singular or broken bind says nothing of the size */
       *lo = adapt_v3(fminf(lo->x, q.x), fminf(lo->y, q.y), fminf(lo->z, q.z));
       *hi = adapt_v3(fmaxf(hi->x, q.x), fmaxf(hi->y, q.y), fmaxf(hi->z, q.z));
     }
