@@ -6,6 +6,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/adapt_gltf.h"
@@ -27,7 +28,12 @@ void world_assets_free(adapt_world *w) {
   a->graph_count = a->model_count = 0;
 }
 
-static bool readable(const char *path) { return access(path, R_OK) == 0; }
+/* A file that can be read: not a folder (assets/humanoid/ is the source of
+** humanoid.glb, not the model). */
+static bool readable(const char *path) {
+  struct stat st;
+  return access(path, R_OK) == 0 && stat(path, &st) == 0 && !S_ISDIR(st.st_mode);
+}
 
 static bool has_model_ext(const char *name) {
   size_t n = strlen(name);

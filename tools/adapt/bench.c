@@ -217,10 +217,19 @@ static adapt_value moving_target(const char *node, int k, bool far) {
 
 /* Seconds per world step of one humanoid, with `node` aimed at a moving
 ** target (node NULL: nothing aimed; the baseline). */
-static double step_cost(const char *node, int steps) {
-  adapt_world *w = bench_world(NULL);
+/* The humanoid in a bench world, or the reason it could not be made and exit 1. */
+static adapt_character_id bench_subject(adapt_world **w) {
+  adapt_error err;
+  *w = bench_world(&err);
   adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
-  adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
+  adapt_character_id id = *w ? adapt_world_spawn(*w, &cd, &err) : 0;
+  if (!id) { fprintf(stderr, "bench: %s\n", err.message); exit(1); }
+  return id;
+}
+
+static double step_cost(const char *node, int steps) {
+  adapt_world *w;
+  adapt_character_id id = bench_subject(&w);
   adapt_character *c = adapt_world_character(w, id);
   double t = 0;
   for (int k = 0; k < steps + 60; k++) {
@@ -239,9 +248,8 @@ static double step_cost(const char *node, int steps) {
 ** called directly on the walking pose, in the character's real context (its
 ** coordinator for flags), the target moving every call. */
 static double solve_cost(const char *node, int solves, bool far) {
-  adapt_world *w = bench_world(NULL);
-  adapt_character_desc cd = {.name = "subject", .model = "humanoid"};
-  adapt_character_id id = adapt_world_spawn(w, &cd, NULL);
+  adapt_world *w;
+  adapt_character_id id = bench_subject(&w);
   adapt_body_play(w, id, "walk", true, 1.0f, NULL);
   for (int k = 0; k < 30; k++) adapt_world_step(w);
   adapt_character *c = adapt_world_character(w, id);
