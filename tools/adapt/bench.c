@@ -410,7 +410,7 @@ static const bench_entry benches[] = {
   {"sample", "clip sampling and local-to-model on the built-in humanoid", bench_sample},
   {"blend", "blend kernel (2, 5 inputs) against a scalar reference, and the default graph at 1..1000 characters", bench_blend},
   {"locomotion", "velocity-driven locomotion at 1..1000 characters; clip foot slide", bench_locomotion},
-  {"foot_slide", "foot slide of the clips, and of planted feet through start, stop, turn90, turn180", bench_foot_slide},
+  {"foot_slide", "foot slide of the clips, and of planted feet through start, stop, turn90, turn180; model=FILE [clip= clips=own rig=] for a rig's", bench_foot_slide},
   {"nav", "navigation layer vs raw DetourCrowd, circle and random crowds, 10..1000 agents", bench_nav},
   {"reach", "CCD reach toward a moving target: us per solve", bench_reach},
   {"gaze", "gaze toward a moving target: us per solve", bench_gaze},
