@@ -463,8 +463,13 @@ function Actor:gesture(name)
         local playing = c:flag("is_gesturing") > 0.5
         if playing then seen = true end
         if (seen and not playing) or now(c) - started > length + 1 then
-          self.played = self.played or {} -- what it has played, for scene tests (adapt.testing)
-          self.played[#self.played + 1] = name
+          -- what it has played, for scene tests (adapt.testing): each name once,
+          -- in the order first played, and how often (a gesture loop must not
+          -- grow a list for ever)
+          local times = self.times_played or {}
+          self.times_played = times
+          if not times[name] then self.played = self.played or {}; self.played[#self.played + 1] = name end
+          times[name] = (times[name] or 0) + 1
           return true
         end
       end

@@ -78,7 +78,11 @@ end
 -- The behavior clock every runner of a scheduler reads: the world's time,
 -- read once per behavior tick (Scheduler:tick) rather than once per runner.
 local function clock_of(s) return s.clock end
-local function random_of(s) return function() return s.world:random() end end
+local function random_of(s) -- one per scheduler, not one per runner
+  local f = s.random_fn
+  if not f then f = function() return s.world:random() end; s.random_fn = f end
+  return f
+end
 
 -- A failure, said on stderr and kept: s.errors lists the last 100 distinct
 -- ones (a repeat is counted in s.repeats, not said again); with the

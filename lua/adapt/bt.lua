@@ -69,6 +69,12 @@ local function child_path(path, n, i)
   return i and ("%s/%d:%s"):format(path, i, name) or (path .. "/" .. name)
 end
 
+-- An instance's `path` is its place below the runner's name ("/sequence/
+-- 2:wait"), one string shared by every runner whose tree has that shape (see
+-- path_of); the full path a person reads is runner.name .. path, made only
+-- where it is shown (traces, failures, snapshots).
+local function full(inst) return inst.runner.name .. inst.path end
+
 -- Ticks a child instance and records its status: inst.last (for snapshots),
 -- runner.final once it has finished, the trace when one is kept. A sleeping
 -- instance is still running and is not ticked; inst.wake is the runner time
@@ -80,7 +86,7 @@ local function tick(inst)
   inst.last = s
   if s ~= RUNNING then runner.final[inst.path] = s end
   local t = runner.trace
-  if t then t[#t + 1] = { tick = runner.ticks, path = inst.path, status = s } end
+  if t then t[#t + 1] = { tick = runner.ticks, path = runner.name .. inst.path, status = s } end
   inst.wake = s == RUNNING and not runner.awake and w or nil
   return s
 end
@@ -125,17 +131,22 @@ local function kind(name)
   return k
 end
 
--- The path of a parent's child `key` (an index or true for a lone child),
--- made once per runner and parent path: loops remake their children every
--- iteration, with the same paths.
+-- The path of a parent's child `key` (an index or true for a lone child)
+-- named `name`, made once: loops remake their children every iteration with
+-- the same paths, and a crowd's trees of one shape share theirs (a tree of
+-- 15 nodes kept 15 strings and 10 tables per runner). The cache grows with
+-- the distinct paths ever made, not with runners or ticks.
+local PATHS = {} -- parent path -> key -> child name -> child path
 local function path_of(inst, child, key)
-  local cache = inst.runner.paths
-  local mine = cache[inst.path]
-  if not mine then mine = {}; cache[inst.path] = mine end
-  local p = mine[key]
+  local by_key = PATHS[inst.path]
+  if not by_key then by_key = {}; PATHS[inst.path] = by_key end
+  local by_name = by_key[key]
+  if not by_name then by_name = {}; by_key[key] = by_name end
+  local name = child.label or child.display or child.kind
+  local p = by_name[name]
   if not p then
     p = child_path(inst.path, child, key ~= true and key or nil)
-    mine[key] = p
+    by_name[name] = p
   end
   return p
 end
@@ -151,7 +162,9 @@ local FINISHED = {}
 local Watch = {} -- the metatable of what bt.watch yields
 local resume, create = coroutine.resume, coroutine.create
 local Leaf = kind("leaf")
-function Leaf:init() self.live = false end
+-- A leaf is under way while it has a coroutine (self.co): no other flag, so
+-- an instance stays within eight fields (a ninth doubles its table).
+function Leaf:init() end
 function Leaf:tick()
   local ok, what, result, reason
   local n, co = self.node, self.co
@@ -159,16 +172,16 @@ function Leaf:tick()
   if not co then
     local run = n.run
     co = create(function(...) return FINISHED, run(...) end)
-    self.co, self.live = co, true
+    self.co = co
     self.runner.live[self] = true
     ok, what, result, reason = resume(co, table.unpack(n.args, 1, n.args.n))
   else
     ok, what, result, reason = resume(co)
   end
   if not ok then
-    self.live = false
+    self.co = nil
     self.runner.live[self] = nil
-    self.runner:fail(self.path, what, co)
+    self.runner:fail(full(self), what, co)
     return FAILURE
   end
   if what ~= FINISHED then
@@ -181,20 +194,20 @@ function Leaf:tick()
     -- bt.sleep(s) yielded s: no tick until s seconds from now
     return RUNNING, type(what) == "number" and what > 0 and runner.now + what - 1e-9 or nil
   end
-  self.co, self.live = nil, false
+  self.co = nil
   self.runner.live[self] = nil
   if result == false then -- a leaf fails with false and, if it says, why
-    self.runner.last_failure = { path = self.path, why = reason ~= nil and tostring(reason) or "failed" }
+    self.runner.last_failure = { path = full(self), why = reason ~= nil and tostring(reason) or "failed" }
     return FAILURE
   end
   return SUCCESS
 end
 function Leaf:terminate()
   local n = self.node
-  if not self.live or not n.stop then self.live = false; self.runner.live[self] = nil; return true end
+  if not self.co or not n.stop then self.co = nil; self.runner.live[self] = nil; return true end
   local ok, done = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
-  if not ok then self.runner:fail(self.path .. " (stopping)", done); self.live = false; self.runner.live[self] = nil; return true end
-  if done ~= false then self.live = false; self.runner.live[self] = nil; return true end
+  if not ok then self.runner:fail(full(self) .. " (stopping)", done); self.co = nil; self.runner.live[self] = nil; return true end
+  if done ~= false then self.co = nil; self.runner.live[self] = nil; return true end
   return false
 end
 
@@ -374,7 +387,7 @@ function Timeout:terminate() return terminate_one(self.child) end
 
 local function check(runner, path, fn, ...)
   local ok, v = pcall(fn, ...)
-  if not ok then runner:fail(path, v); return false end
+  if not ok then runner:fail(runner.name .. path, v); return false end
   return v and true or false
 end
 
@@ -425,7 +438,6 @@ make = function(n, runner, path, parent)
   local k = kinds[n.kind]
   if not k then error("bt: unknown node kind '" .. tostring(n.kind) .. "'") end
   local inst = setmetatable({ runner = runner, path = path, node = n, parent = parent }, k)
-  runner.instances[path] = inst -- the live instance at each path, for snapshots
   inst:init()
   return inst
 end
@@ -568,16 +580,28 @@ end
 --- The tree as nested tables { name, kind, path, status, children, who },
 -- each node with its latest status ("idle" for nodes that have not run);
 -- who: the actor a leaf acts for (Actor leaves say), else nil.
+-- The live instance below `inst` at `path`, if there is one: the composite's
+-- current child, a decorator's child, a guard's branch, a parallel's child.
+local function live_child(inst, path, i)
+  if not inst then return nil end
+  local x = inst.current or inst.child or inst.branch
+  if x and x.path == path then return x end
+  x = inst.children and i and inst.children[i]
+  return x and x.path == path and x or nil
+end
+
 function bt.snapshot(runner)
-  local function walk(n, path)
-    local inst = runner.instances[path]
+  local function walk(n, path, inst)
     local status = inst and inst.last or runner.final[path] or "idle"
-    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = path, status = status, children = {}, who = n.who }
-    for _, c in ipairs(children_of(n)) do out.children[#out.children + 1] = walk(c[1], child_path(path, c[1], c[2])) end
+    local out = { name = n.label or n.display or n.kind, kind = n.kind, path = runner.name .. path, status = status, children = {}, who = n.who }
+    for _, c in ipairs(children_of(n)) do
+      local p = child_path(path, c[1], c[2])
+      out.children[#out.children + 1] = walk(c[1], p, live_child(inst, p, c[2]))
+    end
     if #out.children == 0 then out.children = nil end -- leaves
     return out
   end
-  return walk(runner.root.node, runner.root.path)
+  return walk(runner.root.node, runner.root.path, runner.root)
 end
 
 local colours = { running = "#f0c040", success = "#60c060", failure = "#e06050", terminating = "#c080e0", terminated = "#a0a0a0", idle = "#ffffff" }
@@ -633,16 +657,12 @@ function bt.runner(tree, options)
     ticks = 0,
     now = 0, -- the clock at the start of this tick
     watches = {}, -- leaves asleep in bt.watch
-    paths = {}, -- child paths by parent path (see path_of)
     status = RUNNING,
     error = nil,
-    -- for snapshots: the instance at each path while it lives (weak: a
-    -- finished one is not kept for this), and each path's last result
-    instances = setmetatable({}, { __mode = "v" }),
-    final = {},
+    final = {}, -- for snapshots: each path's last result
     live = {}, -- the leaves whose coroutine is under way (for suspend)
   }, Runner)
-  r.root = make(tree, r, r.name .. "/" .. (tree.label or tree.display or tree.kind))
+  r.root = make(tree, r, "/" .. (tree.label or tree.display or tree.kind))
   return r
 end
 
@@ -668,7 +688,7 @@ function Runner:tick()
       local inst = w.inst
       if inst.watch == w and not inst.stopped then
         local ok, v = pcall(w.probe)
-        if not ok then self:fail(inst.path .. " (watch)", v) end
+        if not ok then self:fail(full(inst) .. " (watch)", v) end
         if not ok or v ~= w.value then
           inst.watch = nil
           while inst do inst.wake = nil; inst = inst.parent end
@@ -703,11 +723,11 @@ function Runner:suspend()
     local done = true
     if n.stop then
       local ok, d = pcall(n.stop, table.unpack(n.args, 1, n.args.n))
-      if not ok then self:fail(leaf.path .. " (suspending)", d) else done = d ~= false end
+      if not ok then self:fail(full(leaf) .. " (suspending)", d) else done = d ~= false end
     end
     if done then
       self.live[leaf] = nil
-      leaf.co, leaf.live, leaf.watch = nil, false, nil
+      leaf.co, leaf.watch = nil, nil
       leaf.last = "suspended"
       local inst = leaf
       while inst do inst.wake = nil; inst = inst.parent end -- tick the way down to it on resume

@@ -95,7 +95,8 @@ local function measure(n, threads)
   local obj = ground_obj(math.max(20, side * spacing / 2 + 12))
   assert(world:build_navmesh{ obj = obj, max_agents = n + 16, tile_size = 128 })
   os.remove(obj)
-  collectgarbage("collect")
+  -- twice: a closed world's finalizer lets go of what it held only in the first
+  collectgarbage("collect"); collectgarbage("collect")
   local heap_before = collectgarbage("count") -- KB, before anyone exists
   local director = adapt.scheduler(world, { hz = 30, spread = spread })
   local people = {}
@@ -150,11 +151,12 @@ local function measure(n, threads)
   end
   table.sort(all)
   table.sort(rows, function(a, b) return a[1] < b[1] end)
+  local r = rows[2]
+  r[8], r[9] = (all[math.max(1, math.ceil(#all * 0.95))] or 0) * 1e3, (all[#all] or 0) * 1e3
+  all, steps = nil, {} -- the bench's own arrays are not the agents' heap
   collectgarbage("collect")
   local heap_kb = (collectgarbage("count") - heap_before) / n -- the Lua heap each agent keeps, live
-  local r = rows[2]
   r[6], r[7] = heap_kb, world:time()
-  r[8], r[9] = (all[math.max(1, math.ceil(#all * 0.95))] or 0) * 1e3, (all[#all] or 0) * 1e3
   world:close()
   collectgarbage()
   return r
