@@ -33,7 +33,7 @@ endif
 # Core tests link adapt_core only (no GL, no windowing); render tests link
 # adapt_render; the steering test links the scenario tools.
 c_tests = {'math' : [], 'skeleton' : [], 'pose' : [], 'clip' : [], 'gltf' : [], 'world' : [], 'blend' : [], 'graph' : [],
-  'coord' : [], 'nav' : [], 'locomotion' : [adapt_measure_dep], 'procedural' : [], 'rig' : [],
+  'coord' : [], 'ik' : [], 'nav' : [], 'locomotion' : [adapt_measure_dep], 'procedural' : [], 'rig' : [],
   'render' : [adapt_render_dep], 'steer' : [adapt_steer_dep]}
 foreach name, deps : c_tests
   exe = executable('test_' + name, 'c/test_' + name + '.c',

@@ -96,7 +96,20 @@ bool adapt_blend_run(const adapt_blend_job *job) {
     uniform = !in[i].covers && in[i].weight > ADAPT_WEIGHT_EPSILON;
     wsum_all += in[i].weight;
   }
-  if (uniform && n > 1) {
+  if (n == 1) { /* one input: its pose where it covers, the fallback elsewhere (a layer whose choreographer is off) */
+    const adapt_xform *p = in[0].pose;
+    const uint8_t *cv = in[0].covers;
+    if (!cv) memcpy(job->out, p, sizeof(adapt_xform) * (size_t)joints);
+    else for (int j = 0; j < joints; j++) job->out[j] = cv[j] ? p[j] : job->fallback[j];
+    if (job->out_covers) {
+      if (!cv) memset(job->out_covers, 1, (size_t)joints);
+      else for (int j = 0; j < joints; j++) job->out_covers[j] = cv[j] != 0;
+    }
+    if (job->out_weights)
+      for (int j = 0; j < joints; j++) job->out_weights[j] = !cv || cv[j] ? 1.0f : 0.0f;
+    return true;
+  }
+  if (uniform) {
     float w[ADAPT_MAX_BLEND_INPUTS];
     for (int i = 0; i < n; i++) w[i] = in[i].weight / wsum_all;
     blend_uniform(job, w);

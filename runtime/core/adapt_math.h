@@ -81,6 +81,16 @@ static inline adapt_vec3 adapt_q_rotate(adapt_quat q, adapt_vec3 v) {
   adapt_vec3 t = adapt_v3_scale(adapt_v3_cross(u, v), 2.0f);
   return adapt_v3_add(adapt_v3_add(v, adapt_v3_scale(t, q.w)), adapt_v3_cross(u, t));
 }
+/* q's own axes: q rotating +X, +Y, +Z (a third of adapt_q_rotate's work) */
+static inline adapt_vec3 adapt_q_axis_x(adapt_quat q) {
+  return adapt_v3(1.0f - 2.0f * (q.y * q.y + q.z * q.z), 2.0f * (q.x * q.y + q.w * q.z), 2.0f * (q.x * q.z - q.w * q.y));
+}
+static inline adapt_vec3 adapt_q_axis_y(adapt_quat q) {
+  return adapt_v3(2.0f * (q.x * q.y - q.w * q.z), 1.0f - 2.0f * (q.x * q.x + q.z * q.z), 2.0f * (q.y * q.z + q.w * q.x));
+}
+static inline adapt_vec3 adapt_q_axis_z(adapt_quat q) {
+  return adapt_v3(2.0f * (q.x * q.z + q.w * q.y), 2.0f * (q.y * q.z - q.w * q.x), 1.0f - 2.0f * (q.x * q.x + q.y * q.y));
+}
 /* shortest path, normalized */
 static inline adapt_quat adapt_q_nlerp(adapt_quat a, adapt_quat b, float t) {
   if (adapt_q_dot(a, b) < 0.0f) b = adapt_q(-b.x, -b.y, -b.z, -b.w);

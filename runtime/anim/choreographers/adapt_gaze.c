@@ -14,6 +14,7 @@ typedef struct segment {
   int count, joints[16];
   float threshold, multiplier, max_difference, max_bend, responsiveness; /* radians, per second */
   float yaw, pitch;                                                      /* current */
+  float ease_dt, ease;                                                   /* 1 - exp(-dt responsiveness), for that dt */
 } segment;
 
 typedef struct gaze {
@@ -172,9 +173,10 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   adapt_vec3 target = g->point;
   if (g->has_target && g->is_character && ctx->character_point && !ctx->character_point(ctx->ground_ud, g->character, NULL, &target))
     g->has_target = false;
-  /* the target in model space */
-  adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
-  adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), target);
+  /* the target in model space: from the root, turned back by the heading */
+  float sh = sinf(ctx->heading), ch = cosf(ctx->heading);
+  adapt_vec3 rel = adapt_v3_sub(target, ctx->root_position);
+  adapt_vec3 t = adapt_v3(ch * rel.x - sh * rel.z, rel.y, sh * rel.x + ch * rel.z);
   const adapt_vec3 up = adapt_v3(0, 1, 0); /* yaw about the vertical, pitch about each joint's right */
   const bool running = adapt_choreo_flag(ctx, "is_running") > 0.5f;
   for (int si = 0; si < 2; si++) {
@@ -191,7 +193,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
          animation already turned the segment's parent */
       adapt_vec3 fwd = adapt_v3(0, 0, 1);
       if (parent >= 0) {
-        adapt_vec3 f2 = adapt_q_rotate(adapt_q_mul(model[parent].r, adapt_q_conj(g->rest_parent[si])), fwd);
+        adapt_vec3 f2 = adapt_q_axis_z(adapt_q_mul(model[parent].r, adapt_q_conj(g->rest_parent[si])));
         f2.y = 0;
         if (adapt_v3_length(f2) > 0.1f) fwd = adapt_v3_normalize(f2);
       }
@@ -203,16 +205,17 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       float angles[2] = {yaw, pitch}, goals[2];
       for (int a = 0; a < 2; a++) {
         float full = fabsf(angles[a]), sign = angles[a] < 0 ? -1.0f : 1.0f;
-        float v = fmaxf(0, full - sg->threshold) * sg->multiplier;
-        v = fmaxf(v, full - sg->max_difference); /* never lag more than max_difference behind */
-        v = fminf(v, bend);
-        v = fminf(v, full);
+        float v = full > sg->threshold ? (full - sg->threshold) * sg->multiplier : 0.0f;
+        if (v < full - sg->max_difference) v = full - sg->max_difference; /* never lag more than max_difference behind */
+        if (v > bend) v = bend;
+        if (v > full) v = full;
         goals[a] = sign * v;
       }
       goal_yaw = goals[0];
       goal_pitch = -goals[1]; /* a positive pitch about +X tips the head down */
     }
-    float k = 1.0f - expf(-ctx->dt * sg->responsiveness);
+    if (sg->ease_dt != ctx->dt * sg->responsiveness) { sg->ease_dt = ctx->dt * sg->responsiveness; sg->ease = 1.0f - expf(-sg->ease_dt); }
+    float k = sg->ease;
     sg->yaw += (goal_yaw - sg->yaw) * k;
     sg->pitch += (goal_pitch - sg->pitch) * k;
     /* spread over the segment's joints, each about axes in its parent's frame:
@@ -224,7 +227,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       ensure(&ps, j);
       adapt_quat inv = s->parents[j] >= 0 ? adapt_q_conj(model[s->parents[j]].r) : adapt_q_conj(ps.root.r);
       /* the vertical and the joint's right (its own +X), both in its parent's frame */
-      adapt_vec3 yaw_axis = adapt_q_rotate(inv, up), right = adapt_q_rotate(pose[j].r, adapt_v3(1, 0, 0));
+      adapt_vec3 yaw_axis = adapt_q_rotate(inv, up), right = adapt_q_axis_x(pose[j].r);
       adapt_quat yaw_q = adapt_q(yaw_axis.x * sy, yaw_axis.y * sy, yaw_axis.z * sy, cy);
       adapt_quat pitch_q = adapt_q(right.x * sp, right.y * sp, right.z * sp, cp);
       pose[j].r = adapt_q_normalize(adapt_q_mul(yaw_q, adapt_q_mul(pitch_q, pose[j].r)));
@@ -234,7 +237,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   if (g->has_target) { /* how far the head's forward is from the target */
     int head = g->seg[1].joints[g->seg[1].count - 1];
     ensure(&ps, head);
-    adapt_vec3 f = adapt_q_rotate(adapt_q_mul(model[head].r, adapt_q_conj(g->rest_head)), adapt_v3(0, 0, 1));
+    adapt_vec3 f = adapt_q_axis_z(adapt_q_mul(model[head].r, adapt_q_conj(g->rest_head)));
     adapt_vec3 d = adapt_v3_normalize(adapt_v3_sub(t, model[head].t));
     float error = acosf(fmaxf(-1, fminf(1, adapt_v3_dot(adapt_v3_normalize(f), d))));
     adapt_choreo_set_flag(ctx, "gaze_error", error);
