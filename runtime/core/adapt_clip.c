@@ -108,6 +108,13 @@ adapt_clip *adapt_clip_make(const adapt_clip_desc *d, adapt_error *err) {
     clip->has_root_motion = !d->in_place && adapt_v3_length(travel) > 0.01f && clip->duration > 0;
     if (clip->has_root_motion) clip->root_velocity = adapt_v3_scale(travel, 1.0f / clip->duration);
   }
+  /* baked clips key every channel at the same times: then one search serves all */
+  clip->shared_keys = clip->track_count > 0;
+  for (int i = 0; clip->shared_keys && i < clip->track_count; i++) {
+    const adapt_track *a = &tracks[0], *b = &tracks[i];
+    clip->shared_keys = b->interp == ADAPT_INTERP_LINEAR && b->key_count == a->key_count && b->uniform_dt == a->uniform_dt &&
+                        !memcmp(b->times, a->times, sizeof(float) * (size_t)a->key_count);
+  }
   return clip;
 }
 
@@ -193,11 +200,30 @@ bool adapt_sample_run(const adapt_sample_job *job) {
   const adapt_clip *clip = job->clip;
   memcpy(job->out, job->skeleton->rest, sizeof(adapt_xform) * (size_t)job->skeleton->joint_count);
   float t = adapt_clip_local_time(clip, job->time, job->loop);
-  for (int i = 0; i < clip->track_count; i++) {
-    const adapt_track *tr = &clip->tracks[i];
-    adapt_xform *x = &job->out[tr->joint];
-    if (tr->channel == ADAPT_CHANNEL_TRANSLATION) adapt_track_eval(tr, t, &x->t.x);
-    else adapt_track_eval(tr, t, &x->r.x);
+  if (clip->shared_keys) { /* the same interval and fraction for every track (as track_eval would find each) */
+    float u;
+    int k = find_key(&clip->tracks[0], t, &u);
+    bool hold = clip->tracks[0].key_count == 1 || u <= 0.0f;
+    for (int i = 0; i < clip->track_count; i++) {
+      const adapt_track *tr = &clip->tracks[i];
+      adapt_xform *x = &job->out[tr->joint];
+      if (tr->channel == ADAPT_CHANNEL_TRANSLATION) {
+        const float *a = tr->values + k * 3;
+        if (hold) { x->t = adapt_v3(a[0], a[1], a[2]); continue; }
+        x->t = adapt_v3(a[0] + (a[3] - a[0]) * u, a[1] + (a[4] - a[1]) * u, a[2] + (a[5] - a[2]) * u);
+      } else {
+        const float *a = tr->values + k * 4;
+        if (hold) { x->r = adapt_q(a[0], a[1], a[2], a[3]); continue; }
+        x->r = adapt_q_nlerp(adapt_q(a[0], a[1], a[2], a[3]), adapt_q(a[4], a[5], a[6], a[7]), u);
+      }
+    }
+  } else {
+    for (int i = 0; i < clip->track_count; i++) {
+      const adapt_track *tr = &clip->tracks[i];
+      adapt_xform *x = &job->out[tr->joint];
+      if (tr->channel == ADAPT_CHANNEL_TRANSLATION) adapt_track_eval(tr, t, &x->t.x);
+      else adapt_track_eval(tr, t, &x->r.x);
+    }
   }
   if (job->extract_root_motion && clip->has_root_motion) {
     adapt_xform *r = &job->out[clip->root_joint];

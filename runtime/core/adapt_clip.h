@@ -65,6 +65,7 @@ typedef struct adapt_clip {
   adapt_vec3 root_start, root_end; /* root translation at t = 0 and t = duration */
   bool has_root_motion;    /* horizontal travel over the clip above 1 cm */
   adapt_vec3 root_velocity;/* average horizontal travel per second (y = 0) */
+  bool shared_keys;        /* every track linear on the same key times: one key search per sample */
 } adapt_clip;
 
 adapt_clip *adapt_clip_make(const adapt_clip_desc *desc, adapt_error *err);

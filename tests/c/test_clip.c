@@ -2,6 +2,7 @@
 ** test_clip.c -- clip building, validation and sampling (LINEAR, STEP,
 ** CUBICSPLINE), looping, clamping and root motion.
 */
+#include <math.h>
 #include <string.h>
 
 #include "core/adapt_clip.h"
@@ -152,6 +153,55 @@ static void uniform_keys_fast_path_agrees(void **state) {
   adapt_skeleton_destroy(s);
 }
 
+/* Tracks keyed at the same times share one key search (clip->shared_keys):
+** every sample equals each track evaluated on its own, to the bit; a clip
+** whose tracks differ in times, or one with a cubic track, takes the
+** general path. */
+static void shared_key_times_sample_as_each_track_alone(void **state) {
+  (void)state;
+  adapt_skeleton *s = two_joints();
+  float t[12], tv[12 * 3], rv[12 * 4];
+  for (int i = 0; i < 12; i++) {
+    t[i] = 0.1f * (float)i + 0.013f * (float)(i * i); /* uneven: the binary search */
+    tv[i * 3] = sinf((float)i); tv[i * 3 + 1] = 0.1f * (float)i; tv[i * 3 + 2] = cosf((float)i * 0.7f);
+    adapt_quat q = adapt_q_axis_angle(adapt_v3(0.3f, 1, -0.2f), 0.4f * (float)i);
+    memcpy(rv + i * 4, &q, sizeof q);
+  }
+  adapt_track_desc tracks[2] = {
+    {0, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_LINEAR, 12, t, tv},
+    {1, ADAPT_CHANNEL_ROTATION, ADAPT_INTERP_LINEAR, 12, t, rv},
+  };
+  adapt_clip_desc d = {"shared", s, 2, tracks, 0, false};
+  adapt_clip *c = adapt_clip_make(&d, NULL);
+  assert_non_null(c);
+  assert_true(c->shared_keys);
+  for (int k = -5; k <= 400; k++) {
+    float time = (float)k * 0.0071f;
+    adapt_xform out[2];
+    adapt_sample_job job = {c, s, time, false, false, out};
+    assert_true(adapt_sample_run(&job));
+    float lt = adapt_clip_local_time(c, time, false), tr[3], rr[4];
+    adapt_track_eval(&c->tracks[0], lt, tr);
+    adapt_track_eval(&c->tracks[1], lt, rr);
+    assert_memory_equal(&out[0].t, tr, sizeof tr);
+    assert_memory_equal(&out[1].r, rr, sizeof rr);
+  }
+  adapt_clip_destroy(c);
+  float t2[12];
+  memcpy(t2, t, sizeof t2);
+  t2[5] += 0.001f; /* one key elsewhere */
+  tracks[1].times = t2;
+  c = adapt_clip_make(&d, NULL);
+  assert_false(c->shared_keys);
+  adapt_clip_destroy(c);
+  tracks[1].times = t;
+  tracks[0].interp = tracks[1].interp = ADAPT_INTERP_STEP; /* the same times, but not linear */
+  c = adapt_clip_make(&d, NULL);
+  assert_false(c->shared_keys);
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
 static void rejects_bad_clips(void **state) {
   (void)state;
   adapt_skeleton *s = two_joints();
@@ -189,6 +239,7 @@ int main(void) {
     cmocka_unit_test(root_motion),
     cmocka_unit_test(cubic_spline),
     cmocka_unit_test(uniform_keys_fast_path_agrees),
+    cmocka_unit_test(shared_key_times_sample_as_each_track_alone),
     cmocka_unit_test(rejects_bad_clips),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -46,7 +46,7 @@ static void read_segment(const cJSON *p, segment *s) {
 
 static bool gaze_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
   gaze *g = state;
-  segment def[2] = {{0, {0}, 30 * DEG, 0.75f, 35 * DEG, 90 * DEG, 3.5f, 0, 0}, {0, {0}, 10 * DEG, 1.0f, 90 * DEG, 55 * DEG, 10.0f, 0, 0}};
+  segment def[2] = {{0, {0}, 30 * DEG, 0.75f, 35 * DEG, 90 * DEG, 3.5f, 0, 0, 0, 0}, {0, {0}, 10 * DEG, 1.0f, 90 * DEG, 55 * DEG, 10.0f, 0, 0, 0, 0}};
   g->seg[0] = def[0];
   g->seg[1] = def[1];
   g->spine_share = 1;
