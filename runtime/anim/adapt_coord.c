@@ -348,11 +348,20 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       if (n->input >= 0) needed[n->input] = true;
       continue;
     }
-    uint8_t covered[ADAPT_MAX_JOINTS] = {0};
+    /* a weighted input covering every joint (a layer over a whole body)
+       leaves nothing for the faded ones: no joint-by-joint test */
+    bool all = false;
+    for (int x = 0; x < n->input_count; x++)
+      if (input_weight(c, &n->inputs[x]) > ADAPT_WEIGHT_EPSILON) {
+        needed[n->inputs[x].from] = true;
+        if (g->nodes[n->inputs[x].from].mask.covered_count == J) all = true;
+      }
+    if (all) continue;
+    uint8_t covered[ADAPT_MAX_JOINTS];
+    memset(covered, 0, (size_t)J);
     for (int x = 0; x < n->input_count; x++) {
       if (!(input_weight(c, &n->inputs[x]) > ADAPT_WEIGHT_EPSILON)) continue;
       const adapt_joint_mask *m = &g->nodes[n->inputs[x].from].mask;
-      needed[n->inputs[x].from] = true;
       for (int q = 0; q < m->covered_count; q++) covered[m->joints[q]] = 1;
     }
     for (int x = 0; x < n->input_count; x++) { /* a faded-out input still fills what no other covers */

@@ -9,6 +9,8 @@
 -- layer), behavior (the scheduler's ticks), other (props, events, callbacks).
 --   adapt bench fidelity [--agents 10,50,150] [--seconds S] [--threads 1,2]
 --                        [--spread on|off] [--plot FILE.png]
+-- behavior_us_per_tick is the behavior time per personal-tree tick (each
+-- agent's tree ticks at 30 Hz: half a tick per agent per 60 Hz step).
 -- The steps are uneven (behavior ticks at 30 Hz on 60 Hz steps; ragdolls):
 -- p95_ms and max_ms are the 95th percentile and the longest step of the
 -- timed windows, what a frame budget sees. --spread (on by default) has the
@@ -170,8 +172,8 @@ for _, threads in ipairs(thread_counts) do
   for _, n in ipairs(counts) do
     local r = measure(n, threads)
     print(("%-8d %10.3f %8.1f %12.2f %10.3f %10.3f %10.3f %10.3f"):format(n, r[1], 1000 / r[1], r[1] * 1000 / n, r[2], r[3], r[4], r[5]))
-    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f lua_kb_per_agent=%.2f simulated_s=%.1f p95_ms=%.4f max_ms=%.4f spread=%d")
-      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], spread and 1 or 0))
+    print(("bench fidelity agents=%d ms_per_step=%.4f hz=%.2f us_per_agent=%.3f threads=%d animation_ms=%.4f navigation_ms=%.4f behavior_ms=%.4f other_ms=%.4f behavior_us_per_tick=%.3f lua_kb_per_agent=%.2f simulated_s=%.1f p95_ms=%.4f max_ms=%.4f spread=%d")
+      :format(n, r[1], 1000 / r[1], r[1] * 1000 / n, threads, r[2], r[3], r[4], r[5], r[4] * 1000 * 2 / n, r[6], r[7], r[8], r[9], spread and 1 or 0))
     io.stdout:flush()
     line.x[#line.x + 1], line.y[#line.y + 1] = n, 1000 / r[1]
   end
