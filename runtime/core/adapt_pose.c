@@ -51,8 +51,7 @@ bool adapt_l2m_validate(const adapt_l2m_job *job) {
 }
 
 adapt_xform adapt_l2m_root(const adapt_skeleton *s) {
-  adapt_xform root = {adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]), adapt_m4_rotation(s->root_matrix)};
-  return root;
+  return s->root_xform;
 }
 
 void adapt_l2m_partial(const adapt_skeleton *s, const adapt_xform *local, adapt_xform *model, const uint8_t *joints, int count) {
@@ -73,9 +72,7 @@ bool adapt_l2m_run(const adapt_l2m_job *job) {
 
   if (!s->has_scale && model) {
     /* rigid fast path: root_matrix is a rotation+translation */
-    adapt_xform root;
-    root.t = adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]);
-    root.r = adapt_m4_rotation(s->root_matrix);
+    const adapt_xform root = s->root_xform;
     for (int i = 0; i < s->joint_count; i++)
       model[i] = adapt_xform_mul(parent[i] < 0 ? root : model[parent[i]], local[i]);
     if (mat)
@@ -86,7 +83,7 @@ bool adapt_l2m_run(const adapt_l2m_job *job) {
   /* general path: matrices carry the rest scale; model rotations ignore it */
   float tmp[ADAPT_MAX_JOINTS][16];
   float (*m)[16] = mat ? mat : tmp;
-  adapt_quat root_r = adapt_m4_rotation(s->root_matrix);
+  adapt_quat root_r = s->root_xform.r;
   for (int i = 0; i < s->joint_count; i++) {
     float lm[16];
     adapt_m4_from_trs(lm, local[i].t, local[i].r, s->rest_scale[i]);

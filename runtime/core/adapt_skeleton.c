@@ -59,6 +59,8 @@ adapt_skeleton *adapt_skeleton_make(const adapt_skeleton_desc *d, adapt_error *e
   s->has_scale = false;
   if (d->root_matrix) memcpy(s->root_matrix, d->root_matrix, sizeof s->root_matrix);
   else adapt_m4_identity(s->root_matrix);
+  s->root_xform.t = adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]);
+  s->root_xform.r = adapt_m4_rotation(s->root_matrix);
   for (int c = 0; c < 3; c++) {
     float l = sqrtf(s->root_matrix[c * 4] * s->root_matrix[c * 4] + s->root_matrix[c * 4 + 1] * s->root_matrix[c * 4 + 1] +
                     s->root_matrix[c * 4 + 2] * s->root_matrix[c * 4 + 2]);

@@ -59,6 +59,7 @@ typedef struct adapt_skeleton {
   const float *bone_length;      /* rest distance to the parent joint, 0 for roots (metres) */
   const uint8_t *parts;          /* adapt_part per joint */
   float root_matrix[16];
+  adapt_xform root_xform;        /* root_matrix's translation and rotation (its scale removed), worked out once */
   bool has_scale;                /* some rest_scale differs from 1, or root_matrix scales */
 } adapt_skeleton;
 

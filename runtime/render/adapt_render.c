@@ -561,13 +561,14 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
       int S = g->slot_count;
       if (!adapt_coord_contributions(c->coord, w, ADAPT_MAX_JOINTS * ADAPT_MAX_NODES)) continue;
       adapt_xform root = adapt_character_root(c);
+      const adapt_xform *model_pose = adapt_character_model_pose(c);
       adapt_vec3 col[ADAPT_MAX_JOINTS];
       for (int j = 0; j < s->joint_count; j++) {
         col[j] = adapt_v3(0, 0, 0);
         for (int k = 0; k < S; k++) col[j] = adapt_v3_add(col[j], adapt_v3_scale(adapt_contribution_colour(k), w[j * S + k]));
-        adapt_renderer_point(r, adapt_xform_point(root, c->model_pose[j].t), 8.0f, col[j]);
+        adapt_renderer_point(r, adapt_xform_point(root, model_pose[j].t), 8.0f, col[j]);
         if (s->parents[j] >= 0)
-          adapt_renderer_line(r, adapt_xform_point(root, c->model_pose[s->parents[j]].t), adapt_xform_point(root, c->model_pose[j].t), col[j]);
+          adapt_renderer_line(r, adapt_xform_point(root, model_pose[s->parents[j]].t), adapt_xform_point(root, model_pose[j].t), col[j]);
       }
     }
     free(w);
@@ -577,10 +578,11 @@ void adapt_renderer_draw(adapt_renderer *r, const adapt_world *w, const adapt_ca
     for (int i = 0; i < n; i++) {
       const adapt_character *c = adapt_world_character_const(w, ids[i]);
       adapt_xform root = adapt_character_root(c);
+      const adapt_xform *model_pose = adapt_character_model_pose(c);
       const adapt_skeleton *s = c->model->skeleton;
       for (int j = 1; j < s->joint_count; j++)
         if (s->parents[j] >= 0)
-          adapt_renderer_line(r, adapt_xform_point(root, c->model_pose[s->parents[j]].t), adapt_xform_point(root, c->model_pose[j].t),
+          adapt_renderer_line(r, adapt_xform_point(root, model_pose[s->parents[j]].t), adapt_xform_point(root, model_pose[j].t),
                               adapt_v3(1, 1, 0.2f));
     }
     gl->Disable(GL_DEPTH_TEST);

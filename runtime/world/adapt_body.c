@@ -325,10 +325,11 @@ bool adapt_body_feet(const adapt_world *w, adapt_character_id id, adapt_footprin
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);
   adapt_xform root = adapt_character_root(c);
+  const adapt_xform *model = adapt_character_model_pose(c);
   for (int k = 0; k < 2; k++) {
-    adapt_vec3 p = adapt_xform_point(root, c->model_pose[foot[k]].t);
+    adapt_vec3 p = adapt_xform_point(root, model[foot[k]].t);
     /* the foot's way: its rest forward (+Z) carried by how it turned since rest */
-    adapt_vec3 fw = adapt_q_rotate(adapt_q_mul(root.r, adapt_q_mul(c->model_pose[foot[k]].r, adapt_q_conj(rest[foot[k]].r))), adapt_v3(0, 0, 1));
+    adapt_vec3 fw = adapt_q_rotate(adapt_q_mul(root.r, adapt_q_mul(model[foot[k]].r, adapt_q_conj(rest[foot[k]].r))), adapt_v3(0, 0, 1));
     float g = c->position.y;
     if (!adapt_world_ground_height(w, p.x, p.z, p.y, &g)) g = c->position.y;
     feet[k] = (adapt_footprint){p.x, g, p.z, atan2f(fw.x, fw.z), (adapt_foot)k, 0};
@@ -455,9 +456,10 @@ static void eyes_of(const adapt_character *c, adapt_vec3 *eye, adapt_vec3 *forwa
   adapt_xform rest[ADAPT_MAX_JOINTS];
   adapt_l2m_job l2m = {s, s->rest, rest, NULL};
   adapt_l2m_run(&l2m);
-  adapt_quat turn = adapt_q_mul(c->model_pose[head].r, adapt_q_conj(rest[head].r));
+  const adapt_xform *model = adapt_character_model_pose(c);
+  adapt_quat turn = adapt_q_mul(model[head].r, adapt_q_conj(rest[head].r));
   *forward = adapt_v3_normalize(adapt_q_rotate(root.r, adapt_q_rotate(turn, adapt_v3(0, 0, 1))));
-  *eye = adapt_v3_add(adapt_xform_point(root, c->model_pose[head].t), adapt_v3(0, 0.06f, 0));
+  *eye = adapt_v3_add(adapt_xform_point(root, model[head].t), adapt_v3(0, 0.06f, 0));
 }
 
 bool adapt_body_can_see(const adapt_world *w, adapt_character_id id, adapt_target t, float fov, float range, const char **why) {

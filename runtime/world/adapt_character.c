@@ -26,8 +26,18 @@ adapt_xform adapt_character_root(const adapt_character *c) {
 bool adapt_character_joint_world(const adapt_world *w, adapt_character_id id, int joint, adapt_vec3 *out) {
   const adapt_character *c = adapt_world_character_const(w, id);
   if (!c || joint < 0 || joint >= c->model->skeleton->joint_count) return false;
-  *out = adapt_xform_point(adapt_character_root(c), c->model_pose[joint].t);
+  *out = adapt_xform_point(adapt_character_root(c), adapt_character_model_pose(c)[joint].t);
   return true;
+}
+
+const adapt_xform *adapt_character_model_pose(const adapt_character *c) {
+  if (c->model_stale) { /* the cache behind a const character */
+    adapt_character *m = (adapt_character *)c;
+    adapt_l2m_job l2m = {c->model->skeleton, c->local, m->model_pose, NULL};
+    adapt_l2m_run(&l2m);
+    m->model_stale = false;
+  }
+  return c->model_pose;
 }
 
 bool adapt_character_place(adapt_world *w, adapt_character_id id, adapt_vec3 p) {
@@ -69,20 +79,30 @@ static bool character_point(const void *ud, uint32_t id, const char *joint, adap
     for (int k = 0; k < s->joint_count; k++)
       if (s->parts[k] == ADAPT_PART_HEAD) j = k;
   if (j < 0) { *out = c->seen_position; return joint == NULL; }
+  adapt_vec3 p;
+  if (s->has_scale) { /* rest scales: the whole local-to-model job */
+    adapt_xform model[ADAPT_MAX_JOINTS];
+    adapt_l2m_job l2m = {s, c->seen_local, model, NULL};
+    adapt_l2m_run(&l2m);
+    p = model[j].t;
+  } else { /* along the joint's ancestors only */
+    adapt_xform x = c->seen_local[j];
+    for (int a = s->parents[j]; a >= 0; a = s->parents[a]) x = adapt_xform_mul(c->seen_local[a], x);
+    p = adapt_xform_point(s->root_xform, x.t);
+  }
   adapt_xform root = {c->seen_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), c->seen_heading)};
-  *out = adapt_xform_point(root, c->seen_pose[j].t);
+  *out = adapt_xform_point(root, p);
   return true;
 }
 
 void world_character_pose(adapt_world *w, adapt_character *c, float dt, adapt_coord_scratch *scratch, adapt_root_motion *root_motion) {
   adapt_coord_frame frame = {c->position, c->velocity, c->heading, dt, ground_query, w, character_point};
   adapt_coord_update(c->coord, &frame, scratch, c->local, root_motion);
-  adapt_l2m_job l2m = {c->model->skeleton, c->local, c->model_pose, NULL};
-  adapt_l2m_run(&l2m);
+  c->model_stale = true;
 }
 
 void world_character_seen(adapt_character *c) {
-  memcpy(c->seen_pose, c->model_pose, sizeof(adapt_xform) * (size_t)c->model->skeleton->joint_count);
+  memcpy(c->seen_local, c->local, sizeof(adapt_xform) * (size_t)c->model->skeleton->joint_count);
   c->seen_position = c->position;
   c->seen_heading = c->heading;
 }

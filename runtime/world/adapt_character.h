@@ -52,13 +52,18 @@ typedef struct adapt_character {
   float heading;            /* radians about +Y; 0 faces +Z */
   adapt_vec3 velocity;      /* root velocity over the last step, world, m/s */
   adapt_xform *local;       /* joint_count: this frame's pose, local to parents */
-  adapt_xform *model_pose;  /* joint_count: the same in model space */
+  /* The same in model space: a cache, worked out on first use after the
+  ** step animated the character (rendering, joint and body queries; most
+  ** steps nobody asks): read it through adapt_character_model_pose. */
+  adapt_xform *model_pose;  /* joint_count */
+  bool model_stale;         /* local changed since model_pose was worked out */
   /* What the others see of it during a step (the world writes them before
-  ** animating anyone): its root and model pose as the step began. Gaze at a
-  ** character, facing one, reading its joints from a choreographer all use
-  ** these, so characters can be animated in any order, on any thread, with
-  ** the same result. */
-  adapt_xform *seen_pose;   /* joint_count */
+  ** animating anyone): its root and local pose as the step began (a joint
+  ** of it in model space is worked out along the joint's ancestors when
+  ** asked). Gaze at a character, facing one, reading its joints from a
+  ** choreographer all use these, so characters can be animated in any
+  ** order, on any thread, with the same result. */
+  adapt_xform *seen_local;  /* joint_count */
   adapt_vec3 seen_position;
   float seen_heading;
   /* Written by the functions below only. */
@@ -88,6 +93,9 @@ const adapt_character *adapt_world_character_const(const adapt_world *world, ada
 adapt_xform adapt_character_root(const adapt_character *c);
 /* World position of a joint in the current frame. */
 bool adapt_character_joint_world(const adapt_world *world, adapt_character_id id, int joint, adapt_vec3 *out);
+/* The character's pose in model space (joint_count), worked out now if the
+** step changed it since; on the thread that steps the world, between steps. */
+const adapt_xform *adapt_character_model_pose(const adapt_character *c);
 
 /* Moves the root (and its agent) to position at once; false when id is stale
 ** or position is not finite. */

@@ -56,8 +56,8 @@ static void free_slot(adapt_world *w, world_slot *s) {
   if (s->c.agent >= 0 && w->nav) adapt_nav_remove_agent(w->nav, s->c.agent);
   free(s->c.local);
   free(s->c.model_pose);
-  free(s->c.seen_pose);
-  s->c.local = s->c.model_pose = s->c.seen_pose = NULL;
+  free(s->c.seen_local);
+  s->c.local = s->c.model_pose = s->c.seen_local = NULL;
   s->c.coord = NULL;
   s->alive = false;
 }
@@ -160,9 +160,9 @@ adapt_character_id adapt_world_spawn(adapt_world *w, const adapt_character_desc 
   memset(c, 0, sizeof *c);
   c->local = calloc((size_t)n, sizeof(adapt_xform));
   c->model_pose = calloc((size_t)n, sizeof(adapt_xform));
-  c->seen_pose = calloc((size_t)n, sizeof(adapt_xform));
-  if (!c->local || !c->model_pose || !c->seen_pose) {
-    free(c->local); free(c->model_pose); free(c->seen_pose);
+  c->seen_local = calloc((size_t)n, sizeof(adapt_xform));
+  if (!c->local || !c->model_pose || !c->seen_local) {
+    free(c->local); free(c->model_pose); free(c->seen_local);
     adapt_coord_destroy(coord);
     adapt_error_set(err, ADAPT_ERR_NOMEM, "spawn: out of memory");
     return 0;

@@ -39,7 +39,7 @@ static float head_yaw(adapt_world *w, adapt_character_id id) {
   const adapt_character *c = adapt_world_character(w, id);
   const adapt_skeleton *s = c->model->skeleton;
   int head = adapt_skeleton_find(s, "head"), hips = adapt_skeleton_find(s, "hips");
-  adapt_vec3 fh = adapt_q_rotate(c->model_pose[head].r, adapt_v3(0, 0, 1)), fp = adapt_q_rotate(c->model_pose[hips].r, adapt_v3(0, 0, 1));
+  adapt_vec3 fh = adapt_q_rotate(adapt_character_model_pose(c)[head].r, adapt_v3(0, 0, 1)), fp = adapt_q_rotate(adapt_character_model_pose(c)[hips].r, adapt_v3(0, 0, 1));
   return (atan2f(fh.x, fh.z) - atan2f(fp.x, fp.z)) * 180 / ADAPT_PI;
 }
 
@@ -83,7 +83,7 @@ static float torso_turn_at(float speed, float *running) {
     if (i < 90) continue;
     const adapt_skeleton *s = c->model->skeleton;
     int chest = adapt_skeleton_find(s, "chest"), hips = adapt_skeleton_find(s, "hips");
-    adapt_vec3 fc = adapt_q_rotate(c->model_pose[chest].r, adapt_v3(0, 0, 1)), fh = adapt_q_rotate(c->model_pose[hips].r, adapt_v3(0, 0, 1));
+    adapt_vec3 fc = adapt_q_rotate(adapt_character_model_pose(c)[chest].r, adapt_v3(0, 0, 1)), fh = adapt_q_rotate(adapt_character_model_pose(c)[hips].r, adapt_v3(0, 0, 1));
     sum += fabsf(atan2f(fc.x, fc.z) - atan2f(fh.x, fh.z)) * 180 / ADAPT_PI;
     n++;
   }
@@ -285,7 +285,7 @@ static void recording_over_walking_legs(void **state) {
     arm_diff = fmaxf(arm_diff, adapt_q_angle(ca->local[arm].r, cb->local[arm].r));
     /* bone lengths: only rotations are copied */
     for (int j = 1; j < s->joint_count; j++)
-      assert_near(adapt_v3_length(adapt_v3_sub(ca->model_pose[j].t, ca->model_pose[s->parents[j]].t)), s->bone_length[j], 1e-4);
+      assert_near(adapt_v3_length(adapt_v3_sub(adapt_character_model_pose(ca)[j].t, adapt_character_model_pose(ca)[s->parents[j]].t)), s->bone_length[j], 1e-4);
   }
   print_message("recorded upper body over walking legs: arms differ from plain walking by up to %.0f degrees\n", (double)(arm_diff * 180 / ADAPT_PI));
   assert_true(arm_diff > 0.3f);
@@ -404,7 +404,7 @@ static float widest_seam(const adapt_character *c) {
     float joint_m[64][16];
     for (int i = 0; i < skin->joint_count && i < 64; i++) {
       float pm[16];
-      adapt_xform x = c->model_pose[skin->joints[i]];
+      adapt_xform x = adapt_character_model_pose(c)[skin->joints[i]];
       adapt_m4_from_trs(pm, x.t, x.r, adapt_v3(1, 1, 1));
       adapt_m4_mul(joint_m[i], pm, skin->inverse_bind[i]);
     }

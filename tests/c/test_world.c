@@ -183,7 +183,7 @@ static void threads_change_nothing(void **state) {
     for (int k = 0; k < STEPS; k++) adapt_world_step(w);
     for (int i = 0; i < N; i++) {
       const adapt_character *c = adapt_world_character(w, ids[i]);
-      memcpy(poses[r][i], c->model_pose, sizeof(adapt_xform) * (size_t)c->model->skeleton->joint_count);
+      memcpy(poses[r][i], adapt_character_model_pose(c), sizeof(adapt_xform) * (size_t)c->model->skeleton->joint_count);
       poses[r][i][ADAPT_MAX_JOINTS - 1].t = c->position; /* and where it is */
     }
     adapt_world_destroy(w);

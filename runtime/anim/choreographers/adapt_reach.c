@@ -123,7 +123,7 @@ static void refresh(const adapt_skeleton *s, const adapt_xform *pose, adapt_xfor
 static void ancestors(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, int joint) {
   int path[ADAPT_MAX_JOINTS], n = 0;
   for (int j = s->parents[joint]; j >= 0; j = s->parents[j]) path[n++] = j;
-  adapt_xform root = {adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]), adapt_m4_rotation(s->root_matrix)};
+  const adapt_xform root = s->root_xform;
   for (int k = n - 1; k >= 0; k--) {
     int j = path[k];
     model[j] = adapt_xform_mul(s->parents[j] < 0 ? root : model[s->parents[j]], pose[j]);
