@@ -61,6 +61,7 @@ adapt_skeleton *adapt_skeleton_make(const adapt_skeleton_desc *d, adapt_error *e
   else adapt_m4_identity(s->root_matrix);
   s->root_xform.t = adapt_v3(s->root_matrix[12], s->root_matrix[13], s->root_matrix[14]);
   s->root_xform.r = adapt_m4_rotation(s->root_matrix);
+  if (!adapt_m4_invert(s->root_inverse, s->root_matrix)) adapt_m4_identity(s->root_inverse);
   for (int c = 0; c < 3; c++) {
     float l = sqrtf(s->root_matrix[c * 4] * s->root_matrix[c * 4] + s->root_matrix[c * 4 + 1] * s->root_matrix[c * 4 + 1] +
                     s->root_matrix[c * 4 + 2] * s->root_matrix[c * 4 + 2]);
@@ -181,7 +182,6 @@ adapt_vec3 adapt_skeleton_root_to_model(const adapt_skeleton *s, adapt_vec3 v) {
 }
 
 adapt_vec3 adapt_skeleton_model_to_root(const adapt_skeleton *s, adapt_vec3 v) {
-  float inv[16];
-  if (!adapt_m4_invert(inv, s->root_matrix)) return v;
+  const float *inv = s->root_inverse;
   return adapt_v3(inv[0] * v.x + inv[4] * v.y + inv[8] * v.z, inv[1] * v.x + inv[5] * v.y + inv[9] * v.z, inv[2] * v.x + inv[6] * v.y + inv[10] * v.z);
 }

@@ -60,6 +60,7 @@ typedef struct adapt_skeleton {
   const uint8_t *parts;          /* adapt_part per joint */
   float root_matrix[16];
   adapt_xform root_xform;        /* root_matrix's translation and rotation (its scale removed), worked out once */
+  float root_inverse[16];        /* root_matrix inverted (the identity when it cannot be) */
   bool has_scale;                /* some rest_scale differs from 1, or root_matrix scales */
 } adapt_skeleton;
 

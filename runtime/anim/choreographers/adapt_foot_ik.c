@@ -48,6 +48,12 @@ static void legs_to_model(const foot_ik *f, const adapt_skeleton *s, const adapt
   }
 }
 
+/* The pelvis moved by d (model space): everything the filter needs hangs
+** from it, so its model transforms move by d too (no rotation changed). */
+static void shift_legs(const foot_ik *f, adapt_xform *model, adapt_vec3 d) {
+  for (int k = 0; k < f->legs_count; k++) model[f->legs[k]].t = adapt_v3_add(model[f->legs[k]].t, d);
+}
+
 static bool fik_init(void *state, const adapt_choreo_setup *s, adapt_error *err) {
   foot_ik *f = state;
   const adapt_skeleton *sk = s->skeleton;
@@ -156,8 +162,9 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
     float k = f->started ? 1.0f - expf(-ctx->dt / 0.03f) : 1.0f; /* smooth the pelvis a little (30 ms) */
     f->offset += (want - f->offset) * k;
     /* pelvis down (or up) by the lower foot's offset, then each leg to its ground */
-    out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0))));
-    legs_to_model(f, s, out, model);
+    adapt_vec3 d = adapt_q_rotate(inv_root, adapt_v3(0, f->offset, 0));
+    out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, d));
+    shift_legs(f, model, d);
   }
   f->started = true;
   adapt_vec3 target[2];
@@ -182,8 +189,9 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
     float k = 1.0f - expf(-ctx->dt / (need > f->drop ? 0.05f : 0.15f)); /* down quickly, up gently */
     f->drop += (need - f->drop) * k;
     if (f->drop > 1e-4f) {
-      out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, adapt_q_rotate(inv_root, adapt_v3(0, -f->drop, 0))));
-      legs_to_model(f, s, out, model);
+      adapt_vec3 d = adapt_q_rotate(inv_root, adapt_v3(0, -f->drop, 0));
+      out[f->pelvis].t = adapt_v3_add(out[f->pelvis].t, adapt_skeleton_model_to_root(s, d));
+      shift_legs(f, model, d);
     }
   }
   for (int q = 0; q < 2; q++) {
