@@ -1,7 +1,16 @@
 /*
-** adapt_pool.c -- worker threads waiting on a condition variable for the
-** next loop (a generation counter), taking chunks of indices from one atomic
-** counter until none are left (so a thread that drew cheap work takes more).
+** adapt_pool.c -- worker threads waiting for the next loop (a generation
+** counter), taking chunks of indices from one atomic counter until none are
+** left (so a thread that drew cheap work takes more).
+**
+** Waiting spins first, for up to SPIN_S, and then sleeps on a condition
+** variable. A simulation runs its loops a few milliseconds apart; a worker
+** that went to sleep in between takes long to wake on a virtual machine
+** (the hypervisor must schedule its halted CPU again: measured here, two
+** threads ran a 13 ms loop in 10.6 ms, not 6.6), so it watches for the next
+** loop a while before it sleeps. The caller likewise spins while the last
+** workers finish. A pool of more threads than the machine has processors
+** never spins (a spinning thread would hold a processor another needs).
 */
 #include "core/adapt_pool.h"
 
@@ -9,15 +18,32 @@
 #include <stdatomic.h>
 #include <stdbool.h>
 #include <stdlib.h>
+#include <time.h>
+#include <unistd.h>
+
+#define SPIN_S 0.002 /* seconds a waiting thread spins before it sleeps */
+
+static double seconds_now(void) {
+  struct timespec t;
+  timespec_get(&t, TIME_UTC);
+  return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+static inline void relax(void) {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
 
 struct adapt_pool {
   int threads;
   pthread_t workers[ADAPT_MAX_THREADS];
   pthread_mutex_t lock;
   pthread_cond_t start, done;
-  unsigned generation;     /* bumped for every loop */
-  int running;             /* workers still in the current loop */
-  bool quit;
+  atomic_uint generation;  /* bumped for every loop (under the lock) */
+  atomic_int running;      /* workers still in the current loop */
+  atomic_bool quit;
+  double spin;             /* seconds to spin before sleeping: SPIN_S, or 0 */
   /* the current loop */
   int count;
   atomic_int next;         /* the first index not yet taken */
@@ -40,21 +66,36 @@ static void run_range(adapt_pool *p, int thread) {
 
 typedef struct pool_with_args { adapt_pool pool; worker_arg arg[ADAPT_MAX_THREADS]; } pool_with_args;
 
+/* Spins until *gen differs from seen or quit is set, at most SPIN_S: true if it did. */
+static bool spin_for_loop(adapt_pool *p, unsigned seen) {
+  if (p->spin <= 0) return false;
+  double until = seconds_now() + p->spin;
+  for (int i = 0;; i++) {
+    if (atomic_load_explicit(&p->generation, memory_order_acquire) != seen || atomic_load_explicit(&p->quit, memory_order_acquire)) return true;
+    relax();
+    if ((i & 255) == 255 && seconds_now() > until) return false;
+  }
+}
+
 static void *worker(void *v) {
   worker_arg *a = v;
   adapt_pool *p = a->pool;
   unsigned seen = 0;
-  pthread_mutex_lock(&p->lock);
   for (;;) {
-    while (!p->quit && p->generation == seen) pthread_cond_wait(&p->start, &p->lock);
-    if (p->quit) break;
-    seen = p->generation;
-    pthread_mutex_unlock(&p->lock);
+    if (!spin_for_loop(p, seen)) {
+      pthread_mutex_lock(&p->lock);
+      while (!atomic_load(&p->quit) && atomic_load(&p->generation) == seen) pthread_cond_wait(&p->start, &p->lock);
+      pthread_mutex_unlock(&p->lock);
+    }
+    if (atomic_load(&p->quit)) break;
+    seen = atomic_load_explicit(&p->generation, memory_order_acquire); /* the loop's fields were written before it */
     run_range(p, a->thread);
-    pthread_mutex_lock(&p->lock);
-    if (--p->running == 0) pthread_cond_signal(&p->done);
+    if (atomic_fetch_sub_explicit(&p->running, 1, memory_order_acq_rel) == 1) {
+      pthread_mutex_lock(&p->lock); /* the last one out wakes a caller that went to sleep */
+      pthread_cond_signal(&p->done);
+      pthread_mutex_unlock(&p->lock);
+    }
   }
-  pthread_mutex_unlock(&p->lock);
   return NULL;
 }
 
@@ -64,6 +105,11 @@ adapt_pool *adapt_pool_make(int threads, adapt_error *err) {
   adapt_pool *p = &pa->pool;
   p->threads = threads < 1 ? 1 : threads > ADAPT_MAX_THREADS ? ADAPT_MAX_THREADS : threads;
   atomic_init(&p->next, 0);
+  atomic_init(&p->generation, 0);
+  atomic_init(&p->running, 0);
+  atomic_init(&p->quit, false);
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  p->spin = cpus > 0 && p->threads <= cpus ? SPIN_S : 0;
   pthread_mutex_init(&p->lock, NULL);
   pthread_cond_init(&p->start, NULL);
   pthread_cond_init(&p->done, NULL);
@@ -82,7 +128,7 @@ adapt_pool *adapt_pool_make(int threads, adapt_error *err) {
 void adapt_pool_destroy(adapt_pool *p) {
   if (!p) return;
   pthread_mutex_lock(&p->lock);
-  p->quit = true;
+  atomic_store(&p->quit, true);
   pthread_cond_broadcast(&p->start);
   pthread_mutex_unlock(&p->lock);
   for (int t = 1; t < p->threads; t++) pthread_join(p->workers[t], NULL);
@@ -101,15 +147,22 @@ void adapt_pool_run(adapt_pool *p, int count, void (*fn)(void *ud, int index, in
   }
   pthread_mutex_lock(&p->lock);
   p->count = count;
-  atomic_store_explicit(&p->next, 0, memory_order_relaxed); /* published by the lock */
+  atomic_store_explicit(&p->next, 0, memory_order_relaxed);
   p->fn = fn;
   p->ud = ud;
-  p->running = p->threads - 1;
-  p->generation++;
+  atomic_store_explicit(&p->running, p->threads - 1, memory_order_relaxed);
+  atomic_fetch_add_explicit(&p->generation, 1, memory_order_release); /* publishes the fields above to spinning workers */
   pthread_cond_broadcast(&p->start);
   pthread_mutex_unlock(&p->lock);
   run_range(p, 0);
-  pthread_mutex_lock(&p->lock);
-  while (p->running > 0) pthread_cond_wait(&p->done, &p->lock);
-  pthread_mutex_unlock(&p->lock);
+  double until = seconds_now() + p->spin;
+  for (int i = 0; atomic_load_explicit(&p->running, memory_order_acquire) > 0; i++) {
+    relax();
+    if (p->spin <= 0 || ((i & 255) == 255 && seconds_now() > until)) {
+      pthread_mutex_lock(&p->lock);
+      while (atomic_load(&p->running) > 0) pthread_cond_wait(&p->done, &p->lock);
+      pthread_mutex_unlock(&p->lock);
+      break;
+    }
+  }
 }
