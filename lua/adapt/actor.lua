@@ -108,7 +108,7 @@ function Actor:go_to(target, options)
         local status_now, reason = c:nav_status()
         if status_now == "arrived" then return true end
         if status_now == "failed" or status_now == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
-        bt.watch(status) -- asleep while it stays "moving"
+        bt.await(c.name, status) -- asleep while it stays "moving": woken when its navigation status changes
       end
     end,
     stop = function() c:stop_moving(); return true end,

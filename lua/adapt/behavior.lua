@@ -64,6 +64,7 @@ function behavior.scheduler(world, options)
   local s = setmetatable({
     world = world, period = 1 / hz, behind = 0, ticks = 0,
     processes = {}, order = {}, events = {}, ended = {}, commands = {}, trace = options.trace and {} or nil,
+    waiters = {}, -- a character's name -> the runners with a leaf waiting on it (bt.await)
     pending = options.trace and {} or nil, -- the runners' shared sink for this tick's statuses
     sleep = options.sleep ~= false,
     spread = options.spread == true, phase = false,
@@ -78,6 +79,20 @@ end
 -- The behavior clock every runner of a scheduler reads: the world's time,
 -- read once per behavior tick (Scheduler:tick) rather than once per runner.
 local function clock_of(s) return s.clock end
+
+-- Each runner's on_await: its leaf waits on `key` (a character's name).
+local function await_of(s)
+  local f = s.await_fn
+  if not f then
+    f = function(runner, key)
+      local set = s.waiters[key]
+      if not set then set = {}; s.waiters[key] = set end
+      set[runner] = true
+    end
+    s.await_fn = f
+  end
+  return f
+end
 local function random_of(s) -- one per scheduler, not one per runner
   local f = s.random_fn
   if not f then f = function() return s.world:random() end; s.random_fn = f end
@@ -144,7 +159,8 @@ local function new_personal_runner(s, p)
     p.runner = nil
     return
   end
-  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep })
+  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep, signals = true, on_await = await_of(s) })
+  p.runner.process = p
 end
 
 --- Gives a character its personal tree: a function of its actor (and of
@@ -411,7 +427,7 @@ local function begin(s, inst)
     release(s, inst)
     return
   end
-  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep })
+  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep, signals = true, on_await = await_of(s) })
   inst.state = "running"
 end
 
@@ -599,12 +615,38 @@ local function check_triggers(s)
   end
 end
 
+-- What the world says changed (navigation statuses, characters that left):
+-- every runner with a leaf waiting on that character (self.waiters, filled
+-- by the runners' on_await) is signalled, and a personal tree it wakes is
+-- no longer passed over as asleep.
+local function wake_on(self, name)
+  local runners = self.waiters[name]
+  if not runners then return end
+  self.waiters[name] = nil
+  for r in pairs(runners) do
+    r:signal(name)
+    if r.process then r.process.sleeping = nil end
+  end
+end
+
+local function take_changes(self)
+  local changed = self.world:nav_changes()
+  if changed then for i = 1, #changed do wake_on(self, changed[i]) end end
+end
+
 --- One behavior tick (the world's steps call this through advance).
 -- The personal trees (of one lane, or all with lane nil).
+-- A tree asleep (p.sleeping: its runner, until p.wake, with nothing to ask
+-- in between) is passed over without touching it: in a crowd most are, and
+-- asking each cost a cache miss or three. Signals wake it (wake_on).
 local function tick_personal(self, lane)
-  for _, p in ipairs(self.order) do
+  local order, now = self.order, self.now
+  for i = 1, #order do
+    local p = order[i]
     if lane and p.lane ~= lane then
       -- the other half's step
+    elseif p.sleeping and p.sleeping == p.runner and now < p.wake and not p.owner and not p.stopping then
+      -- asleep
     elseif not p.actor.character:exists() then
       p.runner, p.personal, p.stopping = nil, nil, false -- despawned (or left on arrival): its tree ends
     elseif not p.owner then
@@ -612,10 +654,13 @@ local function tick_personal(self, lane)
         if not p.runner or p.runner:terminate() then p.stopping = false; new_personal_runner(self, p) end
       else
         if p.personal and not p.runner then new_personal_runner(self, p) end
-        if p.runner and p.runner.status == "running" then
-          local before = p.runner.error
-          p.runner:tick()
-          if p.runner.error and not before then report(self, "personal tree of '" .. p.name .. "'", p.runner.error) end
+        local r = p.runner
+        if r and r.status == "running" then
+          local before = r.error
+          r:tick()
+          if r.error and not before then report(self, "personal tree of '" .. p.name .. "'", r.error) end
+          local wake = r:asleep_until()
+          p.sleeping, p.wake = wake and r or nil, wake
         end
       end
     end
@@ -639,6 +684,7 @@ end
 -- (spread), only the personal trees of that lane, half a period early.
 function Scheduler:tick(lane)
   self.now = self.world:time()
+  take_changes(self)
   if lane == 1 then
     tick_personal(self, 1)
     note_trace(self)

@@ -23,6 +23,11 @@
 -- runner asks the probe each tick, which costs far less than walking the
 -- tree to resume the leaf); composites sleep until their earliest running
 -- child wakes.
+-- A leaf may also wait on something a scheduler reports, with
+-- `bt.await(key, probe)`: in a runner made with `signals = true` it sleeps
+-- until runner:signal(key) (a behavior scheduler signals a character's name
+-- when its navigation status changes or it leaves), and in any other runner
+-- it is bt.watch(probe).
 -- A sleeping node is not ticked, so a tree that waits costs nothing until it
 -- wakes. Conditions, asserts and guards never sleep (their predicates are
 -- asked every tick), and nothing sleeps while the runner keeps a trace (the
@@ -160,6 +165,7 @@ local function child_of(inst, child, key) return make(child, inst.runner, path_o
 -- finished leaf from a yielding one.
 local FINISHED = {}
 local Watch = {} -- the metatable of what bt.watch yields
+local Await = {} -- and of what bt.await yields
 local resume, create = coroutine.resume, coroutine.create
 local Leaf = kind("leaf")
 -- A leaf is under way while it has a coroutine (self.co): no other flag, so
@@ -186,7 +192,20 @@ function Leaf:tick()
   end
   if what ~= FINISHED then
     local runner = self.runner
-    if getmetatable(what) == Watch then -- bt.watch: asleep until the probe's value changes
+    local mt = getmetatable(what)
+    if mt == Await then
+      if runner.signals then -- asleep until the key is signalled (self.watch holds the wait)
+        what.inst, self.watch = self, what
+        local list = runner.awaits[what.key]
+        if not list then list = {}; runner.awaits[what.key] = list end
+        list[#list + 1] = what
+        if runner.on_await then runner.on_await(runner, what.key) end
+        return RUNNING, math.huge
+      end
+      what = setmetatable({ probe = what.probe, value = what.probe() }, Watch) -- nobody signals: watched
+      mt = Watch
+    end
+    if mt == Watch then -- bt.watch: asleep until the probe's value changes
       what.inst, self.watch = self, what
       runner.watches[#runner.watches + 1] = what
       return RUNNING, what.seconds and runner.now + what.seconds - 1e-9 or math.huge
@@ -472,6 +491,17 @@ function bt.watch(probe, seconds)
   return coroutine.yield(setmetatable({ probe = probe, value = probe(), seconds = seconds }, Watch))
 end
 
+--- Inside a leaf: still running, and not resumed until the runner is told
+-- `key` happened (runner:signal(key)) when it was made with `signals =
+-- true`; in another runner, until `probe()` returns something else, as
+-- bt.watch. Call it in a loop that checks again:
+--   while c:nav_status() == "moving" do bt.await(c.name, status) end
+function bt.await(key, probe)
+  if key == nil then error("bt.await: give a key", 2) end
+  if type(probe) ~= "function" then error("bt.await: give a probe function", 2) end
+  return coroutine.yield(setmetatable({ key = key, probe = probe }, Await))
+end
+
 --- Inside a leaf: still running, and no tick for `seconds` (the leaf resumes
 -- on the first tick at or after then). For a leaf that knows nothing it
 -- waits on can change sooner; anything it must notice at once, poll instead.
@@ -639,7 +669,10 @@ local Runner = {}
 Runner.__index = Runner
 
 --- A running instance of a tree.
--- options: name (the path's root, default "tree"), clock (a function giving
+-- options: name (the path's root, default "tree"), signals (true: whoever
+-- ticks the runner calls runner:signal(key) when what a bt.await waits on
+-- happens), on_await (a function(runner, key) told each key a leaf starts
+-- waiting on), clock (a function giving
 -- seconds; default os.clock), random (a function giving [0, 1); default
 -- math.random), trace (true: keep {tick, path, status} records in runner.trace;
 -- a table: append them to it, so several runners can share one sink), sleep
@@ -653,6 +686,9 @@ function bt.runner(tree, options)
     clock = options.clock or os.clock,
     random = options.random or math.random,
     trace = type(options.trace) == "table" and options.trace or (options.trace and {} or nil),
+    signals = options.signals == true, -- someone calls signal(key) for what bt.await waits on
+    on_await = options.on_await, -- told each key a leaf starts waiting on
+    awaits = {}, -- key -> the waits of leaves asleep in bt.await
     awake = options.trace ~= nil and options.trace ~= false or options.sleep == false, -- nothing sleeps
     ticks = 0,
     now = 0, -- the clock at the start of this tick
@@ -706,6 +742,31 @@ function Runner:tick()
   -- a Lua error fails the tree: what is still running winds down first
   if terminate_one(self.root) then self.status = FAILURE end
   return self.status == RUNNING and RUNNING or FAILURE
+end
+
+--- Wakes the leaves asleep in bt.await(key): they resume on the next tick.
+-- True when one was waiting.
+function Runner:signal(key)
+  local list = self.awaits[key]
+  if not list then return false end
+  self.awaits[key] = nil
+  local woke = false
+  for i = 1, #list do
+    local inst = list[i].inst
+    if inst.watch == list[i] and not inst.stopped then
+      inst.watch = nil
+      while inst do inst.wake = nil; inst = inst.parent end
+      woke = true
+    end
+  end
+  return woke
+end
+
+--- The time before which ticking this runner would change nothing (its
+-- tree asleep, no probe to ask), or nil when the next tick may.
+function Runner:asleep_until()
+  if self.status ~= RUNNING or self.awake or self.error or self.watches[1] or self.suspended then return nil end
+  return self.root.wake
 end
 
 --- Puts a running tree on hold: every leaf under way is stopped (its stop

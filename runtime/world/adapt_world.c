@@ -52,6 +52,14 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
 }
 
 static void free_slot(adapt_world *w, world_slot *s) {
+  if (w->reports_changes) { /* its name, for adapt_world_nav_changes */
+    if (w->gone_count == w->gone_cap) {
+      int cap = w->gone_cap ? 2 * w->gone_cap : 16;
+      char (*g)[ADAPT_NAME_MAX] = realloc(w->gone, sizeof *g * (size_t)cap);
+      if (g) { w->gone = g; w->gone_cap = cap; }
+    }
+    if (w->gone_count < w->gone_cap) memcpy(w->gone[w->gone_count++], s->c.name, ADAPT_NAME_MAX);
+  }
   adapt_coord_destroy(s->c.coord);
   if (s->c.agent >= 0 && w->nav) adapt_nav_remove_agent(w->nav, s->c.agent);
   free(s->c.local);
@@ -67,6 +75,7 @@ void adapt_world_destroy(adapt_world *w) {
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) free_slot(w, &w->slots[i]);
   free(w->slots);
+  free(w->gone);
   cJSON_Delete(w->trace_notes);
   free(w->lines);
   adapt_nav_destroy(w->nav);
@@ -200,6 +209,25 @@ int adapt_world_characters(const adapt_world *w, adapt_character_id *ids, int ca
     }
     n++;
   }
+  return n;
+}
+
+int adapt_world_nav_changes(adapt_world *w, void (*changed)(const char *name, void *ud), void *ud) {
+  w->reports_changes = true;
+  int n = 0;
+  for (int i = 0; i < w->slot_count; i++) {
+    adapt_character *c = &w->slots[i].c;
+    if (!w->slots[i].alive) continue;
+    adapt_nav_status st = w->nav && c->agent >= 0 ? adapt_nav_status_of(w->nav, c->agent, NULL) : ADAPT_NAV_IDLE;
+    uint8_t code = (uint8_t)(st + 1);
+    if (c->nav_reported == code) continue;
+    c->nav_reported = code;
+    changed(c->name, ud);
+    n++;
+  }
+  for (int k = 0; k < w->gone_count; k++) changed(w->gone[k], ud);
+  n += w->gone_count;
+  w->gone_count = 0;
   return n;
 }
 

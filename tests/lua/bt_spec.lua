@@ -301,3 +301,48 @@ describe("snapshots", function()
     assert.matches("^digraph trees {", dot)
   end)
 end)
+
+describe("bt.await", function()
+  -- a leaf that waits until value() is true, counting how often its probe is asked
+  local function waiter(state)
+    return bt.leaf(function()
+      local probe = function() state.asked = state.asked + 1; return state.value end
+      while not state.value do bt.await("door", probe) end
+      return true
+    end)
+  end
+
+  it("sleeps until the key is signalled in a runner made with signals, without asking its probe", function()
+    local state = { value = false, asked = 0 }
+    local r = bt.runner(waiter(state), { signals = true, clock = function() return 0 end })
+    for _ = 1, 10 do assert.are.equal("running", r:tick()) end
+    assert.are.equal(0, state.asked)
+    assert.are.equal(math.huge, r:asleep_until())
+    state.value = true
+    for _ = 1, 3 do assert.are.equal("running", r:tick()) end -- nobody said so yet
+    assert.is_false(r:signal("window"))
+    assert.is_true(r:signal("door"))
+    assert.is_nil(r:asleep_until())
+    assert.are.equal("success", r:tick())
+  end)
+
+  it("is bt.watch in a runner nobody signals", function()
+    local state = { value = false, asked = 0 }
+    local r = bt.runner(waiter(state), { clock = function() return 0 end })
+    for _ = 1, 5 do assert.are.equal("running", r:tick()) end
+    assert.is_true(state.asked >= 5)
+    assert.is_nil(r:asleep_until()) -- a probe to ask every tick
+    state.value = true
+    assert.are.equal("success", r:tick())
+  end)
+
+  it("tells on_await the key, and a stopped leaf ignores a late signal", function()
+    local state, told = { value = false, asked = 0 }, {}
+    local r = bt.runner(waiter(state), { signals = true, clock = function() return 0 end,
+                                         on_await = function(runner, key) told[#told + 1] = key; assert(runner) end })
+    r:tick()
+    assert.are.same({ "door" }, told)
+    assert.is_true(r:terminate())
+    assert.is_false(r:signal("door"))
+  end)
+end)

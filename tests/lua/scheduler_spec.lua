@@ -194,3 +194,84 @@ describe("the scheduler", function()
     end
   end)
 end)
+
+describe("waiting on the world instead of asking it", function()
+  local actor = require "adapt.actor"
+  local function arrival_watch(world, c)
+    local at
+    world:on_step(function(w) if not at and c:exists() and c:nav_status() == "arrived" then at = w:time() end end)
+    return function() return at end
+  end
+
+  it("reports each navigation change once: world:nav_changes", function()
+    local world = adapt.world{ seed = 1 }
+    world:use_local_navigation()
+    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    world:spawn{ name = "bo", at = { 2, 0, 0 } }
+    local first = world:nav_changes()
+    table.sort(first)
+    assert.are.same({ "ada", "bo" }, first) -- the first call: everyone
+    assert.is_nil(world:nav_changes())
+    assert(ada:go_to{ 3, 0, 3 })
+    assert.are.same({ "ada" }, world:nav_changes()) -- moving
+    world:run{ seconds = 1 }
+    assert.is_nil(world:nav_changes()) -- still moving
+    world:despawn(world:find("bo"))
+    assert.are.same({ "bo" }, world:nav_changes()) -- left
+    world:close()
+  end)
+
+  it("passes over a tree asleep on its walk, and wakes it the tick after the arrival", function()
+    local world = adapt.world{ seed = 1 }
+    world:use_local_navigation()
+    local director = adapt.scheduler(world)
+    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    local arrived = arrival_watch(world, ada)
+    local done
+    director:set_personal(ada, function(me)
+      return bt.sequence { me:go_to{ 4, 0, 0 }, bt.leaf(function() done = world:time(); return true end), bt.wait(100) }
+    end)
+    world:run{ seconds = 0.5 }
+    local r = director.processes[actor.new(ada)].runner
+    local ticks = r.ticks
+    world:run{ seconds = 1 }
+    assert.are.equal(ticks, r.ticks) -- walking: not ticked at all
+    world:run{ seconds = 5 }
+    assert.is_not_nil(arrived())
+    assert.is_not_nil(done)
+    assert.is_true(done - arrived() <= 1 / 30 + 1e-6, ("the leaf after the walk ran %.3f s after the arrival"):format(done - arrived()))
+    world:close()
+  end)
+
+  it("wakes a leaf waiting on another character's walk, and on its leaving", function()
+    local world = adapt.world{ seed = 1 }
+    world:use_local_navigation()
+    local director = adapt.scheduler(world)
+    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    local bo = world:spawn{ name = "bo", at = { 0, 0, 2 } }
+    local bo_arrived = arrival_watch(world, bo)
+    local done
+    director:set_personal(ada, function()
+      return bt.sequence { actor.new(bo):go_to{ 4, 0, 2 }, bt.leaf(function() done = world:time(); return true end), bt.wait(100) }
+    end)
+    world:run{ seconds = 6 }
+    assert.is_not_nil(bo_arrived())
+    assert.is_true(done and done - bo_arrived() <= 1 / 30 + 1e-6)
+    -- cy sends dee off, and dee is despawned on the way: cy's leaf fails at once
+    local cy = world:spawn{ name = "cy", at = { 0, 0, 4 } }
+    local dee = world:spawn{ name = "dee", at = { 0, 0, 6 } }
+    local failed_at
+    local err = stderr_of(function()
+      director:set_personal(cy, function()
+        return bt.selector { actor.new(dee):go_to{ 9, 0, 6 }, bt.leaf(function() failed_at = failed_at or world:time(); return true end) }
+      end)
+      world:run{ seconds = 0.5 }
+      world:despawn(dee)
+      local gone = world:time()
+      world:run{ seconds = 0.5 }
+      assert.is_true(failed_at and failed_at - gone <= 1 / 30 + 1e-6)
+    end)
+    assert.are.equal("", err)
+    world:close()
+  end)
+end)
