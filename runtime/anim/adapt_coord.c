@@ -375,12 +375,20 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   /* 3. evaluate in order */
   adapt_root_motion delta[ADAPT_MAX_NODES];
   bool has_delta[ADAPT_MAX_NODES];
+  /* each node's result: its own buffers, or a blend of one input its input's
+     (a layer whose choreographer is off passes the body on without a copy) */
+  const adapt_xform *view[ADAPT_MAX_NODES];
+  const uint8_t *view_cov[ADAPT_MAX_NODES];
+  view[g->output] = s->pose + (size_t)g->output * J; /* (the output is always evaluated) */
+  view_cov[g->output] = s->covers + (size_t)g->output * J;
   const bool track = c->track && s->contrib;
   for (int k = 0; k < g->node_count; k++) {
     int i = g->order[k];
     const adapt_graph_node *n = &g->nodes[i];
     adapt_xform *pose = s->pose + (size_t)i * J;
     uint8_t *cov = s->covers + (size_t)i * J;
+    view[i] = pose;
+    view_cov[i] = cov;
     float *contrib = track ? s->contrib + (size_t)i * J * S : NULL;
     delta[i] = (adapt_root_motion){{0, 0, 0}, 0};
     has_delta[i] = false;
@@ -392,11 +400,11 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
     if (n->kind == ADAPT_NODE_CHOREO) {
       adapt_choreo_context ctx = context_for(c, n, s->tmp);
       void *state = c->state + n->state_offset;
-      const adapt_xform *in = n->input >= 0 ? s->pose + (size_t)n->input * J : NULL;
+      const adapt_xform *in = n->input >= 0 ? view[n->input] : NULL;
       c->stats.updated++;
       if (n->type->kind == ADAPT_FILTER) {
         memcpy(pose, in, sizeof(adapt_xform) * (size_t)J);
-        memcpy(cov, s->covers + (size_t)n->input * J, (size_t)J);
+        memcpy(cov, view_cov[n->input], (size_t)J);
         n->type->update(state, &ctx, in, pose);
         delta[i] = delta[n->input];
         has_delta[i] = has_delta[n->input];
@@ -426,15 +434,18 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       int f = n->inputs[x].from;
       if (!needed[f]) continue;
       from[m] = f;
-      ins[m].pose = s->pose + (size_t)f * J;
+      ins[m].pose = view[f];
       /* an input covering every joint needs no per-joint test (the kernel's fast path) */
-      ins[m].covers = g->nodes[f].mask.covered_count == J ? NULL : s->covers + (size_t)f * J;
+      ins[m].covers = g->nodes[f].mask.covered_count == J ? NULL : view_cov[f];
       ins[m].weight = input_weight(c, &n->inputs[x]);
       m++;
     }
     if (m == 0) { adapt_pose_rest(sk, pose); memset(cov, 0, (size_t)J); continue; }
-    adapt_blend_job job = {J, m, ins, sk->rest, pose, cov, track ? s->blend_w : NULL};
-    adapt_blend_run(&job);
+    if (m == 1 && !track) { view[i] = view[from[0]]; view_cov[i] = view_cov[from[0]]; } /* what a blend of one would copy */
+    else {
+      adapt_blend_job job = {J, m, ins, sk->rest, pose, cov, track ? s->blend_w : NULL};
+      adapt_blend_run(&job);
+    }
     float rw[ADAPT_MAX_BLEND_INPUTS];
     joint_weights(ins, m, 0, rw);
     for (int x = 0; x < m; x++)
@@ -456,8 +467,8 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   }
 
   /* 4. the output */
-  const adapt_xform *res = s->pose + (size_t)g->output * J;
-  const uint8_t *cov = s->covers + (size_t)g->output * J;
+  const adapt_xform *res = view[g->output];
+  const uint8_t *cov = view_cov[g->output];
   for (int j = 0; j < J; j++) out[j] = cov[j] ? res[j] : sk->rest[j];
   if (root_motion && has_delta[g->output]) *root_motion = delta[g->output];
   if (track && c->contrib) memcpy(c->contrib, s->contrib + (size_t)g->output * J * S, sizeof(float) * (size_t)J * S);

@@ -14,6 +14,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
 
 typedef struct adapt_vec3 { float x, y, z; } adapt_vec3;
 typedef struct adapt_quat { float x, y, z, w; } adapt_quat;
@@ -113,13 +114,45 @@ static inline adapt_xform adapt_xform_identity(void) {
   adapt_xform x = {{0, 0, 0}, {0, 0, 0, 1}};
   return x;
 }
-/* child expressed in parent */
+/* child expressed in parent: p.t + p.r c.t, p.r c.r. With GCC's or Clang's
+** vector extensions (SSE here, NEON on ARM) four lanes at a time, in the
+** scalar code's order of operations, so the results are the same to the
+** bit: every local-to-model walk, IK refresh and gaze path lives on it. */
+#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+typedef float adapt_f4 __attribute__((vector_size(16)));
+typedef int adapt_i4 __attribute__((vector_size(16)));
+#if defined(__clang__)
+#define ADAPT_F4_SWIZZLE(v, a, b, c, d) __builtin_shufflevector((v), (v), a, b, c, d)
+#else
+#define ADAPT_F4_SWIZZLE(v, a, b, c, d) __builtin_shuffle((v), (adapt_i4){a, b, c, d})
+#endif
+static inline adapt_f4 adapt_f4_cross(adapt_f4 a, adapt_f4 b) {
+  return ADAPT_F4_SWIZZLE(a, 1, 2, 0, 3) * ADAPT_F4_SWIZZLE(b, 2, 0, 1, 3) - ADAPT_F4_SWIZZLE(a, 2, 0, 1, 3) * ADAPT_F4_SWIZZLE(b, 1, 2, 0, 3);
+}
+static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
+  adapt_f4 pr = {p.r.x, p.r.y, p.r.z, p.r.w}, cr = {c.r.x, c.r.y, c.r.z, c.r.w};
+  adapt_f4 ct = {c.t.x, c.t.y, c.t.z, 0}, pt = {p.t.x, p.t.y, p.t.z, 0};
+  /* rotate: v + w (2 u x v) + u x (2 u x v), u = p.r's vector part */
+  adapt_f4 u = {p.r.x, p.r.y, p.r.z, 0};
+  adapt_f4 t = adapt_f4_cross(u, ct) * 2.0f;
+  adapt_f4 moved = pt + ((ct + t * p.r.w) + adapt_f4_cross(u, t));
+  /* the Hamilton product, term by term as adapt_q_mul adds them */
+  const adapt_i4 s2 = {0, INT32_MIN, 0, INT32_MIN}, s3 = {0, 0, INT32_MIN, INT32_MIN}, s4 = {INT32_MIN, 0, 0, INT32_MIN};
+  adapt_f4 q = ADAPT_F4_SWIZZLE(pr, 3, 3, 3, 3) * cr;
+  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 0, 0, 0, 0) * ADAPT_F4_SWIZZLE(cr, 3, 2, 1, 0)) ^ s2);
+  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 1, 1, 1, 1) * ADAPT_F4_SWIZZLE(cr, 2, 3, 0, 1)) ^ s3);
+  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 2, 2, 2, 2) * ADAPT_F4_SWIZZLE(cr, 1, 0, 3, 2)) ^ s4);
+  adapt_xform out = {{moved[0], moved[1], moved[2]}, {q[0], q[1], q[2], q[3]}};
+  return out;
+}
+#else
 static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
   adapt_xform out;
   out.t = adapt_v3_add(p.t, adapt_q_rotate(p.r, c.t));
   out.r = adapt_q_mul(p.r, c.r);
   return out;
 }
+#endif
 adapt_xform adapt_xform_inverse(adapt_xform x);
 adapt_vec3 adapt_xform_point(adapt_xform x, adapt_vec3 p);
 

@@ -129,9 +129,28 @@ static void blend_degenerate_cases(void **state) {
   assert_quat_near(adapt_q_blend(q, w, 0), adapt_q_identity(), 0);
 }
 
+/* adapt_xform_mul (four lanes at a time where the compiler has vectors) is
+** the scalar composition p.t + rotate(p.r, c.t), p.r * c.r to the bit. */
+static void xform_mul_is_the_scalar_composition(void **state) {
+  (void)state;
+  unsigned seed = 7;
+  for (int n = 0; n < 20000; n++) {
+    float v[14];
+    for (int k = 0; k < 14; k++) { seed = seed * 1664525u + 1013904223u; v[k] = (float)(seed >> 8) / (float)(1u << 23) - 1.0f; }
+    adapt_xform p = {{v[0] * 5, v[1] * 5, v[2] * 5}, adapt_q_normalize(adapt_q(v[3], v[4], v[5], v[6]))};
+    adapt_xform c = {{v[7], v[8], v[9]}, adapt_q_normalize(adapt_q(v[10], v[11], v[12], v[13]))};
+    adapt_xform got = adapt_xform_mul(p, c);
+    adapt_vec3 t = adapt_v3_add(p.t, adapt_q_rotate(p.r, c.t));
+    adapt_quat r = adapt_q_mul(p.r, c.r);
+    assert_memory_equal(&got.t, &t, sizeof t);
+    assert_memory_equal(&got.r, &r, sizeof r);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(rotate_matches_matrix),
+    cmocka_unit_test(xform_mul_is_the_scalar_composition),
     cmocka_unit_test(mul_composes),
     cmocka_unit_test(from_to_and_yaw),
     cmocka_unit_test(matrix_invert_and_decompose),
