@@ -162,8 +162,8 @@ static int find_node(const adapt_graph *g, const char *name) {
 int adapt_graph_find_node(const adapt_graph *g, const char *name) { return find_node(g, name); }
 
 int adapt_graph_find_weight(const adapt_graph *g, const char *name) {
-  for (int i = 0; name && i < g->weight_count; i++)
-    if (strcmp(g->weight_names[i], name) == 0) return i;
+  for (int i = 0; name && i < g->weight_count; i++) /* the first byte first: most differ there */
+    if (g->weight_names[i][0] == name[0] && strcmp(g->weight_names[i], name) == 0) return i;
   return -1;
 }
 

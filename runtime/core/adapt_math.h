@@ -58,13 +58,9 @@ static inline adapt_quat adapt_q(float x, float y, float z, float w) { adapt_qua
 static inline adapt_quat adapt_q_identity(void) { return adapt_q(0, 0, 0, 1); }
 static inline float adapt_q_dot(adapt_quat a, adapt_quat b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 static inline adapt_quat adapt_q_conj(adapt_quat q) { return adapt_q(-q.x, -q.y, -q.z, q.w); }
-/* a then... : rotates by b first, then a (inline: the hot loops live on it) */
-static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
-  return adapt_q(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-                 a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-                 a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-                 a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
-}
+/* a then... : rotates by b first, then a (inline: the hot loops live on it;
+** four lanes at a time where the compiler has vectors, below) */
+static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b);
 /* zero quaternion becomes identity (inline, as the products: every pose
 ** kernel ends a joint with it) */
 static inline adapt_quat adapt_q_normalize(adapt_quat q) {
@@ -129,6 +125,19 @@ typedef int adapt_i4 __attribute__((vector_size(16)));
 static inline adapt_f4 adapt_f4_cross(adapt_f4 a, adapt_f4 b) {
   return ADAPT_F4_SWIZZLE(a, 1, 2, 0, 3) * ADAPT_F4_SWIZZLE(b, 2, 0, 1, 3) - ADAPT_F4_SWIZZLE(a, 2, 0, 1, 3) * ADAPT_F4_SWIZZLE(b, 1, 2, 0, 3);
 }
+/* the Hamilton product, term by term as the scalar definition adds them */
+static inline adapt_f4 adapt_f4_qmul(adapt_f4 pr, adapt_f4 cr) {
+  const adapt_i4 s2 = {0, INT32_MIN, 0, INT32_MIN}, s3 = {0, 0, INT32_MIN, INT32_MIN}, s4 = {INT32_MIN, 0, 0, INT32_MIN};
+  adapt_f4 q = ADAPT_F4_SWIZZLE(pr, 3, 3, 3, 3) * cr;
+  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 0, 0, 0, 0) * ADAPT_F4_SWIZZLE(cr, 3, 2, 1, 0)) ^ s2);
+  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 1, 1, 1, 1) * ADAPT_F4_SWIZZLE(cr, 2, 3, 0, 1)) ^ s3);
+  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 2, 2, 2, 2) * ADAPT_F4_SWIZZLE(cr, 1, 0, 3, 2)) ^ s4);
+  return q;
+}
+static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
+  adapt_f4 q = adapt_f4_qmul((adapt_f4){a.x, a.y, a.z, a.w}, (adapt_f4){b.x, b.y, b.z, b.w});
+  return adapt_q(q[0], q[1], q[2], q[3]);
+}
 static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
   adapt_f4 pr = {p.r.x, p.r.y, p.r.z, p.r.w}, cr = {c.r.x, c.r.y, c.r.z, c.r.w};
   adapt_f4 ct = {c.t.x, c.t.y, c.t.z, 0}, pt = {p.t.x, p.t.y, p.t.z, 0};
@@ -136,16 +145,17 @@ static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
   adapt_f4 u = {p.r.x, p.r.y, p.r.z, 0};
   adapt_f4 t = adapt_f4_cross(u, ct) * 2.0f;
   adapt_f4 moved = pt + ((ct + t * p.r.w) + adapt_f4_cross(u, t));
-  /* the Hamilton product, term by term as adapt_q_mul adds them */
-  const adapt_i4 s2 = {0, INT32_MIN, 0, INT32_MIN}, s3 = {0, 0, INT32_MIN, INT32_MIN}, s4 = {INT32_MIN, 0, 0, INT32_MIN};
-  adapt_f4 q = ADAPT_F4_SWIZZLE(pr, 3, 3, 3, 3) * cr;
-  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 0, 0, 0, 0) * ADAPT_F4_SWIZZLE(cr, 3, 2, 1, 0)) ^ s2);
-  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 1, 1, 1, 1) * ADAPT_F4_SWIZZLE(cr, 2, 3, 0, 1)) ^ s3);
-  q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 2, 2, 2, 2) * ADAPT_F4_SWIZZLE(cr, 1, 0, 3, 2)) ^ s4);
+  adapt_f4 q = adapt_f4_qmul(pr, cr);
   adapt_xform out = {{moved[0], moved[1], moved[2]}, {q[0], q[1], q[2], q[3]}};
   return out;
 }
 #else
+static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
+  return adapt_q(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+                 a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+                 a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+                 a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+}
 static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
   adapt_xform out;
   out.t = adapt_v3_add(p.t, adapt_q_rotate(p.r, c.t));

@@ -129,8 +129,15 @@ static void blend_degenerate_cases(void **state) {
   assert_quat_near(adapt_q_blend(q, w, 0), adapt_q_identity(), 0);
 }
 
-/* adapt_xform_mul (four lanes at a time where the compiler has vectors) is
-** the scalar composition p.t + rotate(p.r, c.t), p.r * c.r to the bit. */
+/* The Hamilton product as DESIGN writes it, one component at a time. */
+static adapt_quat scalar_q_mul(adapt_quat a, adapt_quat b) {
+  return adapt_q(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+                 a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+}
+
+/* adapt_xform_mul and adapt_q_mul (four lanes at a time where the compiler
+** has vectors) are the scalar composition p.t + rotate(p.r, c.t), p.r * c.r
+** to the bit. */
 static void xform_mul_is_the_scalar_composition(void **state) {
   (void)state;
   unsigned seed = 7;
@@ -141,9 +148,10 @@ static void xform_mul_is_the_scalar_composition(void **state) {
     adapt_xform c = {{v[7], v[8], v[9]}, adapt_q_normalize(adapt_q(v[10], v[11], v[12], v[13]))};
     adapt_xform got = adapt_xform_mul(p, c);
     adapt_vec3 t = adapt_v3_add(p.t, adapt_q_rotate(p.r, c.t));
-    adapt_quat r = adapt_q_mul(p.r, c.r);
+    adapt_quat r = scalar_q_mul(p.r, c.r), q = adapt_q_mul(p.r, c.r);
     assert_memory_equal(&got.t, &t, sizeof t);
     assert_memory_equal(&got.r, &r, sizeof r);
+    assert_memory_equal(&q, &r, sizeof r);
   }
 }
 

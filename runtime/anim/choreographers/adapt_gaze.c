@@ -227,7 +227,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
       ensure(&ps, j);
       adapt_quat inv = s->parents[j] >= 0 ? adapt_q_conj(model[s->parents[j]].r) : adapt_q_conj(ps.root.r);
       /* the vertical and the joint's right (its own +X), both in its parent's frame */
-      adapt_vec3 yaw_axis = adapt_q_rotate(inv, up), right = adapt_q_axis_x(pose[j].r);
+      adapt_vec3 yaw_axis = adapt_q_axis_y(inv), right = adapt_q_axis_x(pose[j].r);
       adapt_quat yaw_q = adapt_q(yaw_axis.x * sy, yaw_axis.y * sy, yaw_axis.z * sy, cy);
       adapt_quat pitch_q = adapt_q(right.x * sp, right.y * sp, right.z * sp, cp);
       pose[j].r = adapt_q_normalize(adapt_q_mul(yaw_q, adapt_q_mul(pitch_q, pose[j].r)));
