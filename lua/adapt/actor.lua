@@ -73,46 +73,48 @@ local function until_stepped(c)
   return true
 end
 
+-- go_to's leaf, made once: its arguments are the actor, the target and the
+-- options (a crowd's trees hold thousands of these leaves; closures per
+-- leaf cost five times the table of arguments).
+local function go_to_run(self, target, options)
+  local c = self.character
+  c:set_velocity(nil) -- let go of a step_to hold
+  if options and options.footsteps then
+    local t = target_of(target)
+    if type(t) == "userdata" then t = { t:position() } end
+    local ok, why = c:go_to(t, options)
+    if not ok then return failed(self, why) end
+    return until_stepped(c)
+  end
+  c:face(nil)         -- and face the way it walks
+  local ok, why = c:go_to(target_of(target))
+  if not ok then return failed(self, why) end
+  if options and options.gait then -- "walk", "jog", "run" or m/s
+    ok, why = c:set_speed(speed_of(c, options.gait))
+    if not ok then return failed(self, why) end
+  end
+  -- with on_arrival = "remove" the world despawns it once there: gone is arrived
+  local leaves = c:nav_settings().on_arrival == "remove"
+  local function status() return c:exists() and (c:nav_status()) or "gone" end
+  while true do
+    if not c:exists() then
+      if leaves then return true end
+      return failed(self, "'" .. self.name .. "' was despawned on the way")
+    end
+    local status_now, reason = c:nav_status()
+    if status_now == "arrived" then return true end
+    if status_now == "failed" or status_now == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
+    bt.await(c.name, status) -- asleep while it stays "moving": woken when its navigation status changes
+  end
+end
+local function go_to_stop(self) self.character:stop_moving(); return true end
+
 --- Walks to a point or an actor (stopping 1 m short); success on arrival.
 -- options.gait: "walk", "jog", "run" (that clip's speed) or metres per
 -- second. With options.footsteps, to a point on planned footprints (c:go_to
 -- with footsteps = true; options.surface as c:plan_footsteps takes it).
 function Actor:go_to(target, options)
-  local c = self.character
-  return bt.leaf {
-    name = "go_to",
-    run = function()
-      c:set_velocity(nil) -- let go of a step_to hold
-      if options and options.footsteps then
-        local t = target_of(target)
-        if type(t) == "userdata" then t = { t:position() } end
-        local ok, why = c:go_to(t, options)
-        if not ok then return failed(self, why) end
-        return until_stepped(c)
-      end
-      c:face(nil)         -- and face the way it walks
-      local ok, why = c:go_to(target_of(target))
-      if not ok then return failed(self, why) end
-      if options and options.gait then -- "walk", "jog", "run" or m/s
-        ok, why = c:set_speed(speed_of(c, options.gait))
-        if not ok then return failed(self, why) end
-      end
-      -- with on_arrival = "remove" the world despawns it once there: gone is arrived
-      local leaves = c:nav_settings().on_arrival == "remove"
-      local function status() return c:exists() and (c:nav_status()) or "gone" end
-      while true do
-        if not c:exists() then
-          if leaves then return true end
-          return failed(self, "'" .. self.name .. "' was despawned on the way")
-        end
-        local status_now, reason = c:nav_status()
-        if status_now == "arrived" then return true end
-        if status_now == "failed" or status_now == "idle" then return failed(self, reason or ("'" .. c.name .. "' stopped before arriving")) end
-        bt.await(c.name, status) -- asleep while it stays "moving": woken when its navigation status changes
-      end
-    end,
-    stop = function() c:stop_moving(); return true end,
-  }
+  return bt.leaf { name = "go_to", run = go_to_run, stop = go_to_stop, args = { self, target, options, n = 3 } }
 end
 
 --- Chases a character, heading for where it will be (its position plus its
@@ -443,42 +445,43 @@ function Actor:release(hand)
   }
 end
 
+-- gesture's leaf, made once (as go_to's): the actor and the clip's name.
+local function gesture_run(self, name)
+  local c = self.character
+  local ok, why = c:gesture(name)
+  if not ok then return failed(self, why) end
+  local started, length = now(c), c:clip_duration(name) or 5
+  local seen = false
+  local function playing_now() return c:flag("is_gesturing") > 0.5 end
+  local first = true
+  while true do
+    -- one tick for the gesture to start, then asleep until the flag
+    -- changes or the clip's length (and a second) has passed
+    if first then bt.yield(); first = false
+    else bt.watch(playing_now, math.max(0, started + length + 1 - now(c))) end
+    local playing = c:flag("is_gesturing") > 0.5
+    if playing then seen = true end
+    if (seen and not playing) or now(c) - started > length + 1 then
+      -- what it has played, for scene tests (adapt.testing): each name once,
+      -- in the order first played, and how often (a gesture loop must not
+      -- grow a list for ever)
+      local times = self.times_played or {}
+      self.times_played = times
+      if not times[name] then self.played = self.played or {}; self.played[#self.played + 1] = name end
+      times[name] = (times[name] or 0) + 1
+      return true
+    end
+  end
+end
+local function gesture_stop(self)
+  local c = self.character
+  c:gesture(nil)
+  return c:flag("is_gesturing") < 0.5
+end
+
 --- Plays an upper-body gesture once; success when it has finished.
 function Actor:gesture(name)
-  local c = self.character
-  return bt.leaf {
-    name = "gesture " .. tostring(name),
-    run = function()
-      local ok, why = c:gesture(name)
-      if not ok then return failed(self, why) end
-      local started, length = now(c), c:clip_duration(name) or 5
-      local seen = false
-      local function playing_now() return c:flag("is_gesturing") > 0.5 end
-      local first = true
-      while true do
-        -- one tick for the gesture to start, then asleep until the flag
-        -- changes or the clip's length (and a second) has passed
-        if first then bt.yield(); first = false
-        else bt.watch(playing_now, math.max(0, started + length + 1 - now(c))) end
-        local playing = c:flag("is_gesturing") > 0.5
-        if playing then seen = true end
-        if (seen and not playing) or now(c) - started > length + 1 then
-          -- what it has played, for scene tests (adapt.testing): each name once,
-          -- in the order first played, and how often (a gesture loop must not
-          -- grow a list for ever)
-          local times = self.times_played or {}
-          self.times_played = times
-          if not times[name] then self.played = self.played or {}; self.played[#self.played + 1] = name end
-          times[name] = (times[name] or 0) + 1
-          return true
-        end
-      end
-    end,
-    stop = function()
-      c:gesture(nil)
-      return c:flag("is_gesturing") < 0.5
-    end,
-  }
+  return bt.leaf { name = "gesture " .. tostring(name), run = gesture_run, stop = gesture_stop, args = { self, name, n = 2 } }
 end
 
 --- Sits down where it stands; success once fully seated. Terminated, it stands up.

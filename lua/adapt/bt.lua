@@ -467,10 +467,13 @@ local NO_ARGS = table.pack() -- shared by every leaf without arguments (never wr
 
 --- A leaf from a plain function, run as a coroutine with `...` as arguments.
 -- `stop`, when given, is called on termination with the same arguments until
--- it returns something other than false.
+-- it returns something other than false. Or bt.leaf{ run =, stop =, name =,
+-- args = } with args a list (copied) or a table.pack result (kept as it is:
+-- with n, its nils count).
 function bt.leaf(run, stop, ...)
   if type(run) == "table" then
-    local args = run.args and table.pack(table.unpack(run.args)) or NO_ARGS
+    local a = run.args
+    local args = a and (a.n and a or table.pack(table.unpack(a))) or NO_ARGS
     return node("leaf", { run = run.run, stop = run.stop, label = run.name, args = args })
   end
   if type(run) ~= "function" then error("bt.leaf: give a function", 2) end
