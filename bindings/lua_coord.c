@@ -238,6 +238,9 @@ void adapt_lua_dispatch_events(lua_State *L, int wi) {
   adapt_lua_world *w = adapt_lua_checkworld(L, wi);
   lua_getiuservalue(L, wi, ADAPT_WORLD_UV_HANDLERS);
   int handlers = lua_gettop(L);
+  lua_pushnil(L);
+  if (!lua_next(L, handlers)) { lua_pop(L, 1); return; } /* nobody listens: no table made this step */
+  lua_pop(L, 2);
   lua_newtable(L); /* the ids, before any handler can add to the table */
   int ids = lua_gettop(L), count = 0;
   lua_pushnil(L);

@@ -309,12 +309,30 @@ int l_nav_add_link(lua_State *L) {
   return adapt_lua_ok(L);
 }
 
+/* nav_settings() -> the table; nav_settings(key) -> that one setting or nil
+** (no table: the Actor's go_to asks for on_arrival at every start). */
 int l_nav_settings(lua_State *L) {
   adapt_lua_world *w;
   adapt_character_id id;
   adapt_lua_checkcharacter(L, 1, &w, &id);
   adapt_nav_agent_desc d;
   adapt_character_nav_settings(w->world, id, &d);
+  if (!lua_isnoneornil(L, 2)) {
+    const char *k = luaL_checkstring(L, 2);
+    if (!strcmp(k, "radius") || !strcmp(k, "height") || !strcmp(k, "max_speed") || !strcmp(k, "max_accel")) {
+      float v = !strcmp(k, "radius") ? d.radius : !strcmp(k, "height") ? d.height : !strcmp(k, "max_speed") ? d.max_speed : d.max_accel;
+      if (v > 0) lua_pushnumber(L, v); else lua_pushnil(L);
+    } else if (!strcmp(k, "quality")) {
+      if (d.quality >= 1 && d.quality <= 4) lua_pushstring(L, QUALITY[d.quality - 1]); else lua_pushnil(L);
+    } else if (!strcmp(k, "separation")) {
+      if (d.separation_set) lua_pushnumber(L, d.separation); else lua_pushnil(L);
+    } else if (!strcmp(k, "on_arrival")) {
+      if (d.on_arrival >= 1 && d.on_arrival <= 3) lua_pushstring(L, ARRIVAL[d.on_arrival - 1]); else lua_pushnil(L);
+    } else {
+      return luaL_argerror(L, 2, "no such setting (radius, height, max_speed, max_accel, quality, separation, on_arrival)");
+    }
+    return 1;
+  }
   lua_createtable(L, 0, 6);
   const struct { const char *k; float v; } f[] = {{"radius", d.radius}, {"height", d.height}, {"max_speed", d.max_speed}, {"max_accel", d.max_accel}};
   for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)

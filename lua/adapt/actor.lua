@@ -94,7 +94,7 @@ local function go_to_run(self, target, options)
     if not ok then return failed(self, why) end
   end
   -- with on_arrival = "remove" the world despawns it once there: gone is arrived
-  local leaves = c:nav_settings().on_arrival == "remove"
+  local leaves = c:nav_settings("on_arrival") == "remove"
   local function status() return c:exists() and (c:nav_status()) or "gone" end
   while true do
     if not c:exists() then

@@ -579,8 +579,10 @@ end
 local function check_triggers(s)
   local now = s.world:time()
   local ended = s.ended
-  s.ended = {}
-  for _, t in ipairs(s.triggers or {}) do
+  if ended[1] then s.ended = {} end -- a fresh list only when something ended
+  local triggers = s.triggers
+  if not triggers then return end
+  for _, t in ipairs(triggers) do
     local d = t.def
     if d.after then
       for _, inst in ipairs(ended) do
@@ -736,10 +738,13 @@ function Scheduler:tick(lane)
   for _, inst in ipairs(self.events) do
     if inst.state == "suspended" then try_resume(self, inst) end
   end
-  -- drop finished events from the active list (the instances keep their state)
-  local active = {}
-  for _, inst in ipairs(self.events) do if not finished(inst.state) then active[#active + 1] = inst end end
-  self.events = active
+  -- drop finished events from the active list, in place (the instances keep their state)
+  local events, kept = self.events, 0
+  for i = 1, #events do
+    local inst = events[i]
+    events[i] = nil
+    if not finished(inst.state) then kept = kept + 1; events[kept] = inst end
+  end
   tick_personal(self, self.spread and 0 or nil)
   note_trace(self)
 end

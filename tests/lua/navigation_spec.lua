@@ -228,6 +228,9 @@ describe("per-agent settings", function()
     assert.has_error(function() c:set_nav{ quality = "best" } end)
     assert.is_true(c:set_nav{ on_arrival = "remove" })
     assert.are.equal("remove", c:nav_settings().on_arrival)
+    -- one setting without the table; every key the table has, and none other
+    for k, v in pairs(c:nav_settings()) do assert.are.equal(v, c:nav_settings(k)) end
+    assert.has_error(function() c:nav_settings("wings") end)
     assert.has_error(function() c:set_nav{ on_arrival = "vanish" } end, "set_nav: on_arrival must be \"stay\", \"make_room\" or \"remove\" (not vanish)")
     assert.has_error(function() c:set_nav{ wings = 2 } end, "set_nav: no setting 'wings' (radius, height, max_speed, max_accel, quality, separation, on_arrival, area_costs)")
     assert.has_error(function() world:spawn{ name = "d", nav = { max_speed = -1 } } end)
