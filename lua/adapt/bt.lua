@@ -166,7 +166,25 @@ local function child_of(inst, child, key) return make(child, inst.runner, path_o
 local FINISHED = {}
 local Watch = {} -- the metatable of what bt.watch yields
 local Await = {} -- and of what bt.await yields
-local resume, create = coroutine.resume, coroutine.create
+local resume, create, yield = coroutine.resume, coroutine.create, coroutine.yield
+local unpack = table.unpack
+
+-- Coroutines that ran a leaf to its end wait here for the next leaf (a
+-- crowd starts a leaf every few seconds per character, and a coroutine is
+-- most of what a start allocates). One runs leaf after leaf: it yields
+-- FINISHED and the leaf's results, and is resumed with the next leaf's
+-- function and arguments. One that failed or was stopped half-way is not
+-- kept; at most POOL_MAX wait.
+local POOL_MAX = 256
+local pool, pooled = {}, 0
+local function leaf_body(run, args)
+  while true do
+    local result, reason = run(unpack(args, 1, args.n))
+    run, args = nil, nil -- what the leaf held is not kept while it waits
+    run, args = yield(FINISHED, result, reason)
+  end
+end
+
 local Leaf = kind("leaf")
 -- A leaf is under way while it has a coroutine (self.co): no other flag, so
 -- an instance stays within eight fields (a ninth doubles its table).
@@ -176,11 +194,11 @@ function Leaf:tick()
   local n, co = self.node, self.co
   self.watch = nil
   if not co then
-    local run = n.run
-    co = create(function(...) return FINISHED, run(...) end)
+    if pooled > 0 then co = pool[pooled]; pool[pooled] = nil; pooled = pooled - 1
+    else co = create(leaf_body) end
     self.co = co
     self.runner.live[self] = true
-    ok, what, result, reason = resume(co, table.unpack(n.args, 1, n.args.n))
+    ok, what, result, reason = resume(co, n.run, n.args)
   else
     ok, what, result, reason = resume(co)
   end
@@ -215,6 +233,7 @@ function Leaf:tick()
   end
   self.co = nil
   self.runner.live[self] = nil
+  if pooled < POOL_MAX then pooled = pooled + 1; pool[pooled] = co end -- finished: ready for another leaf
   if result == false then -- a leaf fails with false and, if it says, why
     self.runner.last_failure = { path = full(self), why = reason ~= nil and tostring(reason) or "failed" }
     return FAILURE

@@ -346,3 +346,28 @@ describe("bt.await", function()
     assert.is_false(r:signal("door"))
   end)
 end)
+
+describe("leaf coroutines", function()
+  it("are reused from a leaf that finished, never from one stopped half-way or failed", function()
+    local seen = {}
+    local function note(k, after) return bt.leaf(function() seen[k] = coroutine.running(); if after then return after() end return true end) end
+    local r = bt.runner(bt.sequence { note(1), note(2) }, { clock = function() return 0 end })
+    assert.are.equal("success", r:tick())
+    assert.are.equal(seen[1], seen[2]) -- the second leaf ran on the first's coroutine
+    -- stopped half-way: its coroutine stays with what it was doing
+    r = bt.runner(note(3, function() while true do bt.yield() end end), { clock = function() return 0 end })
+    r:tick()
+    assert.is_true(r:terminate())
+    bt.runner(note(4), {}):tick()
+    assert.are_not.equal(seen[3], seen[4])
+    -- failed with an error: gone
+    r = bt.runner(note(5, function() error("no") end), {})
+    assert.are.equal("failure", r:tick())
+    bt.runner(note(6), {}):tick()
+    assert.are_not.equal(seen[5], seen[6])
+    -- arguments reach the leaf, and a finished leaf's are not kept
+    local got
+    bt.runner(bt.leaf(function(a, b, c) got = { a, b, c }; return true end, nil, 1, nil, 3), {}):tick()
+    assert.are.same({ 1, nil, 3 }, got)
+  end)
+end)
