@@ -158,6 +158,16 @@ end
 
 local function child_of(inst, child, key) return make(child, inst.runner, path_of(inst, child, key), inst) end
 
+-- An instance made fresh again in its own table (a loop's next iteration):
+-- everything but what make() gave it is cleared, then init runs.
+local function renew(inst)
+  for k in next, inst do
+    if k ~= "runner" and k ~= "path" and k ~= "node" and k ~= "parent" then inst[k] = nil end
+  end
+  inst:init()
+  return inst
+end
+
 
 -- A leaf: the function runs as a coroutine with the leaf's arguments (the
 -- first resume passes them; later resumes pass nothing). The coroutine's body
@@ -324,10 +334,10 @@ function Loop:tick()
   while true do
     if n.count and self.done >= n.count then return SUCCESS end
     local current = self.current
-    if not current then current = child_of(self, n.child, true); self.current = current end
+    if not current then current = child_of(self, n.child, true); self.current = current
+    elseif current.last ~= RUNNING then renew(current) end -- the last iteration's child, started afresh in its own table
     local s = tick(current)
     if s == RUNNING then return RUNNING, current.wake end
-    self.current = nil
     self.done = self.done + 1
     if n.until_status then
       if s == n.until_status then return SUCCESS end

@@ -371,3 +371,24 @@ describe("leaf coroutines", function()
     assert.are.same({ 1, nil, 3 }, got)
   end)
 end)
+
+describe("loops", function()
+  it("start each iteration in the last one's instance, made fresh", function()
+    local t, ran = 0, 0
+    local body = bt.sequence { bt.leaf(function() ran = ran + 1; bt.yield(); return true end), bt.wait(0.5) }
+    local r = bt.runner(bt.loop(body), { clock = function() return t end })
+    local first
+    for _ = 1, 40 do
+      r:tick()
+      first = first or r.root.current
+      assert.are.equal(first, r.root.current) -- one table for every iteration
+      t = t + 0.1
+    end
+    assert.is_true(ran >= 5)
+    -- a counted loop still counts, and stops
+    local n = 0
+    local counted = bt.runner(bt.loop(3, bt.leaf(function() n = n + 1; return true end)), {})
+    assert.are.equal("success", counted:tick())
+    assert.are.equal(3, n)
+  end)
+end)
