@@ -221,11 +221,14 @@ describe("waiting on the world instead of asking it", function()
     world:close()
   end)
 
-  it("passes over a tree asleep on its walk, and wakes it the tick after the arrival", function()
+  local function scene() -- a world on the local backend, a scheduler, and ada
     local world = adapt.world{ seed = 1 }
     world:use_local_navigation()
-    local director = adapt.scheduler(world)
-    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    return world, adapt.scheduler(world), world:spawn{ name = "ada", at = { 0, 0, 0 } }
+  end
+
+  it("passes over a tree asleep on its walk, and wakes it the tick after the arrival", function()
+    local world, director, ada = scene()
     local arrived = arrival_watch(world, ada)
     local done
     director:set_personal(ada, function(me)
@@ -244,10 +247,7 @@ describe("waiting on the world instead of asking it", function()
   end)
 
   it("wakes a leaf waiting on another character's walk, and on its leaving", function()
-    local world = adapt.world{ seed = 1 }
-    world:use_local_navigation()
-    local director = adapt.scheduler(world)
-    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    local world, director, ada = scene()
     local bo = world:spawn{ name = "bo", at = { 0, 0, 2 } }
     local bo_arrived = arrival_watch(world, bo)
     local done
