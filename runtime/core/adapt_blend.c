@@ -68,12 +68,102 @@ static inline __attribute__((always_inline)) void blend_uniform_body(const adapt
   }
 }
 
+/*
+** Where the processor has AVX2 and FMA (asked once, at run time), two
+** joints at a time in eight lanes: joint j's quaternion in lanes 0-3 and
+** j+1's in 4-7 (and their translations likewise), each half's dot product
+** and length within its own lanes, the weighted sums fused. The same
+** arithmetic as the four-lane body but for the fused multiply-adds, which
+** round once instead of twice (so the two paths may differ in the last bit;
+** one machine always takes the same one).
+*/
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+typedef float v8 __attribute__((vector_size(32)));
+typedef int32_t v8i __attribute__((vector_size(32)));
+#if defined(__clang__)
+#define SHUFFLE8(v, a, b, c, d, e, f, g, h) __builtin_shufflevector((v), (v), a, b, c, d, e, f, g, h)
+#else
+#define SHUFFLE8(v, a, b, c, d, e, f, g, h) __builtin_shuffle((v), (v8i){a, b, c, d, e, f, g, h})
+#endif
+#define ADAPT_BLEND_WIDE 1
+
+__attribute__((target("avx2,fma"))) static inline v8 load2(const float *lo, const float *hi) {
+  return (v8)_mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+}
+/* the sum of each half's four lanes, in every lane of that half */
+__attribute__((target("avx2,fma"))) static inline v8 half_sums(v8 v) {
+  v += SHUFFLE8(v, 2, 3, 0, 1, 6, 7, 4, 5);
+  return v + SHUFFLE8(v, 1, 0, 3, 2, 5, 4, 7, 6);
+}
+
+__attribute__((target("avx2,fma"), always_inline)) static inline void wide_body(const adapt_blend_input *in, int n, const v8 *wv, int joints,
+                                                                                 adapt_xform *out) {
+  const v8i sign_bit = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+  for (int j = 0; j + 1 < joints; j += 2) {
+    const float *p0 = &in[0].pose[j].t.x;
+    v8 q0 = load2(p0 + 3, p0 + 10);
+    v8 t = load2(p0, p0 + 7) * wv[0], q = q0 * wv[0];
+    for (int i = 1; i < n; i++) {
+      const float *p = &in[i].pose[j].t.x;
+      v8 qi = load2(p + 3, p + 10);
+      v8 ws = (v8)((v8i)wv[i] ^ ((v8i)half_sums(qi * q0) & sign_bit)); /* the hemisphere, per joint */
+      t = (v8)_mm256_fmadd_ps((__m256)load2(p, p + 7), (__m256)wv[i], (__m256)t);
+      q = (v8)_mm256_fmadd_ps((__m256)qi, (__m256)ws, (__m256)q);
+    }
+    v8 len2 = half_sums(q * q);
+    v8i ok = (v8i)(len2 > (v8){0, 0, 0, 0, 0, 0, 0, 0});
+    /* 1/sqrt exactly as the four-lane body has it (a division, not rsqrt's estimate) */
+    v8 unit = q * ((v8){1, 1, 1, 1, 1, 1, 1, 1} / (v8)_mm256_sqrt_ps((__m256)len2));
+    q = (v8)(((v8i)unit & ok) | ((v8i)q0 & ~ok));
+    float *o = &out[j].t.x; /* t of j, its quaternion, then j+1's: each 16-byte store overwrites the lane the one before it spilled */
+    memcpy(o, &t, 16);
+    memcpy(o + 3, &q, 16);
+    memcpy(o + 7, (const char *)&t + 16, 16);
+    memcpy(o + 10, (const char *)&q + 16, 16);
+  }
+}
+
+/* With n a constant in each case the input loop unrolls (as the four-lane body's). */
+__attribute__((target("avx2,fma"))) static void blend_uniform_wide(const adapt_blend_input *in, int n, const float *w, int joints,
+                                                                    adapt_xform *out) {
+  v8 wv[ADAPT_MAX_BLEND_INPUTS];
+  for (int i = 0; i < n; i++) wv[i] = (v8){w[i], w[i], w[i], w[i], w[i], w[i], w[i], w[i]};
+  switch (n) {
+    case 2: wide_body(in, 2, wv, joints, out); break;
+    case 3: wide_body(in, 3, wv, joints, out); break;
+    case 4: wide_body(in, 4, wv, joints, out); break;
+    case 5: wide_body(in, 5, wv, joints, out); break;
+    default: wide_body(in, n, wv, joints, out); break;
+  }
+}
+
+static bool wide_kernel(void) {
+  static int have = -1; /* asked once; a second thread asking too finds the same answer */
+  if (have < 0) {
+    __builtin_cpu_init();
+    have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }
+  return have == 1;
+}
+#endif
+
 static void blend_uniform(const adapt_blend_job *job, const float *w) {
   const int n = job->input_count, joints = job->joint_count;
   const adapt_blend_input *in = job->inputs;
   if (joints <= 0) return;
   v4 wv[ADAPT_MAX_BLEND_INPUTS] = {{0}};
   for (int i = 0; i < n; i++) wv[i] = (v4){w[i], w[i], w[i], w[i]};
+#ifdef ADAPT_BLEND_WIDE
+  if (joints >= 2 && wide_kernel()) {
+    blend_uniform_wide(in, n, w, joints, job->out);
+    if (joints & 1) { /* the last joint alone, four lanes */
+      adapt_blend_input last[ADAPT_MAX_BLEND_INPUTS] = {{0}};
+      for (int i = 0; i < n; i++) { last[i] = in[i]; last[i].pose = in[i].pose + (joints - 1); }
+      blend_uniform_body(last, n, wv, 1, job->out + (joints - 1));
+    }
+  } else
+#endif
   switch (n) { /* every load and store stays inside its joint's 28 bytes */
     case 2: blend_uniform_body(in, 2, wv, joints, job->out); break;
     case 3: blend_uniform_body(in, 3, wv, joints, job->out); break;

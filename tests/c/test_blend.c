@@ -3,6 +3,7 @@
 ** section 3): coverage renormalization, sums above one, hemisphere flip,
 ** final normalization, the two-input (1-w, w) case, zero-weight fallback.
 */
+#include <math.h>
 #include <string.h>
 
 #include "core/adapt_blend.h"
@@ -102,6 +103,48 @@ static void validation(void **state) {
   assert_false(adapt_blend_validate(&nofallback));
 }
 
+/* The uniform kernel (four lanes, or eight where the processor has AVX2:
+** two joints at a time, the last of an odd count alone) against the scalar
+** definition, for 2..5 inputs and 1..9 joints of random poses, hemispheres
+** mixed. */
+static void uniform_kernel_matches_the_definition(void **state) {
+  (void)state;
+  unsigned seed = 99;
+  adapt_xform poses[5][9], out[9], rest[9];
+  for (int j = 0; j < 9; j++) rest[j] = adapt_xform_identity();
+  for (int round = 0; round < 400; round++) {
+    int n = 2 + round % 4, joints = 1 + (round / 4) % 9;
+    float v[8];
+    adapt_blend_input in[5];
+    float wsum = 0;
+    for (int i = 0; i < n; i++) {
+      for (int j = 0; j < joints; j++) {
+        for (int k = 0; k < 8; k++) { seed = seed * 1664525u + 1013904223u; v[k] = (float)(seed >> 8) / (float)(1u << 23) - 1.0f; }
+        poses[i][j].t = adapt_v3(v[0] * 3, v[1] * 3, v[2] * 3);
+        poses[i][j].r = adapt_q_normalize(adapt_q(v[3], v[4], v[5], v[6]));
+      }
+      in[i] = (adapt_blend_input){poses[i], NULL, 0.1f + 0.2f * (float)i};
+      wsum += in[i].weight;
+    }
+    adapt_blend_job job = {joints, n, in, rest, out, NULL, NULL};
+    assert_true(adapt_blend_run(&job));
+    for (int j = 0; j < joints; j++) {
+      double t[3] = {0, 0, 0}, q[4] = {0, 0, 0, 0};
+      const adapt_quat r0 = poses[0][j].r;
+      for (int i = 0; i < n; i++) {
+        double w = in[i].weight / wsum;
+        const adapt_xform *x = &poses[i][j];
+        t[0] += w * x->t.x; t[1] += w * x->t.y; t[2] += w * x->t.z;
+        if (adapt_q_dot(x->r, r0) < 0) w = -w;
+        q[0] += w * x->r.x; q[1] += w * x->r.y; q[2] += w * x->r.z; q[3] += w * x->r.w;
+      }
+      double len = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      assert_vec3_near(out[j].t, t[0], t[1], t[2], 2e-6);
+      assert_quat_near(out[j].r, adapt_q((float)(q[0] / len), (float)(q[1] / len), (float)(q[2] / len), (float)(q[3] / len)), 2e-6);
+    }
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(two_input_one_minus_w),
@@ -110,6 +153,7 @@ int main(void) {
     cmocka_unit_test(hemisphere_flip),
     cmocka_unit_test(zero_weight_fills_uncovered_joints),
     cmocka_unit_test(validation),
+    cmocka_unit_test(uniform_kernel_matches_the_definition),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
