@@ -282,9 +282,7 @@ static void step_characters(adapt_world *w) {
     if (here) world_character_animate(w, &w->slots[i].c, dt, w->scratch[0]);
     else w->animate[parallel++] = i;
   }
-  double ta = w->clock ? w->clock() : 0;
   adapt_pool_run(w->pool, parallel, animate_one, w);
-  if (w->clock) w->profile.props += w->clock() - ta; /* DEBUG: pool time into props */
   for (int i = 0; i < w->slot_count; i++) {
     if (!w->slots[i].alive) continue;
     adapt_coord_stats st = adapt_coord_last_stats(w->slots[i].c.coord);
