@@ -309,6 +309,20 @@ int l_nav_add_link(lua_State *L) {
   return adapt_lua_ok(L);
 }
 
+/* The settings nav_settings reads back, by name: push_setting pushes the
+** k-th one and says true, or pushes nothing when it is unset. */
+static const char *const SETTING_NAMES[] = {"radius", "height", "max_speed", "max_accel", "quality", "separation", "on_arrival"};
+enum { SETTING_COUNT = (int)(sizeof SETTING_NAMES / sizeof SETTING_NAMES[0]) };
+static bool push_setting(lua_State *L, const adapt_nav_agent_desc *d, int k) {
+  const float sizes[4] = {d->radius, d->height, d->max_speed, d->max_accel};
+  if (k < 4) { if (!(sizes[k] > 0)) return false; lua_pushnumber(L, sizes[k]); return true; }
+  if (k == 4) { if (d->quality < 1 || d->quality > 4) return false; lua_pushstring(L, QUALITY[d->quality - 1]); return true; }
+  if (k == 5) { if (!d->separation_set) return false; lua_pushnumber(L, d->separation); return true; }
+  if (d->on_arrival < 1 || d->on_arrival > 3) return false;
+  lua_pushstring(L, ARRIVAL[d->on_arrival - 1]);
+  return true;
+}
+
 /* nav_settings() -> the table; nav_settings(key) -> that one setting or nil
 ** (no table: the Actor's go_to asks for on_arrival at every start). */
 int l_nav_settings(lua_State *L) {
@@ -318,28 +332,17 @@ int l_nav_settings(lua_State *L) {
   adapt_nav_agent_desc d;
   adapt_character_nav_settings(w->world, id, &d);
   if (!lua_isnoneornil(L, 2)) {
-    const char *k = luaL_checkstring(L, 2);
-    if (!strcmp(k, "radius") || !strcmp(k, "height") || !strcmp(k, "max_speed") || !strcmp(k, "max_accel")) {
-      float v = !strcmp(k, "radius") ? d.radius : !strcmp(k, "height") ? d.height : !strcmp(k, "max_speed") ? d.max_speed : d.max_accel;
-      if (v > 0) lua_pushnumber(L, v); else lua_pushnil(L);
-    } else if (!strcmp(k, "quality")) {
-      if (d.quality >= 1 && d.quality <= 4) lua_pushstring(L, QUALITY[d.quality - 1]); else lua_pushnil(L);
-    } else if (!strcmp(k, "separation")) {
-      if (d.separation_set) lua_pushnumber(L, d.separation); else lua_pushnil(L);
-    } else if (!strcmp(k, "on_arrival")) {
-      if (d.on_arrival >= 1 && d.on_arrival <= 3) lua_pushstring(L, ARRIVAL[d.on_arrival - 1]); else lua_pushnil(L);
-    } else {
-      return luaL_argerror(L, 2, "no such setting (radius, height, max_speed, max_accel, quality, separation, on_arrival)");
-    }
-    return 1;
+    const char *key = luaL_checkstring(L, 2);
+    for (int k = 0; k < SETTING_COUNT; k++)
+      if (!strcmp(key, SETTING_NAMES[k])) {
+        if (!push_setting(L, &d, k)) lua_pushnil(L);
+        return 1;
+      }
+    return luaL_argerror(L, 2, "no such setting (radius, height, max_speed, max_accel, quality, separation, on_arrival)");
   }
-  lua_createtable(L, 0, 6);
-  const struct { const char *k; float v; } f[] = {{"radius", d.radius}, {"height", d.height}, {"max_speed", d.max_speed}, {"max_accel", d.max_accel}};
-  for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
-    if (f[i].v > 0) { lua_pushnumber(L, f[i].v); lua_setfield(L, -2, f[i].k); }
-  if (d.quality >= 1 && d.quality <= 4) { lua_pushstring(L, QUALITY[d.quality - 1]); lua_setfield(L, -2, "quality"); }
-  if (d.separation_set) { lua_pushnumber(L, d.separation); lua_setfield(L, -2, "separation"); }
-  if (d.on_arrival >= 1 && d.on_arrival <= 3) { lua_pushstring(L, ARRIVAL[d.on_arrival - 1]); lua_setfield(L, -2, "on_arrival"); }
+  lua_createtable(L, 0, SETTING_COUNT);
+  for (int k = 0; k < SETTING_COUNT; k++)
+    if (push_setting(L, &d, k)) lua_setfield(L, -2, SETTING_NAMES[k]);
   return 1;
 }
 

@@ -70,34 +70,21 @@ function behavior.scheduler(world, options)
     spread = options.spread == true, phase = false,
   }, Scheduler)
   s.now = world:time()
+  -- the behavior clock every runner reads: the world's time, read once per
+  -- behavior tick (Scheduler:tick) rather than once per runner
   s.clock = function() return s.now end
+  -- what every runner of this scheduler is given (one function each, not one per runner):
+  s.random = function() return world:random() end
+  s.on_await = function(runner, key) -- its leaf waits on `key` (a character's name)
+    local set = s.waiters[key]
+    if not set then set = {}; s.waiters[key] = set end
+    set[runner] = true
+  end
   world:on_step(function() s:advance(world:dt()) end)
   schedulers[s] = true
   return s
 end
 
--- The behavior clock every runner of a scheduler reads: the world's time,
--- read once per behavior tick (Scheduler:tick) rather than once per runner.
-local function clock_of(s) return s.clock end
-
--- Each runner's on_await: its leaf waits on `key` (a character's name).
-local function await_of(s)
-  local f = s.await_fn
-  if not f then
-    f = function(runner, key)
-      local set = s.waiters[key]
-      if not set then set = {}; s.waiters[key] = set end
-      set[runner] = true
-    end
-    s.await_fn = f
-  end
-  return f
-end
-local function random_of(s) -- one per scheduler, not one per runner
-  local f = s.random_fn
-  if not f then f = function() return s.world:random() end; s.random_fn = f end
-  return f
-end
 
 -- A failure, said on stderr and kept: s.errors lists the last 100 distinct
 -- ones (a repeat is counted in s.repeats, not said again); with the
@@ -159,7 +146,7 @@ local function new_personal_runner(s, p)
     p.runner = nil
     return
   end
-  p.runner = bt.runner(tree, { name = p.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep, signals = true, on_await = await_of(s) })
+  p.runner = bt.runner(tree, { name = p.name, clock = s.clock, random = s.random, trace = s.pending, sleep = s.sleep, signals = true, on_await = s.on_await })
   p.runner.process = p
 end
 
@@ -427,7 +414,7 @@ local function begin(s, inst)
     release(s, inst)
     return
   end
-  inst.runner = bt.runner(tree, { name = inst.event.name, clock = clock_of(s), random = random_of(s), trace = s.pending, sleep = s.sleep, signals = true, on_await = await_of(s) })
+  inst.runner = bt.runner(tree, { name = inst.event.name, clock = s.clock, random = s.random, trace = s.pending, sleep = s.sleep, signals = true, on_await = s.on_await })
   inst.state = "running"
 end
 

@@ -96,6 +96,12 @@ local function tick(inst)
   return s
 end
 
+-- An instance and every composite above it need a tick again (a leaf's
+-- wait ended, or it was stopped and must start afresh on resume).
+local function wake_path(inst)
+  while inst do inst.wake = nil; inst = inst.parent end
+end
+
 -- The earlier of two wake times; nil (awake) wins.
 local function earliest(a, b)
   if not a or not b then return nil end
@@ -639,9 +645,6 @@ local function children_of(n)
   return {}
 end
 
---- The tree as nested tables { name, kind, path, status, children, who },
--- each node with its latest status ("idle" for nodes that have not run);
--- who: the actor a leaf acts for (Actor leaves say), else nil.
 -- The live instance below `inst` at `path`, if there is one: the composite's
 -- current child, a decorator's child, a guard's branch, a parallel's child.
 local function live_child(inst, path, i)
@@ -652,6 +655,9 @@ local function live_child(inst, path, i)
   return x and x.path == path and x or nil
 end
 
+--- The tree as nested tables { name, kind, path, status, children, who },
+-- each node with its latest status ("idle" for nodes that have not run);
+-- who: the actor a leaf acts for (Actor leaves say), else nil.
 function bt.snapshot(runner)
   local function walk(n, path, inst)
     local status = inst and inst.last or runner.final[path] or "idle"
@@ -759,7 +765,7 @@ function Runner:tick()
         if not ok then self:fail(full(inst) .. " (watch)", v) end
         if not ok or v ~= w.value then
           inst.watch = nil
-          while inst do inst.wake = nil; inst = inst.parent end
+          wake_path(inst)
         else
           keep = keep + 1
           ws[keep] = w
@@ -787,7 +793,7 @@ function Runner:signal(key)
     local inst = list[i].inst
     if inst.watch == list[i] and not inst.stopped then
       inst.watch = nil
-      while inst do inst.wake = nil; inst = inst.parent end
+      wake_path(inst)
       woke = true
     end
   end
@@ -822,8 +828,7 @@ function Runner:suspend()
       self.live[leaf] = nil
       leaf.co, leaf.watch = nil, nil
       leaf.last = "suspended"
-      local inst = leaf
-      while inst do inst.wake = nil; inst = inst.parent end -- tick the way down to it on resume
+      wake_path(leaf) -- tick the way down to it on resume
     else
       all = false
     end

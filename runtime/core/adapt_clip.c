@@ -156,6 +156,19 @@ static int find_key(const adapt_track *tr, float t, float *u) {
   return k;
 }
 
+/* Key a's value (hold), or a to the next key by u: translations lerped,
+** rotations nlerped. a points at key k's comps floats. */
+static inline void linear_value(const float *a, int comps, float u, bool hold, float *out) {
+  if (hold) { memcpy(out, a, sizeof(float) * (size_t)comps); return; }
+  const float *b = a + comps;
+  if (comps == 3) {
+    for (int c = 0; c < 3; c++) out[c] = a[c] + (b[c] - a[c]) * u;
+  } else {
+    adapt_quat q = adapt_q_nlerp(adapt_q(a[0], a[1], a[2], a[3]), adapt_q(b[0], b[1], b[2], b[3]), u);
+    out[0] = q.x; out[1] = q.y; out[2] = q.z; out[3] = q.w;
+  }
+}
+
 void adapt_track_eval(const adapt_track *tr, float t, float *out) {
   int comps = channel_comps(tr->channel);
   float u;
@@ -178,16 +191,10 @@ void adapt_track_eval(const adapt_track *tr, float t, float *out) {
   if (tr->key_count == 1 || tr->interp == ADAPT_INTERP_STEP || u <= 0.0f) {
     /* STEP holds key k until the next key time; u == 1 only at the last key */
     const float *v = (u >= 1.0f && tr->key_count > 1) ? a + comps : a;
-    memcpy(out, v, sizeof(float) * comps);
+    linear_value(v, comps, u, true, out);
     return;
   }
-  const float *b = a + comps;
-  if (comps == 3) {
-    for (int c = 0; c < 3; c++) out[c] = a[c] + (b[c] - a[c]) * u;
-  } else {
-    adapt_quat q = adapt_q_nlerp(adapt_q(a[0], a[1], a[2], a[3]), adapt_q(b[0], b[1], b[2], b[3]), u);
-    out[0] = q.x; out[1] = q.y; out[2] = q.z; out[3] = q.w;
-  }
+  linear_value(a, comps, u, false, out);
 }
 
 bool adapt_sample_validate(const adapt_sample_job *job) {
@@ -207,15 +214,8 @@ bool adapt_sample_run(const adapt_sample_job *job) {
     for (int i = 0; i < clip->track_count; i++) {
       const adapt_track *tr = &clip->tracks[i];
       adapt_xform *x = &job->out[tr->joint];
-      if (tr->channel == ADAPT_CHANNEL_TRANSLATION) {
-        const float *a = tr->values + k * 3;
-        if (hold) { x->t = adapt_v3(a[0], a[1], a[2]); continue; }
-        x->t = adapt_v3(a[0] + (a[3] - a[0]) * u, a[1] + (a[4] - a[1]) * u, a[2] + (a[5] - a[2]) * u);
-      } else {
-        const float *a = tr->values + k * 4;
-        if (hold) { x->r = adapt_q(a[0], a[1], a[2], a[3]); continue; }
-        x->r = adapt_q_nlerp(adapt_q(a[0], a[1], a[2], a[3]), adapt_q(a[4], a[5], a[6], a[7]), u);
-      }
+      if (tr->channel == ADAPT_CHANNEL_TRANSLATION) linear_value(tr->values + k * 3, 3, u, hold, &x->t.x);
+      else linear_value(tr->values + k * 4, 4, u, hold, &x->r.x);
     }
   } else {
     for (int i = 0; i < clip->track_count; i++) {

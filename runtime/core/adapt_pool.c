@@ -5,10 +5,11 @@
 **
 ** Waiting spins first, for up to SPIN_S, and then sleeps on a condition
 ** variable. A simulation runs its loops a few milliseconds apart; a worker
-** that went to sleep in between takes long to wake on a virtual machine
-** (the hypervisor must schedule its halted CPU again: measured here, two
-** threads ran a 13 ms loop in 10.6 ms, not 6.6), so it watches for the next
-** loop a while before it sleeps. The caller likewise spins while the last
+** that went to sleep in between is slow to wake on a virtual machine (the
+** hypervisor must schedule its halted CPU again: measured here, a loop of
+** 500 short items took 0.200 ms on two threads sleeping between loops and
+** 0.164 ms spinning, 0.302 on one), so it watches for the next loop a while
+** before it sleeps. The caller likewise spins while the last
 ** workers finish. A pool of more threads than the machine has processors
 ** never spins (a spinning thread would hold a processor another needs).
 */
@@ -66,15 +67,24 @@ static void run_range(adapt_pool *p, int thread) {
 
 typedef struct pool_with_args { adapt_pool pool; worker_arg arg[ADAPT_MAX_THREADS]; } pool_with_args;
 
-/* Spins until *gen differs from seen or quit is set, at most SPIN_S: true if it did. */
-static bool spin_for_loop(adapt_pool *p, unsigned seen) {
-  if (p->spin <= 0) return false;
+/* Spins until ready(p, arg), for at most p->spin seconds: true if it came. */
+static bool spin(adapt_pool *p, bool (*ready)(adapt_pool *p, unsigned arg), unsigned arg) {
+  if (p->spin <= 0) return ready(p, arg);
   double until = seconds_now() + p->spin;
   for (int i = 0;; i++) {
-    if (atomic_load_explicit(&p->generation, memory_order_acquire) != seen || atomic_load_explicit(&p->quit, memory_order_acquire)) return true;
+    if (ready(p, arg)) return true;
     relax();
     if ((i & 255) == 255 && seconds_now() > until) return false;
   }
+}
+/* a loop after the one numbered seen has begun (or the pool is closing) */
+static bool next_loop(adapt_pool *p, unsigned seen) {
+  return atomic_load_explicit(&p->generation, memory_order_acquire) != seen || atomic_load_explicit(&p->quit, memory_order_acquire);
+}
+/* every worker has finished the current loop */
+static bool all_done(adapt_pool *p, unsigned unused) {
+  (void)unused;
+  return atomic_load_explicit(&p->running, memory_order_acquire) == 0;
 }
 
 static void *worker(void *v) {
@@ -82,7 +92,7 @@ static void *worker(void *v) {
   adapt_pool *p = a->pool;
   unsigned seen = 0;
   for (;;) {
-    if (!spin_for_loop(p, seen)) {
+    if (!spin(p, next_loop, seen)) {
       pthread_mutex_lock(&p->lock);
       while (!atomic_load(&p->quit) && atomic_load(&p->generation) == seen) pthread_cond_wait(&p->start, &p->lock);
       pthread_mutex_unlock(&p->lock);
@@ -155,14 +165,9 @@ void adapt_pool_run(adapt_pool *p, int count, void (*fn)(void *ud, int index, in
   pthread_cond_broadcast(&p->start);
   pthread_mutex_unlock(&p->lock);
   run_range(p, 0);
-  double until = seconds_now() + p->spin;
-  for (int i = 0; atomic_load_explicit(&p->running, memory_order_acquire) > 0; i++) {
-    relax();
-    if (p->spin <= 0 || ((i & 255) == 255 && seconds_now() > until)) {
-      pthread_mutex_lock(&p->lock);
-      while (atomic_load(&p->running) > 0) pthread_cond_wait(&p->done, &p->lock);
-      pthread_mutex_unlock(&p->lock);
-      break;
-    }
+  if (!spin(p, all_done, 0)) {
+    pthread_mutex_lock(&p->lock);
+    while (atomic_load(&p->running) > 0) pthread_cond_wait(&p->done, &p->lock);
+    pthread_mutex_unlock(&p->lock);
   }
 }

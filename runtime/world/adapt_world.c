@@ -72,6 +72,7 @@ static void free_slot(adapt_world *w, world_slot *s) {
 
 void adapt_world_destroy(adapt_world *w) {
   if (!w) return;
+  w->reports_changes = false; /* nobody asks what left a world that is going */
   for (int i = 0; i < w->slot_count; i++)
     if (w->slots[i].alive) free_slot(w, &w->slots[i]);
   free(w->slots);
