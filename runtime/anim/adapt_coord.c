@@ -139,15 +139,16 @@ const adapt_graph *adapt_coord_graph(const adapt_coord *c) { return c->graph; }
 
 /* ---- flags and events ---------------------------------------------------- */
 
+/* flags are looked up by name every step: the first byte first, as weights */
 float adapt_coord_flag(const adapt_coord *c, const char *name) {
   for (int i = 0; i < c->flag_count; i++)
-    if (strcmp(c->flags[i].name, name) == 0) return c->flags[i].value;
+    if (c->flags[i].name[0] == name[0] && strcmp(c->flags[i].name, name) == 0) return c->flags[i].value;
   return 0.0f;
 }
 
 bool adapt_coord_set_flag(adapt_coord *c, const char *name, float value) {
   for (int i = 0; i < c->flag_count; i++)
-    if (strcmp(c->flags[i].name, name) == 0) { c->flags[i].value = value; return true; }
+    if (c->flags[i].name[0] == name[0] && strcmp(c->flags[i].name, name) == 0) { c->flags[i].value = value; return true; }
   if (c->flag_count == ADAPT_MAX_FLAGS || strlen(name) >= SHORT_NAME) return false;
   snprintf(c->flags[c->flag_count].name, SHORT_NAME, "%s", name);
   c->flags[c->flag_count++].value = value;
@@ -179,6 +180,16 @@ void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node)
 
 float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name) { return adapt_coord_flag(ctx->coord, name); }
 void adapt_choreo_set_flag(adapt_choreo_context *ctx, const char *name, float value) { adapt_coord_set_flag(ctx->coord, name, value); }
+int adapt_choreo_flag_place(adapt_choreo_context *ctx, const char *name, bool publish) {
+  adapt_coord *c = ctx->coord;
+  for (int i = 0; i < c->flag_count; i++)
+    if (c->flags[i].name[0] == name[0] && strcmp(c->flags[i].name, name) == 0) return i;
+  return publish && adapt_coord_set_flag(c, name, 0.0f) ? c->flag_count - 1 : -1;
+}
+float adapt_choreo_flag_at(const adapt_choreo_context *ctx, int place) { return place >= 0 ? ctx->coord->flags[place].value : 0.0f; }
+void adapt_choreo_set_flag_at(adapt_choreo_context *ctx, int place, float value) {
+  if (place >= 0) ctx->coord->flags[place].value = value;
+}
 void adapt_choreo_raise(adapt_choreo_context *ctx, const char *event) { push_event(ctx->coord, event, ctx->node); }
 bool adapt_choreo_set_weight(adapt_choreo_context *ctx, const char *weight, float target, float rate) {
   return adapt_coord_set_weight(ctx->coord, weight, target, rate, NULL);

@@ -110,11 +110,9 @@ static inline adapt_xform adapt_xform_identity(void) {
   adapt_xform x = {{0, 0, 0}, {0, 0, 0, 1}};
   return x;
 }
-/* child expressed in parent: p.t + p.r c.t, p.r c.r. With GCC's or Clang's
-** vector extensions (SSE here, NEON on ARM) four lanes at a time, in the
-** scalar code's order of operations, so the results are the same to the
-** bit: every local-to-model walk, IK refresh and gaze path lives on it. */
-#if defined(__GNUC__) && (defined(__SSE2__) || defined(__ARM_NEON))
+/* Four lanes of floats in GCC's and Clang's vector extensions (SSE on
+** x86-64, NEON on ARM, lowered to scalar code elsewhere; the blend kernel
+** uses them too): a quaternion as x y z w, a vector as x y z 0. */
 typedef float adapt_f4 __attribute__((vector_size(16)));
 typedef int adapt_i4 __attribute__((vector_size(16)));
 #if defined(__clang__)
@@ -122,6 +120,10 @@ typedef int adapt_i4 __attribute__((vector_size(16)));
 #else
 #define ADAPT_F4_SWIZZLE(v, a, b, c, d) __builtin_shuffle((v), (adapt_i4){a, b, c, d})
 #endif
+static inline adapt_f4 adapt_f4_quat(adapt_quat q) { return (adapt_f4){q.x, q.y, q.z, q.w}; }
+static inline adapt_f4 adapt_f4_vec3(adapt_vec3 v) { return (adapt_f4){v.x, v.y, v.z, 0}; }
+static inline adapt_quat adapt_f4_as_quat(adapt_f4 v) { return adapt_q(v[0], v[1], v[2], v[3]); }
+static inline adapt_vec3 adapt_f4_as_vec3(adapt_f4 v) { adapt_vec3 r = {v[0], v[1], v[2]}; return r; }
 static inline adapt_f4 adapt_f4_cross(adapt_f4 a, adapt_f4 b) {
   return ADAPT_F4_SWIZZLE(a, 1, 2, 0, 3) * ADAPT_F4_SWIZZLE(b, 2, 0, 1, 3) - ADAPT_F4_SWIZZLE(a, 2, 0, 1, 3) * ADAPT_F4_SWIZZLE(b, 1, 2, 0, 3);
 }
@@ -134,18 +136,27 @@ static inline adapt_f4 adapt_f4_qmul(adapt_f4 pr, adapt_f4 cr) {
   q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 2, 2, 2, 2) * ADAPT_F4_SWIZZLE(cr, 1, 0, 3, 2)) ^ s4);
   return q;
 }
+/* v (x y z 0) turned by the unit quaternion q: v + w (2 u x v) + u x (2 u x v),
+** u = q's vector part, in adapt_q_rotate's order of operations */
+static inline adapt_f4 adapt_f4_rotate(adapt_f4 q, adapt_f4 v) {
+  adapt_f4 u = q;
+  u[3] = 0;
+  adapt_f4 t = adapt_f4_cross(u, v) * 2.0f;
+  return (v + t * q[3]) + adapt_f4_cross(u, t);
+}
+
+/* child expressed in parent: p.t + p.r c.t, p.r c.r. Where the processor
+** has four-lane vectors (SSE here, NEON on ARM) in those lanes, in the
+** scalar code's order of operations, so the results are the same to the
+** bit: every local-to-model walk and IK refresh lives on it. */
+#if defined(__SSE2__) || defined(__ARM_NEON)
 static inline adapt_quat adapt_q_mul(adapt_quat a, adapt_quat b) {
-  adapt_f4 q = adapt_f4_qmul((adapt_f4){a.x, a.y, a.z, a.w}, (adapt_f4){b.x, b.y, b.z, b.w});
-  return adapt_q(q[0], q[1], q[2], q[3]);
+  return adapt_f4_as_quat(adapt_f4_qmul(adapt_f4_quat(a), adapt_f4_quat(b)));
 }
 static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
-  adapt_f4 pr = {p.r.x, p.r.y, p.r.z, p.r.w}, cr = {c.r.x, c.r.y, c.r.z, c.r.w};
-  adapt_f4 ct = {c.t.x, c.t.y, c.t.z, 0}, pt = {p.t.x, p.t.y, p.t.z, 0};
-  /* rotate: v + w (2 u x v) + u x (2 u x v), u = p.r's vector part */
-  adapt_f4 u = {p.r.x, p.r.y, p.r.z, 0};
-  adapt_f4 t = adapt_f4_cross(u, ct) * 2.0f;
-  adapt_f4 moved = pt + ((ct + t * p.r.w) + adapt_f4_cross(u, t));
-  adapt_f4 q = adapt_f4_qmul(pr, cr);
+  adapt_f4 pr = adapt_f4_quat(p.r);
+  adapt_f4 moved = adapt_f4_vec3(p.t) + adapt_f4_rotate(pr, adapt_f4_vec3(c.t));
+  adapt_f4 q = adapt_f4_qmul(pr, adapt_f4_quat(c.r));
   adapt_xform out = {{moved[0], moved[1], moved[2]}, {q[0], q[1], q[2], q[3]}};
   return out;
 }

@@ -64,6 +64,36 @@ static void gaze_within_limits(void **state) {
   adapt_world_destroy(w);
 }
 
+/* The head's forward above the horizontal, degrees. */
+static float head_elevation(adapt_world *w, adapt_character_id id) {
+  const adapt_character *c = adapt_world_character(w, id);
+  int head = adapt_skeleton_find(c->model->skeleton, "head");
+  adapt_vec3 f = adapt_q_rotate(adapt_character_model_pose(c)[head].r, adapt_v3(0, 0, 1));
+  return asinf(fmaxf(-1, fminf(1, f.y))) * 180 / ADAPT_PI;
+}
+
+/* Up and down, and up and to the side at once: each segment's pitch about
+** its joints' own right, composed with the yaw down the chain. */
+static void gaze_pitches_up_and_down(void **state) {
+  (void)state;
+  struct { adapt_vec3 at; float lo, hi; const char *what; } cases[] = {
+    {{0, 1.62f + 1.68f, 2}, 20, 50, "40 degrees up"},    /* tan 40 * 2 m */
+    {{0, 1.62f - 1.15f, 2}, -35, -12, "30 degrees down"}, /* tan 30 * 2 m */
+    {{1.41f, 1.62f + 1.15f, 1.41f}, 12, 40, "30 up, 45 to the left"},
+  };
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    adapt_character_id id;
+    adapt_world *w = world_with(&id);
+    send_point(w, id, "gaze", cases[k].at);
+    for (int i = 0; i < 120; i++) adapt_world_step(w);
+    float e = flag(w, id, "gaze_error") * 180 / ADAPT_PI, up = head_elevation(w, id);
+    print_message("gaze %s: head %.1f degrees above the horizontal, %.1f off the target\n", cases[k].what, (double)up, (double)e);
+    assert_true(up > cases[k].lo && up < cases[k].hi);
+    assert_true(e < 15.0f); /* the neck-head threshold (10) leaves a little by design */
+    adapt_world_destroy(w);
+  }
+}
+
 /* The torso's turn from the hips (degrees, mean over the last half second)
 ** while driven forward at speed and gazing at a point 90 degrees to the right. */
 static float torso_turn_at(float speed, float *running) {
@@ -453,6 +483,7 @@ static void humanoid_bends_in_one_piece(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(gaze_within_limits),
+    cmocka_unit_test(gaze_pitches_up_and_down),
     cmocka_unit_test(gaze_narrows_while_running),
     cmocka_unit_test(humanoid_bends_in_one_piece),
     cmocka_unit_test(reach_targets),

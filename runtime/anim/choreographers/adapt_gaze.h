@@ -21,8 +21,10 @@
 ** spine bend a fifth of its maximum, "waist" and "whole" (the default) all of
 ** it. set_target(point | character) aims at a point (world) or a character's
 ** head; set_target() with no argument lets go. The node raises its weight
-** (params.weight, default "gaze") while it has a target and fades it after;
+** (params.weight, default "gaze") when it takes a target (a new target for a
+** gaze already held leaves the weight alone) and fades it when it lets go;
 ** reports gaze_error (radians between the head's forward and the target).
+** Each segment is composed in one walk down the path (adapt_gaze.c, walk).
 */
 #ifndef ADAPT_GAZE_H
 #define ADAPT_GAZE_H
