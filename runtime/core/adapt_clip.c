@@ -6,8 +6,46 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 static int channel_comps(int channel) { return channel == ADAPT_CHANNEL_ROTATION ? 4 : 3; }
+
+/* One lane of a clip's batch: track tr's keys into lane `lane` of the
+** groups at float `base` of each key (comps floats a lane). */
+static void batch_lane(adapt_clip *clip, float *keys, int base, int comps, int lane, const adapt_track *tr) {
+  int g = lane / 4, l = lane % 4;
+  for (int k = 0; k < tr->key_count; k++)
+    for (int c = 0; c < comps; c++) keys[(size_t)k * (size_t)clip->key_stride + (size_t)(base + g * comps * 4 + c * 4 + l)] = tr->values[k * comps + c];
+}
+
+/* Fills a shared_keys clip's batch (adapt_clip.h): the rotation tracks,
+** then the translation tracks, in track order, four to a group. */
+static void batch(adapt_clip *clip, float *keys, int16_t *joints, int rot_groups, int trans_groups) {
+  clip->batched = keys;
+  clip->batch_joints = joints;
+  clip->rot_groups = rot_groups;
+  clip->trans_groups = trans_groups;
+  clip->key_stride = rot_groups * 16 + trans_groups * 12;
+  for (int pass = 0; pass < 2; pass++) {
+    int channel = pass == 0 ? ADAPT_CHANNEL_ROTATION : ADAPT_CHANNEL_TRANSLATION, comps = channel_comps(channel);
+    int base = pass == 0 ? 0 : rot_groups * 16, lane = 0;
+    int16_t *lanes = joints + (pass == 0 ? 0 : rot_groups * 4);
+    const adapt_track *first = NULL; /* of the group being filled */
+    for (int i = 0; i < clip->track_count; i++) {
+      const adapt_track *tr = &clip->tracks[i];
+      if (tr->channel != channel) continue;
+      if (lane % 4 == 0) first = tr;
+      lanes[lane] = tr->joint;
+      batch_lane(clip, keys, base, comps, lane++, tr);
+    }
+    for (; lane % 4; lane++) { /* the last group's spare lanes: its first track again, stored nowhere */
+      lanes[lane] = -1;
+      batch_lane(clip, keys, base, comps, lane, first);
+    }
+  }
+}
 
 adapt_clip *adapt_clip_make(const adapt_clip_desc *d, adapt_error *err) {
   if (!d || !d->skeleton) { adapt_error_set(err, ADAPT_ERR_INVALID, "clip: no skeleton given"); return NULL; }
@@ -55,7 +93,20 @@ adapt_clip *adapt_clip_make(const adapt_clip_desc *d, adapt_error *err) {
     if (t->times[t->key_count - 1] > last) last = t->times[t->key_count - 1];
     floats += (size_t)t->key_count * (1 + per_key);
   }
-  size_t sz = sizeof(adapt_clip) + sizeof(adapt_track) * (size_t)d->track_count + sizeof(float) * floats;
+  /* baked clips key every channel at the same times: then one search serves
+     all, and the keys are batched four tracks at a time for sampling */
+  bool shared = d->track_count > 0;
+  int rots = 0, trans = 0;
+  for (int i = 0; shared && i < d->track_count; i++) {
+    const adapt_track_desc *a = &d->tracks[0], *b = &d->tracks[i];
+    shared = b->interp == ADAPT_INTERP_LINEAR && b->key_count == a->key_count && !memcmp(b->times, a->times, sizeof(float) * (size_t)a->key_count);
+    if (b->channel == ADAPT_CHANNEL_ROTATION) rots++; else trans++;
+  }
+  int rot_groups = shared ? (rots + 3) / 4 : 0, trans_groups = shared ? (trans + 3) / 4 : 0;
+  int stride = rot_groups * 16 + trans_groups * 12, keys = shared ? d->tracks[0].key_count : 0;
+  size_t head = sizeof(adapt_clip) + sizeof(adapt_track) * (size_t)d->track_count + sizeof(float) * floats;
+  head = (head + 15) & ~(size_t)15; /* the batch on a 16-byte boundary */
+  size_t sz = head + sizeof(float) * (size_t)keys * (size_t)stride + sizeof(int16_t) * (size_t)(rot_groups + trans_groups) * 4;
   char *mem = calloc(1, sz);
   if (!mem) { adapt_error_set(err, ADAPT_ERR_NOMEM, "clip '%s': out of memory", name); return NULL; }
   adapt_clip *clip = (adapt_clip *)mem;
@@ -108,13 +159,9 @@ adapt_clip *adapt_clip_make(const adapt_clip_desc *d, adapt_error *err) {
     clip->has_root_motion = !d->in_place && adapt_v3_length(travel) > 0.01f && clip->duration > 0;
     if (clip->has_root_motion) clip->root_velocity = adapt_v3_scale(travel, 1.0f / clip->duration);
   }
-  /* baked clips key every channel at the same times: then one search serves all */
-  clip->shared_keys = clip->track_count > 0;
-  for (int i = 0; clip->shared_keys && i < clip->track_count; i++) {
-    const adapt_track *a = &tracks[0], *b = &tracks[i];
-    clip->shared_keys = b->interp == ADAPT_INTERP_LINEAR && b->key_count == a->key_count && b->uniform_dt == a->uniform_dt &&
-                        !memcmp(b->times, a->times, sizeof(float) * (size_t)a->key_count);
-  }
+  clip->shared_keys = shared;
+  if (shared) batch(clip, (float *)(mem + head), (int16_t *)(mem + head + sizeof(float) * (size_t)keys * (size_t)stride), rot_groups,
+                    trans_groups);
   return clip;
 }
 
@@ -202,6 +249,92 @@ bool adapt_sample_validate(const adapt_sample_job *job) {
          isfinite(job->time);
 }
 
+static inline adapt_f4 load4(const float *p) { adapt_f4 v; memcpy(&v, p, sizeof v); return v; }
+
+/* 1 / sqrt per lane, as adapt_q_normalize has it (a square root and a
+   division, not an estimate) */
+static inline adapt_f4 inv_sqrt4(adapt_f4 v) {
+#if defined(__SSE__)
+  return (adapt_f4){1, 1, 1, 1} / (adapt_f4)_mm_sqrt_ps((__m128)v);
+#else
+  return (adapt_f4){1.0f / sqrtf(v[0]), 1.0f / sqrtf(v[1]), 1.0f / sqrtf(v[2]), 1.0f / sqrtf(v[3])};
+#endif
+}
+
+/* One group of four rotation tracks at keys a and b (the group's 16 floats
+** in each) and fraction u, into lanes q[0..3] = x, y, z, w: each lane does
+** linear_value's arithmetic in its order (the hemisphere flip, the lerp,
+** the normalisation with a zero length giving the identity); hold: a as
+** stored. So the results are adapt_track_eval's to the bit. */
+static inline void rot_lanes(const float *a, const float *b, float u, bool hold, adapt_f4 q[4]) {
+  const adapt_i4 sign = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+  adapt_f4 x = load4(a), y = load4(a + 4), z = load4(a + 8), w = load4(a + 12);
+  if (!hold) {
+    adapt_f4 bx = load4(b), by = load4(b + 4), bz = load4(b + 8), bw = load4(b + 12);
+    adapt_i4 flip = (x * bx + y * by + z * bz + w * bw < 0) & sign;
+    bx = (adapt_f4)((adapt_i4)bx ^ flip), by = (adapt_f4)((adapt_i4)by ^ flip);
+    bz = (adapt_f4)((adapt_i4)bz ^ flip), bw = (adapt_f4)((adapt_i4)bw ^ flip);
+    x = x + (bx - x) * u, y = y + (by - y) * u, z = z + (bz - z) * u, w = w + (bw - w) * u;
+    adapt_f4 len2 = x * x + y * y + z * z + w * w;
+    adapt_i4 ok = len2 > 0;
+    adapt_f4 inv = inv_sqrt4(len2);
+    x = (adapt_f4)((adapt_i4)(x * inv) & ok), y = (adapt_f4)((adapt_i4)(y * inv) & ok), z = (adapt_f4)((adapt_i4)(z * inv) & ok);
+    w = (adapt_f4)(((adapt_i4)(w * inv) & ok) | ((adapt_i4)(adapt_f4){1, 1, 1, 1} & ~ok));
+  }
+  q[0] = x, q[1] = y, q[2] = z, q[3] = w;
+}
+
+/* The four quaternions out of lanes q into out by joint (-1: stored nowhere). */
+static inline void store_rot_lanes(const adapt_f4 q[4], const int16_t *joint, adapt_xform *out) {
+  adapt_f4 xy_lo = ADAPT_F4_MERGE(q[0], q[1], 0, 4, 1, 5), zw_lo = ADAPT_F4_MERGE(q[2], q[3], 0, 4, 1, 5);
+  adapt_f4 xy_hi = ADAPT_F4_MERGE(q[0], q[1], 2, 6, 3, 7), zw_hi = ADAPT_F4_MERGE(q[2], q[3], 2, 6, 3, 7);
+  adapt_f4 r[4] = {ADAPT_F4_MERGE(xy_lo, zw_lo, 0, 1, 4, 5), ADAPT_F4_MERGE(xy_lo, zw_lo, 2, 3, 6, 7),
+                   ADAPT_F4_MERGE(xy_hi, zw_hi, 0, 1, 4, 5), ADAPT_F4_MERGE(xy_hi, zw_hi, 2, 3, 6, 7)};
+  for (int l = 0; l < 4; l++)
+    if (joint[l] >= 0) memcpy(&out[joint[l]].r, &r[l], sizeof(adapt_quat));
+}
+
+/* One group of four translation tracks, lerped (hold: a as stored). */
+static inline void trans_lanes(const float *a, const float *b, float u, bool hold, adapt_f4 t[3]) {
+  adapt_f4 x = load4(a), y = load4(a + 4), z = load4(a + 8);
+  if (!hold) x = x + (load4(b) - x) * u, y = y + (load4(b + 4) - y) * u, z = z + (load4(b + 8) - z) * u;
+  t[0] = x, t[1] = y, t[2] = z;
+}
+
+static inline void store_trans_lanes(const adapt_f4 t[3], const int16_t *joint, adapt_xform *out) {
+  for (int l = 0; l < 4; l++)
+    if (joint[l] >= 0) out[joint[l]].t = adapt_v3(t[0][l], t[1][l], t[2][l]);
+}
+
+/* A shared_keys clip at key k and fraction u (hold: key k as stored) into
+** out, by joint, from the batch (test_clip batched_matches_tracks). */
+static void sample_batched(const adapt_clip *clip, int k, float u, bool hold, adapt_xform *out) {
+  const float *a = clip->batched + (size_t)k * (size_t)clip->key_stride, *b = hold ? a : a + clip->key_stride;
+  const int16_t *joint = clip->batch_joints;
+  for (int g = 0; g < clip->rot_groups; g++, a += 16, b += 16, joint += 4) {
+    adapt_f4 q[4];
+    rot_lanes(a, b, u, hold, q);
+    store_rot_lanes(q, joint, out);
+  }
+  for (int g = 0; g < clip->trans_groups; g++, a += 12, b += 12, joint += 4) {
+    adapt_f4 t[3];
+    trans_lanes(a, b, u, hold, t);
+    store_trans_lanes(t, joint, out);
+  }
+}
+
+/* Root motion out of a sample at local time t: a loop loses its average
+** travel (the sway stays), a clip played once stays where it started. */
+static void extract_root(const adapt_clip *clip, float t, bool loop, float *x, float *z) {
+  if (loop) {
+    *x -= clip->root_velocity.x * t;
+    *z -= clip->root_velocity.z * t;
+  } else {
+    *x = clip->root_start.x;
+    *z = clip->root_start.z;
+  }
+}
+
 bool adapt_sample_run(const adapt_sample_job *job) {
   if (!adapt_sample_validate(job)) return false;
   const adapt_clip *clip = job->clip;
@@ -210,13 +343,7 @@ bool adapt_sample_run(const adapt_sample_job *job) {
   if (clip->shared_keys) { /* the same interval and fraction for every track (as track_eval would find each) */
     float u;
     int k = find_key(&clip->tracks[0], t, &u);
-    bool hold = clip->tracks[0].key_count == 1 || u <= 0.0f;
-    for (int i = 0; i < clip->track_count; i++) {
-      const adapt_track *tr = &clip->tracks[i];
-      adapt_xform *x = &job->out[tr->joint];
-      if (tr->channel == ADAPT_CHANNEL_TRANSLATION) linear_value(tr->values + k * 3, 3, u, hold, &x->t.x);
-      else linear_value(tr->values + k * 4, 4, u, hold, &x->r.x);
-    }
+    sample_batched(clip, k, u, clip->tracks[0].key_count == 1 || u <= 0.0f, job->out);
   } else {
     for (int i = 0; i < clip->track_count; i++) {
       const adapt_track *tr = &clip->tracks[i];
@@ -225,16 +352,7 @@ bool adapt_sample_run(const adapt_sample_job *job) {
       else adapt_track_eval(tr, t, &x->r.x);
     }
   }
-  if (job->extract_root_motion && clip->has_root_motion) {
-    adapt_xform *r = &job->out[clip->root_joint];
-    if (job->loop) { /* remove the average travel, keep the sway */
-      r->t.x -= clip->root_velocity.x * t;
-      r->t.z -= clip->root_velocity.z * t;
-    } else {
-      r->t.x = clip->root_start.x;
-      r->t.z = clip->root_start.z;
-    }
-  }
+  if (job->extract_root_motion && clip->has_root_motion) extract_root(clip, t, job->loop, &job->out[clip->root_joint].t.x, &job->out[clip->root_joint].t.z);
   return true;
 }
 

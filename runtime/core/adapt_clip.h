@@ -66,6 +66,14 @@ typedef struct adapt_clip {
   bool has_root_motion;    /* horizontal travel over the clip above 1 cm */
   adapt_vec3 root_velocity;/* average horizontal travel per second (y = 0) */
   bool shared_keys;        /* every track linear on the same key times: one key search per sample */
+  /* A shared_keys clip's keys again, batched for sampling: per key, the
+     rotation tracks four at a time (16 floats: the four x, then y, z, w),
+     then the translation tracks four at a time (12 floats: x, y, z); lanes
+     past the last track repeat the group's first. NULL when not shared_keys. */
+  const float *batched;    /* key_count * key_stride floats */
+  int key_stride;          /* rot_groups * 16 + trans_groups * 12 */
+  int rot_groups, trans_groups;
+  const int16_t *batch_joints; /* (rot_groups + trans_groups) * 4: each lane's joint, -1 past the tracks */
 } adapt_clip;
 
 adapt_clip *adapt_clip_make(const adapt_clip_desc *desc, adapt_error *err);

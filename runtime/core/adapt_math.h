@@ -115,10 +115,13 @@ static inline adapt_xform adapt_xform_identity(void) {
 ** uses them too): a quaternion as x y z w, a vector as x y z 0. */
 typedef float adapt_f4 __attribute__((vector_size(16)));
 typedef int adapt_i4 __attribute__((vector_size(16)));
+/* lanes of v in a new order; ADAPT_F4_MERGE picks from u (0..3) and v (4..7) */
 #if defined(__clang__)
 #define ADAPT_F4_SWIZZLE(v, a, b, c, d) __builtin_shufflevector((v), (v), a, b, c, d)
+#define ADAPT_F4_MERGE(u, v, a, b, c, d) __builtin_shufflevector((u), (v), a, b, c, d)
 #else
 #define ADAPT_F4_SWIZZLE(v, a, b, c, d) __builtin_shuffle((v), (adapt_i4){a, b, c, d})
+#define ADAPT_F4_MERGE(u, v, a, b, c, d) __builtin_shuffle((u), (v), (adapt_i4){a, b, c, d})
 #endif
 static inline adapt_f4 adapt_f4_quat(adapt_quat q) { return (adapt_f4){q.x, q.y, q.z, q.w}; }
 static inline adapt_f4 adapt_f4_vec3(adapt_vec3 v) { return (adapt_f4){v.x, v.y, v.z, 0}; }

@@ -202,6 +202,71 @@ static void shared_key_times_sample_as_each_track_alone(void **state) {
   adapt_skeleton_destroy(s);
 }
 
+/* uniform in [0, 1), a fixed sequence */
+static float test_rand(uint32_t *seed) {
+  *seed = *seed * 1664525u + 1013904223u;
+  return (float)(*seed >> 8) / 16777216.0f;
+}
+
+/* The batched sampler (four tracks at a time, adapt_clip.c) against each
+** track evaluated alone, to the bit: nine rotation tracks (two groups and a
+** padded one), six translation tracks, keys that flip hemisphere between
+** neighbours, a key that is exactly another's opposite, uneven times;
+** sampled before, on, between and after the keys, clamped and looped. */
+static void batched_matches_tracks(void **state) {
+  (void)state;
+  enum { J = 9, K = 17 };
+  static const char *names[J] = {"j0", "j1", "j2", "j3", "j4", "j5", "j6", "j7", "j8"};
+  int parents[J];
+  adapt_xform rest[J];
+  for (int j = 0; j < J; j++) { parents[j] = j - 1; rest[j] = adapt_xform_identity(); rest[j].t = adapt_v3(0, 0.1f * (float)j, 0); }
+  adapt_skeleton_desc sd = {0};
+  sd.joint_count = J; sd.parents = parents; sd.names = names; sd.rest = rest;
+  adapt_skeleton *s = adapt_skeleton_make(&sd, NULL);
+  static float times[K], rv[J][K * 4], tv[6][K * 3];
+  uint32_t seed = 7;
+  for (int k = 0; k < K; k++) times[k] = 0.05f * (float)k + 0.002f * (float)(k % 3);
+  for (int j = 0; j < J; j++)
+    for (int k = 0; k < K; k++) {
+      adapt_quat q = adapt_q_axis_angle(adapt_v3(test_rand(&seed) - 0.5f, test_rand(&seed) - 0.5f, test_rand(&seed) - 0.5f), 6.0f * test_rand(&seed));
+      if (k % 2) q = adapt_q(-q.x, -q.y, -q.z, -q.w); /* the other hemisphere */
+      if (j == 4 && k == 6) { adapt_quat p; memcpy(&p, rv[j] + 20, sizeof p); q = adapt_q(-p.x, -p.y, -p.z, -p.w); }
+      memcpy(rv[j] + k * 4, &q, sizeof q);
+    }
+  for (int i = 0; i < 6; i++)
+    for (int c = 0; c < K * 3; c++) tv[i][c] = 4.0f * test_rand(&seed) - 2.0f;
+  adapt_track_desc tracks[J + 6];
+  int n = 0, ti = 0;
+  for (int j = 0; j < J; j++) {
+    tracks[n++] = (adapt_track_desc){j, ADAPT_CHANNEL_ROTATION, ADAPT_INTERP_LINEAR, K, times, rv[j]};
+    if (j % 3 != 2) tracks[n++] = (adapt_track_desc){j, ADAPT_CHANNEL_TRANSLATION, ADAPT_INTERP_LINEAR, K, times, tv[ti++]};
+  }
+  assert_int_equal(n, J + 6);
+  adapt_clip_desc d = {"batched", s, n, tracks, 0, false};
+  adapt_clip *c = adapt_clip_make(&d, NULL);
+  assert_non_null(c);
+  assert_true(c->shared_keys);
+  assert_int_equal(c->rot_groups, 3);
+  assert_int_equal(c->trans_groups, 2);
+  for (int loop = 0; loop < 2; loop++)
+    for (int k = -7; k <= 2 * K * 8; k++) {
+      float time = k % 8 == 0 ? times[(k / 8 + K) % K] : (float)k * 0.0071f; /* on a key, else between */
+      adapt_xform out[J];
+      adapt_sample_job job = {c, s, time, loop == 1, false, out};
+      assert_true(adapt_sample_run(&job));
+      float lt = adapt_clip_local_time(c, time, loop == 1);
+      for (int i = 0; i < n; i++) {
+        float v[4];
+        adapt_track_eval(&c->tracks[i], lt, v);
+        const adapt_xform *x = &out[c->tracks[i].joint];
+        if (c->tracks[i].channel == ADAPT_CHANNEL_ROTATION) assert_memory_equal(&x->r, v, 4 * sizeof(float));
+        else assert_memory_equal(&x->t, v, 3 * sizeof(float));
+      }
+    }
+  adapt_clip_destroy(c);
+  adapt_skeleton_destroy(s);
+}
+
 static void rejects_bad_clips(void **state) {
   (void)state;
   adapt_skeleton *s = two_joints();
@@ -240,6 +305,7 @@ int main(void) {
     cmocka_unit_test(cubic_spline),
     cmocka_unit_test(uniform_keys_fast_path_agrees),
     cmocka_unit_test(shared_key_times_sample_as_each_track_alone),
+    cmocka_unit_test(batched_matches_tracks),
     cmocka_unit_test(rejects_bad_clips),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
