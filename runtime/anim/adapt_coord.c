@@ -424,9 +424,14 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       }
       adapt_xform *shadow = c->shadow[n->slot];
       n->type->update(state, &ctx, in, shadow);
-      memcpy(cov, n->mask.covers, (size_t)J);
-      for (int q = 0; q < n->mask.covered_count; q++) pose[n->mask.joints[q]] = shadow[q];
-      for (int j = 0; j < J; j++) if (!cov[j]) pose[j] = sk->rest[j];
+      if (n->mask.covered_count == J) { /* the shadow is the whole pose, in joint order: read in place */
+        view[i] = shadow;
+        view_cov[i] = n->mask.covers;
+      } else {
+        memcpy(cov, n->mask.covers, (size_t)J);
+        for (int q = 0; q < n->mask.covered_count; q++) pose[n->mask.joints[q]] = shadow[q];
+        for (int j = 0; j < J; j++) if (!cov[j]) pose[j] = sk->rest[j];
+      }
       int root = 0;
       if (n->mask.covers[root]) {
         if (n->type->kind == ADAPT_GENERATOR) { delta[i] = (adapt_root_motion){ctx.root_delta, ctx.root_turn}; has_delta[i] = ctx.has_root_delta; }
