@@ -12,11 +12,11 @@ bool adapt_two_bone_validate(const adapt_two_bone_job *j) {
          j->top >= 0;
 }
 
-/* Recomputes model space for joint and its descendants: in depth-first order
-** they follow it, up to the first joint whose parent comes before it. */
-static void refresh_below(const adapt_skeleton *s, adapt_xform *local, adapt_xform *model, int joint) {
-  model[joint] = adapt_xform_mul(model[s->parents[joint]], local[joint]);
-  for (int i = joint + 1; i < s->joint_count && s->parents[i] >= joint; i++) model[i] = adapt_xform_mul(model[s->parents[i]], local[i]);
+/* Recomputes model space below top (its depth-first subtree follows it),
+** but for the chain's own joints, which the pass has set. */
+static void refresh_below(const adapt_skeleton *s, const adapt_xform *local, adapt_xform *model, int top, int middle, int end) {
+  for (int i = top + 1; i < s->joint_count && s->parents[i] >= top; i++)
+    if (i != middle && i != end) model[i] = adapt_xform_mul(model[s->parents[i]], local[i]);
 }
 
 /*
@@ -32,13 +32,19 @@ static void refresh_below(const adapt_skeleton *s, adapt_xform *local, adapt_xfo
 ** own frame; the end keeps its model orientation.
 */
 
-/* The quaternion turning by an angle whose cosine and sine are c and s
-** about the unit axis. */
-static adapt_quat turn_about(adapt_vec3 axis, float c, float s) {
-  float ch2 = (1.0f + c) * 0.5f, ch = ch2 > 0 ? sqrtf(ch2) : 0.0f, sh;
-  if (ch > 1e-3f) sh = s / (2.0f * ch); /* exact for small turns */
-  else { float sh2 = (1.0f - c) * 0.5f; sh = (s < 0 ? -1.0f : 1.0f) * (sh2 > 0 ? sqrtf(sh2) : 0.0f); }
-  return adapt_q_normalize(adapt_q(axis.x * sh, axis.y * sh, axis.z * sh, ch));
+/* The half-angle cosine and sine of an angle whose cosine and sine are c and s. */
+static void half_angle(float c, float s, float *ch, float *sh) {
+  float ch2 = (1.0f + c) * 0.5f;
+  *ch = ch2 > 0 ? sqrtf(ch2) : 0.0f;
+  if (*ch > 1e-3f) *sh = s / (2.0f * *ch); /* exact for small turns */
+  else { float sh2 = (1.0f - c) * 0.5f; *sh = (s < 0 ? -1.0f : 1.0f) * (sh2 > 0 ? sqrtf(sh2) : 0.0f); }
+}
+
+/* q (a turn in model space) as a joint whose model rotation is r sees it,
+** conj(r) q r: the same angle, about its axis turned back by r. */
+static adapt_quat turn_in(adapt_quat r, adapt_quat q) {
+  adapt_vec3 a = adapt_q_rotate(adapt_q_conj(r), adapt_v3(q.x, q.y, q.z));
+  return adapt_q(a.x, a.y, a.z, q.w);
 }
 
 static float two_bone_pass(const adapt_two_bone_job *j);
@@ -74,17 +80,24 @@ static float two_bone_pass(const adapt_two_bone_job *j) {
   float nl = adapt_v3_length(n);
   adapt_vec3 axis = nl >= 1e-6f ? adapt_v3_scale(n, 1.0f / nl) : adapt_v3_normalize(adapt_q_axis_x(b_gr)); /* straight: about the middle's x */
   /* the middle opens by angle1 - angle0 about the normal (model space) */
-  adapt_quat bend = turn_about(axis, cos1 * cos0 + sin1 * sin0, sin1 * cos0 - cos1 * sin0);
+  float bch, bsh;
+  half_angle(cos1 * cos0 + sin1 * sin0, sin1 * cos0 - cos1 * sin0, &bch, &bsh);
+  adapt_quat bend = adapt_q_normalize(adapt_q(axis.x * bsh, axis.y * bsh, axis.z * bsh, bch));
   adapt_vec3 c1 = adapt_v3_add(b, adapt_q_rotate(bend, bc));
-  /* then the whole chain swings about a onto the target */
+  /* then the whole chain swings about a onto the target: the shortest arc
+     from c1 - a to t - a (a half-way vector's, normalised) */
   adapt_quat swing = adapt_q_from_to(adapt_v3_sub(c1, a), adapt_v3_sub(t, a));
-  L[j->middle].r = adapt_q_normalize(adapt_q_mul(L[j->middle].r, adapt_q_mul(adapt_q_conj(b_gr), adapt_q_mul(bend, b_gr))));
-  L[j->top].r = adapt_q_normalize(adapt_q_mul(L[j->top].r, adapt_q_mul(adapt_q_conj(a_gr), adapt_q_mul(swing, a_gr))));
-  /* the end keeps its model orientation: its new local from the middle's new model rotation */
-  int parent = s->parents[j->top];
-  adapt_quat top_r = adapt_q_mul(parent >= 0 ? M[parent].r : adapt_q_identity(), L[j->top].r);
-  adapt_quat mid_r = adapt_q_mul(top_r, L[j->middle].r);
+  /* each turn taken into its joint's own frame: a joint whose model rotation
+     is r turned by q (model space) has local l conj(r) q r, and the model
+     rotations follow without the products down the chain: the top's is
+     swing a_gr, the middle's swing bend b_gr, the end's as it was */
+  L[j->middle].r = adapt_q_normalize(adapt_q_mul(L[j->middle].r, turn_in(b_gr, bend)));
+  L[j->top].r = adapt_q_normalize(adapt_q_mul(L[j->top].r, turn_in(a_gr, swing)));
+  adapt_quat top_r = adapt_q_mul(swing, a_gr), mid_r = adapt_q_mul(swing, adapt_q_mul(bend, b_gr));
   L[j->end].r = adapt_q_normalize(adapt_q_mul(adapt_q_conj(mid_r), end_rot));
-  refresh_below(s, L, M, j->top);
+  M[j->top].r = top_r;
+  M[j->middle] = (adapt_xform){adapt_v3_add(a, adapt_q_rotate(swing, adapt_v3_sub(b, a))), mid_r};
+  M[j->end] = (adapt_xform){adapt_v3_add(M[j->middle].t, adapt_q_rotate(mid_r, L[j->end].t)), end_rot};
+  refresh_below(s, L, M, j->top, j->middle, j->end);
   return adapt_v3_length(adapt_v3_sub(M[j->end].t, t));
 }
