@@ -40,11 +40,34 @@ static void half_angle(float c, float s, float *ch, float *sh) {
   else { float sh2 = (1.0f - c) * 0.5f; *sh = (s < 0 ? -1.0f : 1.0f) * (sh2 > 0 ? sqrtf(sh2) : 0.0f); }
 }
 
+/* Four-lane helpers (vectors x y z 0, quaternions x y z w). */
+static inline float dot3(adapt_f4 a, adapt_f4 b) { adapt_f4 p = a * b; return p[0] + p[1] + p[2]; }
+static inline float len3(adapt_f4 a) { return sqrtf(dot3(a, a)); }
+static inline adapt_f4 unit4(adapt_f4 q) { /* as adapt_q_normalize */
+  float len2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  return len2 > 0.0f ? q * (1.0f / sqrtf(len2)) : (adapt_f4){0, 0, 0, 1};
+}
+static inline adapt_f4 conj4(adapt_f4 q) { return q * (adapt_f4){-1, -1, -1, 1}; }
+
 /* q (a turn in model space) as a joint whose model rotation is r sees it,
 ** conj(r) q r: the same angle, about its axis turned back by r. */
-static adapt_quat turn_in(adapt_quat r, adapt_quat q) {
-  adapt_vec3 a = adapt_q_rotate(adapt_q_conj(r), adapt_v3(q.x, q.y, q.z));
-  return adapt_q(a.x, a.y, a.z, q.w);
+static inline adapt_f4 turn_in(adapt_f4 r, adapt_f4 q) {
+  adapt_f4 v = q;
+  v[3] = 0;
+  adapt_f4 a = adapt_f4_rotate(conj4(r), v);
+  a[3] = q[3];
+  return a;
+}
+
+/* The shortest arc from one direction to another (adapt_q_from_to). */
+static inline adapt_f4 from_to(adapt_f4 from, adapt_f4 to) {
+  float lf = len3(from), lt = len3(to);
+  adapt_f4 a = lf > 0 ? from * (1.0f / lf) : from, b = lt > 0 ? to * (1.0f / lt) : to;
+  float d = dot3(a, b);
+  if (d < -0.999999f) return adapt_f4_quat(adapt_q_from_to(adapt_f4_as_vec3(from), adapt_f4_as_vec3(to))); /* opposite */
+  adapt_f4 c = adapt_f4_cross(a, b);
+  c[3] = 1.0f + d;
+  return unit4(c);
 }
 
 static float two_bone_pass(const adapt_two_bone_job *j);
@@ -61,43 +84,50 @@ float adapt_two_bone_run(const adapt_two_bone_job *j) {
 static float two_bone_pass(const adapt_two_bone_job *j) {
   const adapt_skeleton *s = j->skeleton;
   adapt_xform *L = j->local, *M = j->model;
-  adapt_vec3 a = M[j->top].t, b = M[j->middle].t, c = M[j->end].t, t = j->target;
-  adapt_quat end_rot = M[j->end].r, a_gr = M[j->top].r, b_gr = M[j->middle].r;
-  adapt_vec3 ba = adapt_v3_sub(a, b), bc = adapt_v3_sub(c, b);
-  float lab = adapt_v3_length(ba), lcb = adapt_v3_length(bc);
-  if (lab < 1e-5f || lcb < 1e-5f) return adapt_v3_length(adapt_v3_sub(c, t));
+  adapt_f4 a = adapt_f4_vec3(M[j->top].t), b = adapt_f4_vec3(M[j->middle].t), c = adapt_f4_vec3(M[j->end].t), t = adapt_f4_vec3(j->target);
+  adapt_f4 end_rot = adapt_f4_quat(M[j->end].r), a_gr = adapt_f4_quat(M[j->top].r), b_gr = adapt_f4_quat(M[j->middle].r);
+  adapt_f4 ba = a - b, bc = c - b;
+  float lab = len3(ba), lcb = len3(bc);
+  if (lab < 1e-5f || lcb < 1e-5f) return len3(c - t);
   float keep = j->soften > 0 ? j->soften : 0.999f;
-  float lat = adapt_v3_length(adapt_v3_sub(t, a));
+  float lat = len3(t - a);
   float lo = fabsf(lab - lcb) + 1e-4f, hi = keep * (lab + lcb);
   lat = lat < lo ? lo : lat > hi ? hi : lat;
   /* the interior angle at b now (cos0, sin0) and the one it needs (cos1, sin1) */
   float inv = 1.0f / (lab * lcb);
-  adapt_vec3 n = adapt_v3_cross(adapt_v3_sub(c, a), adapt_v3_sub(b, a)); /* the bend plane's normal */
-  float cos0 = adapt_v3_dot(ba, bc) * inv, sin0 = adapt_v3_length(adapt_v3_cross(ba, bc)) * inv;
+  adapt_f4 n = adapt_f4_cross(c - a, b - a); /* the bend plane's normal */
+  float cos0 = dot3(ba, bc) * inv, sin0 = len3(adapt_f4_cross(ba, bc)) * inv;
   float cos1 = (lab * lab + lcb * lcb - lat * lat) * 0.5f * inv;
   cos1 = cos1 > 1 ? 1 : cos1 < -1 ? -1 : cos1;
   float sin1 = sqrtf(fmaxf(0.0f, 1.0f - cos1 * cos1));
-  float nl = adapt_v3_length(n);
-  adapt_vec3 axis = nl >= 1e-6f ? adapt_v3_scale(n, 1.0f / nl) : adapt_v3_normalize(adapt_q_axis_x(b_gr)); /* straight: about the middle's x */
+  float nl = len3(n);
+  adapt_f4 axis;
+  if (nl >= 1e-6f) axis = n * (1.0f / nl);
+  else axis = adapt_f4_vec3(adapt_v3_normalize(adapt_q_axis_x(adapt_f4_as_quat(b_gr)))); /* straight: about the middle's x */
   /* the middle opens by angle1 - angle0 about the normal (model space) */
   float bch, bsh;
   half_angle(cos1 * cos0 + sin1 * sin0, sin1 * cos0 - cos1 * sin0, &bch, &bsh);
-  adapt_quat bend = adapt_q_normalize(adapt_q(axis.x * bsh, axis.y * bsh, axis.z * bsh, bch));
-  adapt_vec3 c1 = adapt_v3_add(b, adapt_q_rotate(bend, bc));
-  /* then the whole chain swings about a onto the target: the shortest arc
-     from c1 - a to t - a (a half-way vector's, normalised) */
-  adapt_quat swing = adapt_q_from_to(adapt_v3_sub(c1, a), adapt_v3_sub(t, a));
+  adapt_f4 bend = axis * bsh;
+  bend[3] = bch;
+  bend = unit4(bend);
+  adapt_f4 c1 = b + adapt_f4_rotate(bend, bc);
+  /* then the whole chain swings about a onto the target */
+  adapt_f4 swing = from_to(c1 - a, t - a);
   /* each turn taken into its joint's own frame: a joint whose model rotation
      is r turned by q (model space) has local l conj(r) q r, and the model
      rotations follow without the products down the chain: the top's is
      swing a_gr, the middle's swing bend b_gr, the end's as it was */
-  L[j->middle].r = adapt_q_normalize(adapt_q_mul(L[j->middle].r, turn_in(b_gr, bend)));
-  L[j->top].r = adapt_q_normalize(adapt_q_mul(L[j->top].r, turn_in(a_gr, swing)));
-  adapt_quat top_r = adapt_q_mul(swing, a_gr), mid_r = adapt_q_mul(swing, adapt_q_mul(bend, b_gr));
-  L[j->end].r = adapt_q_normalize(adapt_q_mul(adapt_q_conj(mid_r), end_rot));
-  M[j->top].r = top_r;
-  M[j->middle] = (adapt_xform){adapt_v3_add(a, adapt_q_rotate(swing, adapt_v3_sub(b, a))), mid_r};
-  M[j->end] = (adapt_xform){adapt_v3_add(M[j->middle].t, adapt_q_rotate(mid_r, L[j->end].t)), end_rot};
+  adapt_f4 mid_l = unit4(adapt_f4_qmul(adapt_f4_quat(L[j->middle].r), turn_in(b_gr, bend)));
+  adapt_f4 top_l = unit4(adapt_f4_qmul(adapt_f4_quat(L[j->top].r), turn_in(a_gr, swing)));
+  adapt_f4 top_r = adapt_f4_qmul(swing, a_gr), mid_r = adapt_f4_qmul(swing, adapt_f4_qmul(bend, b_gr));
+  adapt_f4 end_l = unit4(adapt_f4_qmul(conj4(mid_r), end_rot));
+  adapt_f4 mid_t = a + adapt_f4_rotate(swing, b - a), end_t = mid_t + adapt_f4_rotate(mid_r, adapt_f4_vec3(L[j->end].t));
+  L[j->middle].r = adapt_f4_as_quat(mid_l);
+  L[j->top].r = adapt_f4_as_quat(top_l);
+  L[j->end].r = adapt_f4_as_quat(end_l);
+  M[j->top].r = adapt_f4_as_quat(top_r);
+  M[j->middle] = (adapt_xform){adapt_f4_as_vec3(mid_t), adapt_f4_as_quat(mid_r)};
+  M[j->end] = (adapt_xform){adapt_f4_as_vec3(end_t), adapt_f4_as_quat(end_rot)};
   refresh_below(s, L, M, j->top, j->middle, j->end);
-  return adapt_v3_length(adapt_v3_sub(M[j->end].t, t));
+  return len3(end_t - t);
 }
