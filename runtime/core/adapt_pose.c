@@ -55,10 +55,14 @@ adapt_xform adapt_l2m_root(const adapt_skeleton *s) {
 }
 
 void adapt_l2m_partial(const adapt_skeleton *s, const adapt_xform *local, adapt_xform *model, const uint8_t *joints, int count) {
-  adapt_xform root = adapt_l2m_root(s);
+  const adapt_xform root = s->root_xform;
+  adapt_xform last = root; /* the joint before, kept in hand: down a chain the parent is the joint before */
+  int last_joint = -2;
   for (int k = 0; k < count; k++) {
     int j = joints[k], p = s->parents[j];
-    model[j] = adapt_xform_mul(p < 0 ? root : model[p], local[j]);
+    last = adapt_xform_mul(p == last_joint ? last : p < 0 ? root : model[p], local[j]);
+    model[j] = last;
+    last_joint = j;
   }
 }
 
@@ -73,8 +77,11 @@ bool adapt_l2m_run(const adapt_l2m_job *job) {
   if (!s->has_scale && model) {
     /* rigid fast path: root_matrix is a rotation+translation */
     const adapt_xform root = s->root_xform;
-    for (int i = 0; i < s->joint_count; i++)
-      model[i] = adapt_xform_mul(parent[i] < 0 ? root : model[parent[i]], local[i]);
+    adapt_xform last = root; /* down a chain the parent is the joint before: kept in hand */
+    for (int i = 0; i < s->joint_count; i++) {
+      last = adapt_xform_mul(parent[i] == i - 1 && i > 0 ? last : parent[i] < 0 ? root : model[parent[i]], local[i]);
+      model[i] = last;
+    }
     if (mat)
       for (int i = 0; i < s->joint_count; i++) adapt_m4_from_trs(mat[i], model[i].t, model[i].r, adapt_v3(1, 1, 1));
     return true;

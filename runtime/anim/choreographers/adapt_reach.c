@@ -112,21 +112,23 @@ static bool reach_message(void *state, adapt_choreo_context *ctx, const adapt_me
 
 /* model[] for the chain from index k down (the arm only: cheap) */
 static void refresh(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, const reach *r, int from) {
+  adapt_xform last = model[s->parents[r->chain[from]]]; /* down the chain, the parent kept in hand (no reload of a store) */
   for (int k = from; k < r->count; k++) {
-    int j = r->chain[k];
-    model[j] = adapt_xform_mul(model[s->parents[j]], pose[j]);
+    int j = r->chain[k], p = s->parents[j];
+    last = adapt_xform_mul(k > from && p == r->chain[k - 1] ? last : model[p], pose[j]);
+    model[j] = last;
   }
-  model[r->effector] = adapt_xform_mul(model[r->chain[r->count - 1]], pose[r->effector]);
+  model[r->effector] = adapt_xform_mul(last, pose[r->effector]);
 }
 
 /* Model space of the chain top's ancestors (root first): all the solve needs. */
 static void ancestors(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, int joint) {
   int path[ADAPT_MAX_JOINTS], n = 0;
   for (int j = s->parents[joint]; j >= 0; j = s->parents[j]) path[n++] = j;
-  const adapt_xform root = s->root_xform;
+  adapt_xform last = s->root_xform; /* each the next one's parent */
   for (int k = n - 1; k >= 0; k--) {
-    int j = path[k];
-    model[j] = adapt_xform_mul(s->parents[j] < 0 ? root : model[s->parents[j]], pose[j]);
+    last = adapt_xform_mul(last, pose[path[k]]);
+    model[path[k]] = last;
   }
 }
 
