@@ -390,6 +390,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
      (a layer whose choreographer is off passes the body on without a copy) */
   const adapt_xform *view[ADAPT_MAX_NODES];
   const uint8_t *view_cov[ADAPT_MAX_NODES];
+  bool view_all[ADAPT_MAX_NODES]; /* the view covers every joint (its coverage need not be read) */
   view[g->output] = s->pose + (size_t)g->output * J; /* (the output is always evaluated) */
   view_cov[g->output] = s->covers + (size_t)g->output * J;
   const bool track = c->track && s->contrib;
@@ -400,6 +401,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
     uint8_t *cov = s->covers + (size_t)i * J;
     view[i] = pose;
     view_cov[i] = cov;
+    view_all[i] = false;
     float *contrib = track ? s->contrib + (size_t)i * J * S : NULL;
     delta[i] = (adapt_root_motion){{0, 0, 0}, 0};
     has_delta[i] = false;
@@ -416,6 +418,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       if (n->type->kind == ADAPT_FILTER) {
         memcpy(pose, in, sizeof(adapt_xform) * (size_t)J);
         memcpy(cov, view_cov[n->input], (size_t)J);
+        view_all[i] = view_all[n->input];
         n->type->update(state, &ctx, in, pose);
         delta[i] = delta[n->input];
         has_delta[i] = has_delta[n->input];
@@ -427,6 +430,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       if (n->mask.covered_count == J) { /* the shadow is the whole pose, in joint order: read in place */
         view[i] = shadow;
         view_cov[i] = n->mask.covers;
+        view_all[i] = true;
       } else {
         memcpy(cov, n->mask.covers, (size_t)J);
         for (int q = 0; q < n->mask.covered_count; q++) pose[n->mask.joints[q]] = shadow[q];
@@ -457,13 +461,15 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       m++;
     }
     if (m == 0) { adapt_pose_rest(sk, pose); memset(cov, 0, (size_t)J); continue; }
-    if (m == 1 && !track) { view[i] = view[from[0]]; view_cov[i] = view_cov[from[0]]; } /* what a blend of one would copy */
+    if (m == 1 && !track) { view[i] = view[from[0]]; view_cov[i] = view_cov[from[0]]; view_all[i] = view_all[from[0]]; } /* what a blend of one would copy */
     else {
       adapt_blend_job job = {J, m, ins, sk->rest, pose, cov, track ? s->blend_w : NULL};
       adapt_blend_run(&job);
+      for (int x = 0; x < m && !view_all[i]; x++) view_all[i] = view_all[from[x]]; /* the union of what the inputs cover */
     }
     float rw[ADAPT_MAX_BLEND_INPUTS];
-    joint_weights(ins, m, 0, rw);
+    if (m == 1) rw[0] = !ins[0].covers || ins[0].covers[0] ? 1.0f : 0.0f; /* joint_weights of one input */
+    else joint_weights(ins, m, 0, rw);
     for (int x = 0; x < m; x++)
       if (rw[x] > 0 && has_delta[from[x]]) {
         delta[i].travel = adapt_v3_add(delta[i].travel, adapt_v3_scale(delta[from[x]].travel, rw[x]));
@@ -485,7 +491,8 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
   /* 4. the output */
   const adapt_xform *res = view[g->output];
   const uint8_t *cov = view_cov[g->output];
-  for (int j = 0; j < J; j++) out[j] = cov[j] ? res[j] : sk->rest[j];
+  if (view_all[g->output]) memcpy(out, res, sizeof(adapt_xform) * (size_t)J);
+  else for (int j = 0; j < J; j++) out[j] = cov[j] ? res[j] : sk->rest[j];
   if (root_motion && has_delta[g->output]) *root_motion = delta[g->output];
   if (track && c->contrib) memcpy(c->contrib, s->contrib + (size_t)g->output * J * S, sizeof(float) * (size_t)J * S);
 }
