@@ -596,9 +596,11 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     n++;
   }
   if (n == 0) return;
-  adapt_blend_job bj = {J, n, ins, s->rest, ctx->scratch, NULL, NULL};
+  const bool whole = mask->covered_count == J; /* the shadow is the body in joint order: blend straight into it */
+  adapt_blend_job bj = {J, n, ins, s->rest, whole ? out : ctx->scratch, NULL, NULL};
   adapt_blend_run(&bj);
-  for (int q = 0; q < mask->covered_count; q++) out[q] = ctx->scratch[mask->joints[q]];
+  if (!whole)
+    for (int q = 0; q < mask->covered_count; q++) out[q] = ctx->scratch[mask->joints[q]];
   adapt_choreo_set_flag(ctx, "is_running", speed > l->run_speed ? 1.0f : 0.0f);
 }
 
