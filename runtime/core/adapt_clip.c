@@ -171,6 +171,7 @@ float adapt_clip_local_time(const adapt_clip *clip, float t, bool loop) {
   float d = clip->duration;
   if (!(d > 0)) return 0.0f;
   if (loop) {
+    if (t >= 0 && t < d) return t; /* already inside (fmodf would return it unchanged) */
     t = fmodf(t, d);
     if (t < 0) t += d;
     return t;

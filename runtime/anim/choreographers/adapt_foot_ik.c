@@ -34,7 +34,12 @@ typedef struct foot_ik {
   foot_lock locks[2];
   int legs_count;     /* the joints whose model transform the filter needs (the feet's */
   uint8_t legs[ADAPT_MAX_JOINTS]; /* ancestors and the legs below the hips), in order */
+  const adapt_coord *places_of;   /* the coordinator the flag places belong to */
+  int stepping_place, hold_place; /* footsteps, footstep_hold (-1 until published) */
 } foot_ik;
+
+/* where p (model space) is in the world: the root's place and heading */
+static inline adapt_vec3 world_point(adapt_xform root, adapt_vec3 p) { return adapt_v3_add(root.t, adapt_q_rotate(root.r, p)); }
 
 /* Model space of the legs and what they hang from (f->legs) only: the rest
 ** of the body is not the filter's business, and it runs for every
@@ -130,13 +135,16 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   (void)in;
   foot_ik *f = state;
   const adapt_skeleton *s = ctx->skeleton;
-  adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
-  if (adapt_choreo_flag(ctx, "footsteps") > 0.5f || adapt_choreo_flag(ctx, "footstep_hold") > 0.5f) {
+  adapt_xform root = {ctx->root_position, adapt_q(0, sinf(0.5f * ctx->heading), 0, cosf(0.5f * ctx->heading))}; /* about +Y */
+  if (f->places_of != ctx->coord) { f->places_of = ctx->coord; f->stepping_place = f->hold_place = -1; }
+  if (f->stepping_place < 0) f->stepping_place = adapt_choreo_flag_place(ctx, "footsteps", false);
+  if (f->hold_place < 0) f->hold_place = adapt_choreo_flag_place(ctx, "footstep_hold", false);
+  if (adapt_choreo_flag_at(ctx, f->stepping_place) > 0.5f || adapt_choreo_flag_at(ctx, f->hold_place) > 0.5f) {
     /* the locomotion node places the feet on footprints; they are held
        where it put them, the pelvis as low, when it hands the body back */
     legs_to_model(f, s, out, ctx->scratch);
     for (int k = 0; k < 2; k++) {
-      adapt_vec3 w = adapt_xform_point(root, ctx->scratch[f->foot[k]].t);
+      adapt_vec3 w = world_point(root, ctx->scratch[f->foot[k]].t);
       f->locks[k] = (foot_lock){true, w, w.y - f->standing[k], 0, false, 0, w};
     }
     f->drop = adapt_choreo_flag(ctx, "footstep_drop"); /* and the pelvis as low as the walk had it */
@@ -151,7 +159,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   float delta[2] = {0, 0};
   bool ok = terrain;
   for (int k = 0; terrain && k < 2; k++) {
-    adapt_vec3 w = adapt_xform_point(root, model[f->foot[k]].t);
+    adapt_vec3 w = world_point(root, model[f->foot[k]].t);
     float g;
     if (!ctx->ground(ctx->ground_ud, w.x, w.z, w.y, &g)) { ok = false; continue; }
     delta[k] = g - root.t.y; /* the animation assumed the floor at the root's height */
@@ -171,7 +179,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   for (int q = 0; q < 2; q++) {
     target[q] = adapt_v3_add(model[f->foot[q]].t, adapt_q_rotate(inv_root, adapt_v3(0, delta[q] - f->offset, 0)));
     if (f->lock) {
-      adapt_vec3 w = adapt_xform_point(root, target[q]);
+      adapt_vec3 w = world_point(root, target[q]);
       adapt_vec3 held = locked_target(f, q, w, root.t.y + delta[q], ctx);
       target[q] = adapt_q_rotate(inv_root, adapt_v3_sub(held, root.t));
     }

@@ -59,6 +59,8 @@ typedef struct locomotion {
   char weight_name[ADAPT_NAME_MAX];            /* its own weight (params.weight, default "locomotion") */
   int slowest;                                 /* the slowest moving clip (the walk), -1 none */
   footsteps *steps;                            /* made by the first footsteps_begin (most never step) */
+  const adapt_coord *places_of;                /* the coordinator running_place belongs to */
+  int running_place;                           /* the flag is_running */
 } locomotion;
 
 static void band_prepare(locomotion *l);
@@ -537,17 +539,17 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   if (l->steps && l->steps->flagged) { adapt_choreo_set_flag(ctx, "footsteps", 0.0f); l->steps->flagged = false; }
   if (l->count == 0) return;
   /* the root's velocity in the character's frame (= model space) */
-  adapt_vec3 v = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), -ctx->heading), ctx->root_velocity);
+  float sh = sinf(ctx->heading), ch = cosf(ctx->heading); /* turned back by the heading, about +Y */
+  adapt_vec3 v = adapt_v3(ch * ctx->root_velocity.x - sh * ctx->root_velocity.z, ctx->root_velocity.y,
+                          sh * ctx->root_velocity.x + ch * ctx->root_velocity.z);
   float speed = sqrtf(v.x * v.x + v.z * v.z);
   float target[LOCO_MAX_CLIPS];
   /* slower than the slowest gait: play the gaits slower (feet stay planted)
      instead of mixing them with standing, which would slide the feet; only
      the last 0.3 m/s fade to idle */
   float slowest = INFINITY, rate = 1.0f;
-  for (int i = 0; i < l->count; i++) {
-    float sp = sqrtf(l->vx[i] * l->vx[i] + l->vz[i] * l->vz[i]);
-    if (sp > 0.05f && i != l->turn_left && i != l->turn_right && sp < slowest) slowest = sp;
-  }
+  for (int i = 0; i < l->count; i++)
+    if (l->speed[i] > 0.05f && i != l->turn_left && i != l->turn_right && l->speed[i] < slowest) slowest = l->speed[i];
   float qx = v.x, qz = v.z, standing = 0;
   if (speed > 1e-3f && slowest < INFINITY && speed < slowest) {
     rate = speed / slowest;
@@ -562,7 +564,11 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   }
   /* turning on the spot */
   float omega = 0;
-  if (l->started && ctx->dt > 0) omega = atan2f(sinf(ctx->heading - l->last_heading), cosf(ctx->heading - l->last_heading)) / ctx->dt;
+  if (l->started && ctx->dt > 0) {
+    float turned = ctx->heading - l->last_heading; /* wrapped to [-pi, pi] (a step turns far less than a lap) */
+    if (turned > ADAPT_PI || turned < -ADAPT_PI) turned = remainderf(turned, 2 * ADAPT_PI);
+    omega = turned / ctx->dt;
+  }
   l->last_heading = ctx->heading;
   int turn = omega > 0.5f ? l->turn_left : omega < -0.5f ? l->turn_right : -1;
   if (turn >= 0 && speed < 0.3f) {
@@ -601,7 +607,8 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   adapt_blend_run(&bj);
   if (!whole)
     for (int q = 0; q < mask->covered_count; q++) out[q] = ctx->scratch[mask->joints[q]];
-  adapt_choreo_set_flag(ctx, "is_running", speed > l->run_speed ? 1.0f : 0.0f);
+  if (l->places_of != ctx->coord) { l->places_of = ctx->coord; l->running_place = adapt_choreo_flag_place(ctx, "is_running", true); }
+  adapt_choreo_set_flag_at(ctx, l->running_place, speed > l->run_speed ? 1.0f : 0.0f);
 }
 
 /* Weights the node would give velocity (vx, vz) (character frame), for tests
