@@ -74,8 +74,10 @@ static inline __attribute__((always_inline)) void blend_uniform_body(const adapt
 ** j+1's in 4-7 (and their translations likewise), each half's dot product
 ** and length within its own lanes, the weighted sums fused. The same
 ** arithmetic as the four-lane body but for the fused multiply-adds, which
-** round once instead of twice (so the two paths may differ in the last bit;
-** one machine always takes the same one).
+** round once instead of twice, the hemisphere picked by the dot's sign bit
+** (vblendvps: one instruction for the mask-and-flip), and the sum divided by
+** its length rather than multiplied by its inverse (so the two paths may
+** differ in the last bit; one machine always takes the same one).
 */
 #if defined(__GNUC__) && defined(__x86_64__)
 #include <immintrin.h>
@@ -99,7 +101,8 @@ __attribute__((target("avx2,fma"))) static inline v8 half_sums(v8 v) {
 
 __attribute__((target("avx2,fma"), always_inline)) static inline void wide_body(const adapt_blend_input *in, int n, const v8 *wv, int joints,
                                                                                  adapt_xform *out) {
-  const v8i sign_bit = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+  v8 nwv[ADAPT_MAX_BLEND_INPUTS]; /* the weights negated: what a rotation in the other hemisphere is summed with */
+  for (int i = 0; i < n; i++) nwv[i] = -wv[i];
   for (int j = 0; j + 1 < joints; j += 2) {
     const float *p0 = &in[0].pose[j].t.x;
     v8 q0 = load2(p0 + 3, p0 + 10);
@@ -107,14 +110,14 @@ __attribute__((target("avx2,fma"), always_inline)) static inline void wide_body(
     for (int i = 1; i < n; i++) {
       const float *p = &in[i].pose[j].t.x;
       v8 qi = load2(p + 3, p + 10);
-      v8 ws = (v8)((v8i)wv[i] ^ ((v8i)half_sums(qi * q0) & sign_bit)); /* the hemisphere, per joint */
+      v8 ws = (v8)_mm256_blendv_ps((__m256)wv[i], (__m256)nwv[i], (__m256)half_sums(qi * q0)); /* the hemisphere, per joint: the dot's sign picks */
       t = (v8)_mm256_fmadd_ps((__m256)load2(p, p + 7), (__m256)wv[i], (__m256)t);
       q = (v8)_mm256_fmadd_ps((__m256)qi, (__m256)ws, (__m256)q);
     }
     v8 len2 = half_sums(q * q);
     v8i ok = (v8i)(len2 > (v8){0, 0, 0, 0, 0, 0, 0, 0});
-    /* 1/sqrt exactly as the four-lane body has it (a division, not rsqrt's estimate) */
-    v8 unit = q * ((v8){1, 1, 1, 1, 1, 1, 1, 1} / (v8)_mm256_sqrt_ps((__m256)len2));
+    /* divided by the length (a square root and a division, not rsqrt's estimate: that costs more here) */
+    v8 unit = q / (v8)_mm256_sqrt_ps((__m256)len2);
     q = (v8)(((v8i)unit & ok) | ((v8i)q0 & ~ok));
     float *o = &out[j].t.x; /* t of j, its quaternion, then j+1's: each 16-byte store overwrites the lane the one before it spilled */
     memcpy(o, &t, 16);
