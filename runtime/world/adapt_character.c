@@ -107,7 +107,8 @@ void world_character_seen(adapt_character *c) {
   c->seen_heading = c->heading;
 }
 
-static float wrap_angle(float a) { return remainderf(a, 2 * ADAPT_PI); } /* [-pi, pi], for any finite a */
+/* [-pi, pi], for any finite a (most are inside already: the library call only when not) */
+static float wrap_angle(float a) { return a >= -ADAPT_PI && a <= ADAPT_PI ? a : remainderf(a, 2 * ADAPT_PI); }
 
 /* The orientation rule: turn toward the wanted heading at a bounded rate. */
 static void orient(adapt_world *w, adapt_character *c, float dt) {
