@@ -27,6 +27,7 @@ adapt_prop_id adapt_world_throw_by(adapt_world *w, adapt_vec3 from, adapt_vec3 v
     world_prop *p = &w->props[i];
     if (p->alive || !adapt_handle_slot_reusable(p->generation)) continue;
     p->alive = true;
+    w->props_alive++;
     p->generation = adapt_handle_next_generation(p->generation);
     p->p = (adapt_prop){from, velocity, radius, mass, 5.0f, 0, -1, thrower};
     return adapt_handle_make(i, p->generation);
@@ -82,6 +83,7 @@ bool adapt_world_remove_prop(adapt_world *w, adapt_prop_id id) {
   world_prop *p = prop_of(w, id);
   if (!p) return false;
   p->alive = false;
+  w->props_alive--;
   return true;
 }
 
@@ -128,7 +130,7 @@ bool adapt_world_prop_release(adapt_world *w, adapt_prop_id id) {
 
 /* Held props follow their holder's joint (after the poses of this step). */
 void world_props_follow(adapt_world *w) {
-  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
+  for (int i = 0; w->props_alive > 0 && i < ADAPT_MAX_PROPS; i++) {
     adapt_prop *p = &w->props[i].p;
     if (!w->props[i].alive || !p->holder) continue;
     adapt_vec3 at;
@@ -172,10 +174,10 @@ static void strike(adapt_world *w, adapt_prop_id id, adapt_prop *p) {
 
 void world_props_fly(adapt_world *w) {
   const float dt = (float)w->dt;
-  for (int i = 0; i < ADAPT_MAX_PROPS; i++) {
+  for (int i = 0; w->props_alive > 0 && i < ADAPT_MAX_PROPS; i++) {
     adapt_prop *p = &w->props[i].p;
     if (!w->props[i].alive || p->holder) continue;
-    if ((p->life -= dt) <= 0) { w->props[i].alive = false; continue; }
+    if ((p->life -= dt) <= 0) { w->props[i].alive = false; w->props_alive--; continue; }
     p->velocity.y -= 9.81f * dt;
     p->position = adapt_v3_add(p->position, adapt_v3_scale(p->velocity, dt));
     float g = 0;

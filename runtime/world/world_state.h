@@ -89,6 +89,7 @@ struct adapt_world {
   world_assets assets;
   world_ground ground;
   world_prop props[ADAPT_MAX_PROPS];
+  int props_alive;               /* how many of them are: none, and the step passes them by */
   double (*clock)(void);         /* the profiler's, or NULL */
   adapt_world_profile profile;
 };
