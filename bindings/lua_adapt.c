@@ -25,13 +25,14 @@
 **   derive_graph(nodes [, {model=, name=}]) -> graph, table | nil, message
 **   check_graph(graph | file [, model]) -> true | nil, message
 **   register_filter(name, fn) / register_choreographer(name, {kind=}, fn) -> true | nil, message
-**   nav_changes() -> { name, ... } | nil   characters whose navigation status changed, or who
-**                   left, since the last call (a scheduler wakes what waits on them)
+**   changes() -> { name, ... } | nil   characters whose navigation status changed, whose graph
+**                   raised an event (done_animation, ...), or who left, since the last call
+**                   (a scheduler wakes what waits on them)
 **   close()
 */
 static const luaL_Reg world_methods[] = {
   {"spawn", l_world_spawn}, {"find", l_world_find}, {"characters", l_world_characters}, {"despawn", l_world_despawn},
-  {"nav_changes", l_world_nav_changes},
+  {"changes", l_world_changes},
   {"step", l_world_step}, {"run", l_world_run}, {"on_step", l_world_on_step},
   {"time", l_world_time}, {"frame", l_world_frame}, {"dt", l_world_dt}, {"random", l_world_random}, {"stats", l_world_stats},
   {"profile", l_world_profile},

@@ -15,7 +15,7 @@ int l_world_tostring(lua_State *L);
 int l_world_spawn(lua_State *L);
 int l_world_find(lua_State *L);
 int l_world_characters(lua_State *L);
-int l_world_nav_changes(lua_State *L);
+int l_world_changes(lua_State *L);
 int l_world_despawn(lua_State *L);
 int l_world_step(lua_State *L);
 int l_world_run(lua_State *L);

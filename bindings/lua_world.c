@@ -190,7 +190,7 @@ int l_world_characters(lua_State *L) {
   return 1;
 }
 
-/* nav_changes(): the names adapt_world_nav_changes reports, in a table made
+/* changes(): the names adapt_world_changes reports, in a table made
 ** only when there are any (nil otherwise: most steps, nothing changed). */
 typedef struct changes_ud { lua_State *L; int n; } changes_ud;
 static void push_changed(const char *name, void *ud) {
@@ -200,10 +200,10 @@ static void push_changed(const char *name, void *ud) {
   lua_rawseti(c->L, -2, ++c->n);
 }
 
-int l_world_nav_changes(lua_State *L) {
+int l_world_changes(lua_State *L) {
   adapt_lua_world *w = adapt_lua_checkworld(L, 1);
   changes_ud c = {L, 0};
-  adapt_world_nav_changes(w->world, push_changed, &c);
+  adapt_world_changes(w->world, push_changed, &c);
   if (c.n == 0) lua_pushnil(L);
   return 1;
 }

@@ -455,10 +455,11 @@ local function gesture_run(self, name)
   local function playing_now() return c:flag("is_gesturing") > 0.5 end
   local first = true
   while true do
-    -- one tick for the gesture to start, then asleep until the flag
-    -- changes or the clip's length (and a second) has passed
+    -- one tick for the gesture to start, then asleep until the graph says
+    -- something (its done_animation) or the clip's length and a second
+    -- have passed
     if first then bt.yield(); first = false
-    else bt.watch(playing_now, math.max(0, started + length + 1 - now(c))) end
+    else bt.await(c.name, playing_now, math.max(0, started + length + 1 - now(c))) end
     local playing = c:flag("is_gesturing") > 0.5
     if playing then seen = true end
     if (seen and not playing) or now(c) - started > length + 1 then
@@ -492,7 +493,8 @@ function Actor:sit_down()
     run = function()
       local ok, why = c:sit_down()
       if not ok then return failed(self, why) end
-      while c:flag("is_seated") < 0.5 do bt.yield() end
+      local function seated() return c:flag("is_seated") end
+      while seated() < 0.5 do bt.await(c.name, seated, 1) end -- woken by done_sitting (a second at most between looks)
       return true
     end,
     stop = function()
@@ -510,7 +512,8 @@ function Actor:stand_up()
     run = function()
       local ok, why = c:stand_up()
       if not ok then return failed(self, why) end
-      while c:flag("is_sitting") > 0.5 do bt.yield() end
+      local function sitting() return c:flag("is_sitting") end
+      while sitting() > 0.5 do bt.await(c.name, sitting, 1) end -- woken by done_standing (a second at most between looks)
       return true
     end,
   }

@@ -619,7 +619,7 @@ local function wake_on(self, name)
 end
 
 local function take_changes(self)
-  local changed = self.world:nav_changes()
+  local changed = self.world:changes()
   if changed then for i = 1, #changed do wake_on(self, changed[i]) end end
 end
 

@@ -228,15 +228,21 @@ function Leaf:tick()
     local runner = self.runner
     local mt = getmetatable(what)
     if mt == Await then
-      if runner.signals then -- asleep until the key is signalled (self.watch holds the wait)
+      if runner.signals then -- asleep until the key is signalled or the time is up (self.watch holds the wait)
         what.inst, self.watch = self, what
         local list = runner.awaits[what.key]
         if not list then list = {}; runner.awaits[what.key] = list end
-        list[#list + 1] = what
+        local kept = 0 -- waits given up on (their time ran out: the leaf moved on) go
+        for i = 1, #list do
+          local old = list[i]
+          list[i] = nil
+          if old.inst.watch == old then kept = kept + 1; list[kept] = old end
+        end
+        list[kept + 1] = what
         if runner.on_await then runner.on_await(runner, what.key) end
-        return RUNNING, math.huge
+        return RUNNING, what.seconds and runner.now + what.seconds - 1e-9 or math.huge
       end
-      what = setmetatable({ probe = what.probe, value = what.probe() }, Watch) -- nobody signals: watched
+      what = setmetatable({ probe = what.probe, value = what.probe(), seconds = what.seconds }, Watch) -- nobody signals: watched
       mt = Watch
     end
     if mt == Watch then -- bt.watch: asleep until the probe's value changes
@@ -532,12 +538,14 @@ end
 --- Inside a leaf: still running, and not resumed until the runner is told
 -- `key` happened (runner:signal(key)) when it was made with `signals =
 -- true`; in another runner, until `probe()` returns something else, as
--- bt.watch. Call it in a loop that checks again:
+-- bt.watch. With seconds, resumed then at the latest. Call it in a loop
+-- that checks again:
 --   while c:nav_status() == "moving" do bt.await(c.name, status) end
-function bt.await(key, probe)
+function bt.await(key, probe, seconds)
   if key == nil then error("bt.await: give a key", 2) end
   if type(probe) ~= "function" then error("bt.await: give a probe function", 2) end
-  return coroutine.yield(setmetatable({ key = key, probe = probe }, Await))
+  if seconds ~= nil and (type(seconds) ~= "number" or seconds < 0) then error("bt.await: seconds must be >= 0", 2) end
+  return coroutine.yield(setmetatable({ key = key, probe = probe, seconds = seconds }, Await))
 end
 
 --- Inside a leaf: still running, and no tick for `seconds` (the leaf resumes

@@ -25,6 +25,7 @@ struct adapt_coord {
   int flag_count;
   event events[ADAPT_MAX_EVENTS];
   int event_head, event_count;
+  uint32_t events_raised;     /* every event ever queued (adapt_coord_events_raised) */
   adapt_coord_stats stats;
   bool ran[ADAPT_MAX_NODES];     /* choreographers and filters updated in the last step */
   adapt_coord_frame frame;
@@ -163,6 +164,7 @@ static void push_event(adapt_coord *c, const char *name, const char *node) {
   event *e = &c->events[(c->event_head + c->event_count++) % ADAPT_MAX_EVENTS];
   snprintf(e->name, sizeof e->name, "%s", name);
   e->node = (int16_t)adapt_graph_find_node(c->graph, node);
+  c->events_raised++;
 }
 
 bool adapt_coord_pop_event(adapt_coord *c, adapt_coord_event *out) {
@@ -176,6 +178,7 @@ bool adapt_coord_pop_event(adapt_coord *c, adapt_coord_event *out) {
 }
 
 int adapt_coord_event_count(const adapt_coord *c) { return c->event_count; }
+uint32_t adapt_coord_events_raised(const adapt_coord *c) { return c->events_raised; }
 void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node) { push_event(c, name, node); }
 
 float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name) { return adapt_coord_flag(ctx->coord, name); }

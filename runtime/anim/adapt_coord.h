@@ -73,6 +73,8 @@ bool adapt_coord_set_flag(adapt_coord *c, const char *name, float value);
 /* Takes the oldest queued event; false when none. */
 bool adapt_coord_pop_event(adapt_coord *c, adapt_coord_event *out);
 int adapt_coord_event_count(const adapt_coord *c);
+/* How many events were ever queued (it only grows, wrapping): a new one raised is a new count. */
+uint32_t adapt_coord_events_raised(const adapt_coord *c);
 /* Queues an event from outside the graph (the world's prop hits). */
 void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node);
 

@@ -80,7 +80,8 @@ typedef struct adapt_character {
   float turn_rate;          /* radians per second (default 120 degrees) */
   bool on_link;             /* jumping a navigation link (the agent waits at its end) */
   bool leaving;             /* arrived with on_arrival = remove: despawned as the next step begins */
-  uint8_t nav_reported;     /* 1 + the navigation status adapt_world_nav_changes last reported (0: none yet) */
+  uint8_t nav_reported;     /* 1 + the navigation status adapt_world_changes last reported (0: none yet) */
+  uint32_t events_reported; /* its coordinator's events_raised when adapt_world_changes last looked */
   adapt_nav_agent_desc nav; /* settings given by set_nav: its nonzero fields (and a
                                separation it sets) win over what the character's
                                size and walk suggest, now and for agents made later */

@@ -52,7 +52,7 @@ adapt_world *adapt_world_make(const adapt_world_desc *desc, adapt_error *err) {
 }
 
 static void free_slot(adapt_world *w, world_slot *s) {
-  if (w->reports_changes) { /* its name, for adapt_world_nav_changes */
+  if (w->reports_changes) { /* its name, for adapt_world_changes */
     if (w->gone_count == w->gone_cap) {
       int cap = w->gone_cap ? 2 * w->gone_cap : 16;
       char (*g)[ADAPT_NAME_MAX] = realloc(w->gone, sizeof *g * (size_t)cap);
@@ -213,7 +213,7 @@ int adapt_world_characters(const adapt_world *w, adapt_character_id *ids, int ca
   return n;
 }
 
-int adapt_world_nav_changes(adapt_world *w, void (*changed)(const char *name, void *ud), void *ud) {
+int adapt_world_changes(adapt_world *w, void (*changed)(const char *name, void *ud), void *ud) {
   w->reports_changes = true;
   int n = 0;
   for (int i = 0; i < w->slot_count; i++) {
@@ -221,8 +221,10 @@ int adapt_world_nav_changes(adapt_world *w, void (*changed)(const char *name, vo
     if (!w->slots[i].alive) continue;
     adapt_nav_status st = w->nav && c->agent >= 0 ? adapt_nav_status_of(w->nav, c->agent, NULL) : ADAPT_NAV_IDLE;
     uint8_t code = (uint8_t)(st + 1);
-    if (c->nav_reported == code) continue;
+    uint32_t raised = adapt_coord_events_raised(c->coord);
+    if (c->nav_reported == code && c->events_reported == raised) continue;
     c->nav_reported = code;
+    c->events_reported = raised;
     changed(c->name, ud);
     n++;
   }

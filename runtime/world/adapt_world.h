@@ -67,10 +67,11 @@ int adapt_world_characters(const adapt_world *world, adapt_character_id *ids, in
 /* What changed for those who wait on characters instead of asking every
 ** tick (a behavior scheduler): calls changed(name, ud) once for every
 ** character whose navigation status (idle, moving, arrived, failed) is not
-** what the previous call saw, and for every character that left the world
-** since then (despawned, or removed on arrival). The first call reports
-** every character. Returns how many it reported. */
-int adapt_world_nav_changes(adapt_world *world, void (*changed)(const char *name, void *ud), void *ud);
+** what the previous call saw or whose graph raised an event since then
+** (done_animation, done_sitting, reached, ...), and for every character
+** that left the world since then (despawned, or removed on arrival). The
+** first call reports every character. Returns how many it reported. */
+int adapt_world_changes(adapt_world *world, void (*changed)(const char *name, void *ud), void *ud);
 
 /* Turns the contribution debug view on or off for every character. */
 void adapt_world_track_contributions(adapt_world *world, bool on);

@@ -74,7 +74,7 @@ struct adapt_world {
   adapt_coord_scratch *scratch[ADAPT_MAX_THREADS]; /* evaluation scratch, one per animating thread */
   adapt_pool *pool;              /* NULL: one thread */
   int *animate, animate_cap;     /* this step's slots animated on the pool */
-  /* names of the characters that left since adapt_world_nav_changes last
+  /* names of the characters that left since adapt_world_changes last
      ran, kept once it has run (before that nobody asks) */
   char (*gone)[ADAPT_NAME_MAX];
   int gone_count, gone_cap;

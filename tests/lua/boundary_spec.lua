@@ -87,7 +87,7 @@ local expected = {
 
 -- Methods that cannot fail (queries, settings): nil from a query means "none".
 local never = {
-  World = { "find", "characters", "despawn", "nav_changes", "step", "run", "on_step", "time", "frame", "dt", "random", "stats",
+  World = { "find", "characters", "despawn", "changes", "step", "run", "on_step", "time", "frame", "dt", "random", "stats",
             "trace_note", "clear_lines", "camera", "show", "navigation", "prop", "profile", "close", "hits" },
   Character = { "position", "set_position", "heading", "set_heading", "velocity", "set_velocity", "joints", "clips",
                 "exists", "clock", "body", "can_reach", "can_see", "held", "stop_moving", "nav_status", "has_arrived",

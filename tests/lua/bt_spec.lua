@@ -336,6 +336,33 @@ describe("bt.await", function()
     assert.are.equal("success", r:tick())
   end)
 
+  it("with seconds, wakes at the latest then; a wait given up on is dropped from the key's list", function()
+    local now, tries = 0, 0
+    local r = bt.runner(bt.leaf(function()
+      while tries < 3 do tries = tries + 1; bt.await("door", function() return false end, 0.5) end
+      return true
+    end), { signals = true, clock = function() return now end })
+    assert.are.equal("running", r:tick())
+    assert.are.equal(1, tries)
+    assert.is_true(math.abs(r:asleep_until() - 0.5) < 1e-6) -- asleep, but not for ever
+    now = 0.6
+    assert.are.equal("running", r:tick()) -- its time ran out: the leaf tried again
+    assert.are.equal(2, tries)
+    assert.are.equal(1, #r.awaits.door) -- only the wait now under way is kept
+    now = 0.7
+    assert.is_true(r:signal("door")) -- a signal still wakes it early
+    assert.are.equal("running", r:tick())
+    assert.are.equal(3, tries)
+    now = 1.3
+    assert.are.equal("success", r:tick())
+    -- nobody signals: watched, with the same deadline
+    now, tries = 0, 0
+    r = bt.runner(bt.leaf(function() tries = tries + 1; bt.await("door", function() return 1 end, 2); return true end), { clock = function() return now end })
+    assert.are.equal("running", r:tick())
+    now = 2.5
+    assert.are.equal("success", r:tick())
+  end)
+
   it("tells on_await the key, and a stopped leaf ignores a late signal", function()
     local state, told = { value = false, asked = 0 }, {}
     local r = bt.runner(waiter(state), { signals = true, clock = function() return 0 end,

@@ -203,21 +203,39 @@ describe("waiting on the world instead of asking it", function()
     return function() return at end
   end
 
-  it("reports each navigation change once: world:nav_changes", function()
+  it("reports each navigation change once: world:changes", function()
     local world = adapt.world{ seed = 1 }
     world:use_local_navigation()
     local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
     world:spawn{ name = "bo", at = { 2, 0, 0 } }
-    local first = world:nav_changes()
+    local first = world:changes()
     table.sort(first)
     assert.are.same({ "ada", "bo" }, first) -- the first call: everyone
-    assert.is_nil(world:nav_changes())
+    assert.is_nil(world:changes())
     assert(ada:go_to{ 3, 0, 3 })
-    assert.are.same({ "ada" }, world:nav_changes()) -- moving
+    assert.are.same({ "ada" }, world:changes()) -- moving
     world:run{ seconds = 1 }
-    assert.is_nil(world:nav_changes()) -- still moving
+    assert.is_nil(world:changes()) -- still moving
     world:despawn(world:find("bo"))
-    assert.are.same({ "bo" }, world:nav_changes()) -- left
+    assert.are.same({ "bo" }, world:changes()) -- left
+    world:close()
+  end)
+
+  it("reports a character whose graph raised an event: world:changes", function()
+    local world = adapt.world{ seed = 1 }
+    local ada = world:spawn{ name = "ada", at = { 0, 0, 0 } }
+    world:spawn{ name = "bo", at = { 2, 0, 0 } }
+    world:changes() -- everyone, the first time
+    assert(ada:gesture("beat"))
+    local seen, steps = nil, 0
+    while not seen and steps < 600 do
+      world:step()
+      steps = steps + 1
+      seen = world:changes()
+    end
+    assert.are.same({ "ada" }, seen) -- the gesture's done_animation, not bo, not before
+    assert.is_true(steps > 10)
+    assert.is_nil(world:changes())
     world:close()
   end)
 
@@ -243,6 +261,30 @@ describe("waiting on the world instead of asking it", function()
     assert.is_not_nil(arrived())
     assert.is_not_nil(done)
     assert.is_true(done - arrived() <= 1 / 30 + 1e-6, ("the leaf after the walk ran %.3f s after the arrival"):format(done - arrived()))
+    world:close()
+  end)
+
+  it("passes over a tree asleep on a gesture, and wakes it the tick after the gesture ends", function()
+    local world, director, ada = scene()
+    local ended, done
+    world:on_step(function(w)
+      if not ended and w:time() > 0.2 and ada:flag("is_gesturing") < 0.5 then ended = w:time() end
+    end)
+    director:set_personal(ada, function(me)
+      return bt.sequence { me:gesture "beat", bt.leaf(function() done = world:time(); return true end), bt.wait(100) }
+    end)
+    world:run{ seconds = 0.2 }
+    local r = director.processes[actor.new(ada)].runner
+    local ticks = r.ticks
+    local length = ada:clip_duration("beat")
+    assert.is_true(length > 0.5)
+    world:run{ seconds = length / 2 }
+    assert.are.equal(ticks, r.ticks) -- gesturing: not ticked at all
+    world:run{ seconds = length + 1 }
+    assert.is_not_nil(ended)
+    assert.is_not_nil(done)
+    assert.is_true(done >= ended - 1e-6 and done - ended <= 1 / 30 + 1 / 60 + 1e-6,
+                   ("the leaf after the gesture ran %.3f s after it ended"):format(done - ended))
     world:close()
   end)
 
