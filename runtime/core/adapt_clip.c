@@ -324,18 +324,6 @@ static void sample_batched(const adapt_clip *clip, int k, float u, bool hold, ad
   }
 }
 
-/* Root motion out of a sample at local time t: a loop loses its average
-** travel (the sway stays), a clip played once stays where it started. */
-static void extract_root(const adapt_clip *clip, float t, bool loop, float *x, float *z) {
-  if (loop) {
-    *x -= clip->root_velocity.x * t;
-    *z -= clip->root_velocity.z * t;
-  } else {
-    *x = clip->root_start.x;
-    *z = clip->root_start.z;
-  }
-}
-
 bool adapt_sample_run(const adapt_sample_job *job) {
   if (!adapt_sample_validate(job)) return false;
   const adapt_clip *clip = job->clip;
@@ -353,7 +341,16 @@ bool adapt_sample_run(const adapt_sample_job *job) {
       else adapt_track_eval(tr, t, &x->r.x);
     }
   }
-  if (job->extract_root_motion && clip->has_root_motion) extract_root(clip, t, job->loop, &job->out[clip->root_joint].t.x, &job->out[clip->root_joint].t.z);
+  if (job->extract_root_motion && clip->has_root_motion) {
+    adapt_xform *r = &job->out[clip->root_joint];
+    if (job->loop) { /* remove the average travel, keep the sway */
+      r->t.x -= clip->root_velocity.x * t;
+      r->t.z -= clip->root_velocity.z * t;
+    } else {
+      r->t.x = clip->root_start.x;
+      r->t.z = clip->root_start.z;
+    }
+  }
   return true;
 }
 
