@@ -179,6 +179,46 @@ static void blend_uniform(const adapt_blend_job *job, const float *w) {
     for (int j = 0; j < joints; j++) memcpy(job->out_weights + (size_t)j * n, w, sizeof(float) * (size_t)n);
 }
 
+/*
+** A layer over a body: two inputs, the first covering every joint, the
+** second some (a gaze, a reach, a gesture over the whole body). The body
+** is copied whole and only the layer's joints blended, with the general
+** path's arithmetic for them (so the result is the general path's to the
+** bit): both weighted, their weighted sum in the body's hemisphere; the body
+** faded out, the layer's own. A blend with a per-joint debug view takes the
+** general path.
+*/
+static void blend_layer(const adapt_blend_job *job) {
+  const adapt_blend_input *body = &job->inputs[0], *layer = &job->inputs[1];
+  const int joints = job->joint_count;
+  memcpy(job->out, body->pose, sizeof(adapt_xform) * (size_t)joints);
+  if (job->out_covers) memset(job->out_covers, 1, (size_t)joints);
+  const uint8_t *cv = layer->covers;
+  if (!(body->weight > ADAPT_WEIGHT_EPSILON)) {
+    for (int j = 0; j < joints; j++)
+      if (cv[j]) job->out[j] = layer->pose[j];
+    return;
+  }
+  const float inv = 1.0f / (body->weight + layer->weight), w0 = body->weight * inv, w1 = layer->weight * inv;
+  for (int j = 0; j < joints; j++) {
+    if (!cv[j]) continue;
+    const adapt_xform *a = &body->pose[j], *b = &layer->pose[j];
+    const adapt_quat ref = a->r;
+    float px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, qw = 0;
+    px += w0 * a->t.x; py += w0 * a->t.y; pz += w0 * a->t.z;
+    float wq = (a->r.x * ref.x + a->r.y * ref.y + a->r.z * ref.z + a->r.w * ref.w) < 0.0f ? -w0 : w0;
+    qx += wq * a->r.x; qy += wq * a->r.y; qz += wq * a->r.z; qw += wq * a->r.w;
+    px += w1 * b->t.x; py += w1 * b->t.y; pz += w1 * b->t.z;
+    wq = (b->r.x * ref.x + b->r.y * ref.y + b->r.z * ref.z + b->r.w * ref.w) < 0.0f ? -w1 : w1;
+    qx += wq * b->r.x; qy += wq * b->r.y; qz += wq * b->r.z; qw += wq * b->r.w;
+    float len2 = qx * qx + qy * qy + qz * qz + qw * qw, s = len2 > 0.0f ? 1.0f / sqrtf(len2) : 0.0f;
+    adapt_xform *o = &job->out[j];
+    o->t.x = px; o->t.y = py; o->t.z = pz;
+    if (s > 0.0f) { o->r.x = qx * s; o->r.y = qy * s; o->r.z = qz * s; o->r.w = qw * s; }
+    else o->r = ref; /* opposite rotations cancelled exactly: keep the first */
+  }
+}
+
 bool adapt_blend_run(const adapt_blend_job *job) {
   if (!adapt_blend_validate(job)) return false;
   const int n = job->input_count, joints = job->joint_count;
@@ -200,6 +240,10 @@ bool adapt_blend_run(const adapt_blend_job *job) {
     }
     if (job->out_weights)
       for (int j = 0; j < joints; j++) job->out_weights[j] = !cv || cv[j] ? 1.0f : 0.0f;
+    return true;
+  }
+  if (n == 2 && !in[0].covers && in[1].covers && in[1].weight > ADAPT_WEIGHT_EPSILON && !job->out_weights) {
+    blend_layer(job);
     return true;
   }
   if (uniform) {

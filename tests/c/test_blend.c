@@ -145,6 +145,40 @@ static void uniform_kernel_matches_the_definition(void **state) {
   }
 }
 
+/* A layer over a body (two inputs, the first covering every joint, the
+** second some) takes a path of its own: the body copied, the layer's joints
+** blended. It must give the general path's result to the bit (the general
+** path runs when a per-joint weight view is asked for), with the body
+** weighted or faded out, hemispheres mixed, over random coverages. */
+static void layer_blend_is_the_general_path(void **state) {
+  (void)state;
+  unsigned seed = 7;
+  enum { J = 13 };
+  adapt_xform body[J], layer[J], fast[J], general[J], rest[J];
+  uint8_t covers[J], fast_cov[J], general_cov[J];
+  float weights[J * 2];
+  for (int j = 0; j < J; j++) rest[j] = adapt_xform_identity();
+  int layered = 0;
+  for (int round = 0; round < 300; round++) {
+    float v[8];
+    for (int j = 0; j < J; j++) {
+      for (int k = 0; k < 8; k++) { seed = seed * 1664525u + 1013904223u; v[k] = (float)(seed >> 8) / (float)(1u << 23) - 1.0f; }
+      body[j] = (adapt_xform){adapt_v3(v[0], v[1], v[2]), adapt_q_normalize(adapt_q(v[3], v[4], v[5], v[6]))};
+      layer[j] = (adapt_xform){adapt_v3(v[4], v[0], v[7]), adapt_q_normalize(adapt_q(v[7], v[1], v[2], v[0]))};
+      covers[j] = v[7] > 0;
+      layered += covers[j];
+    }
+    float w = (float)(round % 11) / 10.0f; /* 0 (the body faded out) .. 1 */
+    adapt_blend_input in[2] = {{body, NULL, 1.0f - w}, {layer, covers, w + 0.05f}};
+    adapt_blend_job a = {J, 2, in, rest, fast, fast_cov, NULL}, b = {J, 2, in, rest, general, general_cov, weights};
+    assert_true(adapt_blend_run(&a));
+    assert_true(adapt_blend_run(&b));
+    assert_memory_equal(fast, general, sizeof fast);
+    assert_memory_equal(fast_cov, general_cov, sizeof fast_cov);
+  }
+  assert_true(layered > 300 && layered < 300 * J - 300);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(two_input_one_minus_w),
@@ -154,6 +188,7 @@ int main(void) {
     cmocka_unit_test(zero_weight_fills_uncovered_joints),
     cmocka_unit_test(validation),
     cmocka_unit_test(uniform_kernel_matches_the_definition),
+    cmocka_unit_test(layer_blend_is_the_general_path),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

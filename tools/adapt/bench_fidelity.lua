@@ -4,7 +4,7 @@
 -- loop, a reach switched between a target in reach, one out of reach and
 -- none, a gaze at a moving neighbour, and a ragdoll hit every 3 to 7 s. No
 -- rendering. For each N: milliseconds per step (median of three timed
--- windows after a warm-up), the update rate, microseconds per agent, and the
+-- windows of --seconds each, default 1, after an 8 s warm-up), the update rate, microseconds per agent, and the
 -- split: animation (every character's graph), navigation (DetourCrowd and the
 -- layer), behavior (the scheduler's ticks), other (props, events, callbacks).
 --   adapt bench fidelity [--agents 10,50,150] [--seconds S] [--threads 1,2]
@@ -117,12 +117,15 @@ local function measure(n, threads)
     if last then steps[#steps + 1] = t - last end
     last = t
   end)
-  world:run{ seconds = 2 } -- warm up: everyone walking, gesturing, reaching
+  -- warm up: everyone walking, gesturing, reaching, and the ragdoll hits
+  -- (the first at 3 to 7 s) under way, so the timed windows see the steady
+  -- state (a 2 s warm-up timed the crowd before anyone had been hit)
+  world:run{ seconds = 8 }
   local rows, all = {}, {}
   for _ = 1, 3 do
     behavior = 0
     world:profile(true)
-    local frames = math.max(10, math.floor(seconds * 60 / math.max(1, n / 500)))
+    local frames = math.max(10, math.floor(seconds * 60)) -- a second each by default: a window sees a fifth of the hit cycle
     steps, last = {}, nil
     local t0 = adapt.wall_clock()
     world:run{ frames = frames }

@@ -11,9 +11,10 @@
 
 typedef struct reach {
   int count, chain[MAX_CHAIN], effector; /* chain top .. the hand */
-  float limit[MAX_CHAIN];
+  float limit[MAX_CHAIN], limit_cos[MAX_CHAIN]; /* radians from rest; the cosine of half of it */
   adapt_quat last[MAX_CHAIN];            /* last step's local rotations */
-  bool has_last, has_target, reached, letting_go;
+  adapt_quat solution[MAX_CHAIN];        /* last step's solve, where the arm is going (the speed limit between) */
+  bool has_last, has_solution, has_target, reached, letting_go;
   float release;                         /* seconds left letting go */
   adapt_vec3 target;                     /* world */
   int iterations;
@@ -62,6 +63,7 @@ static bool reach_init(void *state, const adapt_choreo_setup *s, adapt_error *er
   for (int k = 0; k < n; k++) {
     const cJSON *l = cJSON_GetObjectItemCaseSensitive(limits, sk->names[r->chain[k]]);
     r->limit[k] = (float)(cJSON_IsNumber(l) ? l->valuedouble : default_limit(sk->names[r->chain[k]])) * ADAPT_PI / 180.0f;
+    r->limit_cos[k] = cosf(0.5f * fminf(r->limit[k], ADAPT_PI));
   }
   const cJSON *v;
   r->iterations = (v = cJSON_GetObjectItemCaseSensitive(s->params, "iterations")) && cJSON_IsNumber(v) ? (int)v->valuedouble : 100;
@@ -98,6 +100,7 @@ static bool reach_message(void *state, adapt_choreo_context *ctx, const adapt_me
   if (!strcmp(m->command, "set")) return reach_set(r, m, err);
   if (m->argc == 0 || m->argv[0].type == ADAPT_VALUE_NIL) {
     if (r->has_target) { r->letting_go = true; r->release = 1.0f; }
+    r->has_solution = false;
     adapt_choreo_set_weight(ctx, r->weight, 0, 2.0f);
     return true;
   }
@@ -139,16 +142,19 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
   adapt_xform model[ADAPT_MAX_JOINTS];
   memcpy(pose, in, sizeof(adapt_xform) * (size_t)s->joint_count);
   if (!r->has_last) { for (int k = 0; k < r->count; k++) r->last[k] = in[r->chain[k]].r; r->has_last = true; }
-  ancestors(s, pose, model, r->chain[0]);
-  refresh(s, pose, model, r, 0);
+  ancestors(s, pose, model, r->chain[0]); /* the chain's own model transforms when a solve needs them */
   adapt_quat solved[MAX_CHAIN];
+  bool current = false; /* model[] holds the chain as pose has it */
   if (r->letting_go) { /* back to the animation, at the speed limit */
     for (int k = 0; k < r->count; k++) solved[k] = in[r->chain[k]].r;
     if ((r->release -= ctx->dt) <= 0) { r->has_target = false; r->letting_go = false; }
   } else if (r->has_target) {
     adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
     adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), r->target);
-    for (int k = 0; k < r->count; k++) pose[r->chain[k]].r = r->last[k]; /* start from last step's arm */
+    /* start from last step's solve: the speed limit keeps the arm short of
+       it for a while, and solving again from the arm each step would redo
+       what the last step did (from the arm the first time) */
+    for (int k = 0; k < r->count; k++) pose[r->chain[k]].r = r->has_solution ? r->solution[k] : r->last[k];
     refresh(s, pose, model, r, 0);
     float previous = INFINITY;
     for (int it = 0; it < r->iterations; it++) {
@@ -176,8 +182,11 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
         adapt_quat turn = adapt_q_from_to(to_eff, to_tgt);
         adapt_quat local = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_r), adapt_q_mul(turn, model[j].r)));
         /* the joint's limit: no further than limit[k] from rest */
-        float ang = adapt_q_angle(local, s->rest[j].r);
-        if (ang > r->limit[k]) local = adapt_q_slerp(s->rest[j].r, local, r->limit[k] / ang);
+        /* (within it when the rotations' dot is above the half-limit's cosine: no arc cosine then) */
+        if (fabsf(adapt_q_dot(local, s->rest[j].r)) < r->limit_cos[k]) {
+          float ang = adapt_q_angle(local, s->rest[j].r);
+          if (ang > r->limit[k]) local = adapt_q_slerp(s->rest[j].r, local, r->limit[k] / ang);
+        }
         pose[j].r = local;
         adapt_quat turned = adapt_q_mul(parent_r, local);
         eff = adapt_v3_add(model[j].t, adapt_q_rotate(adapt_q_mul(turned, adapt_q_conj(model[j].r)), adapt_v3_sub(eff, model[j].t)));
@@ -185,20 +194,25 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
       }
       refresh(s, pose, model, r, 0);
     }
-    for (int k = 0; k < r->count; k++) solved[k] = pose[r->chain[k]].r;
+    for (int k = 0; k < r->count; k++) solved[k] = r->solution[k] = pose[r->chain[k]].r;
+    r->has_solution = true;
+    current = true; /* each pass ends with a refresh, and the first starts after one */
   } else {
     for (int k = 0; k < r->count; k++) solved[k] = in[r->chain[k]].r;
   }
   /* the speed limit, from last step's arm */
-  float step = r->max_speed * ctx->dt;
+  float step = r->max_speed * ctx->dt, step_cos = cosf(0.5f * fminf(step, ADAPT_PI));
   for (int k = 0; k < r->count; k++) {
-    float ang = adapt_q_angle(r->last[k], solved[k]);
-    adapt_quat q = ang > step ? adapt_q_slerp(r->last[k], solved[k], step / ang) : solved[k];
+    adapt_quat q = solved[k];
+    if (fabsf(adapt_q_dot(r->last[k], solved[k])) < step_cos) { /* (further than a step: only then the arc cosine) */
+      float ang = adapt_q_angle(r->last[k], solved[k]);
+      if (ang > step) { q = adapt_q_slerp(r->last[k], solved[k], step / ang); current = false; }
+    }
     r->last[k] = q;
     pose[r->chain[k]].r = q;
   }
-  refresh(s, pose, model, r, 0);
   if (r->has_target && !r->letting_go) {
+    if (!current) refresh(s, pose, model, r, 0); /* the speed limit held the arm back: where it is */
     adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
     float e = adapt_v3_length(adapt_v3_sub(adapt_xform_point(root, model[r->effector].t), r->target));
     adapt_choreo_set_flag(ctx, r->error_flag, e);

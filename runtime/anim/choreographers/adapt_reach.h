@@ -5,7 +5,7 @@
 ** the shadow and the torso takes part) down to the hand; the effector is the
 ** hand's first child (the end of the palm). Each step, on the pose the graph
 ** hands in (walking, sitting, gazing: it re-solves from whatever torso it is
-** given), starting from last step's arm:
+** given), starting from last step's solve (the arm itself the first time):
 **   - up to params.iterations (100) CCD passes, stopping once the effector is
 **     within params.tolerance (0.01 m) of the target, or once a pass gets it
 **     less than 0.1 mm closer (a target out of reach: the arm is as straight

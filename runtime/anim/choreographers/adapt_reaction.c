@@ -15,7 +15,7 @@
 typedef struct reaction {
   int count;                    /* particles: [0] the anchor, then the shadow joints */
   int joint[RAG_MAX], parent[RAG_MAX], grand[RAG_MAX], child[RAG_MAX]; /* particle indices, -1 */
-  float length[RAG_MAX], min_span[RAG_MAX];
+  float length[RAG_MAX], min_span[RAG_MAX], min_span2[RAG_MAX]; /* min_span2: its square */
   adapt_vec3 p[RAG_MAX], q[RAG_MAX]; /* position and previous, model space */
   bool active;
   float time, buckle, recover, bend, mass; /* mass: per particle */
@@ -23,6 +23,8 @@ typedef struct reaction {
   adapt_vec3 pending_point, pending_impulse;
   bool pending;
   char weight[ADAPT_NAME_MAX];
+  const adapt_coord *places_of;  /* the coordinator the flag places belong to */
+  int stretch_place, residual_place, energy_place;
 } reaction;
 
 static const char *const reaction_commands[] = {"hit", NULL};
@@ -102,8 +104,9 @@ static void simulate(reaction *r, adapt_choreo_context *ctx, adapt_vec3 anchor, 
       int gi = r->grand[i];
       if (gi < 0 || r->min_span[i] <= 0) continue;
       adapt_vec3 e = adapt_v3_sub(r->p[i], r->p[gi]);
-      float span = adapt_v3_length(e);
-      if (span >= r->min_span[i] || span < 1e-6f) continue;
+      float span2 = adapt_v3_dot(e, e); /* most limits hold: told apart without a square root */
+      if (span2 >= r->min_span2[i] || span2 < 1e-12f) continue;
+      float span = sqrtf(span2);
       float c = (span - r->min_span[i]) / span, wg = gi == 0 ? 0.0f : 0.5f, wi = gi == 0 ? 1.0f : 0.5f;
       r->p[gi] = adapt_v3_add(r->p[gi], adapt_v3_scale(e, c * wg));
       r->p[i] = adapt_v3_sub(r->p[i], adapt_v3_scale(e, c * wi));
@@ -135,9 +138,15 @@ static void simulate(reaction *r, adapt_choreo_context *ctx, adapt_vec3 anchor, 
     adapt_vec3 v = adapt_v3_scale(adapt_v3_sub(r->p[i], r->q[i]), 1.0f / dt);
     energy += r->mass * (0.5f * adapt_v3_dot(v, v) + 9.81f * (r->p[i].y - r->seed_height[i]));
   }
-  adapt_choreo_set_flag(ctx, "ragdoll_stretch", stretch);
-  adapt_choreo_set_flag(ctx, "ragdoll_residual", residual);
-  adapt_choreo_set_flag(ctx, "ragdoll_energy", energy);
+  if (r->places_of != ctx->coord) {
+    r->places_of = ctx->coord;
+    r->stretch_place = adapt_choreo_flag_place(ctx, "ragdoll_stretch", true);
+    r->residual_place = adapt_choreo_flag_place(ctx, "ragdoll_residual", true);
+    r->energy_place = adapt_choreo_flag_place(ctx, "ragdoll_energy", true);
+  }
+  adapt_choreo_set_flag_at(ctx, r->stretch_place, stretch);
+  adapt_choreo_set_flag_at(ctx, r->residual_place, residual);
+  adapt_choreo_set_flag_at(ctx, r->energy_place, energy);
 }
 
 static void reaction_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
@@ -169,6 +178,7 @@ static void reaction_update(void *state, adapt_choreo_context *ctx, const adapt_
         r->min_span[i] = r->grand[i] >= 0 ? sqrtf(fmaxf(0, l1 * l1 + l2 * l2 - 2 * l1 * l2 * cosf(ADAPT_PI - r->bend))) : 0;
         if (r->grand[i] >= 0) /* a pose already bent further (a clavicle to its arm) keeps its bend as the limit */
           r->min_span[i] = fminf(r->min_span[i], adapt_v3_length(adapt_v3_sub(r->p[i], r->p[r->grand[i]])));
+        r->min_span2[i] = r->min_span[i] * r->min_span[i];
       }
     }
   }
