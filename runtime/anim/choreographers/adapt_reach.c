@@ -176,21 +176,34 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
         pose[j].r = adapt_q_nlerp(pose[j].r, in[j].r, r->relax);
         adapt_quat relaxed = adapt_q_mul(parent_r, pose[j].r);
         eff = adapt_v3_add(model[j].t, adapt_q_rotate(adapt_q_mul(relaxed, adapt_q_conj(model[j].r)), adapt_v3_sub(eff, model[j].t)));
-        model[j].r = relaxed;
         adapt_vec3 to_eff = adapt_v3_sub(eff, model[j].t), to_tgt = adapt_v3_sub(t, model[j].t);
-        if (adapt_v3_length(to_eff) < 1e-5f || adapt_v3_length(to_tgt) < 1e-5f) continue;
-        adapt_quat turn = adapt_q_from_to(to_eff, to_tgt);
-        adapt_quat local = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_r), adapt_q_mul(turn, model[j].r)));
-        /* the joint's limit: no further than limit[k] from rest */
-        /* (within it when the rotations' dot is above the half-limit's cosine: no arc cosine then) */
+        float le = adapt_v3_length(to_eff), lt = adapt_v3_length(to_tgt);
+        if (le < 1e-5f || lt < 1e-5f) { model[j].r = relaxed; continue; }
+        /* the shortest arc from the effector's direction to the target's
+           (adapt_q_from_to, with the lengths already in hand) */
+        adapt_vec3 a = adapt_v3_scale(to_eff, 1.0f / le), b = adapt_v3_scale(to_tgt, 1.0f / lt);
+        float d = adapt_v3_dot(a, b);
+        adapt_quat turn;
+        if (d < -0.999999f) turn = adapt_q_from_to(to_eff, to_tgt);
+        else { adapt_vec3 c = adapt_v3_cross(a, b); turn = adapt_q_normalize(adapt_q(c.x, c.y, c.z, 1.0f + d)); }
+        adapt_quat local = adapt_q_normalize(adapt_q_mul(adapt_q_conj(parent_r), adapt_q_mul(turn, relaxed)));
+        /* the joint's limit: no further than limit[k] from rest (within it
+           when the rotations' dot is above the half-limit's cosine: no arc
+           cosine then) */
+        bool held = false;
         if (fabsf(adapt_q_dot(local, s->rest[j].r)) < r->limit_cos[k]) {
           float ang = adapt_q_angle(local, s->rest[j].r);
-          if (ang > r->limit[k]) local = adapt_q_slerp(s->rest[j].r, local, r->limit[k] / ang);
+          if (ang > r->limit[k]) { local = adapt_q_slerp(s->rest[j].r, local, r->limit[k] / ang); held = true; }
         }
         pose[j].r = local;
-        adapt_quat turned = adapt_q_mul(parent_r, local);
-        eff = adapt_v3_add(model[j].t, adapt_q_rotate(adapt_q_mul(turned, adapt_q_conj(model[j].r)), adapt_v3_sub(eff, model[j].t)));
-        model[j].r = turned;
+        if (held) { /* the effector turned as far as the limit let the joint go */
+          adapt_quat turned = adapt_q_mul(parent_r, local);
+          eff = adapt_v3_add(model[j].t, adapt_q_rotate(adapt_q_mul(turned, adapt_q_conj(relaxed)), to_eff));
+        } else { /* the whole turn: the effector on the line to the target, as far out as it was */
+          eff = adapt_v3_add(model[j].t, adapt_v3_scale(b, le));
+        }
+        /* (model[j] itself waits for the pass's refresh: nothing above the
+           joint reads it) */
       }
       refresh(s, pose, model, r, 0);
     }
