@@ -47,7 +47,8 @@ typedef struct locomotion {
   /* the gradient band's per-pair angle differences (band_prepare, once the
      clips are known), and its last query and answer (a repeated query, as
      when the velocity command has not changed, is answered from them) */
-  float band_dp[LOCO_MAX_CLIPS][LOCO_MAX_CLIPS];
+  float band_a[LOCO_MAX_CLIPS][LOCO_MAX_CLIPS], band_b[LOCO_MAX_CLIPS][LOCO_MAX_CLIPS]; /* a pair's h = 1 - a (qs - pis) - b dq; */
+  uint8_t band_skip[LOCO_MAX_CLIPS][LOCO_MAX_CLIPS];                                      /* 1: the pair bounds nothing */
   float band_q[2], band_w[LOCO_MAX_CLIPS];
   bool band_cached;
   float phase, idle_time, last_heading, run_speed;
@@ -137,22 +138,38 @@ static void loco_destroy(void *state) {
   l->steps = NULL;
 }
 
-/* What the gradient band needs of each clip pair, computed once: the angle
-** from clip i to clip j, wrapped to [-pi, pi]; an idle (zero speed) point
-** takes its partner's direction. */
+/* What the gradient band needs of each clip pair, computed once. The pair's
+** vector in polar band space is pij = ((pjs - pis) / mean, alpha dpj), dpj
+** the angle from clip i to clip j wrapped to [-pi, pi] (an idle, zero-speed
+** point takes its partner's direction), mean their mean speed; a query's
+** h = 1 - piq . pij / |pij|^2 with piq = ((qs - pis) / mean, alpha dq), so
+** all but the query's speed and angle is known ahead: h = 1 - a (qs - pis)
+** - b dq. A pair with no mean speed or no length bounds nothing. */
 static void band_prepare(locomotion *l) {
+  const float alpha = 2.0f;
   for (int i = 0; i < l->count; i++)
     for (int j = 0; j < l->count; j++) {
       float pis = l->speed[i], pia = l->angle[i], pjs = l->speed[j], pja = l->angle[j];
       float ai = pis < 1e-3f ? pja : pia;
-      l->band_dp[i][j] = pjs < 1e-3f ? 0 : remainderf(pja - ai, 2 * ADAPT_PI);
+      float dpj = pjs < 1e-3f ? 0 : remainderf(pja - ai, 2 * ADAPT_PI);
+      float mean = 0.5f * (pis + pjs);
+      float pij0 = mean >= 1e-4f ? (pjs - pis) / mean : 0, pij1 = alpha * dpj, len2 = pij0 * pij0 + pij1 * pij1;
+      l->band_skip[i][j] = mean < 1e-4f || len2 < 1e-8f;
+      l->band_a[i][j] = l->band_skip[i][j] ? 0 : pij0 / (mean * len2);
+      l->band_b[i][j] = l->band_skip[i][j] ? 0 : alpha * pij1 / len2;
     }
   l->band_cached = false;
 }
 
+/* the angle from b to a, both in [-pi, pi], wrapped to [-pi, pi] (remainderf's
+   value: the one correction is exact) */
+static inline float angle_between(float a, float b) {
+  float d = a - b;
+  return d > ADAPT_PI ? d - 2 * ADAPT_PI : d < -ADAPT_PI ? d + 2 * ADAPT_PI : d;
+}
+
 /* Polar gradient-band weights of query (qx, qz) over the moving clips. */
 static void gradient_band(locomotion *l, float qx, float qz, float *w) {
-  const float alpha = 2.0f;
   if (l->band_cached && qx == l->band_q[0] && qz == l->band_q[1]) {
     memcpy(w, l->band_w, sizeof(float) * (size_t)l->count);
     return;
@@ -161,7 +178,7 @@ static void gradient_band(locomotion *l, float qx, float qz, float *w) {
   /* the query's angle from each clip's (the same remainderf the pairs would
      each call: from clip i's angle, or from clip j's when i is idle) */
   float dq_of[LOCO_MAX_CLIPS];
-  for (int k = 0; k < l->count; k++) dq_of[k] = qs < 1e-3f ? 0 : remainderf(qa - l->angle[k], 2 * ADAPT_PI);
+  for (int k = 0; k < l->count; k++) dq_of[k] = qs < 1e-3f ? 0 : angle_between(qa, l->angle[k]);
   float sum = 0;
   for (int i = 0; i < l->count; i++) {
     w[i] = 0;
@@ -169,17 +186,9 @@ static void gradient_band(locomotion *l, float qx, float qz, float *w) {
     float pis = l->speed[i];
     float h_min = 1.0f;
     for (int j = 0; j < l->count; j++) {
-      if (j == i || j == l->turn_left || j == l->turn_right) continue;
-      float pjs = l->speed[j];
-      float mean = 0.5f * (pis + pjs);
-      if (mean < 1e-4f) continue;
-      /* angles from pi (band_prepare) */
-      float dpj = l->band_dp[i][j];
-      float dq = dq_of[pis < 1e-3f ? j : i];
-      float pij[2] = {(pjs - pis) / mean, alpha * dpj}, piq[2] = {(qs - pis) / mean, alpha * dq};
-      float len2 = pij[0] * pij[0] + pij[1] * pij[1];
-      if (len2 < 1e-8f) continue;
-      float h = 1.0f - (piq[0] * pij[0] + piq[1] * pij[1]) / len2;
+      if (j == i || j == l->turn_left || j == l->turn_right || l->band_skip[i][j]) continue;
+      float dq = dq_of[pis < 1e-3f ? j : i]; /* the query's angle from pi (or from pj when pi is idle) */
+      float h = 1.0f - l->band_a[i][j] * (qs - pis) - l->band_b[i][j] * dq;
       if (h < h_min) h_min = h;
     }
     w[i] = h_min > 0 ? h_min : 0;
