@@ -179,6 +179,22 @@ static void blend_uniform(const adapt_blend_job *job, const float *w) {
     for (int j = 0; j < joints; j++) memcpy(job->out_weights + (size_t)j * n, w, sizeof(float) * (size_t)n);
 }
 
+/* The general path's sums at one joint: each weighted input added in the
+** hemisphere of ref (the first weighted input's rotation), then stored
+** normalised (a sum cancelled to zero keeps ref). */
+typedef struct joint_sum { float px, py, pz, qx, qy, qz, qw; } joint_sum;
+static inline void sum_add(joint_sum *a, const adapt_xform *x, float w, adapt_quat ref) {
+  a->px += w * x->t.x; a->py += w * x->t.y; a->pz += w * x->t.z;
+  float wq = (x->r.x * ref.x + x->r.y * ref.y + x->r.z * ref.z + x->r.w * ref.w) < 0.0f ? -w : w;
+  a->qx += wq * x->r.x; a->qy += wq * x->r.y; a->qz += wq * x->r.z; a->qw += wq * x->r.w;
+}
+static inline void sum_store(const joint_sum *a, adapt_quat ref, adapt_xform *o) {
+  float len2 = a->qx * a->qx + a->qy * a->qy + a->qz * a->qz + a->qw * a->qw, s = len2 > 0.0f ? 1.0f / sqrtf(len2) : 0.0f;
+  o->t.x = a->px; o->t.y = a->py; o->t.z = a->pz;
+  if (s > 0.0f) { o->r.x = a->qx * s; o->r.y = a->qy * s; o->r.z = a->qz * s; o->r.w = a->qw * s; }
+  else o->r = ref; /* opposite rotations cancelled exactly: keep the first */
+}
+
 /*
 ** A layer over a body: two inputs, the first covering every joint, the
 ** second some (a gaze, a reach, a gesture over the whole body). The body
@@ -202,20 +218,11 @@ static void blend_layer(const adapt_blend_job *job) {
   const float inv = 1.0f / (body->weight + layer->weight), w0 = body->weight * inv, w1 = layer->weight * inv;
   for (int j = 0; j < joints; j++) {
     if (!cv[j]) continue;
-    const adapt_xform *a = &body->pose[j], *b = &layer->pose[j];
-    const adapt_quat ref = a->r;
-    float px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, qw = 0;
-    px += w0 * a->t.x; py += w0 * a->t.y; pz += w0 * a->t.z;
-    float wq = (a->r.x * ref.x + a->r.y * ref.y + a->r.z * ref.z + a->r.w * ref.w) < 0.0f ? -w0 : w0;
-    qx += wq * a->r.x; qy += wq * a->r.y; qz += wq * a->r.z; qw += wq * a->r.w;
-    px += w1 * b->t.x; py += w1 * b->t.y; pz += w1 * b->t.z;
-    wq = (b->r.x * ref.x + b->r.y * ref.y + b->r.z * ref.z + b->r.w * ref.w) < 0.0f ? -w1 : w1;
-    qx += wq * b->r.x; qy += wq * b->r.y; qz += wq * b->r.z; qw += wq * b->r.w;
-    float len2 = qx * qx + qy * qy + qz * qz + qw * qw, s = len2 > 0.0f ? 1.0f / sqrtf(len2) : 0.0f;
-    adapt_xform *o = &job->out[j];
-    o->t.x = px; o->t.y = py; o->t.z = pz;
-    if (s > 0.0f) { o->r.x = qx * s; o->r.y = qy * s; o->r.z = qz * s; o->r.w = qw * s; }
-    else o->r = ref; /* opposite rotations cancelled exactly: keep the first */
+    const adapt_quat ref = body->pose[j].r;
+    joint_sum a = {0, 0, 0, 0, 0, 0, 0};
+    sum_add(&a, &body->pose[j], w0, ref);
+    sum_add(&a, &layer->pose[j], w1, ref);
+    sum_store(&a, ref, &job->out[j]);
   }
 }
 
@@ -280,21 +287,14 @@ bool adapt_blend_run(const adapt_blend_job *job) {
     }
     const float inv = 1.0f / wsum;
     const adapt_quat ref = in[first].pose[j].r;
-    float px = 0, py = 0, pz = 0, qx = 0, qy = 0, qz = 0, qw = 0;
+    joint_sum a = {0, 0, 0, 0, 0, 0, 0};
     for (int i = first; i < n; i++) {
       if ((in[i].covers && !in[i].covers[j]) || !(in[i].weight > ADAPT_WEIGHT_EPSILON)) continue;
-      const adapt_xform *x = &in[i].pose[j];
       float w = in[i].weight * inv;
       if (job->out_weights) job->out_weights[j * n + i] = w;
-      px += w * x->t.x; py += w * x->t.y; pz += w * x->t.z;
-      float wq = (x->r.x * ref.x + x->r.y * ref.y + x->r.z * ref.z + x->r.w * ref.w) < 0.0f ? -w : w;
-      qx += wq * x->r.x; qy += wq * x->r.y; qz += wq * x->r.z; qw += wq * x->r.w;
+      sum_add(&a, &in[i].pose[j], w, ref);
     }
-    float len2 = qx * qx + qy * qy + qz * qz + qw * qw, s = len2 > 0.0f ? 1.0f / sqrtf(len2) : 0.0f;
-    adapt_xform *o = &job->out[j];
-    o->t.x = px; o->t.y = py; o->t.z = pz;
-    if (s > 0.0f) { o->r.x = qx * s; o->r.y = qy * s; o->r.z = qz * s; o->r.w = qw * s; }
-    else o->r = ref; /* opposite rotations cancelled exactly: keep the first */
+    sum_store(&a, ref, &job->out[j]);
   }
   return true;
 }
