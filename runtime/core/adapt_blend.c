@@ -45,12 +45,14 @@ static inline v4 splat_sum(v4 v) {
 static inline __attribute__((always_inline)) void blend_uniform_body(const adapt_blend_input *in, int N, const v4 *wv,
                                                                      int joints, adapt_xform *out) {
   const v4i sign_bit = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+  const float *pose[ADAPT_MAX_BLEND_INPUTS] = {NULL}; /* the inputs' poses in hand (not read back from in[] each joint) */
+  for (int i = 0; i < N; i++) pose[i] = &in[i].pose[0].t.x;
   for (int j = 0; j < joints; j++) {
-    const float *p0 = &in[0].pose[j].t.x;
+    const float *p0 = pose[0] + 7 * j;
     v4 q0 = load4(p0 + 3);
     v4 t = load4(p0) * wv[0], q = q0 * wv[0];
     for (int i = 1; i < N; i++) {
-      const float *p = &in[i].pose[j].t.x;
+      const float *p = pose[i] + 7 * j;
       v4 qi = load4(p + 3);
       /* the sign bit of dot(qi, q0) flips the weight: no branch */
       v4 ws = (v4)((v4i)wv[i] ^ ((v4i)splat_sum(qi * q0) & sign_bit));
@@ -102,13 +104,14 @@ __attribute__((target("avx2,fma"))) static inline v8 half_sums(v8 v) {
 __attribute__((target("avx2,fma"), always_inline)) static inline void wide_body(const adapt_blend_input *in, int n, const v8 *wv, int joints,
                                                                                  adapt_xform *out) {
   v8 nwv[ADAPT_MAX_BLEND_INPUTS]; /* the weights negated: what a rotation in the other hemisphere is summed with */
-  for (int i = 0; i < n; i++) nwv[i] = -wv[i];
+  const float *pose[ADAPT_MAX_BLEND_INPUTS]; /* the inputs' poses in hand (not read back from in[] each joint) */
+  for (int i = 0; i < n; i++) nwv[i] = -wv[i], pose[i] = &in[i].pose[0].t.x;
   for (int j = 0; j + 1 < joints; j += 2) {
-    const float *p0 = &in[0].pose[j].t.x;
+    const float *p0 = pose[0] + 7 * j;
     v8 q0 = load2(p0 + 3, p0 + 10);
     v8 t = load2(p0, p0 + 7) * wv[0], q = q0 * wv[0];
     for (int i = 1; i < n; i++) {
-      const float *p = &in[i].pose[j].t.x;
+      const float *p = pose[i] + 7 * j;
       v8 qi = load2(p + 3, p + 10);
       v8 ws = (v8)_mm256_blendv_ps((__m256)wv[i], (__m256)nwv[i], (__m256)half_sums(qi * q0)); /* the hemisphere, per joint: the dot's sign picks */
       t = (v8)_mm256_fmadd_ps((__m256)load2(p, p + 7), (__m256)wv[i], (__m256)t);
