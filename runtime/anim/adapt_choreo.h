@@ -91,15 +91,14 @@ typedef struct adapt_choreo_context {
 ** (locomotion publishes is_running; gaze reads it). Unknown flags read 0. */
 float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name);
 void adapt_choreo_set_flag(adapt_choreo_context *ctx, const char *name, float value);
-/* The same by place, for a node that touches a flag every step: a place
-** names one flag of ctx's coordinator for good (flags are never removed;
-** a node keeps the coordinator with the place, see adapt_gaze.c).
-** adapt_choreo_flag_place: -1 while nobody has published the flag, unless
-** publish (then it is added, reading 0; -1 only when the coordinator's flags
-** are full). The _at forms take -1 as "no such flag": it reads 0. */
-int adapt_choreo_flag_place(adapt_choreo_context *ctx, const char *name, bool publish);
-float adapt_choreo_flag_at(const adapt_choreo_context *ctx, int place);
-void adapt_choreo_set_flag_at(adapt_choreo_context *ctx, int place, float value);
+/* The same through a handle, for a node that touches a flag every step:
+** the handle keeps the flag's place in ctx's coordinator (flags are never
+** removed) and finds it again for another coordinator, or while nobody has
+** published the flag yet. A handle in zeroed node state is ready. The name
+** must be the same at every call with one handle. */
+typedef struct adapt_flag_handle { const adapt_coord *coord; int place; } adapt_flag_handle;
+float adapt_choreo_flag_by(adapt_choreo_context *ctx, adapt_flag_handle *h, const char *name);
+void adapt_choreo_set_flag_by(adapt_choreo_context *ctx, adapt_flag_handle *h, const char *name, float value);
 /* Events (done_animation, done_standing, ...) queued for Lua to read. */
 void adapt_choreo_raise(adapt_choreo_context *ctx, const char *event);
 /* Moves one of the graph's weights toward target at rate per second (a

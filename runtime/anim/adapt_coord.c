@@ -183,15 +183,24 @@ void adapt_coord_raise_event(adapt_coord *c, const char *name, const char *node)
 
 float adapt_choreo_flag(const adapt_choreo_context *ctx, const char *name) { return adapt_coord_flag(ctx->coord, name); }
 void adapt_choreo_set_flag(adapt_choreo_context *ctx, const char *name, float value) { adapt_coord_set_flag(ctx->coord, name, value); }
-int adapt_choreo_flag_place(adapt_choreo_context *ctx, const char *name, bool publish) {
-  adapt_coord *c = ctx->coord;
-  for (int i = 0; i < c->flag_count; i++)
-    if (c->flags[i].name[0] == name[0] && strcmp(c->flags[i].name, name) == 0) return i;
-  return publish && adapt_coord_set_flag(c, name, 0.0f) ? c->flag_count - 1 : -1;
+/* the handle's place, looked up when it is for another coordinator or not
+   found yet (publish: added, reading 0, unless the flags are full) */
+static int flag_place(adapt_coord *c, adapt_flag_handle *h, const char *name, bool publish) {
+  if (h->coord == c && h->place >= 0) return h->place;
+  h->coord = c;
+  h->place = -1;
+  for (int i = 0; i < c->flag_count && h->place < 0; i++)
+    if (c->flags[i].name[0] == name[0] && strcmp(c->flags[i].name, name) == 0) h->place = i;
+  if (h->place < 0 && publish && adapt_coord_set_flag(c, name, 0.0f)) h->place = c->flag_count - 1;
+  return h->place;
 }
-float adapt_choreo_flag_at(const adapt_choreo_context *ctx, int place) { return place >= 0 ? ctx->coord->flags[place].value : 0.0f; }
-void adapt_choreo_set_flag_at(adapt_choreo_context *ctx, int place, float value) {
-  if (place >= 0) ctx->coord->flags[place].value = value;
+float adapt_choreo_flag_by(adapt_choreo_context *ctx, adapt_flag_handle *h, const char *name) {
+  int i = flag_place(ctx->coord, h, name, false);
+  return i >= 0 ? ctx->coord->flags[i].value : 0.0f;
+}
+void adapt_choreo_set_flag_by(adapt_choreo_context *ctx, adapt_flag_handle *h, const char *name, float value) {
+  int i = flag_place(ctx->coord, h, name, true);
+  if (i >= 0) ctx->coord->flags[i].value = value;
 }
 void adapt_choreo_raise(adapt_choreo_context *ctx, const char *event) { push_event(ctx->coord, event, ctx->node); }
 bool adapt_choreo_set_weight(adapt_choreo_context *ctx, const char *weight, float target, float rate) {

@@ -34,8 +34,7 @@ typedef struct foot_ik {
   foot_lock locks[2];
   int legs_count;     /* the joints whose model transform the filter needs (the feet's */
   uint8_t legs[ADAPT_MAX_JOINTS]; /* ancestors and the legs below the hips), in order */
-  const adapt_coord *places_of;   /* the coordinator the flag places belong to */
-  int stepping_place, hold_place; /* footsteps, footstep_hold (-1 until published) */
+  adapt_flag_handle stepping, holding; /* footsteps, footstep_hold */
 } foot_ik;
 
 /* where p (model space) is in the world: the root's place and heading */
@@ -136,10 +135,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   foot_ik *f = state;
   const adapt_skeleton *s = ctx->skeleton;
   adapt_xform root = {ctx->root_position, adapt_q(0, sinf(0.5f * ctx->heading), 0, cosf(0.5f * ctx->heading))}; /* about +Y */
-  if (f->places_of != ctx->coord) { f->places_of = ctx->coord; f->stepping_place = f->hold_place = -1; }
-  if (f->stepping_place < 0) f->stepping_place = adapt_choreo_flag_place(ctx, "footsteps", false);
-  if (f->hold_place < 0) f->hold_place = adapt_choreo_flag_place(ctx, "footstep_hold", false);
-  if (adapt_choreo_flag_at(ctx, f->stepping_place) > 0.5f || adapt_choreo_flag_at(ctx, f->hold_place) > 0.5f) {
+  if (adapt_choreo_flag_by(ctx, &f->stepping, "footsteps") > 0.5f || adapt_choreo_flag_by(ctx, &f->holding, "footstep_hold") > 0.5f) {
     /* the locomotion node places the feet on footprints; they are held
        where it put them, the pelvis as low, when it hands the body back */
     legs_to_model(f, s, out, ctx->scratch);

@@ -33,8 +33,7 @@ typedef struct gaze {
   adapt_xform root;                 /* the skeleton root's model transform */
   adapt_quat rest_parent[2];        /* each segment's parent's rest rotation in model space, */
   adapt_quat rest_head;             /* and the head's: a joint's turn is its model rotation against these */
-  const adapt_coord *places_of;     /* the coordinator the flag places below belong to */
-  int running_place, error_place;   /* is_running, gaze_error */
+  adapt_flag_handle running, error;/* is_running, gaze_error */
 } gaze;
 
 _Static_assert(ADAPT_MAX_JOINTS <= 256, "gaze paths store joints in bytes");
@@ -244,13 +243,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   adapt_vec3 rel = adapt_v3_sub(target, ctx->root_position);
   adapt_vec3 t = adapt_v3(ch * rel.x - sh * rel.z, rel.y, sh * rel.x + ch * rel.z);
   const adapt_vec3 up = adapt_v3(0, 1, 0); /* yaw about the vertical, pitch about each joint's right */
-  if (g->places_of != ctx->coord) {
-    g->places_of = ctx->coord;
-    g->error_place = adapt_choreo_flag_place(ctx, "gaze_error", true);
-    g->running_place = -1;
-  }
-  if (g->running_place < 0) g->running_place = adapt_choreo_flag_place(ctx, "is_running", false);
-  const bool running = adapt_choreo_flag_at(ctx, g->running_place) > 0.5f;
+  const bool running = adapt_choreo_flag_by(ctx, &g->running, "is_running") > 0.5f;
   for (int si = 0; si < 2; si++) {
     segment *sg = &g->seg[si];
     if (sg->count == 0) continue;
@@ -307,7 +300,7 @@ static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
     adapt_vec3 f = adapt_q_axis_z(adapt_q_mul(adapt_f4_as_quat(p.mr[head]), adapt_q_conj(g->rest_head)));
     adapt_vec3 d = adapt_v3_sub(t, adapt_f4_as_vec3(p.mt[head])); /* the angle from f to d, a ratio: d need not be unit */
     float error = adapt_atan2_fast(adapt_v3_length(adapt_v3_cross(f, d)), adapt_v3_dot(f, d));
-    adapt_choreo_set_flag_at(ctx, g->error_place, error);
+    adapt_choreo_set_flag_by(ctx, &g->error, "gaze_error", error);
   }
   if (g->letting_go && fabsf(g->seg[0].yaw) + fabsf(g->seg[1].yaw) + fabsf(g->seg[0].pitch) + fabsf(g->seg[1].pitch) < 1e-3f) {
     g->has_target = false;

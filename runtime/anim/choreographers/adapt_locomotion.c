@@ -60,8 +60,7 @@ typedef struct locomotion {
   char weight_name[ADAPT_NAME_MAX];            /* its own weight (params.weight, default "locomotion") */
   int slowest;                                 /* the slowest moving clip (the walk), -1 none */
   footsteps *steps;                            /* made by the first footsteps_begin (most never step) */
-  const adapt_coord *places_of;                /* the coordinator running_place belongs to */
-  int running_place;                           /* the flag is_running */
+  adapt_flag_handle running;                   /* the flag is_running */
 } locomotion;
 
 static void band_prepare(locomotion *l);
@@ -616,8 +615,7 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   adapt_blend_run(&bj);
   if (!whole)
     for (int q = 0; q < mask->covered_count; q++) out[q] = ctx->scratch[mask->joints[q]];
-  if (l->places_of != ctx->coord) { l->places_of = ctx->coord; l->running_place = adapt_choreo_flag_place(ctx, "is_running", true); }
-  adapt_choreo_set_flag_at(ctx, l->running_place, speed > l->run_speed ? 1.0f : 0.0f);
+  adapt_choreo_set_flag_by(ctx, &l->running, "is_running", speed > l->run_speed ? 1.0f : 0.0f);
 }
 
 /* Weights the node would give velocity (vx, vz) (character frame), for tests

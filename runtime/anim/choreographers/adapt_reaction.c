@@ -23,8 +23,7 @@ typedef struct reaction {
   adapt_vec3 pending_point, pending_impulse;
   bool pending;
   char weight[ADAPT_NAME_MAX];
-  const adapt_coord *places_of;  /* the coordinator the flag places belong to */
-  int stretch_place, residual_place, energy_place;
+  adapt_flag_handle stretch, residual, energy; /* the flags it publishes */
 } reaction;
 
 static const char *const reaction_commands[] = {"hit", NULL};
@@ -138,15 +137,9 @@ static void simulate(reaction *r, adapt_choreo_context *ctx, adapt_vec3 anchor, 
     adapt_vec3 v = adapt_v3_scale(adapt_v3_sub(r->p[i], r->q[i]), 1.0f / dt);
     energy += r->mass * (0.5f * adapt_v3_dot(v, v) + 9.81f * (r->p[i].y - r->seed_height[i]));
   }
-  if (r->places_of != ctx->coord) {
-    r->places_of = ctx->coord;
-    r->stretch_place = adapt_choreo_flag_place(ctx, "ragdoll_stretch", true);
-    r->residual_place = adapt_choreo_flag_place(ctx, "ragdoll_residual", true);
-    r->energy_place = adapt_choreo_flag_place(ctx, "ragdoll_energy", true);
-  }
-  adapt_choreo_set_flag_at(ctx, r->stretch_place, stretch);
-  adapt_choreo_set_flag_at(ctx, r->residual_place, residual);
-  adapt_choreo_set_flag_at(ctx, r->energy_place, energy);
+  adapt_choreo_set_flag_by(ctx, &r->stretch, "ragdoll_stretch", stretch);
+  adapt_choreo_set_flag_by(ctx, &r->residual, "ragdoll_residual", residual);
+  adapt_choreo_set_flag_by(ctx, &r->energy, "ragdoll_energy", energy);
 }
 
 static void reaction_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
