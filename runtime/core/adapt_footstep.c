@@ -7,7 +7,6 @@
 #include "core/adapt_footstep.h"
 #include "core/adapt_pose.h"
 
-static float wrap(float a) { return remainderf(a, 2 * ADAPT_PI); }
 
 bool adapt_gait_limits_of(const adapt_skeleton *s, adapt_gait_limits *out) {
   adapt_legs legs;
@@ -46,7 +45,7 @@ adapt_step_shape adapt_footstep_shape(const adapt_footprint *support, const adap
   adapt_step_shape s;
   s.length = dx * fx + dz * fz;
   s.width = side * (dx * lx + dz * lz);
-  s.turn = side * wrap(next->heading - support->heading);
+  s.turn = side * adapt_wrap_angle(next->heading - support->heading);
   s.rise = next->y - support->y;
   return s;
 }

@@ -40,34 +40,25 @@ static void half_angle(float c, float s, float *ch, float *sh) {
   else { float sh2 = (1.0f - c) * 0.5f; *sh = (s < 0 ? -1.0f : 1.0f) * (sh2 > 0 ? sqrtf(sh2) : 0.0f); }
 }
 
-/* Four-lane helpers (vectors x y z 0, quaternions x y z w). */
-static inline float dot3(adapt_f4 a, adapt_f4 b) { adapt_f4 p = a * b; return p[0] + p[1] + p[2]; }
-static inline float len3(adapt_f4 a) { return sqrtf(dot3(a, a)); }
-static inline adapt_f4 unit4(adapt_f4 q) { /* as adapt_q_normalize */
-  float len2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-  return len2 > 0.0f ? q * (1.0f / sqrtf(len2)) : (adapt_f4){0, 0, 0, 1};
-}
-static inline adapt_f4 conj4(adapt_f4 q) { return q * (adapt_f4){-1, -1, -1, 1}; }
-
 /* q (a turn in model space) as a joint whose model rotation is r sees it,
 ** conj(r) q r: the same angle, about its axis turned back by r. */
 static inline adapt_f4 turn_in(adapt_f4 r, adapt_f4 q) {
   adapt_f4 v = q;
   v[3] = 0;
-  adapt_f4 a = adapt_f4_rotate(conj4(r), v);
+  adapt_f4 a = adapt_f4_rotate(adapt_f4_conj(r), v);
   a[3] = q[3];
   return a;
 }
 
 /* The shortest arc from one direction to another (adapt_q_from_to). */
 static inline adapt_f4 from_to(adapt_f4 from, adapt_f4 to) {
-  float lf = len3(from), lt = len3(to);
+  float lf = adapt_f4_length3(from), lt = adapt_f4_length3(to);
   adapt_f4 a = lf > 0 ? from * (1.0f / lf) : from, b = lt > 0 ? to * (1.0f / lt) : to;
-  float d = dot3(a, b);
+  float d = adapt_f4_dot3(a, b);
   if (d < -0.999999f) return adapt_f4_quat(adapt_q_from_to(adapt_f4_as_vec3(from), adapt_f4_as_vec3(to))); /* opposite */
   adapt_f4 c = adapt_f4_cross(a, b);
   c[3] = 1.0f + d;
-  return unit4(c);
+  return adapt_f4_unit(c);
 }
 
 static float two_bone_pass(const adapt_two_bone_job *j);
@@ -87,20 +78,20 @@ static float two_bone_pass(const adapt_two_bone_job *j) {
   adapt_f4 a = adapt_f4_vec3(M[j->top].t), b = adapt_f4_vec3(M[j->middle].t), c = adapt_f4_vec3(M[j->end].t), t = adapt_f4_vec3(j->target);
   adapt_f4 end_rot = adapt_f4_quat(M[j->end].r), a_gr = adapt_f4_quat(M[j->top].r), b_gr = adapt_f4_quat(M[j->middle].r);
   adapt_f4 ba = a - b, bc = c - b;
-  float lab = len3(ba), lcb = len3(bc);
-  if (lab < 1e-5f || lcb < 1e-5f) return len3(c - t);
+  float lab = adapt_f4_length3(ba), lcb = adapt_f4_length3(bc);
+  if (lab < 1e-5f || lcb < 1e-5f) return adapt_f4_length3(c - t);
   float keep = j->soften > 0 ? j->soften : 0.999f;
-  float lat = len3(t - a);
+  float lat = adapt_f4_length3(t - a);
   float lo = fabsf(lab - lcb) + 1e-4f, hi = keep * (lab + lcb);
   lat = lat < lo ? lo : lat > hi ? hi : lat;
   /* the interior angle at b now (cos0, sin0) and the one it needs (cos1, sin1) */
   float inv = 1.0f / (lab * lcb);
   adapt_f4 n = adapt_f4_cross(c - a, b - a); /* the bend plane's normal */
-  float cos0 = dot3(ba, bc) * inv, sin0 = len3(adapt_f4_cross(ba, bc)) * inv;
+  float cos0 = adapt_f4_dot3(ba, bc) * inv, sin0 = adapt_f4_length3(adapt_f4_cross(ba, bc)) * inv;
   float cos1 = (lab * lab + lcb * lcb - lat * lat) * 0.5f * inv;
   cos1 = cos1 > 1 ? 1 : cos1 < -1 ? -1 : cos1;
   float sin1 = sqrtf(fmaxf(0.0f, 1.0f - cos1 * cos1));
-  float nl = len3(n);
+  float nl = adapt_f4_length3(n);
   adapt_f4 axis;
   if (nl >= 1e-6f) axis = n * (1.0f / nl);
   else axis = adapt_f4_vec3(adapt_v3_normalize(adapt_q_axis_x(adapt_f4_as_quat(b_gr)))); /* straight: about the middle's x */
@@ -109,7 +100,7 @@ static float two_bone_pass(const adapt_two_bone_job *j) {
   half_angle(cos1 * cos0 + sin1 * sin0, sin1 * cos0 - cos1 * sin0, &bch, &bsh);
   adapt_f4 bend = axis * bsh;
   bend[3] = bch;
-  bend = unit4(bend);
+  bend = adapt_f4_unit(bend);
   adapt_f4 c1 = b + adapt_f4_rotate(bend, bc);
   /* then the whole chain swings about a onto the target */
   adapt_f4 swing = from_to(c1 - a, t - a);
@@ -117,10 +108,10 @@ static float two_bone_pass(const adapt_two_bone_job *j) {
      is r turned by q (model space) has local l conj(r) q r, and the model
      rotations follow without the products down the chain: the top's is
      swing a_gr, the middle's swing bend b_gr, the end's as it was */
-  adapt_f4 mid_l = unit4(adapt_f4_qmul(adapt_f4_quat(L[j->middle].r), turn_in(b_gr, bend)));
-  adapt_f4 top_l = unit4(adapt_f4_qmul(adapt_f4_quat(L[j->top].r), turn_in(a_gr, swing)));
+  adapt_f4 mid_l = adapt_f4_unit(adapt_f4_qmul(adapt_f4_quat(L[j->middle].r), turn_in(b_gr, bend)));
+  adapt_f4 top_l = adapt_f4_unit(adapt_f4_qmul(adapt_f4_quat(L[j->top].r), turn_in(a_gr, swing)));
   adapt_f4 top_r = adapt_f4_qmul(swing, a_gr), mid_r = adapt_f4_qmul(swing, adapt_f4_qmul(bend, b_gr));
-  adapt_f4 end_l = unit4(adapt_f4_qmul(conj4(mid_r), end_rot));
+  adapt_f4 end_l = adapt_f4_unit(adapt_f4_qmul(adapt_f4_conj(mid_r), end_rot));
   adapt_f4 mid_t = a + adapt_f4_rotate(swing, b - a), end_t = mid_t + adapt_f4_rotate(mid_r, adapt_f4_vec3(L[j->end].t));
   L[j->middle].r = adapt_f4_as_quat(mid_l);
   L[j->top].r = adapt_f4_as_quat(top_l);
@@ -129,5 +120,5 @@ static float two_bone_pass(const adapt_two_bone_job *j) {
   M[j->middle] = (adapt_xform){adapt_f4_as_vec3(mid_t), adapt_f4_as_quat(mid_r)};
   M[j->end] = (adapt_xform){adapt_f4_as_vec3(end_t), adapt_f4_as_quat(end_rot)};
   refresh_below(s, L, M, j->top, j->middle, j->end);
-  return len3(end_t - t);
+  return adapt_f4_length3(end_t - t);
 }

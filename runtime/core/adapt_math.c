@@ -68,7 +68,6 @@ adapt_xform adapt_xform_inverse(adapt_xform x) {
   return out;
 }
 
-adapt_vec3 adapt_xform_point(adapt_xform x, adapt_vec3 p) { return adapt_v3_add(x.t, adapt_q_rotate(x.r, p)); }
 
 void adapt_m4_identity(float m[16]) {
   memset(m, 0, 16 * sizeof(float));

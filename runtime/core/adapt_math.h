@@ -139,6 +139,15 @@ static inline adapt_f4 adapt_f4_qmul(adapt_f4 pr, adapt_f4 cr) {
   q += (adapt_f4)((adapt_i4)(ADAPT_F4_SWIZZLE(pr, 2, 2, 2, 2) * ADAPT_F4_SWIZZLE(cr, 1, 0, 3, 2)) ^ s4);
   return q;
 }
+/* a vector's dot product and length (the first three lanes); a quaternion's
+** conjugate, and the quaternion normalised as adapt_q_normalize does it */
+static inline float adapt_f4_dot3(adapt_f4 a, adapt_f4 b) { adapt_f4 p = a * b; return p[0] + p[1] + p[2]; }
+static inline float adapt_f4_length3(adapt_f4 a) { return sqrtf(adapt_f4_dot3(a, a)); }
+static inline adapt_f4 adapt_f4_conj(adapt_f4 q) { return q * (adapt_f4){-1, -1, -1, 1}; }
+static inline adapt_f4 adapt_f4_unit(adapt_f4 q) {
+  float len2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  return len2 > 0.0f ? q * (1.0f / sqrtf(len2)) : (adapt_f4){0, 0, 0, 1};
+}
 /* v (x y z 0) turned by the unit quaternion q: v + w (2 u x v) + u x (2 u x v),
 ** u = q's vector part, in adapt_q_rotate's order of operations */
 static inline adapt_f4 adapt_f4_rotate(adapt_f4 q, adapt_f4 v) {
@@ -178,7 +187,18 @@ static inline adapt_xform adapt_xform_mul(adapt_xform p, adapt_xform c) {
 }
 #endif
 adapt_xform adapt_xform_inverse(adapt_xform x);
-adapt_vec3 adapt_xform_point(adapt_xform x, adapt_vec3 p);
+/* p (in x's frame) where x puts it (inline: the per-step world points use it) */
+static inline adapt_vec3 adapt_xform_point(adapt_xform x, adapt_vec3 p) { return adapt_v3_add(x.t, adapt_q_rotate(x.r, p)); }
+
+/* a wrapped to [-pi, pi], the value remainderf(a, 2 pi) gives, for any finite
+** a: inside it is itself, up to a lap and a quarter out one exact correction
+** (the difference of two angles in [-pi, pi] is), further the library call */
+static inline float adapt_wrap_angle(float a) {
+  if (a >= -ADAPT_PI && a <= ADAPT_PI) return a;
+  if (a > ADAPT_PI && a < 2.5f * ADAPT_PI) return a - 2 * ADAPT_PI;
+  if (a < -ADAPT_PI && a > -2.5f * ADAPT_PI) return a + 2 * ADAPT_PI;
+  return remainderf(a, 2 * ADAPT_PI);
+}
 
 /* 4x4 column-major matrices. */
 void adapt_m4_identity(float m[16]);

@@ -33,11 +33,10 @@ typedef struct search {
   int heap_count;
 } search;
 
-static float wrap(float a) { return remainderf(a, 2 * ADAPT_PI); }
 
 static uint64_t key_of(const adapt_footprint *p) {
   int64_t ix = (int64_t)lrintf(p->x / GRID), iz = (int64_t)lrintf(p->z / GRID);
-  int64_t ih = (int64_t)lrintf(wrap(p->heading) / (2 * ADAPT_PI / HEADING_BINS));
+  int64_t ih = (int64_t)lrintf(adapt_wrap_angle(p->heading) / (2 * ADAPT_PI / HEADING_BINS));
   ih = ((ih % HEADING_BINS) + HEADING_BINS) % HEADING_BINS;
   return ((uint64_t)(ix & 0xFFFFFF) << 40) | ((uint64_t)(iz & 0xFFFFFF) << 16) | ((uint64_t)ih << 1) | (uint64_t)p->foot;
 }
@@ -106,7 +105,7 @@ static adapt_footprint place(const adapt_footprint *support, float length, float
   float fx = sinf(support->heading), fz = cosf(support->heading), lx = fz, lz = -fx;
   p.x = support->x + length * fx + side * width * lx;
   p.z = support->z + length * fz + side * width * lz;
-  p.heading = wrap(support->heading + side * turn);
+  p.heading = adapt_wrap_angle(support->heading + side * turn);
   p.y = support->y;
   p.duration = 0;
   return p;
@@ -168,7 +167,7 @@ bool adapt_footplan(const adapt_footplan_request *r, adapt_footprint *out, int c
     }
     /* the turn that points the next foot at the goal (feet line up on a beam) */
     float side = cur.p.foot == ADAPT_FOOT_LEFT ? -1.0f : 1.0f; /* the next foot's side */
-    float toward = side * wrap(atan2f(r->goal_x - cur.p.x, r->goal_z - cur.p.z) - cur.p.heading);
+    float toward = side * adapt_wrap_angle(atan2f(r->goal_x - cur.p.x, r->goal_z - cur.p.z) - cur.p.heading);
     turns[fixed_turns] = fminf(g->max_turn_out, fmaxf(-g->max_turn_in, toward));
     for (size_t a = 0; a < sizeof lengths / sizeof lengths[0]; a++)
       for (size_t b = 0; b < sizeof widths / sizeof widths[0]; b++)

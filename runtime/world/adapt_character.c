@@ -107,8 +107,6 @@ void world_character_seen(adapt_character *c) {
   c->seen_heading = c->heading;
 }
 
-/* [-pi, pi], for any finite a (most are inside already: the library call only when not) */
-static float wrap_angle(float a) { return a >= -ADAPT_PI && a <= ADAPT_PI ? a : remainderf(a, 2 * ADAPT_PI); }
 
 /* The orientation rule: turn toward the wanted heading at a bounded rate. */
 static void orient(adapt_world *w, adapt_character *c, float dt) {
@@ -130,8 +128,8 @@ static void orient(adapt_world *w, adapt_character *c, float dt) {
     case ADAPT_FACE_FIXED: want = c->face_heading; break;
     case ADAPT_FACE_ANIMATION: return; /* the graph's root turn, in world_character_animate */
   }
-  float d = wrap_angle(want - c->heading), step = c->turn_rate * dt;
-  c->heading = wrap_angle(fabsf(d) <= step ? want : c->heading + (d > 0 ? step : -step));
+  float d = adapt_wrap_angle(want - c->heading), step = c->turn_rate * dt;
+  c->heading = adapt_wrap_angle(fabsf(d) <= step ? want : c->heading + (d > 0 ? step : -step));
 }
 
 /* Whether something other than the graph's root travel moves it. */
@@ -204,7 +202,7 @@ void world_character_animate(adapt_world *w, adapt_character *c, float dt, adapt
     d = adapt_q_rotate(adapt_q_axis_angle(adapt_v3(0, 1, 0), c->heading), d);
     c->position = adapt_v3_add(c->position, d);
   }
-  if (c->root_motion && c->facing == ADAPT_FACE_ANIMATION && m.turn != 0) c->heading = wrap_angle(c->heading + m.turn);
+  if (c->root_motion && c->facing == ADAPT_FACE_ANIMATION && m.turn != 0) c->heading = adapt_wrap_angle(c->heading + m.turn);
   c->velocity = adapt_v3_scale(adapt_v3_sub(c->position, c->seen_position), 1.0f / dt);
 }
 

@@ -37,8 +37,6 @@ typedef struct foot_ik {
   adapt_flag_handle stepping, holding; /* footsteps, footstep_hold */
 } foot_ik;
 
-/* where p (model space) is in the world: the root's place and heading */
-static inline adapt_vec3 world_point(adapt_xform root, adapt_vec3 p) { return adapt_v3_add(root.t, adapt_q_rotate(root.r, p)); }
 
 /* Model space of the legs and what they hang from (f->legs) only: the rest
 ** of the body is not the filter's business, and it runs for every
@@ -140,7 +138,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
        where it put them, the pelvis as low, when it hands the body back */
     legs_to_model(f, s, out, ctx->scratch);
     for (int k = 0; k < 2; k++) {
-      adapt_vec3 w = world_point(root, ctx->scratch[f->foot[k]].t);
+      adapt_vec3 w = adapt_xform_point(root, ctx->scratch[f->foot[k]].t);
       f->locks[k] = (foot_lock){true, w, w.y - f->standing[k], 0, false, 0, w};
     }
     f->drop = adapt_choreo_flag(ctx, "footstep_drop"); /* and the pelvis as low as the walk had it */
@@ -155,7 +153,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   float delta[2] = {0, 0};
   bool ok = terrain;
   for (int k = 0; terrain && k < 2; k++) {
-    adapt_vec3 w = world_point(root, model[f->foot[k]].t);
+    adapt_vec3 w = adapt_xform_point(root, model[f->foot[k]].t);
     float g;
     if (!ctx->ground(ctx->ground_ud, w.x, w.z, w.y, &g)) { ok = false; continue; }
     delta[k] = g - root.t.y; /* the animation assumed the floor at the root's height */
@@ -175,7 +173,7 @@ static void fik_update(void *state, adapt_choreo_context *ctx, const adapt_xform
   for (int q = 0; q < 2; q++) {
     target[q] = adapt_v3_add(model[f->foot[q]].t, adapt_q_rotate(inv_root, adapt_v3(0, delta[q] - f->offset, 0)));
     if (f->lock) {
-      adapt_vec3 w = world_point(root, target[q]);
+      adapt_vec3 w = adapt_xform_point(root, target[q]);
       adapt_vec3 held = locked_target(f, q, w, root.t.y + delta[q], ctx);
       target[q] = adapt_q_rotate(inv_root, adapt_v3_sub(held, root.t));
     }

@@ -191,7 +191,7 @@ typedef struct turn {
    keeps the vertical. The segment is composed in one product per joint
    (H), with no joint waiting on its parent's turn. */
 static void walk(const gaze *g, path_pose *p, int from, int to, const turn *t) {
-  const adapt_f4 vertical = {0, 1, 0, 0}, conj = {-1, -1, -1, 1};
+  const adapt_f4 vertical = {0, 1, 0, 0};
   for (int i = from; i <= to; i++) {
     int up = g->up[i];
     adapt_f4 pr = p->mr[up], pt = p->mt[up];
@@ -201,7 +201,7 @@ static void walk(const gaze *g, path_pose *p, int from, int to, const turn *t) {
       adapt_f4 l = p->lr[i];
       if (g->seg_of[i] == t->seg) {
         l = adapt_f4_qmul(l, t->pitch);
-        adapt_f4 y = adapt_f4_rotate(hp * conj, vertical) * t->sy;
+        adapt_f4 y = adapt_f4_rotate(adapt_f4_conj(hp), vertical) * t->sy;
         y[3] = t->cy;
         p->lr[i] = adapt_f4_qmul(y, l);
         d++;

@@ -150,7 +150,7 @@ static void band_prepare(locomotion *l) {
     for (int j = 0; j < l->count; j++) {
       float pis = l->speed[i], pia = l->angle[i], pjs = l->speed[j], pja = l->angle[j];
       float ai = pis < 1e-3f ? pja : pia;
-      float dpj = pjs < 1e-3f ? 0 : remainderf(pja - ai, 2 * ADAPT_PI);
+      float dpj = pjs < 1e-3f ? 0 : adapt_wrap_angle(pja - ai);
       float mean = 0.5f * (pis + pjs);
       float pij0 = mean >= 1e-4f ? (pjs - pis) / mean : 0, pij1 = alpha * dpj, len2 = pij0 * pij0 + pij1 * pij1;
       l->band_skip[i][j] = mean < 1e-4f || len2 < 1e-8f;
@@ -160,13 +160,6 @@ static void band_prepare(locomotion *l) {
   l->band_cached = false;
 }
 
-/* the angle from b to a, both in [-pi, pi], wrapped to [-pi, pi] (remainderf's
-   value: the one correction is exact) */
-static inline float angle_between(float a, float b) {
-  float d = a - b;
-  return d > ADAPT_PI ? d - 2 * ADAPT_PI : d < -ADAPT_PI ? d + 2 * ADAPT_PI : d;
-}
-
 /* Polar gradient-band weights of query (qx, qz) over the moving clips. */
 static void gradient_band(locomotion *l, float qx, float qz, float *w) {
   if (l->band_cached && qx == l->band_q[0] && qz == l->band_q[1]) {
@@ -174,10 +167,10 @@ static void gradient_band(locomotion *l, float qx, float qz, float *w) {
     return;
   }
   float qs = sqrtf(qx * qx + qz * qz), qa = atan2f(qx, qz);
-  /* the query's angle from each clip's (the same remainderf the pairs would
+  /* the query's angle from each clip's (the same wrap the pairs would
      each call: from clip i's angle, or from clip j's when i is idle) */
   float dq_of[LOCO_MAX_CLIPS];
-  for (int k = 0; k < l->count; k++) dq_of[k] = qs < 1e-3f ? 0 : angle_between(qa, l->angle[k]);
+  for (int k = 0; k < l->count; k++) dq_of[k] = qs < 1e-3f ? 0 : adapt_wrap_angle(qa - l->angle[k]);
   float sum = 0;
   for (int i = 0; i < l->count; i++) {
     w[i] = 0;
@@ -244,8 +237,8 @@ static void steps_keys(locomotion *l, const adapt_model *m, int from) {
     const adapt_footprint *a = &st->c[j - 1], *b = &st->c[j];
     st->kx[j] = 0.5f * (a->x + b->x);
     st->kz[j] = 0.5f * (a->z + b->z);
-    float mean = a->heading + 0.5f * remainderf(b->heading - a->heading, 2 * ADAPT_PI);
-    st->kh[j] = st->kh[j - 1] + remainderf(mean - st->kh[j - 1], 2 * ADAPT_PI);
+    float mean = a->heading + 0.5f * adapt_wrap_angle(b->heading - a->heading);
+    st->kh[j] = st->kh[j - 1] + adapt_wrap_angle(mean - st->kh[j - 1]);
     float L = hypotf(st->kx[j] - st->kx[j - 1], st->kz[j] - st->kz[j - 1]);
     float f = 0.65f + 0.35f * (len0 > 1e-3f ? L / len0 : 1.0f);
     st->time[j] = b->duration > 0 ? b->duration : t0 * (f < 0.7f ? 0.7f : f > 1.3f ? 1.3f : f);
@@ -428,7 +421,7 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
     else base = from->y + rise * smooth((sw - 0.4f) / 0.6f);         /* down late */
     float clear = (0.5f * fabsf(rise) + 0.02f) * sinf(ADAPT_PI * sw);
     goal[q] = adapt_v3(from->x + (to->x - from->x) * sw, base + height + clear, from->z + (to->z - from->z) * sw);
-    yaw[q] = from->heading + remainderf(to->heading - from->heading, 2 * ADAPT_PI) * sw;
+    yaw[q] = from->heading + adapt_wrap_angle(to->heading - from->heading) * sw;
   }
   /* the body over its feet: the floor under it follows the footprints */
   float floor0 = 0.5f * (sup->y + from->y), floor1 = 0.5f * (sup->y + to->y);
@@ -457,7 +450,7 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
     /* the foot turned about up to its footprint's heading, then the leg to it */
     int f = st->foot[q], kn = st->knee[q];
     adapt_vec3 fw = adapt_q_rotate(model[f].r, st->forward[q]);
-    float turn = remainderf((yaw[q] - rh) - atan2f(fw.x, fw.z), 2 * ADAPT_PI);
+    float turn = adapt_wrap_angle((yaw[q] - rh) - atan2f(fw.x, fw.z));
     model[f].r = adapt_q_normalize(adapt_q_mul(adapt_q_axis_angle(adapt_v3(0, 1, 0), turn), model[f].r));
     local[f].r = adapt_q_normalize(adapt_q_mul(adapt_q_conj(model[kn].r), model[f].r));
     adapt_two_bone_job job = {s, local, model, st->hip[q], kn, f, tgt[q], 0};
@@ -467,7 +460,7 @@ static void steps_update(locomotion *l, adapt_choreo_context *ctx, adapt_xform *
   /* the root to where the curve has it now (skeleton root space) and turned to its heading */
   adapt_vec3 travel = to_model(adapt_v3(root[0], ry, root[1]), ctx->root_position.x, ry, ctx->root_position.z, ctx->heading);
   ctx->root_delta = adapt_skeleton_model_to_root(s, travel);
-  ctx->root_turn = remainderf(rh - ctx->heading, 2 * ADAPT_PI);
+  ctx->root_turn = adapt_wrap_angle(rh - ctx->heading);
   ctx->has_root_delta = true;
   if (!st->flagged && !holding) { adapt_choreo_set_flag(ctx, "footsteps", 1.0f); st->flagged = true; }
   adapt_choreo_set_flag(ctx, "footstep_drop", st->drop); /* foot_ik carries on from it */
@@ -573,9 +566,7 @@ static void loco_update(void *state, adapt_choreo_context *ctx, const adapt_xfor
   /* turning on the spot */
   float omega = 0;
   if (l->started && ctx->dt > 0) {
-    float turned = ctx->heading - l->last_heading; /* wrapped to [-pi, pi] (a step turns far less than a lap) */
-    if (turned > ADAPT_PI || turned < -ADAPT_PI) turned = remainderf(turned, 2 * ADAPT_PI);
-    omega = turned / ctx->dt;
+    omega = adapt_wrap_angle(ctx->heading - l->last_heading) / ctx->dt;
   }
   l->last_heading = ctx->heading;
   int turn = omega > 0.5f ? l->turn_left : omega < -0.5f ? l->turn_right : -1;
