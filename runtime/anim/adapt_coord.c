@@ -328,6 +328,7 @@ static float input_weight(const adapt_coord *c, const adapt_graph_input *in) {
 
 /* Normalized weights the blend gives its inputs at one joint (as the kernel). */
 static void joint_weights(const adapt_blend_input *in, int n, int j, float *w) {
+  if (n == 1) { w[0] = !in[0].covers || in[0].covers[j] ? 1.0f : 0.0f; return; } /* (what the loop below gives one input) */
   float sum = 0;
   int any = -1;
   for (int i = 0; i < n; i++) {
@@ -480,8 +481,7 @@ void adapt_coord_update(adapt_coord *c, const adapt_coord_frame *frame, adapt_co
       for (int x = 0; x < m && !view_all[i]; x++) view_all[i] = view_all[from[x]]; /* the union of what the inputs cover */
     }
     float rw[ADAPT_MAX_BLEND_INPUTS];
-    if (m == 1) rw[0] = !ins[0].covers || ins[0].covers[0] ? 1.0f : 0.0f; /* joint_weights of one input */
-    else joint_weights(ins, m, 0, rw);
+    joint_weights(ins, m, 0, rw);
     for (int x = 0; x < m; x++)
       if (rw[x] > 0 && has_delta[from[x]]) {
         delta[i].travel = adapt_v3_add(delta[i].travel, adapt_v3_scale(delta[from[x]].travel, rw[x]));

@@ -159,14 +159,14 @@ static float signed_angle(adapt_vec3 from, adapt_vec3 to, adapt_vec3 axis) {
 /* The solve's working set, by place in the path, in four lanes: each
    joint's local rotation and offset (the input, then the segments' turns)
    and its model rotation and position, current for the places up to done;
-   place -1 is the skeleton root's model transform, the top joints' parent.
-   h and d are the walk's, while a segment turns. */
+   place -1 of mr and mt is the skeleton root's model transform, the top
+   joints' parent. h and d are the walk's, while a segment turns. */
 typedef struct path_pose {
-  adapt_f4 *lr, *lt, *mr, *mt;
-  adapt_f4 h[ADAPT_MAX_JOINTS];
+  adapt_f4 *mr, *mt; /* mr_ and mt_ from their second entry */
+  adapt_f4 lr[ADAPT_MAX_JOINTS], lt[ADAPT_MAX_JOINTS], h[ADAPT_MAX_JOINTS];
   uint8_t d[ADAPT_MAX_JOINTS];
   int done;
-  adapt_f4 lr_[ADAPT_MAX_JOINTS], lt_[ADAPT_MAX_JOINTS], mr_[ADAPT_MAX_JOINTS + 1], mt_[ADAPT_MAX_JOINTS + 1];
+  adapt_f4 mr_[ADAPT_MAX_JOINTS + 1], mt_[ADAPT_MAX_JOINTS + 1];
 } path_pose;
 
 /* A segment's turn, the same for each of its joints: the yaw about the
@@ -227,7 +227,7 @@ static void through(const gaze *g, path_pose *p, int k) {
 static void gaze_update(void *state, adapt_choreo_context *ctx, const adapt_xform *in, adapt_xform *out) {
   gaze *g = state;
   path_pose p;
-  p.lr = p.lr_, p.lt = p.lt_, p.mr = p.mr_ + 1, p.mt = p.mt_ + 1;
+  p.mr = p.mr_ + 1, p.mt = p.mt_ + 1;
   p.mr[-1] = adapt_f4_quat(g->root.r);
   p.mt[-1] = adapt_f4_vec3(g->root.t);
   for (int i = 0; i < g->path_count; i++) {

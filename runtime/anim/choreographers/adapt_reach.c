@@ -113,14 +113,12 @@ static bool reach_message(void *state, adapt_choreo_context *ctx, const adapt_me
   return true;
 }
 
-/* model[] for the chain from index k down (the arm only: cheap) */
+/* model[] for the chain from index k down (the arm only: cheap). The chain
+   runs parent to child, so each joint's parent is the one before it: kept
+   in hand, not reloaded from the store just made. */
 static void refresh(const adapt_skeleton *s, const adapt_xform *pose, adapt_xform *model, const reach *r, int from) {
-  adapt_xform last = model[s->parents[r->chain[from]]]; /* down the chain, the parent kept in hand (no reload of a store) */
-  for (int k = from; k < r->count; k++) {
-    int j = r->chain[k], p = s->parents[j];
-    last = adapt_xform_mul(k > from && p == r->chain[k - 1] ? last : model[p], pose[j]);
-    model[j] = last;
-  }
+  adapt_xform last = model[s->parents[r->chain[from]]];
+  for (int k = from; k < r->count; k++) model[r->chain[k]] = last = adapt_xform_mul(last, pose[r->chain[k]]);
   model[r->effector] = adapt_xform_mul(last, pose[r->effector]);
 }
 
