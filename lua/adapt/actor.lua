@@ -460,7 +460,7 @@ local function gesture_run(self, name)
     -- have passed
     if first then bt.yield(); first = false
     else bt.await(c.name, playing_now, math.max(0, started + length + 1 - now(c))) end
-    local playing = c:flag("is_gesturing") > 0.5
+    local playing = playing_now()
     if playing then seen = true end
     if (seen and not playing) or now(c) - started > length + 1 then
       -- what it has played, for scene tests (adapt.testing): each name once,

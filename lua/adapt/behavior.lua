@@ -604,7 +604,8 @@ local function check_triggers(s)
   end
 end
 
--- What the world says changed (navigation statuses, characters that left):
+-- What the world says changed (navigation statuses, events the graphs
+-- raised, characters that left):
 -- every runner with a leaf waiting on that character (self.waiters, filled
 -- by the runners' on_await) is signalled, and a personal tree it wakes is
 -- no longer passed over as asleep.
