@@ -143,11 +143,11 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
   ancestors(s, pose, model, r->chain[0]); /* the chain's own model transforms when a solve needs them */
   adapt_quat solved[MAX_CHAIN];
   bool current = false; /* model[] holds the chain as pose has it */
+  const adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)}; /* the character in the world */
   if (r->letting_go) { /* back to the animation, at the speed limit */
     for (int k = 0; k < r->count; k++) solved[k] = in[r->chain[k]].r;
     if ((r->release -= ctx->dt) <= 0) { r->has_target = false; r->letting_go = false; }
   } else if (r->has_target) {
-    adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
     adapt_vec3 t = adapt_xform_point(adapt_xform_inverse(root), r->target);
     /* start from last step's solve: the speed limit keeps the arm short of
        it for a while, and solving again from the arm each step would redo
@@ -224,7 +224,6 @@ static void reach_update(void *state, adapt_choreo_context *ctx, const adapt_xfo
   }
   if (r->has_target && !r->letting_go) {
     if (!current) refresh(s, pose, model, r, 0); /* the speed limit held the arm back: where it is */
-    adapt_xform root = {ctx->root_position, adapt_q_axis_angle(adapt_v3(0, 1, 0), ctx->heading)};
     float e = adapt_v3_length(adapt_v3_sub(adapt_xform_point(root, model[r->effector].t), r->target));
     adapt_choreo_set_flag(ctx, r->error_flag, e);
     bool now = e <= r->tolerance;
